@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.22)
+project(tactex VERSION 0.1.0 LANGUAGES C CXX)
+
+# ---- options ---------------------------------------------------------------------------------
+option(TACTEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TACTEX_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(TACTEX_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TACTEX_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(TACTEX_EXECUTIVE_ONLY "Build only the executive and its tests (sanitizer/fuzz builds)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+                    -Wcast-align -Woverloaded-virtual -Wnull-dereference)
+
+if(TACTEX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- dependencies ----------------------------------------------------------------------------
+# Every library the project uses is found here, once; the folders link the targets they need.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(Simbody REQUIRED)
+  pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+  # Ipopt's headers need HAVE_CSTDDEF to pick <cstddef> over <stddef.h>.
+  set_property(TARGET PkgConfig::IPOPT APPEND PROPERTY INTERFACE_COMPILE_DEFINITIONS HAVE_CSTDDEF)
+  find_package(ompl REQUIRED)
+  find_package(fcl REQUIRED)
+  find_package(PCL REQUIRED COMPONENTS common io kdtree registration filters features)
+  find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
+endif()
+
+if(TACTEX_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+endif()
+if(TACTEX_BUILD_BENCHMARKS AND NOT TACTEX_EXECUTIVE_ONLY)
+  find_package(benchmark REQUIRED)
+endif()
+
+# ---- targets: one library per folder ---------------------------------------------------------
+add_subdirectory(executive)
+add_subdirectory(apps)
+if(TACTEX_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+if(TACTEX_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(TACTEX_BUILD_BENCHMARKS AND NOT TACTEX_EXECUTIVE_ONLY)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(examples)

@@ -1,0 +1,66 @@
+// tactex: run, check and inspect behavior trees for tactile in-hand insertion.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "tactex/executive/errors.hpp"
+
+namespace {
+
+constexpr const char* kHelp =
+    "usage: tactex COMMAND [ARGS]\n"
+    "\n"
+    "commands:\n"
+    "  exec FILE.xml       load a tree and tick it until it is no longer RUNNING\n"
+    "  validate FILE.xml   load and check a tree without running it\n"
+    "  nodes               list the registered node types and their ports\n"
+    "\n"
+    "'tactex COMMAND --help' describes a command.\n";
+
+struct Command {
+  const char* name;
+  int (*run)(const std::vector<std::string>&);
+  const char* help;
+};
+
+const Command kCommands[] = {
+    {"exec", tactex::cli::runExec, tactex::cli::kExecHelp},
+    {"validate", tactex::cli::runValidate, tactex::cli::kValidateHelp},
+    {"nodes", tactex::cli::runNodes, tactex::cli::kNodesHelp},
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kHelp;
+    return args.empty() ? 64 : 0;
+  }
+  for (const Command& command : kCommands) {
+    if (args[0] != command.name) continue;
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    for (const std::string& arg : rest) {
+      if (arg == "--help" || arg == "-h") {
+        std::cout << command.help;
+        return 0;
+      }
+    }
+    try {
+      return command.run(rest);
+    } catch (const tactex::cli::UsageError& e) {
+      std::cerr << "tactex " << command.name << ": " << e.what() << "\n\n" << command.help;
+      return 64;
+    } catch (const tactex::bt::LoadError& e) {
+      std::cerr << "tactex " << command.name << ": error: " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "tactex " << command.name << ": error: " << e.what() << "\n";
+      return 3;
+    }
+  }
+  std::cerr << "tactex: unknown command '" << args[0] << "'\n\n" << kHelp;
+  return 64;
+}

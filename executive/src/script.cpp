@@ -1,0 +1,675 @@
+// Evaluation of compiled scripts, with BehaviorTree.CPP 4's operator rules: arithmetic gives
+// reals, && and || evaluate both sides, comparisons chain, and assignments keep the kind of
+// the entry they write.
+//
+// Every node has a numeric path (Number) next to the general one (Value): operands that are
+// numbers never become Values, which keeps conditions free of variant copies.
+#include "tactex/executive/script.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <mutex>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "script_ast.hpp"
+#include "script_parser.hpp"
+#include "tactex/executive/blackboard.hpp"
+#include "tactex/executive/errors.hpp"
+
+namespace tactex::bt {
+namespace detail {
+namespace {
+
+// A runtime failure at a known place in the script; Script::run adds the script text.
+class EvalError : public std::runtime_error {
+ public:
+  EvalError(int column, const std::string& message)
+      : std::runtime_error(message), column_(column) {}
+  [[nodiscard]] int column() const { return column_; }
+
+ private:
+  int column_;
+};
+
+[[noreturn]] void fail(int column, const std::string& message) {
+  throw EvalError(column, message);
+}
+
+// Booleans from typed ports count as the numbers 1 and 0, as BehaviorTree.CPP stores them.
+bool isNumeric(const Value& value) {
+  const Value::Kind kind = value.kind();
+  return kind == Value::Kind::kInt || kind == Value::Kind::kReal || kind == Value::Kind::kBool;
+}
+
+// Precondition: isNumeric(value).
+Number numberOf(const Value& value) {
+  switch (value.kind()) {
+    case Value::Kind::kInt:
+      return Number::fromInt(value.asIntUnchecked());
+    case Value::Kind::kBool:
+      return Number::fromBool(value.asBoolUnchecked());
+    default:
+      return Number::fromReal(value.asRealUnchecked());
+  }
+}
+
+// The Value behind an operand that arrived either as a Number or as a Value.
+const Value& asValue(bool is_number, const Number& number, Value& other) {
+  if (is_number) other = number.toValue();
+  return other;
+}
+
+bool canConcatenate(const Value& value) {
+  return value.isString() || isNumeric(value);
+}
+
+// Text for '..' and string '+=': ints print as integers, reals as "%f", booleans as 1/0 (they
+// are numbers in scripts).
+std::string textOf(const Value& value) {
+  if (value.kind() == Value::Kind::kBool) return value.asBoolUnchecked() ? "1" : "0";
+  return value.toString();
+}
+
+std::string textOf(const Number& number) {
+  return textOf(number.toValue());
+}
+
+[[noreturn]] void failNotPermitted(int column, const char* symbol, const Value& left,
+                                   const Value& right) {
+  fail(column, std::string("operation not permitted: ") + left.typeName() + " " + symbol + " " +
+                   right.typeName());
+}
+
+void requireInitialized(int column, const char* symbol, const Value& left, const Value& right) {
+  if (left.empty()) {
+    fail(column, std::string("the left operand of ") + symbol + " is not initialized");
+  }
+  if (right.empty()) {
+    fail(column, std::string("the right operand of ") + symbol + " is not initialized");
+  }
+}
+
+bool realFitsInt64(double real) {
+  return real >= -9223372036854775808.0 && real < 9223372036854775808.0;  // false for NaN
+}
+
+// & | ^ need whole numbers; a real like 3.0 is fine, 2.5 is not.
+std::int64_t bitOperand(int column, const char* symbol, const Number& number) {
+  if (number.kind != Value::Kind::kReal) return number.integer;
+  if (!realFitsInt64(number.real) || std::trunc(number.real) != number.real) {
+    fail(column,
+         std::string("operator ") + symbol + " needs integer operands, got " + textOf(number));
+  }
+  return static_cast<std::int64_t>(number.real);
+}
+
+// && and || accept what BehaviorTree.CPP can cast to bool: integers 0 and 1, reals >= 0.
+bool logicOperand(int column, const char* symbol, const Number& number) {
+  switch (number.kind) {
+    case Value::Kind::kBool:
+      return number.integer != 0;
+    case Value::Kind::kInt:
+      if (number.integer == 0 || number.integer == 1) return number.integer == 1;
+      break;
+    default:
+      if (!(number.real < 0.0)) return number.real != 0.0;
+      break;
+  }
+  fail(column, std::string("operator ") + symbol +
+                   " needs operands that are 0 or 1 (or non-negative reals), got " +
+                   textOf(number));
+}
+
+// The number a string stands for when it is compared with a number: numeric text, true/false
+// or an enum name.
+double numberFromText(int column, const std::string& text, const EnumTable* enums) {
+  const Value number = parseNumber(text);
+  if (!number.empty()) return numberOf(number).real;
+  if (text == "true") return 1.0;
+  if (text == "false") return 0.0;
+  if (enums != nullptr) {
+    const auto it = enums->find(text);
+    if (it != enums->end()) return static_cast<double>(it->second);
+  }
+  fail(column, "cannot compare '" + text + "' with a number: it is not numeric");
+}
+
+bool compareNumbers(CompareOp op, double left, double right) {
+  switch (op) {
+    // FLT_EPSILON, not DBL_EPSILON: BehaviorTree.CPP's tolerance, so 0.1 + 0.2 == 0.3.
+    case CompareOp::kEqual:
+      return std::abs(left - right) <= FLT_EPSILON;
+    case CompareOp::kNotEqual:
+      return std::abs(left - right) > FLT_EPSILON;
+    case CompareOp::kLess:
+      return left < right;
+    case CompareOp::kLessEqual:
+      return left <= right;
+    case CompareOp::kGreater:
+      return left > right;
+    case CompareOp::kGreaterEqual:
+      return left >= right;
+  }
+  return false;
+}
+
+bool compareStrings(CompareOp op, const std::string& left, const std::string& right) {
+  const int order = left.compare(right);
+  switch (op) {
+    case CompareOp::kEqual:
+      return order == 0;
+    case CompareOp::kNotEqual:
+      return order != 0;
+    case CompareOp::kLess:
+      return order < 0;
+    case CompareOp::kLessEqual:
+      return order <= 0;
+    case CompareOp::kGreater:
+      return order > 0;
+    case CompareOp::kGreaterEqual:
+      return order >= 0;
+  }
+  return false;
+}
+
+// The general comparison, for pairs that are not both numbers.
+bool compareValues(int column, CompareOp op, const Value& left, const Value& right,
+                   const EnumTable* enums) {
+  requireInitialized(column, symbolOf(op), left, right);
+  const bool left_numeric = isNumeric(left);
+  const bool right_numeric = isNumeric(right);
+  if (left_numeric && right_numeric) {
+    return compareNumbers(op, numberOf(left).real, numberOf(right).real);
+  }
+  if (left.isString() && right.isString()) {
+    return compareStrings(op, left.asStringUnchecked(), right.asStringUnchecked());
+  }
+  if (left.isString() && right_numeric) {
+    return compareNumbers(op, numberFromText(column, left.asStringUnchecked(), enums),
+                          numberOf(right).real);
+  }
+  if (left_numeric && right.isString()) {
+    return compareNumbers(op, numberOf(left).real,
+                          numberFromText(column, right.asStringUnchecked(), enums));
+  }
+  fail(column, std::string("cannot compare ") + left.typeName() + " " + symbolOf(op) + " " +
+                   right.typeName());
+}
+
+bool isPresent(const Blackboard::Entry& entry) {
+  std::lock_guard<std::mutex> lock(entry.mutex);
+  return entry.present;
+}
+
+// Reads the entry under its lock, numbers straight into number. Returns false when the entry
+// was unset since it was cached; otherwise *is_number says where the value went.
+bool readEntry(const Blackboard::Entry& entry, Number& number, Value& other, bool* is_number) {
+  std::lock_guard<std::mutex> lock(entry.mutex);
+  if (!entry.present) return false;
+  const Value& value = entry.value;
+  *is_number = isNumeric(value);
+  if (*is_number) {
+    number = numberOf(value);
+  } else {
+    other = value;
+  }
+  return true;
+}
+
+int tallest(const std::vector<const Expr*>& nodes) {
+  int height = 0;
+  for (const Expr* node : nodes)
+    height = std::max(height, node->height());
+  return height;
+}
+
+}  // namespace
+
+const char* symbolOf(UnaryOp op) {
+  switch (op) {
+    case UnaryOp::kNegate:
+      return "-";
+    case UnaryOp::kNot:
+      return "!";
+    case UnaryOp::kComplement:
+      return "~";
+  }
+  return "?";
+}
+
+const char* symbolOf(BinaryOp op) {
+  switch (op) {
+    case BinaryOp::kAdd:
+      return "+";
+    case BinaryOp::kSubtract:
+      return "-";
+    case BinaryOp::kMultiply:
+      return "*";
+    case BinaryOp::kDivide:
+      return "/";
+    case BinaryOp::kConcat:
+      return "..";
+    case BinaryOp::kBitAnd:
+      return "&";
+    case BinaryOp::kBitOr:
+      return "|";
+    case BinaryOp::kBitXor:
+      return "^";
+    case BinaryOp::kLogicAnd:
+      return "&&";
+    case BinaryOp::kLogicOr:
+      return "||";
+  }
+  return "?";
+}
+
+const char* symbolOf(CompareOp op) {
+  switch (op) {
+    case CompareOp::kEqual:
+      return "==";
+    case CompareOp::kNotEqual:
+      return "!=";
+    case CompareOp::kLess:
+      return "<";
+    case CompareOp::kLessEqual:
+      return "<=";
+    case CompareOp::kGreater:
+      return ">";
+    case CompareOp::kGreaterEqual:
+      return ">=";
+  }
+  return "?";
+}
+
+const char* symbolOf(AssignOp op) {
+  switch (op) {
+    case AssignOp::kCreate:
+      return ":=";
+    case AssignOp::kAssign:
+      return "=";
+    case AssignOp::kAdd:
+      return "+=";
+    case AssignOp::kSubtract:
+      return "-=";
+    case AssignOp::kMultiply:
+      return "*=";
+    case AssignOp::kDivide:
+      return "/=";
+  }
+  return "?";
+}
+
+// ---- Variable ----------------------------------------------------------------------------
+
+const std::int64_t* Variable::enumValue(const EnumTable* enums) {
+  if (enums == nullptr || enums->empty()) return nullptr;
+  if (enums != enums_ || enums->size() != enums_size_) {
+    const auto it = enums->find(name_);
+    is_enum_ = it != enums->end();
+    enum_value_ = is_enum_ ? it->second : 0;
+    enums_ = enums;
+    enums_size_ = enums->size();
+  }
+  return is_enum_ ? &enum_value_ : nullptr;
+}
+
+Blackboard::Entry* Variable::find(Blackboard& board) {
+  if (board_ == &board && entry_ != nullptr && isPresent(*entry_)) return entry_;
+  board_ = &board;
+  entry_ = board.find(name_);
+  return entry_;
+}
+
+Blackboard::Entry& Variable::ensure(Blackboard& board) {
+  if (Blackboard::Entry* existing = find(board)) return *existing;
+  entry_ = &board.ensure(name_);
+  return *entry_;
+}
+
+// ---- Literals and names ------------------------------------------------------------------
+
+LiteralExpr::LiteralExpr(int column, Value value) : Expr(column, 1), value_(std::move(value)) {
+  is_number_ = isNumeric(value_);
+  if (is_number_) number_ = numberOf(value_);
+}
+
+bool LiteralExpr::evaluate(EvalContext& /*context*/, Number& number, Value& other) const {
+  if (is_number_) {
+    number = number_;
+    return true;
+  }
+  other = value_;
+  return false;
+}
+
+bool NameExpr::evaluate(EvalContext& context, Number& number, Value& other) const {
+  // Enum names win over blackboard entries, as in BehaviorTree.CPP.
+  if (const std::int64_t* constant = variable_->enumValue(context.enums)) {
+    number = Number::fromReal(static_cast<double>(*constant));
+    return true;
+  }
+  bool is_number = false;
+  if (const Blackboard::Entry* entry = variable_->cached(context.board)) {
+    if (readEntry(*entry, number, other, &is_number)) return is_number;
+  }
+  const Blackboard::Entry* entry = variable_->find(context.board);
+  if (entry == nullptr) fail(column(), "variable '" + variable_->name() + "' is not defined");
+  if (!readEntry(*entry, number, other, &is_number)) other = Value();  // unset meanwhile
+  return is_number;
+}
+
+// ---- Operators ---------------------------------------------------------------------------
+
+bool UnaryExpr::evaluate(EvalContext& context, Number& number, Value& /*other*/) const {
+  Value operand_value;
+  if (operand_->evaluate(context, number, operand_value)) {
+    number = apply(number);
+    return true;
+  }
+  if (isNumeric(operand_value)) {
+    number = apply(numberOf(operand_value));
+    return true;
+  }
+  const char* symbol = symbolOf(op_);
+  if (operand_value.empty()) {
+    fail(column(), std::string("the operand of ") + symbol + " is not initialized");
+  }
+  fail(column(),
+       std::string("operator ") + symbol + " cannot be applied to " + operand_value.typeName());
+}
+
+Number UnaryExpr::apply(const Number& operand) const {
+  switch (op_) {
+    case UnaryOp::kNegate:
+      return Number::fromReal(-operand.real);
+    case UnaryOp::kNot:
+      return Number::truth(operand.real == 0.0);
+    case UnaryOp::kComplement:
+      if (operand.kind != Value::Kind::kReal) {
+        return Number::fromReal(static_cast<double>(~operand.integer));
+      }
+      if (!realFitsInt64(operand.real)) {
+        fail(column(), "number " + textOf(operand) + " is out of range for ~");
+      }
+      // The fraction is truncated first, like BehaviorTree.CPP: ~2.5 is ~2.
+      return Number::fromReal(static_cast<double>(~static_cast<std::int64_t>(operand.real)));
+  }
+  return operand;
+}
+
+bool BinaryExpr::evaluate(EvalContext& context, Number& number, Value& other) const {
+  // Both sides first, always: && and || do not short-circuit in BehaviorTree.CPP.
+  Number left;
+  Number right;
+  Value left_value;
+  Value right_value;
+  const bool left_is_number = left_->evaluate(context, left, left_value);
+  const bool right_is_number = right_->evaluate(context, right, right_value);
+  if (left_is_number && right_is_number && op_ != BinaryOp::kConcat) {
+    number = applyToNumbers(left, right);
+    return true;
+  }
+  other = applyToValues(asValue(left_is_number, left, left_value),
+                        asValue(right_is_number, right, right_value));
+  return false;
+}
+
+Number BinaryExpr::applyToNumbers(const Number& left, const Number& right) const {
+  switch (op_) {
+    case BinaryOp::kAdd:
+      return Number::fromReal(left.real + right.real);
+    case BinaryOp::kSubtract:
+      return Number::fromReal(left.real - right.real);
+    case BinaryOp::kMultiply:
+      return Number::fromReal(left.real * right.real);
+    case BinaryOp::kDivide:
+      return Number::fromReal(left.real / right.real);  // 1/0 is inf, no error
+    case BinaryOp::kBitAnd:
+      return Number::fromReal(
+          static_cast<double>(bitOperand(column(), "&", left) & bitOperand(column(), "&", right)));
+    case BinaryOp::kBitOr:
+      return Number::fromReal(
+          static_cast<double>(bitOperand(column(), "|", left) | bitOperand(column(), "|", right)));
+    case BinaryOp::kBitXor:
+      return Number::fromReal(
+          static_cast<double>(bitOperand(column(), "^", left) ^ bitOperand(column(), "^", right)));
+    case BinaryOp::kLogicAnd: {
+      const bool a = logicOperand(column(), "&&", left);
+      const bool b = logicOperand(column(), "&&", right);
+      return Number::truth(a && b);
+    }
+    case BinaryOp::kLogicOr: {
+      const bool a = logicOperand(column(), "||", left);
+      const bool b = logicOperand(column(), "||", right);
+      return Number::truth(a || b);
+    }
+    case BinaryOp::kConcat:
+      break;  // two numbers do not concatenate
+  }
+  failNotPermitted(column(), symbolOf(op_), left.toValue(), right.toValue());
+}
+
+Value BinaryExpr::applyToValues(const Value& left, const Value& right) const {
+  const char* symbol = symbolOf(op_);
+  requireInitialized(column(), symbol, left, right);
+  if (isNumeric(left) && isNumeric(right) && op_ != BinaryOp::kConcat) {
+    return applyToNumbers(numberOf(left), numberOf(right)).toValue();
+  }
+  if (op_ == BinaryOp::kAdd && left.isString() && right.isString()) {
+    return Value(left.asStringUnchecked() + right.asStringUnchecked());
+  }
+  if (op_ == BinaryOp::kConcat && (left.isString() || right.isString()) && canConcatenate(left) &&
+      canConcatenate(right)) {
+    return Value(textOf(left) + textOf(right));
+  }
+  failNotPermitted(column(), symbol, left, right);
+}
+
+ComparisonExpr::ComparisonExpr(int column, std::vector<const Expr*> operands,
+                               std::vector<CompareOp> ops, std::vector<int> op_columns)
+    : Expr(column, tallest(operands) + 1),
+      operands_(std::move(operands)),
+      ops_(std::move(ops)),
+      op_columns_(std::move(op_columns)) {}
+
+bool ComparisonExpr::evaluate(EvalContext& context, Number& number, Value& /*other*/) const {
+  Number left;
+  Number right;
+  Value left_value;
+  Value right_value;
+  bool left_is_number = operands_.front()->evaluate(context, left, left_value);
+  for (std::size_t i = 0; i < ops_.size(); ++i) {
+    const bool right_is_number = operands_[i + 1]->evaluate(context, right, right_value);
+    const bool holds =
+        left_is_number && right_is_number
+            ? compareNumbers(ops_[i], left.real, right.real)
+            : compareValues(op_columns_[i], ops_[i], asValue(left_is_number, left, left_value),
+                            asValue(right_is_number, right, right_value), context.enums);
+    // The first false pair decides; later operands are not evaluated.
+    if (!holds) {
+      number = Number::truth(false);
+      return true;
+    }
+    left_is_number = right_is_number;
+    if (right_is_number) {
+      left = right;
+    } else {
+      left_value = std::move(right_value);
+    }
+  }
+  number = Number::truth(true);
+  return true;
+}
+
+bool TernaryExpr::evaluate(EvalContext& context, Number& number, Value& other) const {
+  // Only the chosen branch runs.
+  return (conditionHolds(context) ? if_true_ : if_false_)->evaluate(context, number, other);
+}
+
+bool TernaryExpr::conditionHolds(EvalContext& context) const {
+  Number number;
+  Value condition;
+  if (condition_->evaluate(context, number, condition)) return number.real != 0.0;
+  if (isNumeric(condition)) return numberOf(condition).real != 0.0;
+  if (condition.isString()) {
+    // BehaviorTree.CPP reads a string condition as a number: '5' is true, 'abc' an error.
+    const Value parsed = parseNumber(condition.asStringUnchecked());
+    if (parsed.empty()) {
+      fail(column(), "the condition of ?: is the string '" + condition.asStringUnchecked() +
+                         "', which is not a number");
+    }
+    return numberOf(parsed).real != 0.0;
+  }
+  if (condition.empty()) fail(column(), "the condition of ?: is not initialized");
+  fail(column(), "the condition of ?: cannot be " + condition.typeName());
+}
+
+// ---- Assignment --------------------------------------------------------------------------
+
+bool AssignExpr::evaluate(EvalContext& context, Number& /*number*/, Value& other) const {
+  // The entry first, then the value: 'x := x' on a new x sees an empty x, as upstream does.
+  Blackboard::Entry& entry = targetEntry(context);
+  Value operand = value_->value(context);
+  if (operand.empty()) {
+    fail(column(), std::string("the right operand of ") + symbolOf(op_) + " is not initialized");
+  }
+  if (op_ == AssignOp::kCreate || op_ == AssignOp::kAssign) {
+    store(entry, std::move(operand));
+  } else {
+    store(entry, combine(entry, operand));
+  }
+  other = Blackboard::read(entry);  // the value as stored, after any conversion
+  return false;
+}
+
+Blackboard::Entry& AssignExpr::targetEntry(EvalContext& context) const {
+  if (op_ == AssignOp::kCreate) return target_->ensure(context.board);
+  Blackboard::Entry* entry = target_->find(context.board);
+  if (entry == nullptr) {
+    fail(column(), std::string("cannot apply '") + symbolOf(op_) + "' to '" + target_->name() +
+                       "': there is no such entry (use ':=' to create it)");
+  }
+  return *entry;
+}
+
+// The new value of a compound assignment, before it is stored with the entry's kind.
+Value AssignExpr::combine(const Blackboard::Entry& entry, const Value& operand) const {
+  const char* symbol = symbolOf(op_);
+  const Value current = Blackboard::read(entry);
+  if (current.empty()) {
+    fail(column(), std::string("the left operand of ") + symbol + " is not initialized");
+  }
+  if (isNumeric(operand)) {
+    if (!isNumeric(current)) {
+      fail(column(), std::string("operator ") + symbol + " needs a number in '" + target_->name() +
+                         "', which holds " + current.typeName());
+    }
+    const double a = numberOf(current).real;
+    const double b = numberOf(operand).real;
+    switch (op_) {
+      case AssignOp::kAdd:
+        return Value(a + b);
+      case AssignOp::kSubtract:
+        return Value(a - b);
+      case AssignOp::kMultiply:
+        return Value(a * b);
+      default:
+        return Value(a / b);
+    }
+  }
+  if (operand.isString() && op_ == AssignOp::kAdd && canConcatenate(current)) {
+    return Value(textOf(current) + operand.asStringUnchecked());
+  }
+  failNotPermitted(column(), symbol, current, operand);
+}
+
+void AssignExpr::store(Blackboard::Entry& entry, Value value) const {
+  try {
+    Blackboard::write(entry, std::move(value));
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& error) {
+    fail(column(), "cannot assign to '" + target_->name() + "': " + error.what());
+  }
+}
+
+// ---- ScriptProgram -----------------------------------------------------------------------
+
+Variable* ScriptProgram::variable(std::string_view name) {
+  const auto found = variables_by_name_.find(name);
+  if (found != variables_by_name_.end()) return found->second;
+  Variable* variable = variables_.emplace_back(std::make_unique<Variable>(std::string(name))).get();
+  variables_by_name_.emplace(variable->name(), variable);
+  return variable;
+}
+
+Value ScriptProgram::run(Blackboard& board, const EnumTable* enums) const {
+  EvalContext context{board, enums};
+  Number ignored_number;
+  Value ignored_value;
+  for (std::size_t i = 0; i + 1 < statements_.size(); ++i) {
+    statements_[i]->evaluate(context, ignored_number, ignored_value);
+  }
+  return statements_.back()->value(context);  // the parser never leaves a program empty
+}
+
+}  // namespace detail
+
+// ---- Script ------------------------------------------------------------------------------
+
+Script Script::compile(std::string_view code) {
+  Script script;
+  script.program_ = detail::parseScript(code);
+  return script;
+}
+
+Value Script::run(Blackboard& blackboard, const EnumTable* enums) const {
+  if (program_ == nullptr) return {};
+  try {
+    return program_->run(blackboard, enums);
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const detail::EvalError& error) {
+    throw RuntimeError("script '" + program_->source() + "': column " +
+                       std::to_string(error.column()) + ": " + error.what());
+  } catch (const std::exception& error) {
+    throw RuntimeError("script '" + program_->source() + "': " + error.what());
+  }
+}
+
+bool Script::truthy(const Value& result) {
+  switch (result.kind()) {
+    case Value::Kind::kBool:
+      return result.asBoolUnchecked();
+    case Value::Kind::kInt: {
+      const std::int64_t integer = result.asIntUnchecked();
+      if (integer != 0 && integer != 1) {
+        throw RuntimeError("script result " + std::to_string(integer) +
+                           " is not a condition: an integer result must be 0 or 1");
+      }
+      return integer == 1;
+    }
+    case Value::Kind::kReal: {
+      const double real = result.asRealUnchecked();
+      if (real < 0.0) {
+        throw RuntimeError("script result " + result.toString() +
+                           " is not a condition: a real result must not be negative");
+      }
+      return real != 0.0;
+    }
+    default:
+      throw RuntimeError("script result of type " + result.typeName() +
+                         " is not a condition: it must be a number");
+  }
+}
+
+const std::string& Script::source() const {
+  static const std::string kNoSource;
+  return program_ == nullptr ? kNoSource : program_->source();
+}
+
+}  // namespace tactex::bt

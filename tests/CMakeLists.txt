@@ -1,0 +1,27 @@
+# One GoogleTest executable per library; ctest runs each test case on its own.
+function(tactex_add_test_suite name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE TACTEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+tactex_add_test_suite(tactex_executive_tests LABEL executive
+  SOURCES
+    executive/value_test.cpp
+    executive/blackboard_test.cpp
+    executive/script_test.cpp
+    executive/sequence_fallback_test.cpp
+    executive/parallel_test.cpp
+    executive/conditional_controls_test.cpp
+    executive/decorators_test.cpp
+    executive/leaves_test.cpp
+    executive/preconditions_test.cpp
+    executive/ports_remapping_test.cpp
+    executive/loader_errors_test.cpp
+    executive/halting_test.cpp
+    executive/async_actions_test.cpp
+    executive/loggers_test.cpp
+    executive/factory_test.cpp
+  LIBS tactex::executive)
