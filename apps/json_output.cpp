@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace tactex::cli {
 
@@ -49,8 +50,12 @@ std::string jsonValue(const bt::Value& value) {
     case Kind::kReal: {
       const double real = value.asRealUnchecked();
       if (!std::isfinite(real)) return jsonString(std::to_string(real));  // JSON has no inf/nan
+      // The shortest of %.15g..%.17g that reads back as the same double.
       char buffer[32];
-      std::snprintf(buffer, sizeof(buffer), "%.17g", real);
+      for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(buffer, sizeof(buffer), "%.*g", digits, real);
+        if (std::strtod(buffer, nullptr) == real) break;
+      }
       return buffer;
     }
     case Kind::kString:
