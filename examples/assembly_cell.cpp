@@ -36,20 +36,20 @@ constexpr const char* kCellTree = R"(
 </root>)";
 
 void registerCellNodes(Factory& factory, const std::vector<Part>& parts) {
-  factory.registerSimpleAction(
-      "TryInsert",
-      [&parts](TreeNode& self) {
-        const auto id = self.requireInput<std::string>("part");
-        const int attempt = self.requireInput<int>("attempt");
-        for (const Part& part : parts) {
-          if (part.id == id) {
-            return attempt >= part.attempts_needed ? NodeStatus::kSuccess : NodeStatus::kFailure;
-          }
-        }
-        return NodeStatus::kFailure;
-      },
-      {tactex::bt::InputPort<std::string>("part", "part ID"),
-       tactex::bt::InputPort<int>("attempt", "attempt number, from 1")});
+  factory.registerSimpleAction("TryInsert",
+                               [&parts](TreeNode& self) {
+                                 const auto id = self.requireInput<std::string>("part");
+                                 const int attempt = self.requireInput<int>("attempt");
+                                 for (const Part& part : parts) {
+                                   if (part.id == id) {
+                                     return attempt >= part.attempts_needed ? NodeStatus::kSuccess
+                                                                            : NodeStatus::kFailure;
+                                   }
+                                 }
+                                 return NodeStatus::kFailure;
+                               },
+                               {tactex::bt::InputPort<std::string>("part", "part ID"),
+                                tactex::bt::InputPort<int>("attempt", "attempt number, from 1")});
   factory.registerSimpleAction(
       "Report",
       [](TreeNode& self) {

@@ -24,4 +24,4 @@ tactex_add_test_suite(tactex_executive_tests LABEL executive
     executive/async_actions_test.cpp
     executive/loggers_test.cpp
     executive/factory_test.cpp
-  LIBS tactex::executive)
+  LIBS tactex::executive PkgConfig::TINYXML2 SQLite::SQLite3)

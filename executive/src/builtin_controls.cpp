@@ -1,4 +1,8 @@
 // Control nodes: Sequence and Fallback families, Parallel, IfThenElse, WhileDoElse, Switch.
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <set>
 
 #include "builtin_nodes.hpp"
@@ -375,25 +379,43 @@ class WhileDoElseNode : public ControlNode {
   }
 };
 
-// Switch: compares "variable" with case_1..case_N as text, then as whole integers (enum names
-// resolve), then as reals within float epsilon; the last child is the default.
+// Switch: compares "variable" with case_1..case_N as text, then as whole decimal integers
+// (enum names resolve), then as whole decimal reals within float epsilon; the last child is
+// the default. Like BehaviorTree.CPP, no sign, hex or blanks are accepted around numbers.
+std::optional<double> switchNumber(const std::string& text, const EnumTable* enums,
+                                   bool& is_integer) {
+  if (enums != nullptr) {
+    auto it = enums->find(text);
+    if (it != enums->end()) {
+      is_integer = true;
+      return static_cast<double>(it->second);
+    }
+  }
+  const char* end = text.data() + text.size();
+  std::int64_t integer = 0;
+  auto [int_end, int_ec] = std::from_chars(text.data(), end, integer);
+  if (int_ec == std::errc() && int_end == end) {
+    is_integer = true;
+    return static_cast<double>(integer);
+  }
+  double real = 0.0;
+  auto [real_end, real_ec] = std::from_chars(text.data(), end, real);
+  if (real_ec == std::errc() && real_end == end) {
+    is_integer = false;
+    return real;
+  }
+  return std::nullopt;
+}
+
 bool caseMatches(const std::string& a, const std::string& b, const EnumTable* enums) {
   if (a == b) return true;
-  auto as_number = [enums](const std::string& text) {
-    if (enums != nullptr) {
-      auto it = enums->find(text);
-      if (it != enums->end()) return Value(it->second);
-    }
-    return parseNumber(text);
-  };
-  const Value x = as_number(a);
-  const Value y = as_number(b);
-  if (x.empty() || y.empty()) return false;
-  if (x.kind() == Value::Kind::kInt && y.kind() == Value::Kind::kInt) {
-    return x.asIntUnchecked() == y.asIntUnchecked();
-  }
-  return std::abs(x.toReal() - y.toReal()) <=
-         static_cast<double>(std::numeric_limits<float>::epsilon());
+  bool a_integer = false;
+  bool b_integer = false;
+  const auto x = switchNumber(a, enums, a_integer);
+  const auto y = switchNumber(b, enums, b_integer);
+  if (!x || !y) return false;
+  if (a_integer && b_integer) return *x == *y;
+  return std::abs(*x - *y) <= static_cast<double>(std::numeric_limits<float>::epsilon());
 }
 
 template <std::size_t kCases>

@@ -331,6 +331,10 @@ class LoopNode : public DecoratorNode {
     if (status() == NodeStatus::kIdle) {
       child_running_ = false;
       queue_ = activationQueue();
+    } else if (!child_running_ && portEntry("queue") != nullptr) {
+      // A queue shared through the blackboard may have been replaced by the child.
+      Value source = getInputValue("queue");
+      if (const auto* shared = source.opaquePtr<SharedQueue<T>>()) queue_ = *shared;
     }
     if (!child_running_) {
       if (!queue_ || queue_->empty()) return requireInput<NodeStatus>("if_empty");

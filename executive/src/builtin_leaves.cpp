@@ -87,9 +87,21 @@ class SetBlackboardNode : public ActionNode {
  private:
   NodeStatus tick() override {
     const std::string key = requireInput<std::string>("output_key");
-    Value value = getInputValue("value");
+    Blackboard& board = *config().blackboard;
+    PortType type;  // a copy takes the type of its source
+    Value value;
+    if (const Blackboard::Entry* source = portEntry("value")) {
+      // Like BehaviorTree.CPP: copying an entry that holds nothing is a FAILURE.
+      std::lock_guard<std::mutex> lock(source->mutex);
+      if (source->present) {
+        value = source->value;
+        type = source->type;
+      }
+    } else {
+      value = getInputValue("value");
+    }
     if (value.empty()) return NodeStatus::kFailure;
-    Blackboard::Entry& entry = config().blackboard->ensure(key);
+    Blackboard::Entry& entry = board.ensure(key, board.find(key) ? PortType{} : type);
     std::lock_guard<std::mutex> lock(entry.mutex);
     const bool typed = !entry.type.isAny() && !entry.type.isString();
     entry.value = typed && value.isString() ? entry.type.parseLiteral(value.asStringUnchecked())

@@ -35,7 +35,8 @@ class EvalError : public std::runtime_error {
   int column_;
 };
 
-[[noreturn]] void fail(int column, const std::string& message) {
+// Failures are rare: cold and out of line, their message building stays off the hot path.
+[[noreturn, gnu::cold, gnu::noinline]] void fail(int column, const std::string& message) {
   throw EvalError(column, message);
 }
 
@@ -46,7 +47,7 @@ bool isNumeric(const Value& value) {
 }
 
 // Precondition: isNumeric(value).
-Number numberOf(const Value& value) {
+inline Number numberOf(const Value& value) {
   switch (value.kind()) {
     case Value::Kind::kInt:
       return Number::fromInt(value.asIntUnchecked());
@@ -97,31 +98,36 @@ bool realFitsInt64(double real) {
   return real >= -9223372036854775808.0 && real < 9223372036854775808.0;  // false for NaN
 }
 
+[[noreturn, gnu::cold, gnu::noinline]] void failBitOperand(int column, const char* symbol,
+                                                           const Number& number) {
+  fail(column,
+       std::string("operator ") + symbol + " needs integer operands, got " + textOf(number));
+}
+
 // & | ^ need whole numbers; a real like 3.0 is fine, 2.5 is not.
 std::int64_t bitOperand(int column, const char* symbol, const Number& number) {
   if (number.kind != Value::Kind::kReal) return number.integer;
   if (!realFitsInt64(number.real) || std::trunc(number.real) != number.real) {
-    fail(column,
-         std::string("operator ") + symbol + " needs integer operands, got " + textOf(number));
+    failBitOperand(column, symbol, number);
   }
   return static_cast<std::int64_t>(number.real);
 }
 
-// && and || accept what BehaviorTree.CPP can cast to bool: integers 0 and 1, reals >= 0.
-bool logicOperand(int column, const char* symbol, const Number& number) {
-  switch (number.kind) {
-    case Value::Kind::kBool:
-      return number.integer != 0;
-    case Value::Kind::kInt:
-      if (number.integer == 0 || number.integer == 1) return number.integer == 1;
-      break;
-    default:
-      if (!(number.real < 0.0)) return number.real != 0.0;
-      break;
-  }
+[[noreturn, gnu::cold, gnu::noinline]] void failLogicOperand(int column, const char* symbol,
+                                                             const Number& number) {
   fail(column, std::string("operator ") + symbol +
                    " needs operands that are 0 or 1 (or non-negative reals), got " +
                    textOf(number));
+}
+
+// && and || accept what BehaviorTree.CPP can cast to bool: integers 0 and 1, reals >= 0.
+bool logicOperand(int column, const char* symbol, const Number& number) {
+  if (number.kind == Value::Kind::kReal) {
+    if (!(number.real < 0.0)) return number.real != 0.0;
+  } else if (number.integer == 0 || number.integer == 1) {
+    return number.integer == 1;
+  }
+  failLogicOperand(column, symbol, number);
 }
 
 // The number a string stands for when it is compared with a number: numeric text, true/false
@@ -205,19 +211,28 @@ bool isPresent(const Blackboard::Entry& entry) {
   return entry.present;
 }
 
-// Reads the entry under its lock, numbers straight into number. Returns false when the entry
-// was unset since it was cached; otherwise *is_number says where the value went.
-bool readEntry(const Blackboard::Entry& entry, Number& number, Value& other, bool* is_number) {
+enum class ReadResult : std::uint8_t { kNumber, kOther, kAbsent };
+
+// Reads the entry under its lock, numbers straight into number, anything else into other.
+// kAbsent when the entry was unset since it was cached.
+ReadResult readEntry(const Blackboard::Entry& entry, Number& number, Value& other) {
   std::lock_guard<std::mutex> lock(entry.mutex);
-  if (!entry.present) return false;
+  if (!entry.present) return ReadResult::kAbsent;
   const Value& value = entry.value;
-  *is_number = isNumeric(value);
-  if (*is_number) {
-    number = numberOf(value);
-  } else {
-    other = value;
+  switch (value.kind()) {
+    case Value::Kind::kInt:
+      number = Number::fromInt(value.asIntUnchecked());
+      return ReadResult::kNumber;
+    case Value::Kind::kReal:
+      number = Number::fromReal(value.asRealUnchecked());
+      return ReadResult::kNumber;
+    case Value::Kind::kBool:
+      number = Number::fromBool(value.asBoolUnchecked());
+      return ReadResult::kNumber;
+    default:
+      other = value;
+      return ReadResult::kOther;
   }
-  return true;
 }
 
 int tallest(const std::vector<const Expr*>& nodes) {
@@ -305,16 +320,12 @@ const char* symbolOf(AssignOp op) {
 
 // ---- Variable ----------------------------------------------------------------------------
 
-const std::int64_t* Variable::enumValue(const EnumTable* enums) {
-  if (enums == nullptr || enums->empty()) return nullptr;
-  if (enums != enums_ || enums->size() != enums_size_) {
-    const auto it = enums->find(name_);
-    is_enum_ = it != enums->end();
-    enum_value_ = is_enum_ ? it->second : 0;
-    enums_ = enums;
-    enums_size_ = enums->size();
-  }
-  return is_enum_ ? &enum_value_ : nullptr;
+void Variable::lookUpEnum(const EnumTable& enums) {
+  const auto it = enums.find(name_);
+  is_enum_ = it != enums.end();
+  enum_value_ = is_enum_ ? it->second : 0;
+  enums_ = &enums;
+  enums_size_ = enums.size();
 }
 
 Blackboard::Entry* Variable::find(Blackboard& board) {
@@ -352,34 +363,38 @@ bool NameExpr::evaluate(EvalContext& context, Number& number, Value& other) cons
     number = Number::fromReal(static_cast<double>(*constant));
     return true;
   }
-  bool is_number = false;
   if (const Blackboard::Entry* entry = variable_->cached(context.board)) {
-    if (readEntry(*entry, number, other, &is_number)) return is_number;
+    const ReadResult result = readEntry(*entry, number, other);
+    if (result != ReadResult::kAbsent) return result == ReadResult::kNumber;
   }
   const Blackboard::Entry* entry = variable_->find(context.board);
-  if (entry == nullptr) fail(column(), "variable '" + variable_->name() + "' is not defined");
-  if (!readEntry(*entry, number, other, &is_number)) other = Value();  // unset meanwhile
-  return is_number;
+  if (entry == nullptr) failUndefined();
+  const ReadResult result = readEntry(*entry, number, other);
+  if (result == ReadResult::kAbsent) other = Value();  // unset meanwhile: reads as empty
+  return result == ReadResult::kNumber;
+}
+
+void NameExpr::failUndefined() const {
+  fail(column(), "variable '" + variable_->name() + "' is not defined");
 }
 
 // ---- Operators ---------------------------------------------------------------------------
 
 bool UnaryExpr::evaluate(EvalContext& context, Number& number, Value& /*other*/) const {
-  Value operand_value;
-  if (operand_->evaluate(context, number, operand_value)) {
+  if (operand_->evaluate(context, number, operand_other_)) {
     number = apply(number);
     return true;
   }
-  if (isNumeric(operand_value)) {
-    number = apply(numberOf(operand_value));
+  if (isNumeric(operand_other_)) {
+    number = apply(numberOf(operand_other_));
     return true;
   }
   const char* symbol = symbolOf(op_);
-  if (operand_value.empty()) {
+  const Value operand = std::exchange(operand_other_, Value());
+  if (operand.empty()) {
     fail(column(), std::string("the operand of ") + symbol + " is not initialized");
   }
-  fail(column(),
-       std::string("operator ") + symbol + " cannot be applied to " + operand_value.typeName());
+  fail(column(), std::string("operator ") + symbol + " cannot be applied to " + operand.typeName());
 }
 
 Number UnaryExpr::apply(const Number& operand) const {
@@ -405,14 +420,15 @@ bool BinaryExpr::evaluate(EvalContext& context, Number& number, Value& other) co
   // Both sides first, always: && and || do not short-circuit in BehaviorTree.CPP.
   Number left;
   Number right;
-  Value left_value;
-  Value right_value;
-  const bool left_is_number = left_->evaluate(context, left, left_value);
-  const bool right_is_number = right_->evaluate(context, right, right_value);
+  const bool left_is_number = left_->evaluate(context, left, left_other_);
+  const bool right_is_number = right_->evaluate(context, right, right_other_);
   if (left_is_number && right_is_number && op_ != BinaryOp::kConcat) {
     number = applyToNumbers(left, right);
     return true;
   }
+  // Taken out of the members, which then hold nothing (no strings, no user data) between runs.
+  Value left_value = std::exchange(left_other_, Value());
+  Value right_value = std::exchange(right_other_, Value());
   other = applyToValues(asValue(left_is_number, left, left_value),
                         asValue(right_is_number, right, right_value));
   return false;
@@ -477,31 +493,33 @@ ComparisonExpr::ComparisonExpr(int column, std::vector<const Expr*> operands,
       op_columns_(std::move(op_columns)) {}
 
 bool ComparisonExpr::evaluate(EvalContext& context, Number& number, Value& /*other*/) const {
+  number = Number::truth(holds(context));
+  return true;
+}
+
+bool ComparisonExpr::holds(EvalContext& context) const {
   Number left;
   Number right;
-  Value left_value;
-  Value right_value;
-  bool left_is_number = operands_.front()->evaluate(context, left, left_value);
+  bool left_is_number = operands_.front()->evaluate(context, left, left_other_);
   for (std::size_t i = 0; i < ops_.size(); ++i) {
-    const bool right_is_number = operands_[i + 1]->evaluate(context, right, right_value);
-    const bool holds =
-        left_is_number && right_is_number
-            ? compareNumbers(ops_[i], left.real, right.real)
-            : compareValues(op_columns_[i], ops_[i], asValue(left_is_number, left, left_value),
-                            asValue(right_is_number, right, right_value), context.enums);
+    const bool right_is_number = operands_[i + 1]->evaluate(context, right, right_other_);
     // The first false pair decides; later operands are not evaluated.
-    if (!holds) {
-      number = Number::truth(false);
-      return true;
+    if (left_is_number && right_is_number) {
+      if (!compareNumbers(ops_[i], left.real, right.real)) return false;
+      left = right;
+      continue;
+    }
+    Value left_value = std::exchange(left_other_, Value());
+    Value right_value = std::exchange(right_other_, Value());
+    if (!compareValues(op_columns_[i], ops_[i], asValue(left_is_number, left, left_value),
+                       asValue(right_is_number, right, right_value), context.enums)) {
+      return false;
     }
     left_is_number = right_is_number;
-    if (right_is_number) {
-      left = right;
-    } else {
-      left_value = std::move(right_value);
-    }
+    left = right;
+    if (!right_is_number) left_other_ = std::move(right_value);
   }
-  number = Number::truth(true);
+  left_other_ = Value();
   return true;
 }
 
@@ -512,8 +530,8 @@ bool TernaryExpr::evaluate(EvalContext& context, Number& number, Value& other) c
 
 bool TernaryExpr::conditionHolds(EvalContext& context) const {
   Number number;
-  Value condition;
-  if (condition_->evaluate(context, number, condition)) return number.real != 0.0;
+  if (condition_->evaluate(context, number, condition_other_)) return number.real != 0.0;
+  const Value condition = std::exchange(condition_other_, Value());
   if (isNumeric(condition)) return numberOf(condition).real != 0.0;
   if (condition.isString()) {
     // BehaviorTree.CPP reads a string condition as a number: '5' is true, 'abc' an error.
@@ -609,11 +627,11 @@ Variable* ScriptProgram::variable(std::string_view name) {
 
 Value ScriptProgram::run(Blackboard& board, const EnumTable* enums) const {
   EvalContext context{board, enums};
-  Number ignored_number;
-  Value ignored_value;
+  Number discarded_number;
   for (std::size_t i = 0; i + 1 < statements_.size(); ++i) {
-    statements_[i]->evaluate(context, ignored_number, ignored_value);
+    statements_[i]->evaluate(context, discarded_number, discarded_);
   }
+  discarded_ = Value();
   return statements_.back()->value(context);  // the parser never leaves a program empty
 }
 

@@ -163,6 +163,8 @@ class NameExpr final : public Expr {
   [[nodiscard]] Variable* variable() const { return variable_; }
 
  private:
+  [[noreturn]] void failUndefined() const;
+
   Variable* variable_;
 };
 
@@ -211,6 +213,8 @@ class ComparisonExpr final : public Expr {
   bool evaluate(EvalContext& context, Number& number, Value& other) const override;
 
  private:
+  bool holds(EvalContext& context) const;
+
   std::vector<const Expr*> operands_;
   std::vector<CompareOp> ops_;
   std::vector<int> op_columns_;

@@ -72,10 +72,10 @@ void TreeLibrary::loadDocument(std::string text, const std::string& file,
     throw LoadError(where(*doc, root) + ": BTCPP_format=\"" + *format +
                     "\" is not supported, expected BTCPP_format=\"4\"");
   }
-  if (first_document.empty()) first_document = file;
-  if (const std::string* main = root.attribute("main_tree_to_execute");
-      main && main_tree_id.empty()) {
-    main_tree_id = *main;
+  // Only the first document loaded (not its includes, not later ones) names the main tree.
+  if (first_document.empty()) {
+    first_document = file;
+    if (const std::string* main = root.attribute("main_tree_to_execute")) main_tree_id = *main;
   }
   const std::string canonical =
       file.front() == '<' ? file : fs::weakly_canonical(fs::absolute(file)).string();
@@ -164,7 +164,11 @@ void TreeLibrary::loadModel(const XmlElement& model, const XmlDocument& doc) {
       if (const std::string* def = port.attribute("default"); def && !def->empty()) {
         info.default_text = *def;
       }
-      if (const std::string* desc = port.attribute("description")) info.description = *desc;
+      if (const std::string* desc = port.attribute("description")) {
+        info.description = *desc;
+      } else {
+        info.description = port.text;  // Groot2 writes descriptions as the element's text
+      }
       ports.push_back(std::move(info));
     }
     subtree_models[*id] = std::move(ports);

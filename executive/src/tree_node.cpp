@@ -162,7 +162,10 @@ Blackboard::Entry* TreeNode::portEntry(std::string_view port) const {
 Value TreeNode::getInputValue(std::string_view port) const {
   const PortBinding& b = binding(port);
   if (!b.is_reference) return b.literal;
-  Blackboard::Entry* entry = portEntry(port);
+  // Reading never creates an entry (ports from the XML have theirs since the tree was built).
+  if (b.entry == nullptr) b.entry = config_.blackboard->find(b.key);
+  Blackboard::Entry* entry = b.entry;
+  if (entry == nullptr) return {};
   std::lock_guard<std::mutex> lock(entry->mutex);
   return entry->present ? entry->value : Value();
 }
@@ -243,6 +246,9 @@ struct ThreadedAction::Worker {
   NodeStatus result = NodeStatus::kFailure;
   std::exception_ptr error;
 };
+
+ThreadedAction::ThreadedAction(std::string name, NodeConfig config)
+    : ActionNode(std::move(name), std::move(config)) {}
 
 ThreadedAction::~ThreadedAction() {
   halt_requested_.store(true);

@@ -1,5 +1,6 @@
 #include "tactex/executive/value.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -19,7 +20,11 @@ namespace {
 }  // namespace
 
 Value parseNumber(std::string_view text) {
-  if (text.empty()) return {};
+  // Whole text only: blanks around a number make it text (strtod would skip them).
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) != 0 ||
+      std::isspace(static_cast<unsigned char>(text.back())) != 0) {
+    return {};
+  }
   const char* begin = text.data();
   const char* end = text.data() + text.size();
   const bool negative = *begin == '-';
@@ -89,9 +94,12 @@ bool Value::toBool() const {
   switch (kind()) {
     case Kind::kBool:
       return asBoolUnchecked();
+    // BehaviorTree.CPP's casting rules: an integer must be 0 or 1, a real must not be negative.
     case Kind::kInt:
-      return asIntUnchecked() != 0;
+      if (asIntUnchecked() != 0 && asIntUnchecked() != 1) fail(*this, "bool", "not 0 or 1");
+      return asIntUnchecked() == 1;
     case Kind::kReal:
+      if (asRealUnchecked() < 0.0) fail(*this, "bool", "a negative real");
       return asRealUnchecked() != 0.0;
     case Kind::kString: {
       const std::string& s = asStringUnchecked();

@@ -11,6 +11,7 @@ XmlElement convert(const tinyxml2::XMLElement& element) {
   XmlElement out;
   out.tag = element.Name();
   out.line = element.GetLineNum();
+  if (const char* text = element.GetText()) out.text = text;
   for (const tinyxml2::XMLAttribute* a = element.FirstAttribute(); a != nullptr; a = a->Next()) {
     out.attributes.emplace_back(a->Name(), a->Value());
   }

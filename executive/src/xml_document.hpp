@@ -14,6 +14,7 @@ struct XmlElement {
   int line = 0;
   std::vector<std::pair<std::string, std::string>> attributes;  // in document order
   std::vector<XmlElement> children;
+  std::string text;  // the element's own text, if any
 
   [[nodiscard]] const std::string* attribute(std::string_view name) const {
     for (const auto& [key, value] : attributes) {

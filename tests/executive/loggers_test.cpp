@@ -196,11 +196,12 @@ std::optional<std::map<std::string, std::string>> parseJsonLine(const std::strin
   return FlatJsonReader(line).read();
 }
 
-// A read-only connection to a log file, with string results.
+// A connection to a log file, with string results; read-only unless asked.
 class Database {
  public:
-  explicit Database(const std::string& path) {
-    if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+  explicit Database(const std::string& path, bool writable = false) {
+    const int flags = writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY;
+    if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
       ADD_FAILURE() << "cannot open " << path << ": " << sqlite3_errmsg(db_);
     }
   }
@@ -510,6 +511,7 @@ TEST_F(LoggerTest, SqliteAndJsonRecordTransitionsFromSeveralThreads) {
     SqliteLogger sqlite(tree, db_file.path());
     JsonLinesLogger json(tree, json_file.path());
     std::vector<std::thread> threads;
+    threads.reserve(kThreads);
     std::vector<const TreeNode*> nodes;
     tree.visitNodes([&](TreeNode& node) { nodes.push_back(&node); });
     for (int t = 0; t < kThreads; ++t) {
@@ -532,6 +534,32 @@ TEST_F(LoggerTest, SqliteAndJsonRecordTransitionsFromSeveralThreads) {
     ASSERT_TRUE(fields.has_value()) << line;
     ASSERT_EQ(fields->at("to"), "SUCCESS");
   }
+}
+
+TEST_F(LoggerTest, SqliteWriteErrorsReachFlush) {
+  TempFile file("write_error.db");
+  Tree tree = sequenceTree();
+  SqliteLogger logger(tree, file.path());
+  Database(file.path(), true).query("DROP TABLE transitions");  // another process breaks it
+  tree.tickOnce();
+  const std::string message = errorMessage([&] { logger.flush(); });
+  EXPECT_NE(message.find(file.path()), std::string::npos) << message;
+  EXPECT_NE(message.find("no such table"), std::string::npos) << message;  // sqlite's words
+}
+
+TEST_F(LoggerTest, SqliteAutomaticFlushErrorsReachTheNextFlush) {
+  TempFile file("auto_error.db");
+  Tree tree = sequenceTree();
+  SqliteLogger logger(tree, file.path());
+  Database(file.path(), true).query("DROP TABLE transitions");
+  for (int i = 0; i < 4096; ++i) {  // the automatic flush fails inside the observer...
+    tree.context().notify({std::chrono::steady_clock::now(), tree.rootNode(), NodeStatus::kIdle,
+                           NodeStatus::kRunning});
+  }
+  // ...without throwing into the tick, and the next flush reports it.
+  const std::string message = errorMessage([&] { logger.flush(); });
+  EXPECT_NE(message.find("no such table"), std::string::npos) << message;
+  EXPECT_EQ(errorMessage([&] { logger.flush(); }), "<no Error thrown>");  // reported once
 }
 
 TEST_F(LoggerTest, SqliteUnopenablePathNamesIt) {

@@ -96,7 +96,8 @@ TEST_F(ScriptTest, BitOperatorsBindLooserThanArithmetic) {
   board_->set("b", Value(2));
   EXPECT_EQ(run("(a & 4) | (b ^ 3)"), Value(5.0));
   EXPECT_EQ(run("(a & 4) | (b ^ 3) == 5"), Value(1.0));
-  EXPECT_EQ(run("1 | 2 & 3"), Value(3.0));  // & before |
+  EXPECT_EQ(run("6 | 1 & 0"), Value(6.0));  // & before |: (6|1)&0 would be 0
+  EXPECT_EQ(run("1 + 1 == 2 && 3 > 2"), Value(1.0));
   EXPECT_EQ(run("2 + 2 & 4"), Value(4.0));  // (2+2) & 4
 }
 
@@ -199,6 +200,32 @@ TEST_F(ScriptTest, PlusJoinsTwoStringsOnly) {
   EXPECT_NE(message.find("std::string + int"), std::string::npos) << message;
   EXPECT_THROW(run("1 .. 2"), RuntimeError);
   EXPECT_THROW(run("'a' - 'b'"), RuntimeError);
+}
+
+TEST_F(ScriptTest, BooleanEntriesActAsOneAndZero) {
+  board_->setTyped("flag", true);
+  EXPECT_EQ(run("flag == true"), Value(1.0));
+  EXPECT_EQ(run("flag && 1"), Value(1.0));
+  EXPECT_EQ(run("flag + 1"), Value(2.0));
+  EXPECT_EQ(run("'f' .. flag"), Value("f1"));
+}
+
+TEST_F(ScriptTest, OpaqueValuesAreRejectedByOperators) {
+  board_->set("pose", Value::opaque(std::string("opaque")));
+  EXPECT_THROW(run("pose + 1"), RuntimeError);
+  EXPECT_THROW(run("pose == 1"), RuntimeError);
+  EXPECT_THROW(run("-pose"), RuntimeError);
+}
+
+TEST_F(ScriptTest, TernaryConditionIsAnyNonZeroNumber) {
+  EXPECT_EQ(run("-1 ? 'a' : 'b'"), Value("a"));
+  EXPECT_EQ(run("'0' ? 'a' : 'b'"), Value("b"));
+  EXPECT_THROW(run("'abc' ? 'a' : 'b'"), RuntimeError);
+}
+
+TEST_F(ScriptTest, RuntimeErrorsNameTheColumn) {
+  const std::string message = runtimeErrorMessage("x := 10; x /= 4");
+  EXPECT_NE(message.find("column 12"), std::string::npos) << message;
 }
 
 TEST_F(ScriptTest, ValueOfScriptIsLastStatement) {

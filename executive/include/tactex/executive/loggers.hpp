@@ -1,5 +1,7 @@
 // Observers that record every status transition of a tree: on a console, as JSON lines, or
-// in SQLite (sqlite_logger.hpp). Attach one for as long as it lives; it detaches itself.
+// in SQLite (sqlite_logger.hpp). Attach one for as long as it lives; it detaches itself. The
+// tree must outlive its loggers and stay where it is (a moved-from Tree has no context). Nodes
+// report from the thread that changed their status, so every logger is thread-safe.
 #pragma once
 
 #include <chrono>
@@ -16,7 +18,7 @@
 namespace tactex::bt {
 
 // Prints "  12.345 ms  Main/Sequence::1  IDLE -> RUNNING" for every transition (time since the
-// logger was attached). The tree must outlive the logger and stay where it is (not be moved).
+// logger was attached).
 class ConsoleLogger {
  public:
   explicit ConsoleLogger(const Tree& tree, std::ostream& out);

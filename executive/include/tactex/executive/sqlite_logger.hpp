@@ -4,9 +4,13 @@
 //   transitions(run_id INTEGER, t_us INTEGER, node_uid INTEGER, node_path TEXT,
 //               node_type TEXT, tree TEXT, previous TEXT, current TEXT)
 //
-// Transitions are buffered and written in transactions, so logging does not slow ticking.
+// Transitions are buffered and written in transactions, so logging does not slow ticking: on
+// flush(), on destruction, and by themselves every 4096 transitions. t_us counts from when the
+// logger was attached; previous/current are "IDLE", "RUNNING", ...; tree is the ID of the
+// <BehaviorTree> the node belongs to. The tree must outlive the logger.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -23,6 +27,8 @@ class SqliteLogger {
   SqliteLogger(const SqliteLogger&) = delete;
   SqliteLogger& operator=(const SqliteLogger&) = delete;
 
+  // Writes the buffered transitions in one transaction. Throws Error naming the path if that
+  // fails, or if an earlier automatic flush failed (its transitions are lost).
   void flush();
   [[nodiscard]] std::int64_t runId() const;
 

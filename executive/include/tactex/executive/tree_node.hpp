@@ -207,7 +207,7 @@ class StatefulActionNode : public ActionNode {
 // is rethrown from the tick that collects it.
 class ThreadedAction : public ActionNode {
  public:
-  using ActionNode::ActionNode;
+  ThreadedAction(std::string name, NodeConfig config);
   ~ThreadedAction() override;
 
  protected:
