@@ -25,3 +25,6 @@ tactex_add_test_suite(tactex_executive_tests LABEL executive
     executive/loggers_test.cpp
     executive/factory_test.cpp
   LIBS tactex::executive PkgConfig::TINYXML2 SQLite::SQLite3)
+
+# The factory suite loads the example plugin through Factory::loadPlugin.
+add_dependencies(tactex_executive_tests tactex_example_gripper_plugin)

@@ -242,7 +242,8 @@ std::vector<PortBinding> TreeBuilder::bindPorts(const XmlDocument& doc, const Xm
                                                 const NodeManifest& manifest,
                                                 Blackboard& blackboard) {
   // Every attribute must be a declared port, a condition, or one of the reserved names.
-  for (const auto& [attr, value] : element.attributes) {
+  for (const auto& attribute : element.attributes) {
+    const std::string& attr = attribute.first;
     if (attr == "name" || attr == "ID" || isConditionAttribute(attr)) continue;
     if (!attr.empty() && attr.front() == '_') continue;  // tool metadata such as _description
     const bool declared = std::any_of(manifest.ports.begin(), manifest.ports.end(),
@@ -320,11 +321,13 @@ std::unique_ptr<NodeConditions> TreeBuilder::compileConditions(const XmlDocument
                       "\": " + e.what());
     }
   };
-  for (const auto& [attr, which] : kPreConditionAttributes) {
-    compile(attr, [&]() -> Script& { return conditions->pre[static_cast<std::size_t>(which)]; });
+  for (const auto& pre : kPreConditionAttributes) {
+    const auto slot = static_cast<std::size_t>(pre.second);
+    compile(pre.first, [&]() -> Script& { return conditions->pre[slot]; });
   }
-  for (const auto& [attr, which] : kPostConditionAttributes) {
-    compile(attr, [&]() -> Script& { return conditions->post[static_cast<std::size_t>(which)]; });
+  for (const auto& post : kPostConditionAttributes) {
+    const auto slot = static_cast<std::size_t>(post.second);
+    compile(post.first, [&]() -> Script& { return conditions->post[slot]; });
   }
   return conditions;
 }

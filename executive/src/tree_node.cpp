@@ -126,8 +126,12 @@ void TreeNode::haltNode() {
 }
 
 void TreeNode::setStatus(NodeStatus status) {
-  const NodeStatus previous = status_.exchange(status, std::memory_order_acq_rel);
-  if (previous != status && config_.context != nullptr && config_.context->hasObservers()) {
+  // Only the ticking thread writes a status (threaded actions hand their result over to it), so
+  // a load and a store suffice; other threads only read.
+  const NodeStatus previous = status_.load(std::memory_order_relaxed);
+  if (previous == status) return;
+  status_.store(status, std::memory_order_release);
+  if (config_.context != nullptr && config_.context->hasObservers()) {
     config_.context->notify({std::chrono::steady_clock::now(), this, previous, status});
   }
 }

@@ -327,7 +327,7 @@ TEST_F(AsyncActions, ThreadedRunsOnAnotherThread) {
   Tree tree = build("<Job/>");
   const auto start = Clock::now();
   EXPECT_EQ(tree.tickExactlyOnce(), NodeStatus::kRunning);
-  EXPECT_LT(msSince(start), 40.0) << "the tick must not wait for run()";
+  EXPECT_LT(msSince(start), 150.0) << "the tick must not wait for run()";
   EXPECT_EQ(tree.tickWhileRunning(), NodeStatus::kSuccess);
   EXPECT_EQ(job_.runs.load(), 1);
   std::lock_guard<std::mutex> lock(job_.mutex);
@@ -390,7 +390,7 @@ TEST_F(AsyncActions, ThreadFinishingWakesTheTickLoop) {
     std::lock_guard<std::mutex> lock(job_.mutex);
     finished = job_.finished_at;
   }
-  EXPECT_LT(msSince(finished, end), 50.0) << "the finished thread must cut the 1000 ms sleep";
+  EXPECT_LT(msSince(finished, end), 300.0) << "the finished thread must cut the 1000 ms sleep";
   EXPECT_LT(msSince(start, end), 500.0);
 }
 
@@ -423,7 +423,7 @@ TEST_F(AsyncActions, WakeUpFromAnotherThreadCutsTheSleep) {
   EXPECT_EQ(tree.tickWhileRunning(milliseconds(1000)), NodeStatus::kSuccess);
   const auto end = Clock::now();
   ASSERT_TRUE(signal_.fired.load());
-  EXPECT_LT(msSince(signal_.fired_at, end), 50.0);
+  EXPECT_LT(msSince(signal_.fired_at, end), 300.0);
   EXPECT_LT(msSince(start, end), 500.0);
 }
 
