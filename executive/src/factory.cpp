@@ -62,14 +62,16 @@ void Factory::registerBuilder(NodeManifest manifest, NodeBuilder builder) {
 
 void Factory::registerSimpleAction(const std::string& id, SimpleTick tick, PortList ports) {
   registerBuilder(NodeManifest{id, NodeKind::kAction, std::move(ports), {}, false},
-                  [tick](const std::string& name, NodeConfig config) -> std::unique_ptr<TreeNode> {
+                  [tick = std::move(tick)](const std::string& name,
+                                           NodeConfig config) -> std::unique_ptr<TreeNode> {
                     return std::make_unique<SimpleNode<ActionNode>>(name, std::move(config), tick);
                   });
 }
 
 void Factory::registerSimpleCondition(const std::string& id, SimpleTick tick, PortList ports) {
   registerBuilder(NodeManifest{id, NodeKind::kCondition, std::move(ports), {}, false},
-                  [tick](const std::string& name, NodeConfig config) -> std::unique_ptr<TreeNode> {
+                  [tick = std::move(tick)](const std::string& name,
+                                           NodeConfig config) -> std::unique_ptr<TreeNode> {
                     return std::make_unique<SimpleNode<ConditionNode>>(name, std::move(config),
                                                                        tick);
                   });
