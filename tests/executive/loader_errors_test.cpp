@@ -67,10 +67,15 @@ std::string loadErrorOf(const std::function<void()>& action) {
   return {};
 }
 
-void expectAll(const std::string& message, std::initializer_list<const char*> parts) {
+// Success when message contains every part; otherwise names the missing ones.
+::testing::AssertionResult containsAll(const std::string& message,
+                                       std::initializer_list<const char*> parts) {
+  std::string missing;
   for (const char* part : parts) {
-    EXPECT_TRUE(contains(message, part)) << "missing '" << part << "' in: " << message;
+    if (!contains(message, part)) missing += std::string(" '") + part + "'";
   }
+  if (missing.empty()) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "missing" << missing << " in: " << message;
 }
 
 // "<root>" on line 1, "<BehaviorTree ID="Main">" on line 2, body from line 3.
@@ -118,7 +123,7 @@ TEST_F(LoaderErrors, MalformedXmlFromTextNamesTheOrigin) {
     factory_.registerTreesFromText("<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main>\n</root>",
                                    "inline.xml");
   });
-  expectAll(message, {"inline.xml:", "XML"});
+  EXPECT_TRUE(containsAll(message, {"inline.xml:", "XML"}));
 }
 
 TEST_F(LoaderErrors, MissingFileIsALoadError) {
@@ -134,7 +139,7 @@ TEST_F(LoaderErrors, TopElementMustBeRoot) {
         "<tree BTCPP_format=\"4\"><BehaviorTree ID=\"Main\"><AlwaysSuccess/></BehaviorTree></tree>",
         "top.xml");
   });
-  expectAll(message, {"top.xml:1", "<root"});
+  EXPECT_TRUE(containsAll(message, {"top.xml:1", "<root"}));
 }
 
 TEST_F(LoaderErrors, UnexpectedElementUnderRoot) {
@@ -142,7 +147,7 @@ TEST_F(LoaderErrors, UnexpectedElementUnderRoot) {
     factory_.registerTreesFromText("<root BTCPP_format=\"4\">\n<Tree ID=\"Main\"/>\n</root>",
                                    "odd.xml");
   });
-  expectAll(message, {"odd.xml:2", "Tree", "BehaviorTree"});
+  EXPECT_TRUE(containsAll(message, {"odd.xml:2", "Tree", "BehaviorTree"}));
 }
 
 // ---- BTCPP_format ------------------------------------------------------------------------
@@ -154,7 +159,7 @@ TEST_F(LoaderErrors, FormatThreeIsRejected) {
         "</root>",
         "v3.xml");
   });
-  expectAll(message, {"v3.xml:1", "BTCPP_format", "\"3\"", "4"});
+  EXPECT_TRUE(containsAll(message, {"v3.xml:1", "BTCPP_format", "\"3\"", "4"}));
   EXPECT_TRUE(factory_.registeredTrees().empty());
 }
 
@@ -170,17 +175,18 @@ TEST_F(LoaderErrors, MissingFormatIsAccepted) {
 TEST_F(LoaderErrors, UnknownNodeSuggestsTheClosestName) {
   const std::string message =
       buildError(mainTree("<Sequnce>\n<AlwaysSuccess/>\n</Sequnce>"), "typo.xml");
-  expectAll(message, {"typo.xml:3", "Sequnce", "did you mean", "'Sequence'"});
+  EXPECT_TRUE(containsAll(message, {"typo.xml:3", "Sequnce", "did you mean", "'Sequence'"}));
 }
 
 TEST_F(LoaderErrors, UnknownExplicitActionSuggestsTheClosestName) {
   const std::string message = buildError(mainTree("<Action ID=\"AlwaysSucess\"/>"), "typo.xml");
-  expectAll(message, {"typo.xml:3", "AlwaysSucess", "did you mean", "'AlwaysSuccess'"});
+  EXPECT_TRUE(
+      containsAll(message, {"typo.xml:3", "AlwaysSucess", "did you mean", "'AlwaysSuccess'"}));
 }
 
 TEST_F(LoaderErrors, UnknownNodeFarFromAnyNameHasNoSuggestion) {
   const std::string message = buildError(mainTree("<Zzzzzzzzzzzzzzzz/>"), "far.xml");
-  expectAll(message, {"far.xml:3", "Zzzzzzzzzzzzzzzz"});
+  EXPECT_TRUE(containsAll(message, {"far.xml:3", "Zzzzzzzzzzzzzzzz"}));
   EXPECT_FALSE(contains(message, "did you mean")) << message;
 }
 
@@ -189,7 +195,7 @@ TEST_F(LoaderErrors, TreeIdUsedAsNodeSuggestsSubTree) {
       "<root BTCPP_format=\"4\">\n<BehaviorTree ID=\"Main\">\n<Helper/>\n</BehaviorTree>\n"
       "<BehaviorTree ID=\"Helper\"><AlwaysSuccess/></BehaviorTree>\n</root>",
       "use.xml");
-  expectAll(message, {"use.xml:3", "Helper", "SubTree"});
+  EXPECT_TRUE(containsAll(message, {"use.xml:3", "Helper", "SubTree"}));
 }
 
 TEST_F(LoaderErrors, ExplicitAndCompactFormsAreBothAccepted) {
@@ -215,23 +221,26 @@ TEST_F(LoaderErrors, ExplicitAndCompactFormsAreBothAccepted) {
 TEST_F(LoaderErrors, CompactFormMustNotHaveAnId) {
   const std::string message =
       buildError(mainTree("<AlwaysSuccess ID=\"AlwaysSuccess\"/>"), "id.xml");
-  expectAll(message, {"id.xml:3", "ID"});
+  EXPECT_TRUE(containsAll(message, {"id.xml:3", "ID"}));
 }
 
 TEST_F(LoaderErrors, ExplicitFormNeedsAnId) {
   const std::string message = buildError(mainTree("<Action/>"), "noid.xml");
-  expectAll(message, {"noid.xml:3", "ID"});
+  EXPECT_TRUE(containsAll(message, {"noid.xml:3", "ID"}));
 }
 
 TEST_F(LoaderErrors, ChildCountsAreChecked) {
-  expectAll(buildError(mainTree("<Inverter>\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n</Inverter>"),
-                       "dec.xml"),
-            {"dec.xml:3", "Inverter", "one"});
+  EXPECT_TRUE(containsAll(
+      buildError(mainTree("<Inverter>\n<AlwaysSuccess/>\n<AlwaysSuccess/>\n</Inverter>"),
+                 "dec.xml"),
+      {"dec.xml:3", "Inverter", "one"}));
   factory_.clearRegisteredTrees();
-  expectAll(buildError(mainTree("<Sequence/>"), "ctl.xml"), {"ctl.xml:3", "Sequence"});
+  EXPECT_TRUE(
+      containsAll(buildError(mainTree("<Sequence/>"), "ctl.xml"), {"ctl.xml:3", "Sequence"}));
   factory_.clearRegisteredTrees();
-  expectAll(buildError(mainTree("<AlwaysSuccess>\n<AlwaysFailure/>\n</AlwaysSuccess>"), "leaf.xml"),
-            {"leaf.xml:3", "AlwaysSuccess"});
+  EXPECT_TRUE(containsAll(
+      buildError(mainTree("<AlwaysSuccess>\n<AlwaysFailure/>\n</AlwaysSuccess>"), "leaf.xml"),
+      {"leaf.xml:3", "AlwaysSuccess"}));
 }
 
 TEST_F(LoaderErrors, BehaviorTreeNeedsExactlyOneRoot) {
@@ -241,7 +250,7 @@ TEST_F(LoaderErrors, BehaviorTreeNeedsExactlyOneRoot) {
         "<AlwaysFailure/>\n</BehaviorTree>\n</root>",
         "two.xml");
   });
-  expectAll(message, {"two.xml:2", "Main", "exactly one"});
+  EXPECT_TRUE(containsAll(message, {"two.xml:2", "Main", "exactly one"}));
 }
 
 // ---- ports -------------------------------------------------------------------------------
@@ -252,12 +261,12 @@ TEST_F(LoaderErrors, UnknownPortAttribute) {
                           "<AlwaysSuccess/>\n</Repeat>\n</Sequence>"),
                  "port.xml");
   // The message names the bad attribute and lists the ports that exist.
-  expectAll(message, {"port.xml:4", "num_cycle'", "num_cycles"});
+  EXPECT_TRUE(containsAll(message, {"port.xml:4", "num_cycle'", "num_cycles"}));
 }
 
 TEST_F(LoaderErrors, UnknownPortOnANodeWithoutPorts) {
   const std::string message = buildError(mainTree("<AlwaysSuccess colour=\"red\"/>"), "port.xml");
-  expectAll(message, {"port.xml:3", "colour"});
+  EXPECT_TRUE(containsAll(message, {"port.xml:3", "colour"}));
 }
 
 TEST_F(LoaderErrors, UnderscoreAttributesAreNotPorts) {
@@ -268,7 +277,7 @@ TEST_F(LoaderErrors, UnderscoreAttributesAreNotPorts) {
 TEST_F(LoaderErrors, MissingRequiredPortOfABuiltin) {
   const std::string message =
       buildError(mainTree("<Repeat>\n<AlwaysSuccess/>\n</Repeat>"), "required.xml");
-  expectAll(message, {"required.xml:3", "num_cycles"});
+  EXPECT_TRUE(containsAll(message, {"required.xml:3", "num_cycles"}));
 }
 
 TEST_F(LoaderErrors, MissingRequiredPortOfAUserNode) {
@@ -277,13 +286,13 @@ TEST_F(LoaderErrors, MissingRequiredPortOfAUserNode) {
       {Required(InputPort<int>("target", "where to go")), InputPort<int>("speed")});
   const std::string message =
       buildError(mainTree("<Sequence>\n<GoTo speed=\"3\"/>\n</Sequence>"), "goto.xml");
-  expectAll(message, {"goto.xml:4", "target", "int"});
+  EXPECT_TRUE(containsAll(message, {"goto.xml:4", "target", "int"}));
 }
 
 TEST_F(LoaderErrors, LiteralOfTheWrongType) {
   const std::string message =
       buildError(mainTree("<Repeat num_cycles=\"many\">\n<AlwaysSuccess/>\n</Repeat>"), "type.xml");
-  expectAll(message, {"type.xml:3", "num_cycles", "many", "int"});
+  EXPECT_TRUE(containsAll(message, {"type.xml:3", "num_cycles", "many", "int"}));
 }
 
 TEST_F(LoaderErrors, ConnectedPortsOfDifferentTypes) {
@@ -300,7 +309,7 @@ TEST_F(LoaderErrors, ConnectedPortsOfDifferentTypes) {
 </Repeat>
 </Sequence>)"),
                                          "conn.xml");
-  expectAll(message, {"conn.xml:5", "num_cycles", "double", "int"});
+  EXPECT_TRUE(containsAll(message, {"conn.xml:5", "num_cycles", "double", "int"}));
 }
 
 // ---- scripts -----------------------------------------------------------------------------
@@ -308,25 +317,25 @@ TEST_F(LoaderErrors, ConnectedPortsOfDifferentTypes) {
 TEST_F(LoaderErrors, ScriptSyntaxErrorInCode) {
   const std::string message =
       buildError(mainTree("<Sequence>\n<Script code=\"a := 5 $ 3\"/>\n</Sequence>"), "script.xml");
-  expectAll(message, {"script.xml:4", "column 8"});
+  EXPECT_TRUE(containsAll(message, {"script.xml:4", "column 8"}));
 }
 
 TEST_F(LoaderErrors, ScriptSyntaxErrorInScriptCondition) {
   const std::string message =
       buildError(mainTree("<ScriptCondition code=\"(1 + 2\"/>"), "script.xml");
-  expectAll(message, {"script.xml:3", "column"});
+  EXPECT_TRUE(containsAll(message, {"script.xml:3", "column"}));
 }
 
 TEST_F(LoaderErrors, ScriptSyntaxErrorInSkipIf) {
   const std::string message =
       buildError(mainTree("<AlwaysSuccess _skipIf=\"x == == 1\"/>"), "skip.xml");
-  expectAll(message, {"skip.xml:3", "_skipIf", "column 6"});
+  EXPECT_TRUE(containsAll(message, {"skip.xml:3", "_skipIf", "column 6"}));
 }
 
 TEST_F(LoaderErrors, ScriptSyntaxErrorInAPostCondition) {
   const std::string message =
       buildError(mainTree("<AlwaysSuccess _onSuccess=\"done :=\"/>"), "post.xml");
-  expectAll(message, {"post.xml:3", "_onSuccess", "column"});
+  EXPECT_TRUE(containsAll(message, {"post.xml:3", "_onSuccess", "column"}));
 }
 
 TEST_F(LoaderErrors, UndefinedVariableIsARuntimeErrorOnTheFirstTick) {
@@ -339,7 +348,7 @@ TEST_F(LoaderErrors, UndefinedVariableIsARuntimeErrorOnTheFirstTick) {
     tree.tickOnce();
     FAIL() << "reading an undefined variable succeeded";
   } catch (const RuntimeError& e) {
-    expectAll(e.what(), {"undefined_var", "reader", "undef.xml:4"});
+    EXPECT_TRUE(containsAll(e.what(), {"undefined_var", "reader", "undef.xml:4"}));
   }
 }
 
@@ -348,12 +357,12 @@ TEST_F(LoaderErrors, UndefinedVariableIsARuntimeErrorOnTheFirstTick) {
 TEST_F(LoaderErrors, SubTreeWithUnknownId) {
   const std::string message =
       buildError(mainTree("<Sequence>\n<SubTree ID=\"Nowhere\"/>\n</Sequence>"), "sub.xml");
-  expectAll(message, {"sub.xml:4", "Nowhere", "Main"});
+  EXPECT_TRUE(containsAll(message, {"sub.xml:4", "Nowhere", "Main"}));
 }
 
 TEST_F(LoaderErrors, SubTreeWithoutId) {
   const std::string message = buildError(mainTree("<SubTree/>"), "sub.xml");
-  expectAll(message, {"sub.xml:3", "ID"});
+  EXPECT_TRUE(containsAll(message, {"sub.xml:3", "ID"}));
 }
 
 TEST_F(LoaderErrors, TreeThatContainsItselfDirectly) {
@@ -367,7 +376,7 @@ TEST_F(LoaderErrors, TreeThatContainsItselfDirectly) {
 </root>)",
                                  "self.xml");
   const std::string message = loadErrorOf([&] { Tree tree = factory_.createTree("Loop"); });
-  expectAll(message, {"self.xml:5", "Loop"});
+  EXPECT_TRUE(containsAll(message, {"self.xml:5", "Loop"}));
 }
 
 TEST_F(LoaderErrors, TreeThatContainsItselfThroughAnother) {
@@ -382,9 +391,10 @@ TEST_F(LoaderErrors, TreeThatContainsItselfThroughAnother) {
 </root>)",
                                  "cycle.xml");
   const std::string message = loadErrorOf([&] { Tree tree = factory_.createMainTree(); });
-  expectAll(message, {"cycle.xml:6", "A", "B"});
+  EXPECT_TRUE(containsAll(message, {"cycle.xml:6", "A", "B"}));
   // Entering the cycle from the other end is rejected too.
-  expectAll(loadErrorOf([&] { Tree tree = factory_.createTree("B"); }), {"cycle.xml:2"});
+  EXPECT_TRUE(
+      containsAll(loadErrorOf([&] { Tree tree = factory_.createTree("B"); }), {"cycle.xml:2"}));
 }
 
 TEST_F(LoaderErrors, SameSubtreeUsedTwiceIsNotACycle) {
@@ -407,7 +417,7 @@ TEST_F(LoaderErrors, SubTreeMustNotHaveChildren) {
       "<AlwaysSuccess/>\n</SubTree>\n</BehaviorTree>\n"
       "<BehaviorTree ID=\"Leaf\"><AlwaysSuccess/></BehaviorTree>\n</root>",
       "kids.xml");
-  expectAll(message, {"kids.xml:3", "Leaf"});
+  EXPECT_TRUE(containsAll(message, {"kids.xml:3", "Leaf"}));
 }
 
 // ---- tree IDs ----------------------------------------------------------------------------
@@ -421,7 +431,7 @@ TEST_F(LoaderErrors, DuplicateTreeIdsInOneFile) {
 </root>)",
                                    "dup.xml");
   });
-  expectAll(message, {"dup.xml:4", "\"T\"", "dup.xml:2"});
+  EXPECT_TRUE(containsAll(message, {"dup.xml:4", "\"T\"", "dup.xml:2"}));
   EXPECT_TRUE(factory_.registeredTrees().empty()) << "a failed document registers nothing";
 }
 
@@ -435,7 +445,7 @@ TEST_F(LoaderErrors, DuplicateTreeIdsAcrossAnInclude) {
 <BehaviorTree ID="T"><AlwaysFailure/></BehaviorTree>
 </root>)");
   const std::string message = loadErrorOf([&] { factory_.registerTreesFromFile(main); });
-  expectAll(message, {"main.xml:3", "\"T\"", "other.xml:2"});
+  EXPECT_TRUE(containsAll(message, {"main.xml:3", "\"T\"", "other.xml:2"}));
   EXPECT_TRUE(factory_.registeredTrees().empty());
 }
 
@@ -443,7 +453,7 @@ TEST_F(LoaderErrors, DuplicateTreeIdsAcrossTwoLoads) {
   factory_.registerTreesFromText(mainTree("<AlwaysSuccess/>"), "first.xml");
   const std::string message = loadErrorOf(
       [&] { factory_.registerTreesFromText(mainTree("<AlwaysFailure/>"), "second.xml"); });
-  expectAll(message, {"second.xml:2", "Main", "first.xml:2"});
+  EXPECT_TRUE(containsAll(message, {"second.xml:2", "Main", "first.xml:2"}));
   // The first definition is still the one registered.
   Tree tree = factory_.createTree("Main");
   EXPECT_EQ(tree.tickOnce(), NodeStatus::kSuccess);
@@ -457,7 +467,7 @@ TEST_F(LoaderErrors, UnnamedTreeNeedsAnIdWhenThereAreSeveral) {
 </root>)",
                                    "noid.xml");
   });
-  expectAll(message, {"noid.xml:3", "ID"});
+  EXPECT_TRUE(containsAll(message, {"noid.xml:3", "ID"}));
 }
 
 // ---- includes ----------------------------------------------------------------------------
@@ -469,7 +479,7 @@ TEST_F(LoaderErrors, MissingIncludeFile) {
 <include path="nowhere.xml"/>
 </root>)");
   const std::string message = loadErrorOf([&] { factory_.registerTreesFromFile(main); });
-  expectAll(message, {"main.xml:3", "nowhere.xml"});
+  EXPECT_TRUE(containsAll(message, {"main.xml:3", "nowhere.xml"}));
   EXPECT_TRUE(factory_.registeredTrees().empty());
 }
 
@@ -477,7 +487,7 @@ TEST_F(LoaderErrors, IncludeWithoutPath) {
   const std::string message = loadErrorOf([&] {
     factory_.registerTreesFromText("<root BTCPP_format=\"4\">\n<include/>\n</root>", "inc.xml");
   });
-  expectAll(message, {"inc.xml:2", "path"});
+  EXPECT_TRUE(containsAll(message, {"inc.xml:2", "path"}));
 }
 
 TEST_F(LoaderErrors, IncludesResolveAgainstTheIncludingFilesFolder) {
@@ -529,7 +539,7 @@ TEST_F(LoaderErrors, ErrorsInAnIncludedFileNameThatFile) {
 </root>)");
   factory_.registerTreesFromFile(main);
   const std::string message = loadErrorOf([&] { Tree tree = factory_.createTree("Main"); });
-  expectAll(message, {"bad.xml:3", "NoSuchNode"});
+  EXPECT_TRUE(containsAll(message, {"bad.xml:3", "NoSuchNode"}));
   EXPECT_FALSE(contains(message, "main.xml")) << message;
 }
 
@@ -540,7 +550,7 @@ TEST_F(LoaderErrors, MalformedIncludedFileNamesThatFile) {
 <include path="torn.xml"/>
 </root>)");
   const std::string message = loadErrorOf([&] { factory_.registerTreesFromFile(main); });
-  expectAll(message, {"torn.xml:"});
+  EXPECT_TRUE(containsAll(message, {"torn.xml:"}));
 }
 
 TEST_F(LoaderErrors, IncludeCycleIsALoadError) {
@@ -549,7 +559,7 @@ TEST_F(LoaderErrors, IncludeCycleIsALoadError) {
   dir.write("b.xml", "<root BTCPP_format=\"4\">\n<include path=\"a.xml\"/>\n</root>");
   const std::string message =
       loadErrorOf([&] { factory_.registerTreesFromFile((dir.path() / "a.xml").string()); });
-  expectAll(message, {"b.xml:2", "a.xml"});
+  EXPECT_TRUE(containsAll(message, {"b.xml:2", "a.xml"}));
 }
 
 // ---- comments and several trees ----------------------------------------------------------
@@ -583,7 +593,7 @@ TEST_F(LoaderErrors, LineNumbersCountCommentLines) {
 <BehaviorTree ID="Main"><Bogus/></BehaviorTree>
 </root>)",
                                          "lines.xml");
-  expectAll(message, {"lines.xml:6", "Bogus"});
+  EXPECT_TRUE(containsAll(message, {"lines.xml:6", "Bogus"}));
 }
 
 TEST_F(LoaderErrors, SeveralTreesWithMainTreeToExecute) {
@@ -607,13 +617,13 @@ TEST_F(LoaderErrors, MainTreeToExecuteNamingNoTree) {
 </root>)",
                                  "main.xml");
   const std::string message = loadErrorOf([&] { (void)factory_.mainTreeId(); });
-  expectAll(message, {"main.xml", "Absent"});
+  EXPECT_TRUE(containsAll(message, {"main.xml", "Absent"}));
 }
 
 TEST_F(LoaderErrors, UnknownTreeIdForCreateTree) {
   factory_.registerTreesFromText(mainTree("<AlwaysSuccess/>"), "one.xml");
   const std::string message = loadErrorOf([&] { Tree tree = factory_.createTree("Other"); });
-  expectAll(message, {"Other", "Main"});
+  EXPECT_TRUE(containsAll(message, {"Other", "Main"}));
 }
 
 }  // namespace
