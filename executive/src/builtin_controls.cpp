@@ -11,16 +11,16 @@
 namespace tactex::bt {
 namespace {
 
-[[noreturn]] void throwIdleChild(const TreeNode& node) {
-  throw RuntimeError("node " + node.describe() + ": a child returned IDLE");
-}
+using detail::throwIdleChild;
 
-// Sequence (plain or "async": yields between children) and SequenceWithMemory.
-class SequenceNode : public ControlNode {
+// Sequence (stop_on = FAILURE) and Fallback (stop_on = SUCCESS): children in order, resuming
+// at the running one. Async styles yield to the tree after a child that finished within the
+// tick; WithMemory (SequenceWithMemory) also keeps its place after stopping and after a halt.
+class OrderedNode : public ControlNode {
  public:
   enum class Style { kPlain, kAsync, kWithMemory };
-  SequenceNode(const std::string& name, NodeConfig config, Style style)
-      : ControlNode(name, std::move(config)), style_(style) {}
+  OrderedNode(const std::string& name, NodeConfig config, NodeStatus stop_on, Style style)
+      : ControlNode(name, std::move(config)), stop_on_(stop_on), style_(style) {}
 
  private:
   NodeStatus tick() override {
@@ -30,39 +30,34 @@ class SequenceNode : public ControlNode {
     while (current_ < n) {
       TreeNode* child = children_[current_];
       const NodeStatus before = child->status();
-      switch (child->executeTick()) {
-        case NodeStatus::kRunning:
-          return NodeStatus::kRunning;
-        case NodeStatus::kFailure:
-          if (style_ == Style::kWithMemory) {
-            for (std::size_t i = current_; i < n; ++i)
-              haltChild(i);
-          } else {
-            resetChildren();
-            current_ = 0;
-          }
-          return NodeStatus::kFailure;
-        case NodeStatus::kSuccess:
-          ++current_;
-          // A child that finished within this tick: yield so reactive ancestors re-check.
-          if (style_ != Style::kPlain && before == NodeStatus::kIdle && current_ < n) {
-            emitWakeUpSignal();
-            return NodeStatus::kRunning;
-          }
-          break;
-        case NodeStatus::kSkipped:
-          ++current_;
-          ++skipped_;
-          break;
-        case NodeStatus::kIdle:
-          throwIdleChild(*this);
+      const NodeStatus s = child->executeTick();
+      if (s == NodeStatus::kRunning) return s;
+      if (s == NodeStatus::kIdle) throwIdleChild(*this);
+      if (s == stop_on_) {
+        if (style_ == Style::kWithMemory) {
+          for (std::size_t i = current_; i < n; ++i)
+            haltChild(i);
+        } else {
+          resetChildren();
+          current_ = 0;
+        }
+        return s;
+      }
+      ++current_;
+      if (s == NodeStatus::kSkipped) {
+        ++skipped_;
+      } else if (style_ != Style::kPlain && before == NodeStatus::kIdle && current_ < n) {
+        // A child that finished within this tick: yield so reactive ancestors re-check.
+        emitWakeUpSignal();
+        return NodeStatus::kRunning;
       }
     }
     const bool all_skipped = skipped_ == n;
     resetChildren();
     current_ = 0;
     skipped_ = 0;
-    return all_skipped ? NodeStatus::kSkipped : NodeStatus::kSuccess;
+    if (all_skipped) return NodeStatus::kSkipped;
+    return stop_on_ == NodeStatus::kFailure ? NodeStatus::kSuccess : NodeStatus::kFailure;
   }
 
   void halt() override {
@@ -71,60 +66,8 @@ class SequenceNode : public ControlNode {
     ControlNode::halt();
   }
 
+  NodeStatus stop_on_;
   Style style_;
-  std::size_t current_ = 0;
-  std::size_t skipped_ = 0;
-};
-
-class FallbackNode : public ControlNode {
- public:
-  FallbackNode(const std::string& name, NodeConfig config, bool async)
-      : ControlNode(name, std::move(config)), async_(async) {}
-
- private:
-  NodeStatus tick() override {
-    if (!isActive(status())) skipped_ = 0;
-    setStatus(NodeStatus::kRunning);
-    const std::size_t n = children_.size();
-    while (current_ < n) {
-      TreeNode* child = children_[current_];
-      const NodeStatus before = child->status();
-      switch (child->executeTick()) {
-        case NodeStatus::kRunning:
-          return NodeStatus::kRunning;
-        case NodeStatus::kSuccess:
-          resetChildren();
-          current_ = 0;
-          return NodeStatus::kSuccess;
-        case NodeStatus::kFailure:
-          ++current_;
-          if (async_ && before == NodeStatus::kIdle && current_ < n) {
-            emitWakeUpSignal();
-            return NodeStatus::kRunning;
-          }
-          break;
-        case NodeStatus::kSkipped:
-          ++current_;
-          ++skipped_;
-          break;
-        case NodeStatus::kIdle:
-          throwIdleChild(*this);
-      }
-    }
-    const bool all_skipped = skipped_ == n;
-    resetChildren();
-    current_ = 0;
-    skipped_ = 0;
-    return all_skipped ? NodeStatus::kSkipped : NodeStatus::kFailure;
-  }
-
-  void halt() override {
-    current_ = 0;
-    skipped_ = 0;
-    ControlNode::halt();
-  }
-
-  bool async_;
   std::size_t current_ = 0;
   std::size_t skipped_ = 0;
 };
@@ -468,51 +411,48 @@ class SwitchNode : public ControlNode {
   int running_ = -1;
 };
 
-template <typename Node, typename... Args>
-void add(Factory& factory, const std::string& id, const std::string& description, Args... args) {
-  PortList ports;
-  if constexpr (detail::HasProvidedPorts<Node>::value) ports = Node::providedPorts();
-  factory.registerBuilder(
-      NodeManifest{id, NodeKind::kControl, std::move(ports), description, true},
-      [args...](const std::string& name, NodeConfig config) -> std::unique_ptr<TreeNode> {
-        return std::make_unique<Node>(name, std::move(config), args...);
-      });
-}
-
 }  // namespace
 
 namespace detail {
 
 void registerBuiltinControls(Factory& factory) {
-  using Style = SequenceNode::Style;
-  add<SequenceNode>(factory, "Sequence", "ticks children in order until one fails", Style::kPlain);
-  add<SequenceNode>(factory, "AsyncSequence", "a Sequence that yields to the tree between children",
-                    Style::kAsync);
-  add<SequenceNode>(factory, "SequenceWithMemory",
-                    "a Sequence that resumes after the last successful child, even after failing",
-                    Style::kWithMemory);
-  add<ReactiveNode>(factory, "ReactiveSequence",
-                    "re-ticks every child from the first on each tick; fails on the first failure",
-                    NodeStatus::kFailure);
-  add<FallbackNode>(factory, "Fallback", "ticks children in order until one succeeds", false);
-  add<FallbackNode>(factory, "AsyncFallback", "a Fallback that yields to the tree between children",
-                    true);
-  add<ReactiveNode>(factory, "ReactiveFallback",
-                    "re-ticks every child from the first on each tick; succeeds on the first "
-                    "success",
-                    NodeStatus::kSuccess);
-  add<ParallelNode>(factory, "Parallel", "ticks all children; thresholds decide the result");
-  add<ParallelAllNode>(factory, "ParallelAll",
-                       "ticks all children until every one is done; counts failures");
-  add<IfThenElseNode>(factory, "IfThenElse",
-                      "condition once, then the second (SUCCESS) or third (FAILURE) child");
-  add<WhileDoElseNode>(factory, "WhileDoElse",
-                       "re-checks the condition every tick; runs the second or third child");
-  add<SwitchNode<2>>(factory, "Switch2", "runs the child whose case matches variable");
-  add<SwitchNode<3>>(factory, "Switch3", "runs the child whose case matches variable");
-  add<SwitchNode<4>>(factory, "Switch4", "runs the child whose case matches variable");
-  add<SwitchNode<5>>(factory, "Switch5", "runs the child whose case matches variable");
-  add<SwitchNode<6>>(factory, "Switch6", "runs the child whose case matches variable");
+  using Style = OrderedNode::Style;
+  constexpr NodeStatus kFailure = NodeStatus::kFailure;
+  constexpr NodeStatus kSuccess = NodeStatus::kSuccess;
+  registerBuiltin<OrderedNode>(factory, "Sequence", "ticks children in order until one fails",
+                               kFailure, Style::kPlain);
+  registerBuiltin<OrderedNode>(factory, "AsyncSequence",
+                               "a Sequence that yields to the tree between children", kFailure,
+                               Style::kAsync);
+  registerBuiltin<OrderedNode>(
+      factory, "SequenceWithMemory",
+      "a Sequence that resumes after the last successful child, even after failing", kFailure,
+      Style::kWithMemory);
+  registerBuiltin<ReactiveNode>(
+      factory, "ReactiveSequence",
+      "re-ticks every child from the first on each tick; fails on the first failure", kFailure);
+  registerBuiltin<OrderedNode>(factory, "Fallback", "ticks children in order until one succeeds",
+                               kSuccess, Style::kPlain);
+  registerBuiltin<OrderedNode>(factory, "AsyncFallback",
+                               "a Fallback that yields to the tree between children", kSuccess,
+                               Style::kAsync);
+  registerBuiltin<ReactiveNode>(
+      factory, "ReactiveFallback",
+      "re-ticks every child from the first on each tick; succeeds on the first success", kSuccess);
+  registerBuiltin<ParallelNode>(factory, "Parallel",
+                                "ticks all children; thresholds decide the result");
+  registerBuiltin<ParallelAllNode>(factory, "ParallelAll",
+                                   "ticks all children until every one is done; counts failures");
+  registerBuiltin<IfThenElseNode>(
+      factory, "IfThenElse", "condition once, then the second (SUCCESS) or third (FAILURE) child");
+  registerBuiltin<WhileDoElseNode>(
+      factory, "WhileDoElse", "re-checks the condition every tick; runs the second or third child");
+  const char* const kSwitch = "runs the child whose case matches variable";
+  registerBuiltin<SwitchNode<2>>(factory, "Switch2", kSwitch);
+  registerBuiltin<SwitchNode<3>>(factory, "Switch3", kSwitch);
+  registerBuiltin<SwitchNode<4>>(factory, "Switch4", kSwitch);
+  registerBuiltin<SwitchNode<5>>(factory, "Switch5", kSwitch);
+  registerBuiltin<SwitchNode<6>>(factory, "Switch6", kSwitch);
 }
 
 }  // namespace detail

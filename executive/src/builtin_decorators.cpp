@@ -8,11 +8,9 @@
 namespace tactex::bt {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using detail::throwIdleChild;
 
-[[noreturn]] void throwIdleChild(const TreeNode& node) {
-  throw RuntimeError("node " + node.describe() + ": its child returned IDLE");
-}
+using Clock = std::chrono::steady_clock;
 
 class InverterNode : public DecoratorNode {
  public:
@@ -43,102 +41,59 @@ class ForceStatusNode : public DecoratorNode {
   NodeStatus forced_;
 };
 
-class RetryNode : public DecoratorNode {
+// RetryUntilSuccessful (kRepeatOn = FAILURE) and Repeat (kRepeatOn = SUCCESS): re-run the
+// child while it returns kRepeatOn, up to the port's count (-1: forever). A child that finished
+// within the tick makes the node yield to the tree, so reactive ancestors re-check.
+template <NodeStatus kRepeatOn>
+class CountedLoopNode : public DecoratorNode {
  public:
   using DecoratorNode::DecoratorNode;
   static PortList providedPorts() {
-    return {
-        Required(InputPort<int>("num_attempts", "attempts before failing; -1 retries forever"))};
+    if constexpr (kRetry) {
+      return {Required(InputPort<int>(kPort, "attempts before failing; -1 retries forever"))};
+    } else {
+      return {Required(InputPort<int>(kPort, "successes to repeat; -1 repeats forever"))};
+    }
   }
 
  private:
+  static constexpr bool kRetry = kRepeatOn == NodeStatus::kFailure;
+  static constexpr const char* kPort = kRetry ? "num_attempts" : "num_cycles";
+
   NodeStatus tick() override {
-    int attempts = requireInput<int>("num_attempts");
-    bool again = tries_ < attempts || attempts == -1;
+    int limit = requireInput<int>(kPort);
+    bool again = count_ < limit || limit == -1;
     setStatus(NodeStatus::kRunning);
     while (again) {
       const NodeStatus before = child_->status();
       const NodeStatus s = child_->executeTick();
-      switch (s) {
-        case NodeStatus::kSuccess:
-          tries_ = 0;
-          resetChild();
-          return NodeStatus::kSuccess;
-        case NodeStatus::kFailure:
-          ++tries_;
-          // The budget may have changed on the blackboard while the child ran.
-          if (auto updated = getInput<int>("num_attempts")) attempts = *updated;
-          again = tries_ < attempts || attempts == -1;
-          resetChild();
-          if (before == NodeStatus::kIdle && again) {
-            emitWakeUpSignal();
-            return NodeStatus::kRunning;
-          }
-          break;
-        case NodeStatus::kRunning:
-          return NodeStatus::kRunning;
-        case NodeStatus::kSkipped:
-          resetChild();
-          return NodeStatus::kSkipped;
-        case NodeStatus::kIdle:
-          throwIdleChild(*this);
+      if (s == NodeStatus::kRunning) return s;
+      if (s == NodeStatus::kIdle) throwIdleChild(*this);
+      resetChild();
+      if (s == NodeStatus::kSkipped) return s;  // the count is kept
+      if (s != kRepeatOn) {
+        count_ = 0;
+        return s;
+      }
+      ++count_;
+      if constexpr (kRetry) {
+        // The budget may have changed on the blackboard while the child ran.
+        if (auto updated = getInput<int>(kPort)) limit = *updated;
+      }
+      again = count_ < limit || limit == -1;
+      if (before == NodeStatus::kIdle && again) {
+        emitWakeUpSignal();
+        return NodeStatus::kRunning;
       }
     }
-    tries_ = 0;
-    return NodeStatus::kFailure;
+    count_ = 0;
+    return kRepeatOn;
   }
   void halt() override {
-    tries_ = 0;
+    count_ = 0;
     DecoratorNode::halt();
   }
-  int tries_ = 0;
-};
-
-class RepeatNode : public DecoratorNode {
- public:
-  using DecoratorNode::DecoratorNode;
-  static PortList providedPorts() {
-    return {Required(InputPort<int>("num_cycles", "successes to repeat; -1 repeats forever"))};
-  }
-
- private:
-  NodeStatus tick() override {
-    const int cycles = requireInput<int>("num_cycles");
-    bool again = done_ < cycles || cycles == -1;
-    setStatus(NodeStatus::kRunning);
-    while (again) {
-      const NodeStatus before = child_->status();
-      switch (child_->executeTick()) {
-        case NodeStatus::kSuccess:
-          ++done_;
-          again = done_ < cycles || cycles == -1;
-          resetChild();
-          if (before == NodeStatus::kIdle && again) {
-            emitWakeUpSignal();
-            return NodeStatus::kRunning;
-          }
-          break;
-        case NodeStatus::kFailure:
-          done_ = 0;
-          resetChild();
-          return NodeStatus::kFailure;
-        case NodeStatus::kRunning:
-          return NodeStatus::kRunning;
-        case NodeStatus::kSkipped:
-          resetChild();
-          return NodeStatus::kSkipped;
-        case NodeStatus::kIdle:
-          throwIdleChild(*this);
-      }
-    }
-    done_ = 0;
-    return NodeStatus::kSuccess;
-  }
-  void halt() override {
-    done_ = 0;
-    DecoratorNode::halt();
-  }
-  int done_ = 0;
+  int count_ = 0;
 };
 
 class KeepRunningUntilFailureNode : public DecoratorNode {
@@ -178,43 +133,19 @@ class RunOnceNode : public DecoratorNode {
   NodeStatus first_result_ = NodeStatus::kIdle;
 };
 
-// Compiles a script port once per distinct text (the port may point at a blackboard entry).
-class ScriptCache {
- public:
-  const Script& get(const std::string& code) {
-    if (script_.empty() || code != script_.source()) script_ = Script::compile(code);
-    return script_;
-  }
-
- private:
-  Script script_;
-};
-
 class PreconditionNode : public DecoratorNode {
  public:
   PreconditionNode(const std::string& name, NodeConfig config)
-      : DecoratorNode(name, std::move(config)) {
-    if (auto code = getInputLiteral()) script_.get(*code);  // syntax errors at load time
-  }
+      : DecoratorNode(name, std::move(config)), script_(*this, "if") {}
   static PortList providedPorts() {
     return {Required(InputPort<std::string>("if", "script; the child runs while it holds")),
             InputPort<NodeStatus>("else", "FAILURE", "status returned when the script is false")};
   }
 
  private:
-  std::optional<std::string> getInputLiteral() const {
-    for (const PortBinding& b : config().ports) {
-      if (b.info->name == "if" && !b.is_reference && !b.literal.empty())
-        return b.literal.toString();
-    }
-    return std::nullopt;
-  }
   NodeStatus tick() override {
-    const Script& script = script_.get(requireInput<std::string>("if"));
     const NodeStatus otherwise = requireInput<NodeStatus>("else");
-    if (!child_running_) {
-      child_running_ = Script::truthy(script.run(*config().blackboard, config().enums));
-    }
+    if (!child_running_) child_running_ = Script::truthy(script_.run(*this));
     if (!child_running_) return otherwise;
     const NodeStatus s = child_->executeTick();
     if (isCompleted(s)) child_running_ = false;
@@ -224,7 +155,7 @@ class PreconditionNode : public DecoratorNode {
     child_running_ = false;
     DecoratorNode::halt();
   }
-  ScriptCache script_;
+  detail::PortScript script_;
   bool child_running_ = false;
 };
 
@@ -368,17 +299,6 @@ class SubTreeNode : public DecoratorNode {
   std::string subtree_id_;
 };
 
-template <typename Node, typename... Args>
-void add(Factory& factory, const std::string& id, const std::string& description, Args... args) {
-  PortList ports;
-  if constexpr (detail::HasProvidedPorts<Node>::value) ports = Node::providedPorts();
-  factory.registerBuilder(
-      NodeManifest{id, NodeKind::kDecorator, std::move(ports), description, true},
-      [args...](const std::string& name, NodeConfig config) -> std::unique_ptr<TreeNode> {
-        return std::make_unique<Node>(name, std::move(config), args...);
-      });
-}
-
 }  // namespace
 
 std::unique_ptr<TreeNode> makeSubTreeNode(const std::string& name, NodeConfig config,
@@ -389,24 +309,30 @@ std::unique_ptr<TreeNode> makeSubTreeNode(const std::string& name, NodeConfig co
 namespace detail {
 
 void registerBuiltinDecorators(Factory& factory) {
-  add<InverterNode>(factory, "Inverter", "swaps SUCCESS and FAILURE of its child");
-  add<ForceStatusNode>(factory, "ForceSuccess", "SUCCESS whenever the child completes",
-                       NodeStatus::kSuccess);
-  add<ForceStatusNode>(factory, "ForceFailure", "FAILURE whenever the child completes",
-                       NodeStatus::kFailure);
-  add<RetryNode>(factory, "RetryUntilSuccessful", "re-runs a failing child num_attempts times");
-  add<RepeatNode>(factory, "Repeat", "runs a succeeding child num_cycles times");
-  add<KeepRunningUntilFailureNode>(factory, "KeepRunningUntilFailure",
-                                   "RUNNING while the child succeeds; FAILURE when it fails");
-  add<RunOnceNode>(factory, "RunOnce", "runs its child only once");
-  add<PreconditionNode>(factory, "Precondition",
-                        "runs the child when the script holds, else returns 'else'");
-  add<TimeoutNode>(factory, "Timeout", "halts the child and fails after msec");
-  add<DelayNode>(factory, "Delay", "waits delay_msec before running the child");
-  add<LoopNode<int>>(factory, "LoopInt", "runs the child once per integer in the queue");
-  add<LoopNode<double>>(factory, "LoopDouble", "runs the child once per real in the queue");
-  add<LoopNode<std::string>>(factory, "LoopString", "runs the child once per string in the queue");
-  add<LoopNode<bool>>(factory, "LoopBool", "runs the child once per bool in the queue");
+  registerBuiltin<InverterNode>(factory, "Inverter", "swaps SUCCESS and FAILURE of its child");
+  registerBuiltin<ForceStatusNode>(factory, "ForceSuccess", "SUCCESS whenever the child completes",
+                                   NodeStatus::kSuccess);
+  registerBuiltin<ForceStatusNode>(factory, "ForceFailure", "FAILURE whenever the child completes",
+                                   NodeStatus::kFailure);
+  registerBuiltin<CountedLoopNode<NodeStatus::kFailure>>(
+      factory, "RetryUntilSuccessful", "re-runs a failing child num_attempts times");
+  registerBuiltin<CountedLoopNode<NodeStatus::kSuccess>>(
+      factory, "Repeat", "runs a succeeding child num_cycles times");
+  registerBuiltin<KeepRunningUntilFailureNode>(
+      factory, "KeepRunningUntilFailure",
+      "RUNNING while the child succeeds; FAILURE when it fails");
+  registerBuiltin<RunOnceNode>(factory, "RunOnce", "runs its child only once");
+  registerBuiltin<PreconditionNode>(factory, "Precondition",
+                                    "runs the child when the script holds, else returns 'else'");
+  registerBuiltin<TimeoutNode>(factory, "Timeout", "halts the child and fails after msec");
+  registerBuiltin<DelayNode>(factory, "Delay", "waits delay_msec before running the child");
+  registerBuiltin<LoopNode<int>>(factory, "LoopInt",
+                                 "runs the child once per integer in the queue");
+  registerBuiltin<LoopNode<double>>(factory, "LoopDouble",
+                                    "runs the child once per real in the queue");
+  registerBuiltin<LoopNode<std::string>>(factory, "LoopString",
+                                         "runs the child once per string in the queue");
+  registerBuiltin<LoopNode<bool>>(factory, "LoopBool", "runs the child once per bool in the queue");
   factory.registerBuilder(
       NodeManifest{"SubTree",
                    NodeKind::kSubTree,

@@ -18,35 +18,10 @@ class ConstantNode : public ActionNode {
   NodeStatus result_;
 };
 
-// Holds the script of a "code" port: compiled once at load time when it is a literal, else
-// compiled again whenever the text on the blackboard changes.
-class CodePort {
- public:
-  explicit CodePort(const TreeNode& node) {
-    for (const PortBinding& b : node.config().ports) {
-      if (b.info->name == "code" && !b.is_reference && !b.literal.empty()) {
-        script_ = Script::compile(b.literal.toString());
-        literal_ = true;
-      }
-    }
-  }
-  Value run(const TreeNode& node) {
-    if (!literal_) {
-      const std::string code = node.requireInput<std::string>("code");
-      if (script_.empty() || script_.source() != code) script_ = Script::compile(code);
-    }
-    return script_.run(*node.config().blackboard, node.config().enums);
-  }
-
- private:
-  Script script_;
-  bool literal_ = false;  // the text never changes: no need to read the port each tick
-};
-
 class ScriptNode : public ActionNode {
  public:
   ScriptNode(const std::string& name, NodeConfig config)
-      : ActionNode(name, std::move(config)), code_(*this) {}
+      : ActionNode(name, std::move(config)), code_(*this, "code") {}
   static PortList providedPorts() {
     return {Required(InputPort<std::string>("code", "statements to run; always SUCCESS"))};
   }
@@ -56,13 +31,13 @@ class ScriptNode : public ActionNode {
     code_.run(*this);
     return NodeStatus::kSuccess;
   }
-  CodePort code_;
+  detail::PortScript code_;
 };
 
 class ScriptConditionNode : public ConditionNode {
  public:
   ScriptConditionNode(const std::string& name, NodeConfig config)
-      : ConditionNode(name, std::move(config)), code_(*this) {}
+      : ConditionNode(name, std::move(config)), code_(*this, "code") {}
   static PortList providedPorts() {
     return {Required(InputPort<std::string>("code", "expression; SUCCESS when it holds"))};
   }
@@ -71,7 +46,7 @@ class ScriptConditionNode : public ConditionNode {
   NodeStatus tick() override {
     return Script::truthy(code_.run(*this)) ? NodeStatus::kSuccess : NodeStatus::kFailure;
   }
-  CodePort code_;
+  detail::PortScript code_;
 };
 
 // SetBlackboard: output_key names the entry; value is text, or "{key}" to copy another entry
@@ -149,34 +124,20 @@ class SleepNode : public StatefulActionNode {
   std::chrono::steady_clock::time_point deadline_;
 };
 
-template <typename Node, typename... Args>
-void add(Factory& factory, const std::string& id, NodeKind kind, const std::string& description,
-         Args... args) {
-  PortList ports;
-  if constexpr (detail::HasProvidedPorts<Node>::value) ports = Node::providedPorts();
-  factory.registerBuilder(
-      NodeManifest{id, kind, std::move(ports), description, true},
-      [args...](const std::string& name, NodeConfig config) -> std::unique_ptr<TreeNode> {
-        return std::make_unique<Node>(name, std::move(config), args...);
-      });
-}
-
 }  // namespace
 
 namespace detail {
 
 void registerBuiltinLeaves(Factory& factory) {
-  add<ConstantNode>(factory, "AlwaysSuccess", NodeKind::kAction, "returns SUCCESS",
-                    NodeStatus::kSuccess);
-  add<ConstantNode>(factory, "AlwaysFailure", NodeKind::kAction, "returns FAILURE",
-                    NodeStatus::kFailure);
-  add<ScriptNode>(factory, "Script", NodeKind::kAction, "runs a script; SUCCESS");
-  add<ScriptConditionNode>(factory, "ScriptCondition", NodeKind::kCondition,
-                           "SUCCESS when the script's value is true");
-  add<SetBlackboardNode>(factory, "SetBlackboard", NodeKind::kAction,
-                         "writes value into the entry output_key");
-  add<UnsetBlackboardNode>(factory, "UnsetBlackboard", NodeKind::kAction, "removes an entry");
-  add<SleepNode>(factory, "Sleep", NodeKind::kAction, "RUNNING for msec, then SUCCESS");
+  registerBuiltin<ConstantNode>(factory, "AlwaysSuccess", "returns SUCCESS", NodeStatus::kSuccess);
+  registerBuiltin<ConstantNode>(factory, "AlwaysFailure", "returns FAILURE", NodeStatus::kFailure);
+  registerBuiltin<ScriptNode>(factory, "Script", "runs a script; SUCCESS");
+  registerBuiltin<ScriptConditionNode>(factory, "ScriptCondition",
+                                       "SUCCESS when the script's value is true");
+  registerBuiltin<SetBlackboardNode>(factory, "SetBlackboard",
+                                     "writes value into the entry output_key");
+  registerBuiltin<UnsetBlackboardNode>(factory, "UnsetBlackboard", "removes an entry");
+  registerBuiltin<SleepNode>(factory, "Sleep", "RUNNING for msec, then SUCCESS");
 }
 
 }  // namespace detail
