@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "tactex/executive/factory.hpp"
+#include "tactex/executive/json.hpp"
 #include "tactex/executive/loggers.hpp"
 #include "tactex/executive/sqlite_logger.hpp"
 
@@ -70,7 +71,7 @@ bt::Tree loadTree(bt::Factory& factory, const ParsedArgs& parsed) {
 }
 
 void printResult(bt::NodeStatus status, bt::Tree& tree) {
-  std::string line = "{\"status\":" + jsonString(std::string(bt::toString(status))) +
+  std::string line = "{\"status\":" + bt::jsonQuote(bt::toString(status)) +
                      ",\"blackboard\":" + jsonBlackboard(*tree.rootBlackboard()) + "}\n";
   std::fwrite(line.data(), 1, line.size(), stdout);
   std::fflush(stdout);

@@ -8,7 +8,6 @@
 
 namespace tactex::cli {
 
-std::string jsonString(const std::string& text);
 // Numbers as numbers, bools as true/false, empty as null, everything else as its text.
 std::string jsonValue(const bt::Value& value);
 // {"key":value,...} for the entries of one blackboard, sorted by key.

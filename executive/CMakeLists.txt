@@ -19,6 +19,7 @@ add_library(tactex_executive
   src/builtin_decorators.cpp
   src/builtin_leaves.cpp
   src/builtin_registry.cpp
+  src/json.cpp
   src/loggers.cpp
   src/sqlite_logger.cpp
 )
