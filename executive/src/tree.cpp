@@ -24,6 +24,11 @@ Tree::~Tree() {
   haltTree();
 }
 
+const std::string& Tree::sourceXml() const {
+  static const std::string kNone;
+  return source_xml_ ? *source_xml_ : kNone;
+}
+
 const Blackboard::Ptr& Tree::rootBlackboard() const {
   if (subtrees_.empty()) throw RuntimeError("the tree is empty: it has no blackboard");
   return subtrees_.front().blackboard;

@@ -169,7 +169,7 @@ TreeNode* TreeBuilder::buildNode(const XmlDocument& doc, const XmlElement& eleme
   config.enums = factory_.enums_.get();
   config.registration_id = type_id;
   config.uid = ++next_uid_;
-  config.location = {doc.file, element.line};
+  config.location = {doc.shared_file, element.line};
   config.context = &tree_.context();
   const std::string* name_attr = element.attribute("name");
   const std::string name = name_attr != nullptr ? *name_attr : type_id;
@@ -364,7 +364,7 @@ TreeNode* TreeBuilder::buildSubtree(const XmlDocument& doc, const XmlElement& el
   config.enums = factory_.enums_.get();
   config.registration_id = "SubTree";
   config.uid = ++next_uid_;
-  config.location = {doc.file, element.line};
+  config.location = {doc.shared_file, element.line};
   config.context = &tree_.context();
   const std::string* name_attr = element.attribute("name");
   const std::string name = name_attr != nullptr ? *name_attr : *id;

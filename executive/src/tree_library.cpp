@@ -41,6 +41,7 @@ std::string readFile(const std::string& path) {
 }
 
 void TreeLibrary::load(std::string text, const std::string& file) {
+  combined_xml_.reset();
   // All or nothing: a document that fails leaves the library as it was.
   auto trees_before = trees;
   auto models_before = subtree_models;
@@ -175,13 +176,16 @@ void TreeLibrary::loadModel(const XmlElement& model, const XmlDocument& doc) {
   }
 }
 
-std::string TreeLibrary::combinedXml() const {
-  std::string out;
-  for (const auto& doc : documents) {
-    if (!out.empty()) out += "\n";
-    out += doc->text;
+std::shared_ptr<const std::string> TreeLibrary::combinedXml() const {
+  if (!combined_xml_) {
+    std::string out;
+    for (const auto& doc : documents) {
+      if (!out.empty()) out += "\n";
+      out += doc->text;
+    }
+    combined_xml_ = std::make_shared<const std::string>(std::move(out));
   }
-  return out;
+  return combined_xml_;
 }
 
 }  // namespace tactex::bt::detail

@@ -26,11 +26,15 @@ struct TreeLibrary {
 
   // Parses a document and the files it includes. Throws LoadError naming file and line.
   void load(std::string text, const std::string& file);
-  [[nodiscard]] std::string combinedXml() const;
+  // The text of every loaded document, built once per change of the library and shared by the
+  // trees built from it.
+  [[nodiscard]] std::shared_ptr<const std::string> combinedXml() const;
 
  private:
   void loadDocument(std::string text, const std::string& file, std::vector<std::string>& stack);
   void loadModel(const XmlElement& model, const XmlDocument& doc);
+
+  mutable std::shared_ptr<const std::string> combined_xml_;
 };
 
 std::string readFile(const std::string& path);

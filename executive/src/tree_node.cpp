@@ -34,8 +34,8 @@ std::string_view toString(NodeKind kind) {
 }
 
 std::string SourceLocation::str() const {
-  if (file.empty()) return "<unknown>";
-  return line > 0 ? file + ":" + std::to_string(line) : file;
+  if (!file || file->empty()) return "<unknown>";
+  return line > 0 ? *file + ":" + std::to_string(line) : *file;
 }
 
 TreeNode::TreeNode(std::string name, NodeConfig config)

@@ -37,6 +37,7 @@ XmlDocument parseXml(std::string text, const std::string& file) {
   if (root == nullptr) throw LoadError(file + ":1: the XML has no root element, expected <root>");
   XmlDocument out;
   out.file = file;
+  out.shared_file = std::make_shared<const std::string>(file);
   out.text = std::move(text);
   out.root = convert(*root);
   return out;

@@ -2,6 +2,7 @@
 // every element keeps its line number for error messages.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -25,7 +26,8 @@ struct XmlElement {
 };
 
 struct XmlDocument {
-  std::string file;  // path as given, or "<text>"
+  std::string file;                                // path as given, or "<text>"
+  std::shared_ptr<const std::string> shared_file;  // the same, for the nodes built from it
   std::string text;
   XmlElement root;
 };

@@ -47,7 +47,7 @@ class Tree {
   [[nodiscard]] const std::vector<SubtreeInstance>& subtrees() const { return subtrees_; }
   [[nodiscard]] TreeContext& context() const { return *context_; }
   // The XML the tree was built from (all loaded documents), for loggers that record it.
-  [[nodiscard]] const std::string& sourceXml() const { return source_xml_; }
+  [[nodiscard]] const std::string& sourceXml() const;
 
  private:
   friend class TreeBuilder;
@@ -59,7 +59,7 @@ class Tree {
   std::vector<std::unique_ptr<TreeNode>> nodes_;  // parents before children
   std::vector<SubtreeInstance> subtrees_;
   TreeNode* root_ = nullptr;
-  std::string source_xml_;
+  std::shared_ptr<const std::string> source_xml_;
 };
 
 }  // namespace tactex::bt

@@ -38,7 +38,7 @@ struct PortBinding {
 
 // Where in the XML a node came from, for error messages.
 struct SourceLocation {
-  std::string file;
+  std::shared_ptr<const std::string> file;  // shared by every node of a document
   int line = 0;
   [[nodiscard]] std::string str() const;
 };
