@@ -66,6 +66,12 @@ endif()
 
 # ---- targets: one library per folder ---------------------------------------------------------
 add_subdirectory(executive)
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_subdirectory(robot)
+  add_subdirectory(sim)
+  add_subdirectory(estimation)
+  add_subdirectory(control)
+endif()
 add_subdirectory(apps)
 if(TACTEX_FUZZ)
   add_subdirectory(fuzz)

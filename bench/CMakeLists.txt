@@ -1,3 +1,14 @@
 # Google Benchmark programs. Build Release (the default) before reading their numbers.
 add_executable(tactex_executive_bench executive_bench.cpp)
 target_link_libraries(tactex_executive_bench PRIVATE tactex::executive benchmark::benchmark)
+
+# Every other bench/<name>_bench.cpp is a program tactex_<name>_bench over the robot-side
+# libraries and the simulator.
+file(GLOB library_benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+list(REMOVE_ITEM library_benches ${CMAKE_CURRENT_SOURCE_DIR}/executive_bench.cpp)
+foreach(source ${library_benches})
+  get_filename_component(stem ${source} NAME_WE)
+  add_executable(tactex_${stem} ${source})
+  target_link_libraries(tactex_${stem} PRIVATE tactex::control tactex::estimation tactex::sim
+                        tactex::robot benchmark::benchmark)
+endforeach()

@@ -28,3 +28,22 @@ tactex_add_test_suite(tactex_executive_tests LABEL executive
 
 # The factory suite loads the example plugin through Factory::loadPlugin.
 add_dependencies(tactex_executive_tests tactex_example_gripper_plugin)
+
+# The robot-side and simulator libraries: one suite per component, each globbing its folder.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  function(tactex_add_folder_suite name folder label)
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+    if(sources)
+      tactex_add_test_suite(${name} LABEL ${label} SOURCES ${sources} LIBS ${ARGN})
+      target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    endif()
+  endfunction()
+  tactex_add_folder_suite(tactex_robot_tests robot robot tactex::robot)
+  tactex_add_folder_suite(tactex_sim_tests sim sim tactex::sim)
+  tactex_add_folder_suite(tactex_simbody_tests simbody sim tactex::sim)
+  tactex_add_folder_suite(tactex_reconstruction_tests reconstruction estimation
+                          tactex::estimation tactex::sim)
+  tactex_add_folder_suite(tactex_belief_tests belief estimation tactex::estimation)
+  tactex_add_folder_suite(tactex_scoring_tests scoring estimation tactex::estimation)
+  tactex_add_folder_suite(tactex_control_tests control control tactex::control tactex::sim)
+endif()

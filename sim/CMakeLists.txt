@@ -1,0 +1,14 @@
+# tactex::sim - the simulated world behind the robot interface: object and hole generation,
+# the roller grasper in Simbody, the CVODE kinematic mode, the tactile sensor model and the
+# ground-truth oracle.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral
+             ImagingCore IOGeometry IOPLY)
+file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(tactex_sim ${sim_sources})
+add_library(tactex::sim ALIAS tactex_sim)
+target_include_directories(tactex_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(tactex_sim
+  PUBLIC tactex::robot
+  PRIVATE ${Simbody_LIBRARIES} SUNDIALS::cvode SUNDIALS::nvecserial fcl ${VTK_LIBRARIES})
+target_include_directories(tactex_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
