@@ -4,6 +4,10 @@
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral
              ImagingCore IOGeometry IOPLY)
 file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+if(NOT sim_sources)
+  message(STATUS "tactex_sim: no sources yet, target skipped")
+  return()
+endif()
 add_library(tactex_sim ${sim_sources})
 add_library(tactex::sim ALIAS tactex_sim)
 target_include_directories(tactex_sim PUBLIC

@@ -23,11 +23,11 @@
 namespace tactex::robot {
 
 struct TactileSensorGeometry {
-  int cols = 64;                // pixels along the roller axis (W)
-  int rows = 32;                // pixels around the circumference (H)
-  double axial_length = 0.040;  // m of roller length the map covers, centred on the roller
-  double arc_angle = 1.2;       // rad of circumference the map covers, centred on the contact
-  double gel_thickness = 0.003; // m; deeper indentation saturates here
+  int cols = 64;                 // pixels along the roller axis (W)
+  int rows = 32;                 // pixels around the circumference (H)
+  double axial_length = 0.040;   // m of roller length the map covers, centred on the roller
+  double arc_angle = 1.2;        // rad of circumference the map covers, centred on the contact
+  double gel_thickness = 0.003;  // m; deeper indentation saturates here
 
   [[nodiscard]] int pixelCount() const { return cols * rows; }
   [[nodiscard]] double axialPosition(int col) const;  // y of the pixel ray in R, m
@@ -35,10 +35,10 @@ struct TactileSensorGeometry {
 };
 
 struct JointLimits {
-  double finger_min = -0.030;  // m (fully closed is reached before this)
-  double finger_max = 0.010;   // m
-  double pitch_min = -1.5708;  // rad
-  double pitch_max = 1.5708;   // rad
+  double finger_min = -0.030;      // m (fully closed is reached before this)
+  double finger_max = 0.010;       // m
+  double pitch_min = -1.5708;      // rad
+  double pitch_max = 1.5708;       // rad
   double wrist_rate_max = 3.1416;  // rad/s
   double pitch_rate_max = 1.5708;  // rad/s
   double roll_rate_max = 6.2832;   // rad/s

@@ -11,10 +11,9 @@
 // increasing angles is star-shaped about the centre by construction.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace tactex::robot {
 

@@ -1,9 +1,8 @@
 // The gripper's seven joints and the rate command that drives them.
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 
 namespace tactex::robot {
 
@@ -12,10 +11,14 @@ enum class Side : int { kLeft = 0, kRight = 1 };
 
 constexpr std::array<Side, 2> kBothSides{Side::kLeft, Side::kRight};
 
-constexpr int index(Side side) { return static_cast<int>(side); }
+constexpr int index(Side side) {
+  return static_cast<int>(side);
+}
 
 // +1 for the right finger, -1 for the left: the side of the grasp axis a finger is on.
-constexpr double sign(Side side) { return side == Side::kRight ? 1.0 : -1.0; }
+constexpr double sign(Side side) {
+  return side == Side::kRight ? 1.0 : -1.0;
+}
 
 // Order of the joint vector X in R^7 the gripper reports.
 enum JointIndex : int {
@@ -37,7 +40,9 @@ constexpr JointIndex fingerJoint(Side side) {
 constexpr JointIndex pitchJoint(Side side) {
   return side == Side::kLeft ? kLeftPitch : kRightPitch;
 }
-constexpr JointIndex rollJoint(Side side) { return side == Side::kLeft ? kLeftRoll : kRightRoll; }
+constexpr JointIndex rollJoint(Side side) {
+  return side == Side::kLeft ? kLeftRoll : kRightRoll;
+}
 
 // Velocity command for the revolute joints, held until the next command (rad/s).
 struct JointRates {

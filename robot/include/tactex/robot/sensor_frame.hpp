@@ -1,11 +1,10 @@
 // One reading of the Tactile-Enabled Roller Grasper: what a real gripper gives, nothing more.
 #pragma once
 
-#include <array>
-#include <cstdint>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
 
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/robot/joints.hpp"
@@ -27,10 +26,10 @@ struct TactileMap {
 };
 
 struct SensorFrame {
-  double time = 0.0;                                            // s since the start
-  JointVector joints = JointVector::Zero();                     // X, see JointIndex
+  double time = 0.0;                                              // s since the start
+  JointVector joints = JointVector::Zero();                       // X, see JointIndex
   Eigen::Isometry3d flange_pose = Eigen::Isometry3d::Identity();  // world <- flange, from the arm
-  std::array<TactileMap, 2> tactile;                            // indexed by index(Side)
+  std::array<TactileMap, 2> tactile;                              // indexed by index(Side)
 };
 
 // Throws std::invalid_argument naming the field (joint, roller, pixel) that is non-finite,

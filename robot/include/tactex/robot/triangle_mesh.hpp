@@ -3,10 +3,9 @@
 // them.
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 
 namespace tactex::robot {
 
@@ -26,11 +25,11 @@ struct TriangleMesh {
 
 // Topology of a mesh: counts that decide whether it bounds a solid.
 struct MeshTopology {
-  int boundary_edges = 0;       // edges used by one face
-  int non_manifold_edges = 0;   // edges used by three or more faces
-  int inconsistent_edges = 0;   // edges two faces traverse in the same direction
-  int euler_characteristic = 0; // V - E + F; 2 per closed genus-0 component
-  int degenerate_faces = 0;     // faces with a repeated vertex or zero area
+  int boundary_edges = 0;        // edges used by one face
+  int non_manifold_edges = 0;    // edges used by three or more faces
+  int inconsistent_edges = 0;    // edges two faces traverse in the same direction
+  int euler_characteristic = 0;  // V - E + F; 2 per closed genus-0 component
+  int degenerate_faces = 0;      // faces with a repeated vertex or zero area
   [[nodiscard]] bool closedOrientedManifold() const {
     return boundary_edges == 0 && non_manifold_edges == 0 && inconsistent_edges == 0 &&
            degenerate_faces == 0;

@@ -8,7 +8,7 @@
 namespace tactex::robot {
 
 struct WorkCellLayout {
-  double surface_height = 0.0;        // m, world z of the support table's top (normal +z)
+  double surface_height = 0.0;               // m, world z of the support table's top (normal +z)
   Eigen::Vector2d surface_centre{0.0, 0.0};  // m, world xy
   Eigen::Vector2d surface_size{0.4, 0.4};    // m
 
