@@ -14,9 +14,6 @@ class DirectionGrid {
   // rings), plus the two poles. Throws std::invalid_argument when rings < 2 or azimuths < 4.
   static DirectionGrid latLong(int azimuths, int rings);
 
-  // About `count` directions spread evenly (a Fibonacci lattice) joined into a triangulation.
-  static DirectionGrid fibonacci(int count);
-
   [[nodiscard]] int size() const { return static_cast<int>(directions_.cols()); }
   [[nodiscard]] const Eigen::Matrix3Xd& directions() const { return directions_; }
   // Counter-clockwise seen from outside; indices into directions().
