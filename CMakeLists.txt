@@ -53,6 +53,7 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   find_package(fcl REQUIRED)
   find_package(PCL REQUIRED COMPONENTS common io kdtree registration filters features)
   find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
+  find_package(PNG REQUIRED)
 endif()
 
 if(TACTEX_BUILD_TESTS)

@@ -1,4 +1,5 @@
-# The tactex command-line program.
+# The tactex command-line program. The executive commands (exec, validate, nodes) always build;
+# the simulator, reconstruction and scoring tools join them in a full build.
 add_executable(tactex
   main.cpp
   exec_command.cpp
@@ -7,3 +8,11 @@ add_executable(tactex
 )
 target_include_directories(tactex PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tactex PRIVATE tactex::executive)
+
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  file(GLOB robot_tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
+  target_sources(tactex PRIVATE png_canvas.cpp ${robot_tool_sources})
+  target_compile_definitions(tactex PRIVATE TACTEX_WITH_ROBOT_TOOLS=1)
+  target_link_libraries(tactex PRIVATE tactex::control tactex::estimation tactex::sim
+                        tactex::robot PNG::PNG)
+endif()

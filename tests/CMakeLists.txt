@@ -47,3 +47,11 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   tactex_add_folder_suite(tactex_scoring_tests scoring estimation tactex::estimation)
   tactex_add_folder_suite(tactex_control_tests control control tactex::control tactex::sim)
 endif()
+
+# The command-line tools' own pieces.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  tactex_add_test_suite(tactex_apps_tests LABEL apps
+    SOURCES apps/png_canvas_test.cpp ${PROJECT_SOURCE_DIR}/apps/png_canvas.cpp
+    LIBS Eigen3::Eigen PNG::PNG)
+  target_include_directories(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+endif()
