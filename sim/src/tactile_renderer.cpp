@@ -1,0 +1,382 @@
+// Tactile height maps by culling the object mesh with Simbody's OBB tree against the gel shell
+// and ray-testing only the pixels under each surviving triangle's footprint.
+//
+// Per pixel the ray is followed outward from the rigid core (radius r - t) to the undeformed
+// gel surface (radius r). The first mesh crossing on that segment decides the depth: an entry
+// at radius s means the object surface is at s, depth r - s; an exit means the core point is
+// already inside the object, so the gel is fully compressed (depth t). A segment with no
+// crossing lies wholly inside or wholly outside the object; such pixels form connected regions
+// (a surface separating two of them would have to cross the shell between them), and one
+// Simbody ray cast per region tells which.
+#include "tactex/sim/tactile_renderer.hpp"
+
+#include <SimTKcommon.h>
+#include <simmath/internal/ContactGeometry.h>
+#include <simmath/internal/OrientedBoundingBox.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tactex::sim {
+namespace {
+
+using TriMesh = SimTK::ContactGeometry::TriangleMesh;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kBarycentricSlack = 1e-12;  // accept rays through shared edges on both sides
+constexpr double kBoxPadding = 1e-6;         // m, keeps the cull conservative under rounding
+
+// Uniform pixel spacing along one sensor coordinate: value(i) = first + i * step.
+struct UniformAxis {
+  double first = 0.0;
+  double step = 0.0;
+  int count = 0;
+
+  // Pixel indices whose centre lies in [lo, hi], clamped to the grid (empty if lo_i > hi_i).
+  void indexRange(double lo, double hi, int& lo_i, int& hi_i) const {
+    double a = (lo - first) / step;
+    double b = (hi - first) / step;
+    if (a > b) std::swap(a, b);
+    lo_i = std::max(0, static_cast<int>(std::ceil(a - 1e-9)));
+    hi_i = std::min(count - 1, static_cast<int>(std::floor(b + 1e-9)));
+  }
+};
+
+template <typename Value>
+UniformAxis uniformAxis(int count, Value value, const char* what) {
+  if (count < 1) {
+    throw std::invalid_argument(std::string("TactileRenderer: sensor ") + what +
+                                " count must be >= 1, got " + std::to_string(count));
+  }
+  UniformAxis axis{value(0), count > 1 ? (value(count - 1) - value(0)) / (count - 1) : 1.0, count};
+  for (int i = 0; i < count; ++i) {
+    const double expected = axis.first + i * axis.step;
+    if (std::abs(value(i) - expected) > 1e-9 * (1.0 + std::abs(expected))) {
+      throw std::invalid_argument(std::string("TactileRenderer: sensor ") + what +
+                                  " positions are not uniformly spaced at pixel " +
+                                  std::to_string(i));
+    }
+  }
+  if (count > 1 && !(axis.step != 0.0)) {
+    throw std::invalid_argument(std::string("TactileRenderer: sensor ") + what +
+                                " positions do not advance");
+  }
+  return axis;
+}
+
+std::unique_ptr<TriMesh> buildSimbodyMesh(const robot::TriangleMesh& mesh) {
+  std::vector<SimTK::Vec3> vertices(mesh.vertexCount());
+  for (int i = 0; i < mesh.vertexCount(); ++i) {
+    vertices[i] = SimTK::Vec3(mesh.vertices(0, i), mesh.vertices(1, i), mesh.vertices(2, i));
+  }
+  std::vector<int> faces(mesh.faces.data(), mesh.faces.data() + 3 * mesh.faceCount());
+  for (int index : faces) {
+    if (index < 0 || index >= mesh.vertexCount()) {
+      throw std::invalid_argument("TactileRenderer: face vertex index " + std::to_string(index) +
+                                  " outside [0, " + std::to_string(mesh.vertexCount()) + ")");
+    }
+  }
+  try {
+    return std::make_unique<TriMesh>(vertices, faces);
+  } catch (const std::exception& error) {
+    throw std::invalid_argument(
+        std::string("TactileRenderer: the object mesh is not a closed triangle mesh: ") +
+        error.what());
+  }
+}
+
+// The per-pixel nearest crossing above the core, as the rasterizer accumulates it.
+struct PixelHit {
+  double radius = kInfinity;
+  bool entry = false;
+};
+
+}  // namespace
+
+struct TactileRenderer::Impl {
+  robot::GripperModel model;
+  std::unique_ptr<TriMesh> tree;  // OBB tree and the exact ray cast
+  Eigen::Matrix3Xd vertices;      // object frame, in the tree's own face numbering
+  Eigen::Matrix3Xi faces;
+  UniformAxis axial;                  // col -> y
+  UniformAxis angular;                // row -> phi
+  std::vector<Eigen::Vector3d> rays;  // per row, roller frame
+  Eigen::AlignedBox3d shell_box;      // bounds the gel shell sector the pixels see
+  double core_radius = 0.0;           // r - t
+  double gel_radius = 0.0;            // r
+  double gel_thickness = 0.0;
+
+  // Scratch reused by every render call (a renderer serves one thread at a time).
+  mutable std::vector<int> candidates;
+  mutable std::vector<TriMesh::OBBTreeNode> stack;
+  mutable std::vector<PixelHit> hits;
+  mutable std::vector<double> depth;
+  mutable std::vector<int> region_queue;
+  mutable std::vector<std::uint8_t> region_seen;
+
+  Impl(const robot::GripperModel& gripper, const robot::TriangleMesh& mesh);
+
+  void cull(const Eigen::Isometry3d& object_from_roller) const;
+  void rasterize(const Eigen::Isometry3d& roller_from_object) const;
+  void rasterizeTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c) const;
+  void resolveCrossings() const;
+  void resolveUntouchedRegions(const Eigen::Isometry3d& object_from_roller) const;
+  bool coreInside(int row, int col, const Eigen::Isometry3d& object_from_roller) const;
+  void writeMap(double sigma, std::mt19937_64& rng, robot::TactileMap& out) const;
+};
+
+TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const robot::TriangleMesh& mesh)
+    : model(gripper), tree(buildSimbodyMesh(mesh)) {
+  const robot::TactileSensorGeometry& sensor = model.sensor;
+  gel_radius = model.roller_radius;
+  gel_thickness = sensor.gel_thickness;
+  core_radius = gel_radius - gel_thickness;
+  if (!(gel_thickness > 0.0) || !(core_radius > 0.0)) {
+    throw std::invalid_argument(
+        "TactileRenderer: gel_thickness must be in (0, roller_radius), "
+        "got " +
+        std::to_string(gel_thickness));
+  }
+  axial = uniformAxis(
+      sensor.cols, [&](int col) { return sensor.axialPosition(col); }, "axial");
+  angular = uniformAxis(
+      sensor.rows, [&](int row) { return sensor.arcAngle(row); }, "angular");
+
+  const int face_count = tree->getNumFaces();
+  vertices.resize(3, tree->getNumVertices());
+  for (int i = 0; i < tree->getNumVertices(); ++i) {
+    const SimTK::Vec3& v = tree->getVertexPosition(i);
+    vertices.col(i) = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  faces.resize(3, face_count);
+  for (int f = 0; f < face_count; ++f) {
+    for (int k = 0; k < 3; ++k)
+      faces(k, f) = tree->getFaceVertex(f, k);
+  }
+
+  // The shell sector spanned by the pixel rays between the core and the gel surface.
+  rays.resize(sensor.rows);
+  shell_box.setEmpty();
+  for (int row = 0; row < sensor.rows; ++row) {
+    rays[row] = model.pixelRay(row);
+    // The footprint test measures phi as atan2(z, x); the ray must follow that convention.
+    const double phi = sensor.arcAngle(row);
+    if ((rays[row] - Eigen::Vector3d(std::cos(phi), 0.0, std::sin(phi))).norm() > 1e-9) {
+      throw std::invalid_argument("TactileRenderer: pixelRay(" + std::to_string(row) +
+                                  ") is not (cos phi, 0, sin phi) of arcAngle(row)");
+    }
+    for (double radius : {core_radius, gel_radius}) {
+      for (int col : {0, sensor.cols - 1}) {
+        shell_box.extend(Eigen::Vector3d(0.0, sensor.axialPosition(col), 0.0) + radius * rays[row]);
+      }
+    }
+  }
+  shell_box.min().array() -= kBoxPadding;
+  shell_box.max().array() += kBoxPadding;
+
+  candidates.reserve(face_count);
+  stack.reserve(face_count + 1);
+  hits.resize(sensor.pixelCount());
+  depth.resize(sensor.pixelCount());
+  region_queue.reserve(sensor.pixelCount());
+  region_seen.resize(sensor.pixelCount());
+}
+
+// Collects the faces in OBB-tree leaves that overlap the shell box (object frame).
+void TactileRenderer::Impl::cull(const Eigen::Isometry3d& object_from_roller) const {
+  const Eigen::Vector3d corner = object_from_roller * shell_box.min();
+  const Eigen::Vector3d size = shell_box.sizes();
+  const Eigen::Matrix3d rotation = object_from_roller.linear();
+  SimTK::Mat33 rotation_simbody;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      rotation_simbody(i, j) = rotation(i, j);
+  }
+  const SimTK::OrientedBoundingBox query(
+      SimTK::Transform(SimTK::Rotation(rotation_simbody, true),
+                       SimTK::Vec3(corner.x(), corner.y(), corner.z())),
+      SimTK::Vec3(size.x(), size.y(), size.z()));
+
+  candidates.clear();
+  stack.clear();
+  stack.push_back(tree->getOBBTreeNode());
+  while (!stack.empty()) {
+    const TriMesh::OBBTreeNode node = stack.back();
+    stack.pop_back();
+    if (!node.getBounds().intersectsBox(query)) continue;
+    if (node.isLeafNode()) {
+      const SimTK::Array_<int>& triangles = node.getTriangles();
+      candidates.insert(candidates.end(), triangles.begin(), triangles.end());
+    } else {
+      stack.push_back(node.getFirstChildNode());
+      stack.push_back(node.getSecondChildNode());
+    }
+  }
+}
+
+void TactileRenderer::Impl::rasterize(const Eigen::Isometry3d& roller_from_object) const {
+  std::fill(hits.begin(), hits.end(), PixelHit{});
+  for (int face : candidates) {
+    const Eigen::Vector3d a = roller_from_object * vertices.col(faces(0, face));
+    const Eigen::Vector3d b = roller_from_object * vertices.col(faces(1, face));
+    const Eigen::Vector3d c = roller_from_object * vertices.col(faces(2, face));
+    Eigen::AlignedBox3d bounds(a);
+    bounds.extend(b);
+    bounds.extend(c);
+    if (bounds.intersects(shell_box)) rasterizeTriangle(a, b, c);
+  }
+}
+
+// Ray-tests the triangle (roller frame, counter-clockwise from outside) against the pixels
+// whose (axial, angle) centre lies in its footprint, keeping each pixel's nearest crossing
+// above the core. The footprint is exact in y; in phi it is the vertices' angle range, which
+// bounds the triangle when it lies in the half space x > 0 (it does not reach the axis then).
+void TactileRenderer::Impl::rasterizeTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                              const Eigen::Vector3d& c) const {
+  int col_lo = 0, col_hi = 0;
+  axial.indexRange(std::min({a.y(), b.y(), c.y()}), std::max({a.y(), b.y(), c.y()}), col_lo,
+                   col_hi);
+  int row_lo = 0, row_hi = angular.count - 1;
+  if (a.x() > 0.0 && b.x() > 0.0 && c.x() > 0.0) {
+    const double pa = std::atan2(a.z(), a.x());
+    const double pb = std::atan2(b.z(), b.x());
+    const double pc = std::atan2(c.z(), c.x());
+    angular.indexRange(std::min({pa, pb, pc}), std::max({pa, pb, pc}), row_lo, row_hi);
+  }
+  if (col_lo > col_hi || row_lo > row_hi) return;
+
+  // Moller-Trumbore with the ray origin (0, y, 0): only tvec's y varies along a row.
+  const Eigen::Vector3d e1 = b - a;
+  const Eigen::Vector3d e2 = c - a;
+  const int cols = axial.count;
+  for (int row = row_lo; row <= row_hi; ++row) {
+    const Eigen::Vector3d& ray = rays[row];
+    const Eigen::Vector3d pvec = ray.cross(e2);
+    const double det = e1.dot(pvec);
+    if (std::abs(det) < 1e-30) continue;  // ray parallel to the triangle's plane
+    const double inv_det = 1.0 / det;
+    const bool entry = det > 0.0;  // det = -ray . (e1 x e2): the ray meets the outer side
+    for (int col = col_lo; col <= col_hi; ++col) {
+      const Eigen::Vector3d tvec(-a.x(), axial.first + col * axial.step - a.y(), -a.z());
+      const double u = tvec.dot(pvec) * inv_det;
+      if (u < -kBarycentricSlack || u > 1.0 + kBarycentricSlack) continue;
+      const Eigen::Vector3d qvec = tvec.cross(e1);
+      const double v = ray.dot(qvec) * inv_det;
+      if (v < -kBarycentricSlack || u + v > 1.0 + kBarycentricSlack) continue;
+      const double radius = e2.dot(qvec) * inv_det;
+      PixelHit& hit = hits[row * cols + col];
+      if (radius >= core_radius && radius < hit.radius) hit = PixelHit{radius, entry};
+    }
+  }
+}
+
+// Depth from the nearest crossing on [core, gel surface]; NaN marks a segment without one.
+void TactileRenderer::Impl::resolveCrossings() const {
+  for (std::size_t p = 0; p < hits.size(); ++p) {
+    const PixelHit& hit = hits[p];
+    if (hit.radius > gel_radius) {
+      depth[p] = std::numeric_limits<double>::quiet_NaN();
+    } else {
+      depth[p] = hit.entry ? gel_radius - hit.radius : gel_thickness;
+    }
+  }
+}
+
+bool TactileRenderer::Impl::coreInside(int row, int col,
+                                       const Eigen::Isometry3d& object_from_roller) const {
+  const Eigen::Vector3d start =
+      object_from_roller *
+      (Eigen::Vector3d(0.0, axial.first + col * axial.step, 0.0) + core_radius * rays[row]);
+  const Eigen::Vector3d direction = object_from_roller.linear() * rays[row];
+  SimTK::Real distance = 0.0;
+  SimTK::UnitVec3 normal;
+  const bool hit = tree->intersectsRay(SimTK::Vec3(start.x(), start.y(), start.z()),
+                                       SimTK::UnitVec3(direction.x(), direction.y(), direction.z()),
+                                       distance, normal);
+  // Leaving through the first surface met means the start point was inside.
+  return hit &&
+         (normal[0] * direction.x() + normal[1] * direction.y() + normal[2] * direction.z()) > 0.0;
+}
+
+// Each 4-connected region of crossing-free pixels is wholly inside or wholly outside: one ray
+// cast per region settles it.
+void TactileRenderer::Impl::resolveUntouchedRegions(
+    const Eigen::Isometry3d& object_from_roller) const {
+  const int cols = axial.count;
+  const int rows = angular.count;
+  std::fill(region_seen.begin(), region_seen.end(), std::uint8_t{0});
+  for (int seed = 0; seed < cols * rows; ++seed) {
+    if (!std::isnan(depth[seed]) || region_seen[seed]) continue;
+    const double fill =
+        coreInside(seed / cols, seed % cols, object_from_roller) ? gel_thickness : 0.0;
+    region_queue.clear();
+    region_queue.push_back(seed);
+    region_seen[seed] = 1;
+    for (std::size_t head = 0; head < region_queue.size(); ++head) {
+      const int p = region_queue[head];
+      depth[p] = fill;
+      const int row = p / cols;
+      const int col = p % cols;
+      const int neighbours[4] = {col > 0 ? p - 1 : -1, col + 1 < cols ? p + 1 : -1,
+                                 row > 0 ? p - cols : -1, row + 1 < rows ? p + cols : -1};
+      for (int q : neighbours) {
+        if (q >= 0 && !region_seen[q] && std::isnan(depth[q])) {
+          region_seen[q] = 1;
+          region_queue.push_back(q);
+        }
+      }
+    }
+  }
+}
+
+void TactileRenderer::Impl::writeMap(double sigma, std::mt19937_64& rng,
+                                     robot::TactileMap& out) const {
+  const int rows = angular.count;
+  const int cols = axial.count;
+  if (out.depth.rows() != rows || out.depth.cols() != cols) out.depth.resize(rows, cols);
+  if (out.valid.rows() != rows || out.valid.cols() != cols) out.valid.resize(rows, cols);
+  std::normal_distribution<double> noise(0.0, sigma > 0.0 ? sigma : 1.0);
+  for (int row = 0; row < rows; ++row) {
+    for (int col = 0; col < cols; ++col) {
+      double d = depth[row * cols + col];
+      const bool contact = d > 0.0;
+      if (contact && sigma > 0.0) d = std::clamp(d + noise(rng), 0.0, gel_thickness);
+      out.depth(row, col) = static_cast<float>(contact ? d : 0.0);
+      out.valid(row, col) = contact ? 1 : 0;
+    }
+  }
+}
+
+TactileRenderer::TactileRenderer(const robot::GripperModel& model,
+                                 const robot::TriangleMesh& object_mesh)
+    : impl_(std::make_unique<Impl>(model, object_mesh)) {}
+
+TactileRenderer::~TactileRenderer() = default;
+TactileRenderer::TactileRenderer(TactileRenderer&&) noexcept = default;
+TactileRenderer& TactileRenderer::operator=(TactileRenderer&&) noexcept = default;
+
+void TactileRenderer::render(const Eigen::Isometry3d& roller_from_object, double depth_noise_sigma,
+                             std::mt19937_64& rng, robot::TactileMap& out) const {
+  if (!std::isfinite(depth_noise_sigma) || depth_noise_sigma < 0.0) {
+    throw std::invalid_argument(
+        "TactileRenderer::render: depth_noise_sigma must be finite and "
+        ">= 0, got " +
+        std::to_string(depth_noise_sigma));
+  }
+  if (!roller_from_object.matrix().allFinite()) {
+    throw std::invalid_argument("TactileRenderer::render: roller_from_object is not finite");
+  }
+  const Eigen::Isometry3d object_from_roller = roller_from_object.inverse();
+  impl_->cull(object_from_roller);
+  impl_->rasterize(roller_from_object);
+  impl_->resolveCrossings();
+  impl_->resolveUntouchedRegions(object_from_roller);
+  impl_->writeMap(depth_noise_sigma, rng, out);
+}
+
+}  // namespace tactex::sim
