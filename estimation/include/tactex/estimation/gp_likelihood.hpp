@@ -1,0 +1,57 @@
+// Dense Gaussian-process algebra of the shape belief: the kernel, the log marginal likelihood
+// with its analytic gradient, and the explicit inverse from a Cholesky factor (needed only for
+// the gradient's trace terms). Inputs are unit directions (3 x N) and radii (N).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "tactex/estimation/gp_hyperparameters.hpp"
+
+namespace tactex::estimation {
+
+// out(i, j) = s^2 exp(-(1 - a_i . b_j) / l^2), i.e. s^2 exp(-|a_i - b_j|^2 / (2 l^2)).
+void squaredExponentialCovariance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
+                                  double length_scale, double signal_variance,
+                                  Eigen::Ref<Eigen::MatrixXd> out);
+
+// Order of the gradient: d/d log l, d/d log s^2, d/d log noise, d/d mean.
+using GpGradient = Eigen::Matrix<double, 4, 1>;
+
+struct GpLikelihood {
+  double value = 0.0;
+  GpGradient gradient = GpGradient::Zero();
+};
+
+// Buffers reused between evaluations on the same data, so an optimizer's many evaluations do
+// not allocate. The Gram matrix of the directions does not depend on the hyperparameters.
+class GpLikelihoodWorkspace {
+ public:
+  GpLikelihoodWorkspace(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii);
+  [[nodiscard]] int size() const { return static_cast<int>(radii_.size()); }
+  [[nodiscard]] const Eigen::VectorXd& radii() const { return radii_; }
+
+  // Log marginal likelihood at h; with_gradient adds the analytic gradient (three Cholesky
+  // costs instead of one). Returns false when the covariance is not numerically positive
+  // definite.
+  bool evaluate(const GpHyperparameters& h, bool with_gradient, GpLikelihood& out);
+
+ private:
+  enum class FactorState { kNone, kFactor, kInverse };
+  bool factorize(const GpHyperparameters& h);
+  Eigen::VectorXd radii_;
+  FactorState state_ = FactorState::kNone;
+  GpHyperparameters factored_at_;
+  double value_ = 0.0;
+  Eigen::MatrixXd gram_;     // u_i . u_j
+  Eigen::MatrixXd factor_;   // lower: Cholesky factor; strict upper: signal covariance
+  Eigen::MatrixXd inverse_;  // lower triangle of K^-1
+  Eigen::VectorXd alpha_;
+  Eigen::VectorXd residual_;
+};
+
+// Overwrites the lower triangle of `factor_then_inverse` (a Cholesky factor L of K) with the
+// lower triangle of K^-1, blocked so that it costs about two thirds of a Cholesky
+// factorization beyond it. The strict upper triangle is left untouched.
+void invertFromCholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> factor_then_inverse);
+
+}  // namespace tactex::estimation

@@ -1,0 +1,264 @@
+#include "tactex/estimation/gp_hyperparameter_fit.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "tactex/estimation/gp_likelihood.hpp"
+
+namespace tactex::estimation {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// Optimization coordinates: log length scale, log signal variance, log noise variance, mean.
+using Coordinates = Eigen::Matrix<double, 4, 1>;
+
+Coordinates toCoordinates(const GpHyperparameters& h) {
+  return {std::log(h.length_scale), std::log(h.signal_variance), std::log(h.noise_variance),
+          h.mean};
+}
+
+GpHyperparameters fromCoordinates(const Number* x) {
+  return {std::exp(x[0]), std::exp(x[1]), std::exp(x[2]), x[3]};
+}
+
+// Minimizes the negative log marginal likelihood; remembers the best point it evaluated so a
+// run that stops early (iteration limit, line-search trouble) still returns its best.
+class NegativeLikelihood : public Ipopt::TNLP {
+ public:
+  NegativeLikelihood(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
+                     const GpHyperparameters& start)
+      : workspace_(workspace),
+        lower_(toCoordinates({bounds.min_length_scale, bounds.min_signal_variance,
+                              bounds.min_noise_variance, bounds.min_mean})),
+        upper_(toCoordinates({bounds.max_length_scale, bounds.max_signal_variance,
+                              bounds.max_noise_variance, bounds.max_mean})),
+        start_(toCoordinates(bounds.clamp(start))) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = 4;
+    m = 0;
+    nnz_jac_g = 0;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index /*m*/, Number* /*g_l*/,
+                       Number* /*g_u*/) override {
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = lower_(i);
+      x_u[i] = upper_(i);
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool /*init_z*/, Number* /*z_L*/,
+                          Number* /*z_U*/, Index /*m*/, bool /*init_lambda*/,
+                          Number* /*lambda*/) override {
+    if (init_x) {
+      for (Index i = 0; i < n; ++i)
+        x[i] = start_(i);
+    }
+    return true;
+  }
+
+  bool eval_f(Index /*n*/, const Number* x, bool /*new_x*/, Number& obj_value) override {
+    GpLikelihood result;
+    if (!evaluate(x, false, result)) return false;
+    obj_value = -result.value;
+    return true;
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool /*new_x*/, Number* grad_f) override {
+    GpLikelihood result;
+    if (!evaluate(x, true, result)) return false;
+    // Chain rule is already in the gradient's coordinates (log variances, linear mean).
+    for (Index i = 0; i < n; ++i)
+      grad_f[i] = -result.gradient(i);
+    return true;
+  }
+
+  bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override {
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
+                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {}
+
+  [[nodiscard]] bool found() const {
+    return best_value_ > -std::numeric_limits<double>::infinity();
+  }
+  [[nodiscard]] const GpHyperparameters& best() const { return best_; }
+  [[nodiscard]] double bestValue() const { return best_value_; }
+  [[nodiscard]] int evaluations() const { return evaluations_; }
+
+ private:
+  bool evaluate(const Number* x, bool with_gradient, GpLikelihood& result) {
+    const GpHyperparameters h = fromCoordinates(x);
+    ++evaluations_;
+    if (!workspace_.evaluate(h, with_gradient, result)) return false;
+    if (result.value > best_value_) {
+      best_value_ = result.value;
+      best_ = h;
+    }
+    return true;
+  }
+
+  GpLikelihoodWorkspace& workspace_;
+  Coordinates lower_, upper_, start_;
+  GpHyperparameters best_;
+  double best_value_ = -std::numeric_limits<double>::infinity();
+  int evaluations_ = 0;
+};
+
+struct RunResult {
+  bool found = false;
+  GpHyperparameters best;
+  double value = -std::numeric_limits<double>::infinity();
+  int evaluations = 0;
+};
+
+RunResult runIpopt(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
+                   const GpHyperparameters& start, int max_iterations, double tolerance) {
+  Ipopt::SmartPtr<NegativeLikelihood> problem = new NegativeLikelihood(workspace, bounds, start);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetIntegerValue("max_iter", max_iterations);
+  app->Options()->SetNumericValue("tol", tolerance);
+  app->Options()->SetNumericValue("acceptable_tol", 10.0 * tolerance);
+  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("fitGpHyperparameters: Ipopt failed to initialize");
+  }
+  app->OptimizeTNLP(Ipopt::GetRawPtr(problem));
+  return {problem->found(), problem->best(), problem->bestValue(), problem->evaluations()};
+}
+
+double logUniform(double low, double high, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(std::log(low), std::log(high));
+  return std::exp(unit(rng));
+}
+
+double mean(const Eigen::VectorXd& v) {
+  return v.mean();
+}
+
+double variance(const Eigen::VectorXd& v) {
+  return (v.array() - v.mean()).square().sum() / static_cast<double>(v.size());
+}
+
+GpHyperparameters defaultStart(const Eigen::VectorXd& radii, const GpHyperparameterBounds& b) {
+  const double spread = std::max(variance(radii), 1e-6 * radii.squaredNorm() / radii.size());
+  return b.clamp({0.5, spread, 0.1 * spread, mean(radii)});
+}
+
+// Restart box: a data-scaled region inside the bounds, so random starts are plausible shapes.
+GpHyperparameters randomStart(const Eigen::VectorXd& radii, const GpHyperparameterBounds& b,
+                              std::mt19937_64& rng) {
+  const double spread = std::max(variance(radii), 1e-6 * radii.squaredNorm() / radii.size());
+  GpHyperparameters h;
+  h.length_scale =
+      logUniform(std::max(b.min_length_scale, 0.1), std::min(b.max_length_scale, 2.0), rng);
+  h.signal_variance = logUniform(std::max(b.min_signal_variance, 0.01 * spread),
+                                 std::min(b.max_signal_variance, 10.0 * spread), rng);
+  h.noise_variance = logUniform(std::max(b.min_noise_variance, 1e-4 * spread),
+                                std::min(b.max_noise_variance, spread), rng);
+  h.mean = mean(radii);
+  return b.clamp(h);
+}
+
+std::vector<Eigen::Index> randomSubset(Eigen::Index n, Eigen::Index count, std::mt19937_64& rng) {
+  std::vector<Eigen::Index> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  for (Eigen::Index i = 0; i < count; ++i) {
+    std::uniform_int_distribution<Eigen::Index> pick(i, n - 1);
+    std::swap(order[static_cast<size_t>(i)], order[static_cast<size_t>(pick(rng))]);
+  }
+  order.resize(static_cast<size_t>(count));
+  return order;
+}
+
+void requireInput(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii) {
+  if (directions.cols() != radii.size()) {
+    throw std::invalid_argument("fitGpHyperparameters: directions and radii differ in count");
+  }
+  if (radii.size() < 4) {
+    std::ostringstream message;
+    message << "fitGpHyperparameters: " << radii.size()
+            << " points, need at least 4 (one per hyperparameter)";
+    throw std::invalid_argument(message.str());
+  }
+  if (!directions.allFinite() || !radii.allFinite()) {
+    throw std::invalid_argument("fitGpHyperparameters: non-finite direction or radius");
+  }
+}
+
+}  // namespace
+
+GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
+                                 const GpHyperparameterBounds& bounds,
+                                 const std::optional<GpHyperparameters>& warm_start,
+                                 const GpFitOptions& options, std::mt19937_64& rng) {
+  requireInput(directions, radii);
+  std::vector<GpHyperparameters> starts{warm_start ? bounds.clamp(*warm_start)
+                                                   : defaultStart(radii, bounds)};
+  for (int i = 0; i < options.restarts; ++i)
+    starts.push_back(randomStart(radii, bounds, rng));
+
+  GpFitResult result;
+  GpLikelihoodWorkspace full(directions, radii);
+  const Eigen::Index n = radii.size();
+  GpHyperparameters polish_start = starts.front();
+  const bool use_subset = starts.size() > 1 && n > options.subset_size;
+  if (use_subset) {
+    // Restarts only pick the basin: run them on a subset, polish the winner on all points.
+    const auto subset = randomSubset(n, options.subset_size, rng);
+    Eigen::Matrix3Xd sub_directions(3, options.subset_size);
+    Eigen::VectorXd sub_radii(options.subset_size);
+    for (int i = 0; i < options.subset_size; ++i) {
+      sub_directions.col(i) = directions.col(subset[static_cast<size_t>(i)]);
+      sub_radii(i) = radii(subset[static_cast<size_t>(i)]);
+    }
+    GpLikelihoodWorkspace partial(sub_directions, sub_radii);
+    double best = -std::numeric_limits<double>::infinity();
+    for (const auto& start : starts) {
+      const RunResult run =
+          runIpopt(partial, bounds, start, options.max_iterations, options.tolerance);
+      result.subset_evaluations += run.evaluations;
+      if (run.found && run.value > best) {
+        best = run.value;
+        polish_start = run.best;
+      }
+    }
+  }
+  RunResult best_run;
+  const auto& full_starts = use_subset ? std::vector<GpHyperparameters>{polish_start} : starts;
+  for (const auto& start : full_starts) {
+    const int iterations = use_subset ? options.final_max_iterations : options.max_iterations;
+    const RunResult run = runIpopt(full, bounds, start, iterations, options.tolerance);
+    result.evaluations += run.evaluations;
+    if (run.found && run.value > best_run.value) best_run = run;
+  }
+  if (!best_run.found) {
+    throw std::runtime_error("fitGpHyperparameters: no start gave a positive-definite covariance");
+  }
+  result.hyperparameters = best_run.best;
+  result.log_marginal_likelihood = best_run.value;
+  return result;
+}
+
+}  // namespace tactex::estimation

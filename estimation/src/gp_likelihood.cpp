@@ -1,0 +1,156 @@
+#include "tactex/estimation/gp_likelihood.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace tactex::estimation {
+namespace {
+
+constexpr int kBlock = 64;
+constexpr double kLogTwoPi = 1.8378770664093454836;
+
+// Lower triangle of L^-1 in place (LAPACK's trtri order: trailing blocks first, so each panel
+// multiplies by an already inverted trailing block).
+void invertLowerTriangularInPlace(Eigen::Ref<Eigen::MatrixXd> m) {
+  const Eigen::Index n = m.rows();
+  const Eigen::Index last = ((n - 1) / kBlock) * kBlock;
+  Eigen::MatrixXd panel;
+  for (Eigen::Index j = last; j >= 0; j -= kBlock) {
+    const Eigen::Index width = std::min<Eigen::Index>(kBlock, n - j);
+    const Eigen::Index below = n - j - width;
+    auto diagonal = m.block(j, j, width, width);
+    if (below > 0) {
+      auto column_panel = m.block(j + width, j, below, width);
+      panel.noalias() =
+          m.bottomRightCorner(below, below).triangularView<Eigen::Lower>() * column_panel;
+      diagonal.triangularView<Eigen::Lower>().solveInPlace<Eigen::OnTheRight>(panel);
+      column_panel = -panel;
+    }
+    Eigen::MatrixXd small = Eigen::MatrixXd::Identity(width, width);
+    diagonal.triangularView<Eigen::Lower>().solveInPlace(small);
+    diagonal.triangularView<Eigen::Lower>() = small;
+  }
+}
+
+// Lower triangle of W^T W in place, W lower triangular (LAPACK's lauum order).
+void lowerTransposeTimesLowerInPlace(Eigen::Ref<Eigen::MatrixXd> m) {
+  const Eigen::Index n = m.rows();
+  Eigen::MatrixXd row_block;
+  for (Eigen::Index i = 0; i < n; i += kBlock) {
+    const Eigen::Index width = std::min<Eigen::Index>(kBlock, n - i);
+    const Eigen::Index below = n - i - width;
+    auto diagonal = m.block(i, i, width, width);
+    auto left = m.block(i, 0, width, i);
+    const Eigen::MatrixXd w_ii = diagonal.triangularView<Eigen::Lower>();
+    if (i > 0) {
+      row_block.noalias() = w_ii.transpose() * left;
+      left = row_block;
+    }
+    const Eigen::MatrixXd product = w_ii.transpose() * w_ii;
+    diagonal.triangularView<Eigen::Lower>() = product;
+    if (below > 0) {
+      auto panel = m.block(i + width, i, below, width);
+      if (i > 0) left.noalias() += panel.transpose() * m.block(i + width, 0, below, i);
+      diagonal.selfadjointView<Eigen::Lower>().rankUpdate(panel.transpose());
+    }
+  }
+}
+
+}  // namespace
+
+void squaredExponentialCovariance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
+                                  double length_scale, double signal_variance,
+                                  Eigen::Ref<Eigen::MatrixXd> out) {
+  if (out.rows() != a.cols() || out.cols() != b.cols()) {
+    throw std::invalid_argument("squaredExponentialCovariance: output has the wrong size");
+  }
+  const double inverse_square = 1.0 / (length_scale * length_scale);
+  out.noalias() = a.transpose() * b;
+  out = signal_variance * ((out.array() - 1.0) * inverse_square).exp();
+}
+
+void invertFromCholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> factor_then_inverse) {
+  if (factor_then_inverse.rows() != factor_then_inverse.cols()) {
+    throw std::invalid_argument("invertFromCholeskyInPlace: the factor must be square");
+  }
+  invertLowerTriangularInPlace(factor_then_inverse);
+  lowerTransposeTimesLowerInPlace(factor_then_inverse);
+}
+
+GpLikelihoodWorkspace::GpLikelihoodWorkspace(const Eigen::Matrix3Xd& directions,
+                                             const Eigen::VectorXd& radii)
+    : radii_(radii) {
+  if (directions.cols() != radii.size()) {
+    throw std::invalid_argument("GpLikelihoodWorkspace: directions and radii differ in count");
+  }
+  gram_.noalias() = directions.transpose() * directions;
+  factor_.resize(radii.size(), radii.size());
+  alpha_.resize(radii.size());
+  residual_.resize(radii.size());
+}
+
+bool GpLikelihoodWorkspace::factorize(const GpHyperparameters& h) {
+  const Eigen::Index n = radii_.size();
+  const double inverse_square = 1.0 / (h.length_scale * h.length_scale);
+  // Only the lower triangle: the Cholesky reads nothing else.
+  for (Eigen::Index j = 0; j < n; ++j) {
+    factor_.col(j).tail(n - j) =
+        h.signal_variance * ((gram_.col(j).tail(n - j).array() - 1.0) * inverse_square).exp();
+  }
+  factor_.diagonal().array() += h.noise_variance;
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(factor_);
+  return llt.info() == Eigen::Success;
+}
+
+bool GpLikelihoodWorkspace::evaluate(const GpHyperparameters& h, bool with_gradient,
+                                     GpLikelihood& out) {
+  const Eigen::Index n = radii_.size();
+  // An optimizer asks for the value and then the gradient at the same point: keep the factor.
+  const bool same_point =
+      state_ == FactorState::kFactor && h.length_scale == factored_at_.length_scale &&
+      h.signal_variance == factored_at_.signal_variance &&
+      h.noise_variance == factored_at_.noise_variance && h.mean == factored_at_.mean;
+  if (!same_point) {
+    state_ = FactorState::kNone;
+    if (!factorize(h)) return false;
+    const auto lower = factor_.triangularView<Eigen::Lower>();
+    residual_ = radii_.array() - h.mean;
+    alpha_ = lower.solve(residual_);
+    const double quadratic = alpha_.squaredNorm();
+    factor_.transpose().triangularView<Eigen::Upper>().solveInPlace(alpha_);
+    const double log_determinant = 2.0 * factor_.diagonal().array().log().sum();
+    value_ = -0.5 * quadratic - 0.5 * log_determinant - 0.5 * static_cast<double>(n) * kLogTwoPi;
+    if (!std::isfinite(value_)) return false;
+    state_ = FactorState::kFactor;
+    factored_at_ = h;
+  }
+  out.value = value_;
+  if (!with_gradient) return true;
+
+  state_ = FactorState::kInverse;
+  invertFromCholeskyInPlace(factor_);
+  const double inverse_square = 1.0 / (h.length_scale * h.length_scale);
+  // sum over i > j of (alpha_i alpha_j - Kinv_ij) k_ij (1 - u_i.u_j); the diagonal adds 0.
+  double length_sum = 0.0;
+  for (Eigen::Index j = 0; j + 1 < n; ++j) {
+    const Eigen::Index m = n - j - 1;
+    const auto one_minus_gram = 1.0 - gram_.col(j).tail(m).array();
+    const auto signal = h.signal_variance * (-one_minus_gram * inverse_square).exp();
+    const auto outer = alpha_(j) * alpha_.tail(m).array() - factor_.col(j).tail(m).array();
+    length_sum += (outer * signal * one_minus_gram).sum();
+  }
+  const double trace = factor_.diagonal().sum();
+  const double alpha_squared = alpha_.squaredNorm();
+  const double alpha_residual = alpha_.dot(residual_);
+  out.gradient(0) = 2.0 * inverse_square * length_sum;
+  out.gradient(1) = 0.5 * ((alpha_residual - h.noise_variance * alpha_squared) -
+                           (static_cast<double>(n) - h.noise_variance * trace));
+  out.gradient(2) = 0.5 * h.noise_variance * (alpha_squared - trace);
+  out.gradient(3) = alpha_.sum();
+  return out.gradient.allFinite();
+}
+
+}  // namespace tactex::estimation
