@@ -1,0 +1,251 @@
+#include "tactex/estimation/fit_scorer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "silhouette_kernel.hpp"
+
+namespace tactex::estimation {
+namespace {
+
+using detail::kLanes;
+
+void requirePositiveFinite(double value, const char* what) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string("FitScorer: ") + what + " " + std::to_string(value) +
+                                ", expected a finite value > 0");
+  }
+}
+
+bool sameGrid(const DirectionGrid& a, const DirectionGrid& b) {
+  if (&a == &b) return true;
+  return a.size() == b.size() && a.triangles().cols() == b.triangles().cols() &&
+         (a.directions() - b.directions()).cwiseAbs().maxCoeff() <= 1e-12 &&
+         a.triangles() == b.triangles();
+}
+
+// Mean and sample standard deviation, accumulated about the first value so that identical
+// values give exactly zero spread (the acquisition's tie-breaks rely on it).
+template <typename Row>
+std::pair<double, double> meanAndStddev(const Row& values) {
+  const Eigen::Index n = values.size();
+  const double origin = static_cast<double>(values[0]);
+  double sum = 0.0;
+  double squares = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double d = static_cast<double>(values[i]) - origin;
+    sum += d;
+    squares += d * d;
+  }
+  const double offset = sum / static_cast<double>(n);
+  if (n < 2) return {origin, 0.0};
+  const double variance = std::max(0.0, (squares - offset * sum) / static_cast<double>(n - 1));
+  return {origin + offset, std::sqrt(variance)};
+}
+
+}  // namespace
+
+void requireUsableSamples(const SurfaceSamples& samples, const DirectionGrid& grid) {
+  if (!samples.grid) throw std::invalid_argument("surface samples: no direction grid attached");
+  if (samples.sampleCount() == 0) {
+    throw std::invalid_argument("surface samples: the belief is empty (0 samples)");
+  }
+  if (!sameGrid(*samples.grid, grid)) {
+    throw std::invalid_argument(
+        "surface samples: drawn on a grid of " + std::to_string(samples.grid->size()) +
+        " directions that is not the scorer's grid of " + std::to_string(grid.size()));
+  }
+  if (samples.radius.rows() != grid.size()) {
+    throw std::invalid_argument("surface samples: " + std::to_string(samples.radius.rows()) +
+                                " radii per sample, expected one per grid direction (" +
+                                std::to_string(grid.size()) + ")");
+  }
+  for (Eigen::Index s = 0; s < samples.radius.cols(); ++s) {
+    for (Eigen::Index i = 0; i < samples.radius.rows(); ++i) {
+      const double r = samples.radius(i, s);
+      if (!std::isfinite(r) || !(r > 0.0)) {
+        throw std::invalid_argument("surface samples: radius " + std::to_string(r) +
+                                    " at direction " + std::to_string(i) + " of sample " +
+                                    std::to_string(s) + ", expected a finite value > 0 (m)");
+      }
+    }
+  }
+}
+
+struct FitScorer::Impl {
+  Impl(const robot::HoleContour& hole, std::shared_ptr<const DirectionGrid> direction_grid,
+       OrientationGrid orientation_grid, ScoringOptions scoring_options)
+      : grid(std::move(direction_grid)),
+        orientations(std::move(orientation_grid)),
+        options(scoring_options),
+        contourer(grid, options.theta_bins) {
+    if (options.theta_bins % orientations.axialCount() != 0) {
+      throw std::invalid_argument("FitScorer: " + std::to_string(options.theta_bins) +
+                                  " theta bins are not a whole number per axial rotation (" +
+                                  std::to_string(orientations.axialCount()) + " rotations)");
+    }
+    requirePositiveFinite(options.slab_width, "slab width (m)");
+    requirePositiveFinite(options.success_error, "success error (m)");
+    hole_radii = hole.resampleUniform(options.theta_bins);
+    geometry = detail::makeOutlineGeometry(uniqueEdges(grid->triangles()), options.theta_bins);
+    hole_table = detail::makeHoleShiftTable(hole_radii, orientations.axialCount());
+    // One outline per pair of upside-down twins: the twin's is its mirror image.
+    for (int t = 0; t < orientations.tiltCount(); ++t) {
+      const int twin = orientations.mirrorTilt(t);
+      if (twin >= 0 && twin < t) continue;
+      built_tilts.push_back(t);
+      projections.push_back(
+          detail::projectTilt(orientations.tilt(t), grid->directions(), options.theta_bins));
+    }
+    const std::size_t bins = static_cast<std::size_t>(options.theta_bins);
+    inv_radius.resize(static_cast<std::size_t>(grid->size()) * kLanes);
+    inv_contour.resize(bins * kLanes);
+    contour.resize(bins * kLanes);
+    mirrored.resize(bins * kLanes);
+    block_max.resize(static_cast<std::size_t>(orientations.axialCount()) * kLanes);
+    shift_scores.resize(static_cast<std::size_t>(orientations.axialCount()) * kLanes);
+  }
+
+  void loadLanes(const Eigen::MatrixXd& radius, int first_sample) {
+    const int samples = static_cast<int>(radius.cols());
+    for (int l = 0; l < kLanes; ++l) {
+      // Lanes past the last sample repeat it; their scores are never read.
+      const int s = std::min(first_sample + l, samples - 1);
+      for (int i = 0; i < grid->size(); ++i) {
+        inv_radius[static_cast<std::size_t>(i) * kLanes + l] =
+            static_cast<float>(1.0 / radius(i, s));
+      }
+    }
+  }
+
+  void storeShifts(int tilt, int first_sample, int lanes, Eigen::MatrixXf& per_sample) const {
+    for (int j = 0; j < orientations.axialCount(); ++j) {
+      const int o = orientations.index(tilt, j);
+      for (int l = 0; l < lanes; ++l) {
+        per_sample(o, first_sample + l) = shift_scores[static_cast<std::size_t>(j) * kLanes + l];
+      }
+    }
+  }
+
+  std::shared_ptr<const DirectionGrid> grid;
+  OrientationGrid orientations;
+  ScoringOptions options;
+  SectionContourer contourer;
+  Eigen::VectorXd hole_radii;
+  detail::OutlineGeometry geometry;
+  detail::HoleShiftTable hole_table;
+  std::vector<int> built_tilts;
+  std::vector<detail::TiltProjection> projections;
+  std::vector<float> inv_radius, inv_contour, contour, mirrored, block_max, shift_scores;
+};
+
+FitScorer::FitScorer(const robot::HoleContour& hole, std::shared_ptr<const DirectionGrid> grid,
+                     OrientationGrid orientations, ScoringOptions options) {
+  if (!grid) throw std::invalid_argument("FitScorer: no direction grid");
+  impl_ = std::make_unique<Impl>(hole, std::move(grid), std::move(orientations), options);
+}
+
+FitScorer::~FitScorer() = default;
+FitScorer::FitScorer(FitScorer&&) noexcept = default;
+FitScorer& FitScorer::operator=(FitScorer&&) noexcept = default;
+
+const OrientationGrid& FitScorer::orientations() const {
+  return impl_->orientations;
+}
+const ScoringOptions& FitScorer::options() const {
+  return impl_->options;
+}
+const DirectionGrid& FitScorer::grid() const {
+  return *impl_->grid;
+}
+const Eigen::VectorXd& FitScorer::holeRadii() const {
+  return impl_->hole_radii;
+}
+
+OrientationScores FitScorer::scoreOrientations(const SurfaceSamples& samples) {
+  OrientationScores out;
+  scoreOrientations(samples, out);
+  return out;
+}
+
+void FitScorer::scoreOrientations(const SurfaceSamples& samples, OrientationScores& out) {
+  Impl& m = *impl_;
+  requireUsableSamples(samples, *m.grid);
+  const int sample_count = samples.sampleCount();
+  const int orientation_count = m.orientations.size();
+  out.per_sample.resize(orientation_count, sample_count);
+  for (int first = 0; first < sample_count; first += kLanes) {
+    const int lanes = std::min(kLanes, sample_count - first);
+    m.loadLanes(samples.radius, first);
+    for (std::size_t p = 0; p < m.built_tilts.size(); ++p) {
+      const int tilt = m.built_tilts[p];
+      detail::buildOutline(m.geometry, m.projections[p], m.inv_radius.data(), m.inv_contour.data(),
+                           m.contour.data());
+      detail::compareShifts(m.hole_table, m.contour.data(), m.block_max.data(),
+                            m.shift_scores.data());
+      m.storeShifts(tilt, first, lanes, out.per_sample);
+      const int twin = m.orientations.mirrorTilt(tilt);
+      if (twin < 0 || twin == tilt) continue;
+      detail::mirrorOutline(m.contour.data(), m.options.theta_bins, m.mirrored.data());
+      detail::compareShifts(m.hole_table, m.mirrored.data(), m.block_max.data(),
+                            m.shift_scores.data());
+      m.storeShifts(twin, first, lanes, out.per_sample);
+    }
+  }
+  out.mean.resize(orientation_count);
+  out.stddev.resize(orientation_count);
+  out.fit_probability.resize(orientation_count);
+  const float fit_above = static_cast<float>(-m.options.success_error);
+  for (int o = 0; o < orientation_count; ++o) {
+    const auto row = out.per_sample.row(o);
+    const auto [mean, stddev] = meanAndStddev(row);
+    out.mean[o] = mean;
+    out.stddev[o] = stddev;
+    out.fit_probability[o] = static_cast<double>((row.array() > fit_above).count()) / sample_count;
+  }
+}
+
+SectionScores FitScorer::scoreSections(const SurfaceSamples& samples, int orientation) const {
+  const Impl& m = *impl_;
+  requireUsableSamples(samples, *m.grid);
+  const Eigen::Matrix3d rotation = m.orientations.rotation(orientation);
+  const int sample_count = samples.sampleCount();
+  std::vector<Eigen::Matrix3Xd> points(static_cast<std::size_t>(sample_count));
+  double z_low = std::numeric_limits<double>::infinity();
+  double z_high = -z_low;
+  for (int s = 0; s < sample_count; ++s) {
+    m.contourer.surfacePoints(rotation, samples.radius.col(s), points[s]);
+    z_low = std::min(z_low, points[s].row(2).minCoeff());
+    z_high = std::max(z_high, points[s].row(2).maxCoeff());
+  }
+  const double width = m.options.slab_width;
+  const int slabs = std::max(1, static_cast<int>(std::ceil((z_high - z_low) / width - 1e-12)));
+  SectionScores out;
+  out.orientation = orientation;
+  out.slab_width = width;
+  out.first_slab_bottom = z_low;
+  out.height =
+      Eigen::VectorXd::LinSpaced(slabs, z_low + 0.5 * width, z_low + (slabs - 0.5) * width);
+  out.per_sample.resize(slabs, sample_count);
+  Eigen::MatrixXd contours;
+  for (int s = 0; s < sample_count; ++s) {
+    m.contourer.sections(points[s], z_low, width, slabs, contours);
+    for (int k = 0; k < slabs; ++k) {
+      out.per_sample(k, s) = (m.hole_radii - contours.col(k)).minCoeff();
+    }
+  }
+  out.mean.resize(slabs);
+  out.stddev.resize(slabs);
+  for (int k = 0; k < slabs; ++k) {
+    const auto [mean, stddev] = meanAndStddev(out.per_sample.row(k));
+    out.mean[k] = mean;
+    out.stddev[k] = stddev;
+  }
+  return out;
+}
+
+}  // namespace tactex::estimation
