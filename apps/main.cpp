@@ -6,6 +6,9 @@
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "tactex/executive/errors.hpp"
+#if TACTEX_WITH_ROBOT_TOOLS
+#include "tools/tool_commands.hpp"
+#endif
 
 namespace {
 
@@ -16,6 +19,11 @@ constexpr const char* kHelp =
     "  exec FILE.xml       load a tree and tick it until it is no longer RUNNING\n"
     "  validate FILE.xml   load and check a tree without running it\n"
     "  nodes               list the registered node types and their ports\n"
+#if TACTEX_WITH_ROBOT_TOOLS
+    "  sim objects|roll    write the canonical objects and holes, or record a simulated roll\n"
+    "  reconstruct         fit the shape belief to a point cloud or to recorded frames\n"
+    "  score               score orientations of a belief against a hole\n"
+#endif
     "\n"
     "'tactex COMMAND --help' describes a command.\n";
 
@@ -29,6 +37,11 @@ const Command kCommands[] = {
     {"exec", tactex::cli::runExec, tactex::cli::kExecHelp},
     {"validate", tactex::cli::runValidate, tactex::cli::kValidateHelp},
     {"nodes", tactex::cli::runNodes, tactex::cli::kNodesHelp},
+#if TACTEX_WITH_ROBOT_TOOLS
+    {"sim", tactex::cli::runSim, tactex::cli::kSimHelp},
+    {"reconstruct", tactex::cli::runReconstruct, tactex::cli::kReconstructHelp},
+    {"score", tactex::cli::runScore, tactex::cli::kScoreHelp},
+#endif
 };
 
 }  // namespace

@@ -1,0 +1,175 @@
+// `tactex score`: how likely each orientation of a belief fits a hole, by Monte-Carlo sampling
+// of the shape belief, with a heat map over the tilt grid.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <numeric>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_args.hpp"
+#include "png_canvas.hpp"
+#include "tactex/estimation/direction_grid.hpp"
+#include "tactex/estimation/fit_scorer.hpp"
+#include "tactex/estimation/orientation_grid.hpp"
+#include "tactex/estimation/point_cloud_io.hpp"
+#include "tactex/estimation/shape_belief.hpp"
+#include "tactex/executive/json.hpp"
+#include "tactex/robot/hole_contour.hpp"
+#include "tool_commands.hpp"
+
+namespace tactex::cli {
+
+const char* const kScoreHelp =
+    "usage: tactex score --belief DIR --hole FILE [options]\n"
+    "\n"
+    "Refits the belief in DIR (cloud.ply and hyperparameters.json, as `tactex reconstruct`\n"
+    "writes them) with its stored hyperparameters, draws joint samples of the surface, and\n"
+    "scores every candidate orientation against the hole (tactex-hole file). Prints the best\n"
+    "orientations with their mean score, its standard deviation and the probability that the\n"
+    "insertion error is below 3 mm, one JSON line each, and writes score_map.png: per tilt of\n"
+    "the insertion axis (azimuth across, polar angle down), the best mean score over the\n"
+    "rotations about the axis (left) and its standard deviation (right).\n"
+    "  --samples N       joint samples (default 64)\n"
+    "  --top N           orientations to print (default 5)\n"
+    "  --tilt-step DEG   tilt grid spacing (default 9)\n"
+    "  --axial-step DEG  rotation about the insertion axis (default 5)\n"
+    "  --out DIR         where score_map.png goes (default: the belief DIR)\n"
+    "  --seed S          seed of the samples (default 1)\n";
+
+namespace {
+
+constexpr double kDegree = 3.141592653589793 / 180.0;
+
+double jsonNumber(const std::string& text, const std::string& key, const std::string& file) {
+  const std::regex pattern("\"" + key + "\"\\s*:\\s*([-+0-9.eE]+)");
+  std::smatch match;
+  if (!std::regex_search(text, match, pattern)) {
+    throw std::invalid_argument(file + ": no numeric \"" + key + "\" entry");
+  }
+  return std::stod(match[1].str());
+}
+
+estimation::GpHyperparameters readHyperparameters(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument(file + ": cannot open the hyperparameter file");
+  std::stringstream text;
+  text << in.rdbuf();
+  estimation::GpHyperparameters h;
+  h.length_scale = jsonNumber(text.str(), "length_scale", file);
+  h.signal_variance = jsonNumber(text.str(), "signal_variance_m2", file);
+  h.noise_variance = jsonNumber(text.str(), "noise_variance_m2", file);
+  h.mean = jsonNumber(text.str(), "mean_radius_m", file);
+  return h;
+}
+
+double parseDegrees(const ParsedArgs& parsed, const std::string& flag, double fallback) {
+  const auto text = parsed.value(flag);
+  if (!text) return fallback;
+  char* end = nullptr;
+  const double value = std::strtod(text->c_str(), &end);
+  if (end == text->c_str() || *end != '\0' || !(value > 0.0) || !std::isfinite(value)) {
+    throw UsageError(flag + " expects a positive number of degrees, got '" + *text + "'");
+  }
+  return value;
+}
+
+// Best axial rotation per tilt: the map a person reads to see which way up the object fits.
+void drawScoreMap(const estimation::OrientationGrid& grid,
+                  const estimation::OrientationScores& scores, const std::string& path) {
+  constexpr int kPanel = 360;
+  constexpr int kHeight = 180;
+  PngCanvas canvas(2 * kPanel + 10, kHeight, {255, 255, 255});
+  const int tilts = grid.tiltCount();
+  std::vector<double> best_mean(static_cast<std::size_t>(tilts));
+  std::vector<double> best_std(static_cast<std::size_t>(tilts));
+  for (int t = 0; t < tilts; ++t) {
+    int best = grid.index(t, 0);
+    for (int a = 1; a < grid.axialCount(); ++a) {
+      if (scores.mean[grid.index(t, a)] > scores.mean[best]) best = grid.index(t, a);
+    }
+    best_mean[static_cast<std::size_t>(t)] = scores.mean[best];
+    best_std[static_cast<std::size_t>(t)] = scores.stddev[best];
+  }
+  const auto [mean_lo, mean_hi] = std::minmax_element(best_mean.begin(), best_mean.end());
+  const double std_hi = *std::max_element(best_std.begin(), best_std.end());
+  for (int t = 0; t < tilts; ++t) {
+    const estimation::OrientationAngles angles = grid.angles(grid.index(t, 0));
+    double azimuth = std::fmod(angles.tilt_azimuth, 2 * 3.141592653589793);
+    if (azimuth < 0) azimuth += 2 * 3.141592653589793;
+    const int x = static_cast<int>(azimuth / kDegree);
+    const int y = static_cast<int>(angles.tilt_polar / kDegree);
+    const double mean_t =
+        (best_mean[static_cast<std::size_t>(t)] - *mean_lo) / std::max(1e-12, *mean_hi - *mean_lo);
+    const double std_t = best_std[static_cast<std::size_t>(t)] / std::max(1e-12, std_hi);
+    const int half = 5;
+    canvas.fillRect(x - half, y - half, x + half, y + half, heatColour(mean_t));
+    canvas.fillRect(kPanel + 10 + x - half, y - half, kPanel + 10 + x + half, y + half,
+                    heatColour(std_t));
+  }
+  canvas.writePng(path);
+}
+
+}  // namespace
+
+int runScore(const std::vector<std::string>& args) {
+  const ParsedArgs parsed = parseArgs(args,
+                                      {"--belief", "--hole", "--samples", "--top", "--tilt-step",
+                                       "--axial-step", "--out", "--seed"},
+                                      {});
+  if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
+  const auto belief_dir = parsed.value("--belief");
+  const auto hole_file = parsed.value("--hole");
+  if (!belief_dir || !hole_file) throw UsageError("--belief and --hole are required");
+  const auto samples = static_cast<int>(parsed.count("--samples", 64));
+  if (samples < 1) throw UsageError("--samples expects at least 1");
+  const auto top = static_cast<int>(parsed.count("--top", 5));
+
+  const robot::HoleContour hole = robot::readHoleFile(*hole_file);
+  const std::filesystem::path dir(*belief_dir);
+  const Eigen::Matrix3Xd cloud = estimation::readPointCloud((dir / "cloud.ply").string());
+  estimation::ShapeBelief belief;
+  belief.fit(cloud, readHyperparameters((dir / "hyperparameters.json").string()));
+
+  auto grid =
+      std::make_shared<const estimation::DirectionGrid>(estimation::DirectionGrid::latLong(64, 32));
+  std::mt19937_64 rng(parsed.count("--seed", 1));
+  const estimation::SurfaceSamples surface = belief.sample(grid, samples, rng);
+  estimation::FitScorer scorer(
+      hole, grid,
+      estimation::OrientationGrid::tiltGrid(parseDegrees(parsed, "--tilt-step", 9.0),
+                                            parseDegrees(parsed, "--axial-step", 5.0)));
+  const estimation::OrientationScores scores = scorer.scoreOrientations(surface);
+
+  std::vector<int> order(static_cast<std::size_t>(scores.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return scores.mean[a] > scores.mean[b]; });
+  for (int rank = 0; rank < std::min(top, scores.size()); ++rank) {
+    const int o = order[static_cast<std::size_t>(rank)];
+    const estimation::OrientationAngles angles = scorer.orientations().angles(o);
+    const Eigen::Quaterniond q = scorer.orientations().quaternion(o);
+    std::cout << std::setprecision(6) << "{\"rank\": " << rank + 1 << ", \"orientation\": " << o
+              << ", \"tilt_polar_deg\": " << angles.tilt_polar / kDegree
+              << ", \"tilt_azimuth_deg\": " << angles.tilt_azimuth / kDegree
+              << ", \"axial_deg\": " << angles.axial / kDegree << ", \"quaternion_wxyz\": ["
+              << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z()
+              << "], \"mean_score_m\": " << scores.mean[o]
+              << ", \"std_score_m\": " << scores.stddev[o]
+              << ", \"fit_probability\": " << scores.fit_probability[o] << "}\n";
+  }
+  const std::filesystem::path out = parsed.value("--out").value_or(*belief_dir);
+  std::filesystem::create_directories(out);
+  drawScoreMap(scorer.orientations(), scores, (out / "score_map.png").string());
+  std::cout << "{\"heat_map\": " << bt::jsonQuote((out / "score_map.png").string()) << "}\n";
+  return 0;
+}
+
+}  // namespace tactex::cli

@@ -1,0 +1,242 @@
+// `tactex sim`: the simulated world from the command line. `objects` writes the evaluation set
+// (meshes, holes, pictures); `roll` records what the gripper senses while rolling one object.
+// This is evaluation tooling: it holds the simulator's ground truth and says so in its output.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_args.hpp"
+#include "png_canvas.hpp"
+#include "point_ply.hpp"
+#include "tactex/executive/json.hpp"
+#include "tactex/robot/frame_log.hpp"
+#include "tactex/sim/canonical_objects.hpp"
+#include "tactex/sim/kinematic_world.hpp"
+#include "tactex/sim/mesh_io.hpp"
+#include "tactex/sim/object_generator.hpp"
+#include "tactex/sim/simbody_world.hpp"
+#include "tool_commands.hpp"
+
+namespace tactex::cli {
+
+const char* const kSimHelp =
+    "usage: tactex sim objects --out DIR [--count N] [--seed S]\n"
+    "       tactex sim roll --object N --seconds T --out DIR [options]\n"
+    "\n"
+    "objects  writes the canonical insertion tasks (or N tasks drawn from seed S onward):\n"
+    "         object_NN.stl (object frame, metres, origin at the volume centroid),\n"
+    "         hole_NN.txt (tactex-hole format), object_NN.png (the object seen along the\n"
+    "         insertion axis in its target orientation, with the hole outline in red) and\n"
+    "         tasks.json (seeds, target orientations, acceptance numbers).\n"
+    "roll     rolls canonical object N (0..14) in the simulated gripper with both rollers at\n"
+    "         the same rate and records every reading to DIR/frames.bin (the frame-log format,\n"
+    "         see robot/include/tactex/robot/frame_log.hpp); DIR/contacts_truth.ply holds the\n"
+    "         touched points in the object frame, placed with the simulator's true pose\n"
+    "         (ground truth, for evaluation).\n"
+    "  --world kinematic|simbody   which simulator (default kinematic)\n"
+    "  --roll-rate RAD_PER_S       roller rate (default 3.14)\n"
+    "  --slip FRACTION             share of roll not transmitted (kinematic; default 0)\n"
+    "  --depth-noise METRES        tactile depth noise sigma (default 0)\n"
+    "  --seed S                    seed of the initial grasp and the noise (default 1)\n";
+
+namespace {
+
+double parseReal(const ParsedArgs& parsed, const std::string& flag, double fallback) {
+  const auto text = parsed.value(flag);
+  if (!text) return fallback;
+  char* end = nullptr;
+  const double value = std::strtod(text->c_str(), &end);
+  if (end == text->c_str() || *end != '\0' || !std::isfinite(value)) {
+    throw UsageError(flag + " expects a finite number, got '" + *text + "'");
+  }
+  return value;
+}
+
+std::string requireValue(const ParsedArgs& parsed, const std::string& flag) {
+  const auto text = parsed.value(flag);
+  if (!text) throw UsageError(flag + " is required");
+  return *text;
+}
+
+std::string twoDigits(int index) {
+  std::ostringstream name;
+  name << std::setw(2) << std::setfill('0') << index;
+  return name.str();
+}
+
+// The object's silhouette seen along the insertion axis in the target orientation, and the
+// hole's outline over it: what a person checks to see that the hole was made for this object.
+void drawTask(const sim::InsertionTask& task, const std::string& path) {
+  constexpr int kSize = 480;
+  double reach = 0.0;
+  for (double r : task.hole.radius())
+    reach = std::max(reach, r);
+  const double pixels_per_metre = 0.42 * kSize / reach;
+  auto toPixel = [&](const Eigen::Vector2d& xy) {
+    return Eigen::Vector2d(kSize / 2.0 + xy.x() * pixels_per_metre,
+                           kSize / 2.0 - xy.y() * pixels_per_metre);
+  };
+  PngCanvas canvas(kSize, kSize);
+  const Eigen::Matrix3d rotation = task.target.toRotationMatrix();
+  const Eigen::Matrix3Xd world = rotation * task.mesh.vertices;
+  for (int f = 0; f < task.mesh.faceCount(); ++f) {
+    const auto& face = task.mesh.faces.col(f);
+    canvas.fillTriangle(toPixel(world.col(face[0]).head<2>()),
+                        toPixel(world.col(face[1]).head<2>()),
+                        toPixel(world.col(face[2]).head<2>()), {150, 150, 160});
+  }
+  std::vector<Eigen::Vector2d> outline;
+  for (int k = 0; k < task.hole.size(); ++k) {
+    const double theta = task.hole.theta()[static_cast<std::size_t>(k)];
+    const double r = task.hole.radius()[static_cast<std::size_t>(k)];
+    outline.push_back(toPixel(r * Eigen::Vector2d(std::cos(theta), std::sin(theta))));
+  }
+  canvas.drawPolyline(outline, {210, 30, 30}, true, 2);
+  canvas.drawLine(toPixel({-0.002, 0}), toPixel({0.002, 0}), {0, 0, 0});
+  canvas.drawLine(toPixel({0, -0.002}), toPixel({0, 0.002}), {0, 0, 0});
+  canvas.writePng(path);
+}
+
+void writeTaskEntry(std::ostream& out, int index, const sim::InsertionTask& task) {
+  const Eigen::Quaterniond& q = task.target;
+  out << "  {\"index\": " << index << ", \"seed\": " << task.seed
+      << ", \"attempt\": " << task.attempt << ", \"faces\": " << task.mesh.faceCount()
+      << ", \"widest_extent_m\": " << sim::widestExtent(task.mesh) << ", \"target_wxyz\": ["
+      << q.w() << ", " << q.x() << ", " << q.y() << ", " << q.z()
+      << "], \"target_score_m\": " << task.fit.target_score
+      << ", \"closest_far_error_m\": " << task.fit.closest_far_error << "}";
+}
+
+int runObjects(const ParsedArgs& parsed) {
+  const std::filesystem::path out = requireValue(parsed, "--out");
+  std::filesystem::create_directories(out);
+  std::vector<sim::InsertionTask> tasks;
+  if (parsed.value("--seed")) {
+    const std::uint64_t first = parsed.count("--seed", 0);
+    const auto count = static_cast<int>(parsed.count("--count", 15));
+    for (int i = 0; i < count; ++i)
+      tasks.push_back(sim::generateTask(first + i));
+  } else {
+    tasks = sim::canonicalTasks();
+    const auto count = static_cast<std::size_t>(parsed.count("--count", tasks.size()));
+    if (count < tasks.size()) tasks.resize(count);
+  }
+  std::ofstream index(out / "tasks.json");
+  index << std::setprecision(10) << "[\n";
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const int n = static_cast<int>(i);
+    sim::writeStl((out / ("object_" + twoDigits(n) + ".stl")).string(), tasks[i].mesh);
+    robot::writeHoleFile((out / ("hole_" + twoDigits(n) + ".txt")).string(), tasks[i].hole);
+    drawTask(tasks[i], (out / ("object_" + twoDigits(n) + ".png")).string());
+    writeTaskEntry(index, n, tasks[i]);
+    index << (i + 1 < tasks.size() ? ",\n" : "\n");
+  }
+  index << "]\n";
+  if (!index) throw std::runtime_error((out / "tasks.json").string() + ": write failed");
+  std::cout << "{\"command\": \"sim objects\", \"tasks\": " << tasks.size()
+            << ", \"out\": " << bt::jsonQuote(out.string()) << "}\n";
+  return 0;
+}
+
+// Both simulators behind one pair of references, so the recording loop does not care which.
+struct RollWorld {
+  std::unique_ptr<sim::KinematicWorld> kinematic;
+  std::unique_ptr<sim::SimbodyWorld> simbody;
+  robot::RollerGrasper& grasper() { return kinematic ? kinematic->grasper() : simbody->grasper(); }
+  const sim::Oracle& oracle() const { return kinematic ? kinematic->oracle() : simbody->oracle(); }
+};
+
+RollWorld makeWorld(const std::string& kind, const sim::WorldConfig& config,
+                    const sim::InsertionTask& task, const Eigen::Quaterniond& in_hand) {
+  RollWorld world;
+  if (kind == "kinematic") {
+    world.kinematic = std::make_unique<sim::KinematicWorld>(config, task.mesh, in_hand);
+  } else if (kind == "simbody") {
+    world.simbody = std::make_unique<sim::SimbodyWorld>(config, task.mesh, in_hand, task.hole);
+  } else {
+    throw UsageError("--world expects 'kinematic' or 'simbody', got '" + kind + "'");
+  }
+  return world;
+}
+
+// Touched points in the object frame, placed with the true pose (ground truth).
+void collectContacts(const robot::SensorFrame& frame, const robot::GripperModel& model,
+                     const Eigen::Isometry3d& object_from_hand, std::vector<Eigen::Vector3d>& out) {
+  for (robot::Side side : robot::kBothSides) {
+    const robot::TactileMap& map = frame.tactile[static_cast<std::size_t>(robot::index(side))];
+    const Eigen::Isometry3d object_from_roller =
+        object_from_hand * model.rollerFrame(side, frame.joints);
+    for (int row = 0; row < map.depth.rows(); ++row) {
+      for (int col = 0; col < map.depth.cols(); ++col) {
+        if (map.valid(row, col) == 0) continue;
+        out.push_back(object_from_roller * model.pixelPoint(row, col, map.depth(row, col)));
+      }
+    }
+  }
+}
+
+int runRoll(const ParsedArgs& parsed) {
+  const std::filesystem::path out = requireValue(parsed, "--out");
+  const auto object = static_cast<int>(parsed.count("--object", 0));
+  if (!parsed.value("--object")) throw UsageError("--object is required");
+  if (object > 14) throw UsageError("--object expects 0..14, got " + std::to_string(object));
+  const double seconds = parseReal(parsed, "--seconds", -1.0);
+  if (!(seconds > 0.0)) throw UsageError("--seconds expects a positive number of seconds");
+  const double rate = parseReal(parsed, "--roll-rate", 3.14);
+  sim::WorldConfig config;
+  config.slip.fraction = parseReal(parsed, "--slip", 0.0);
+  config.depth_noise_sigma = parseReal(parsed, "--depth-noise", 0.0);
+  config.seed = parsed.count("--seed", 1);
+  std::filesystem::create_directories(out);
+
+  const sim::InsertionTask task = sim::canonicalTask(object);
+  std::mt19937_64 rng(config.seed);
+  const Eigen::Quaterniond in_hand = sim::uniformRotation(rng);
+  RollWorld world = makeWorld(parsed.value("--world").value_or("kinematic"), config, task, in_hand);
+  robot::RollerGrasper& grasper = world.grasper();
+  robot::FrameLogWriter log((out / "frames.bin").string(), grasper.model());
+  robot::JointRates rates;
+  rates.roll = {rate, rate};
+  grasper.commandJointRates(rates);
+  std::vector<Eigen::Vector3d> contacts;
+  const auto steps = static_cast<int>(std::ceil(seconds / config.frame_period));
+  for (int i = 0; i < steps; ++i) {
+    const robot::SensorFrame& frame = grasper.step(config.frame_period);
+    log.append(frame);
+    collectContacts(frame, grasper.model(), world.oracle().objectInHand().inverse(), contacts);
+  }
+  Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(contacts.size()));
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    points.col(static_cast<Eigen::Index>(i)) = contacts[i];
+  }
+  writePointPly((out / "contacts_truth.ply").string(), points);
+  std::cout << "{\"command\": \"sim roll\", \"object\": " << object
+            << ", \"frames\": " << log.framesWritten()
+            << ", \"contact_points\": " << contacts.size()
+            << ", \"out\": " << bt::jsonQuote(out.string()) << "}\n";
+  return 0;
+}
+
+}  // namespace
+
+int runSim(const std::vector<std::string>& args) {
+  if (args.empty()) throw UsageError("expected a sub-command: objects or roll");
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  const ParsedArgs parsed = parseArgs(rest,
+                                      {"--out", "--count", "--seed", "--object", "--seconds",
+                                       "--world", "--roll-rate", "--slip", "--depth-noise"},
+                                      {});
+  if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
+  if (args[0] == "objects") return runObjects(parsed);
+  if (args[0] == "roll") return runRoll(parsed);
+  throw UsageError("unknown sub-command '" + args[0] + "', expected objects or roll");
+}
+
+}  // namespace tactex::cli

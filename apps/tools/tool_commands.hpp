@@ -1,0 +1,18 @@
+// The robot-side tools of the tactex program (full build only): simulate objects and rolls,
+// reconstruct beliefs, score orientations.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tactex::cli {
+
+int runSim(const std::vector<std::string>& args);
+int runReconstruct(const std::vector<std::string>& args);
+int runScore(const std::vector<std::string>& args);
+
+extern const char* const kSimHelp;
+extern const char* const kReconstructHelp;
+extern const char* const kScoreHelp;
+
+}  // namespace tactex::cli
