@@ -12,7 +12,14 @@ add_library(tactex_sim ${sim_sources})
 add_library(tactex::sim ALIAS tactex_sim)
 target_include_directories(tactex_sim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# SimTKmath exports its own, older SUNDIALS N_Vector functions (CPodes). With both shared
+# libraries loaded, one of the two solvers binds the other's N_V* and crashes. So SUNDIALS is
+# linked statically, ahead of Simbody, and its symbols stay out of the executable's dynamic
+# table, so that each solver binds its own copy.
 target_link_libraries(tactex_sim
   PUBLIC tactex::robot
-  PRIVATE ${Simbody_LIBRARIES} SUNDIALS::cvode SUNDIALS::nvecserial fcl ${VTK_LIBRARIES})
+  PRIVATE SUNDIALS::cvode_static SUNDIALS::nvecserial_static ${Simbody_LIBRARIES} fcl
+          ${VTK_LIBRARIES})
+target_link_options(tactex_sim INTERFACE
+  "LINKER:--exclude-libs,libsundials_cvode.a:libsundials_nvecserial.a")
 target_include_directories(tactex_sim SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})

@@ -1,0 +1,202 @@
+// Cylinder support by branch and bound over Simbody's OBB tree.
+//
+// The cylinder (radius rho, axis y) slides along x toward the object; it first touches where
+// g = x - sqrt(rho^2 - z^2) is smallest. g is convex along any segment (a linear term minus a
+// concave root of an affine argument) and grows with x at fixed z, so over a planar polygon
+// its minimum lies on the polygon's edges, and along an edge it has a closed-form stationary
+// point. A box's projection bounds g from below, which prunes the tree.
+#include "kinematic_support.hpp"
+
+#include <SimTKcommon.h>
+#include <simmath/internal/ContactGeometry.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace tactex::sim::kinematic {
+namespace {
+
+using TriMesh = SimTK::ContactGeometry::TriangleMesh;
+
+struct Best {
+  double value = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+double supportValue(const Eigen::Vector3d& p, double radius) {
+  return p.x() - std::sqrt(std::max(0.0, radius * radius - p.z() * p.z()));
+}
+
+void consider(const Eigen::Vector3d& p, double radius, Best& best) {
+  const double value = supportValue(p, radius);
+  if (value < best.value) best = Best{value, p};
+}
+
+// Minimum of g along p0 -> p1, restricted to |z| <= radius.
+void edgeMinimum(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double radius, Best& best) {
+  const Eigen::Vector3d step = p1 - p0;
+  double lo = 0.0, hi = 1.0;
+  if (step.z() == 0.0) {
+    if (std::abs(p0.z()) > radius) return;
+  } else {
+    double a = (-radius - p0.z()) / step.z();
+    double b = (radius - p0.z()) / step.z();
+    if (a > b) std::swap(a, b);
+    lo = std::max(lo, a);
+    hi = std::min(hi, b);
+    if (lo > hi) return;
+  }
+  consider(p0 + lo * step, radius, best);
+  consider(p0 + hi * step, radius, best);
+  if (step.z() != 0.0) {
+    // g'(s) = dx + dz z / sqrt(rho^2 - z^2) = 0  <=>  z = k rho / sqrt(1 + k^2), k = -dx/dz.
+    const double k = -step.x() / step.z();
+    const double z_star = k * radius / std::sqrt(1.0 + k * k);
+    const double s = (z_star - p0.z()) / step.z();
+    if (s > lo && s < hi) consider(p0 + s * step, radius, best);
+  }
+}
+
+// Keeps the part of a convex polygon with sign * y <= half_length (Sutherland-Hodgman).
+int clipAxial(const std::array<Eigen::Vector3d, 5>& in, int count, double sign, double half_length,
+              std::array<Eigen::Vector3d, 5>& out) {
+  int n = 0;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d& a = in[i];
+    const Eigen::Vector3d& b = in[(i + 1) % count];
+    const double da = sign * a.y() - half_length;
+    const double db = sign * b.y() - half_length;
+    if (da <= 0.0) out[n++] = a;
+    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) {
+      out[n++] = a + (da / (da - db)) * (b - a);
+    }
+  }
+  return n;
+}
+
+void triangleMinimum(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                     double radius, double half_length, Best& best) {
+  std::array<Eigen::Vector3d, 5> polygon{a, b, c, a, a};
+  std::array<Eigen::Vector3d, 5> clipped;
+  int count = clipAxial(polygon, 3, 1.0, half_length, clipped);
+  count = clipAxial(clipped, count, -1.0, half_length, polygon);
+  for (int i = 0; i < count; ++i) {
+    edgeMinimum(polygon[i], polygon[(i + 1) % count], radius, best);
+  }
+}
+
+}  // namespace
+
+struct SupportFinder::Impl {
+  std::unique_ptr<TriMesh> tree;
+  Eigen::Matrix3Xd vertices;
+  Eigen::Matrix3Xi faces;
+
+  struct Pending {
+    TriMesh::OBBTreeNode node;
+    double bound;
+  };
+  mutable std::vector<Pending> stack;
+
+  // Lower bound of g over a tree node's box, or +inf when the box misses the cylinder's reach.
+  static double lowerBound(const SimTK::OrientedBoundingBox& box,
+                           const Eigen::Isometry3d& frame_from_object, double radius,
+                           double half_length) {
+    const SimTK::Transform& t = box.getTransform();
+    const SimTK::Vec3& size = box.getSize();
+    Eigen::Matrix3d axes;
+    Eigen::Vector3d corner;
+    for (int i = 0; i < 3; ++i) {
+      corner[i] = t.p()[i];
+      for (int j = 0; j < 3; ++j)
+        axes(i, j) = t.R().asMat33()(i, j);
+    }
+    const Eigen::Vector3d half(size[0] / 2, size[1] / 2, size[2] / 2);
+    const Eigen::Vector3d centre = frame_from_object * (corner + axes * half);
+    const Eigen::Vector3d reach = (frame_from_object.linear() * axes).cwiseAbs() * half;
+    if (centre.y() - reach.y() > half_length || centre.y() + reach.y() < -half_length) {
+      return std::numeric_limits<double>::infinity();
+    }
+    const double z_near = std::max(0.0, std::abs(centre.z()) - reach.z());
+    if (z_near > radius) return std::numeric_limits<double>::infinity();
+    return centre.x() - reach.x() - std::sqrt(radius * radius - z_near * z_near);
+  }
+};
+
+SupportFinder::SupportFinder(const robot::TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
+  std::vector<SimTK::Vec3> vertices(mesh.vertexCount());
+  for (int i = 0; i < mesh.vertexCount(); ++i) {
+    vertices[i] = SimTK::Vec3(mesh.vertices(0, i), mesh.vertices(1, i), mesh.vertices(2, i));
+  }
+  const std::vector<int> faces(mesh.faces.data(), mesh.faces.data() + 3 * mesh.faceCount());
+  try {
+    impl_->tree = std::make_unique<TriMesh>(vertices, faces);
+  } catch (const std::exception& error) {
+    throw std::invalid_argument(std::string("SupportFinder: not a closed triangle mesh: ") +
+                                error.what());
+  }
+  const TriMesh& tree = *impl_->tree;
+  impl_->vertices.resize(3, tree.getNumVertices());
+  for (int i = 0; i < tree.getNumVertices(); ++i) {
+    const SimTK::Vec3& v = tree.getVertexPosition(i);
+    impl_->vertices.col(i) = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  impl_->faces.resize(3, tree.getNumFaces());
+  for (int f = 0; f < tree.getNumFaces(); ++f) {
+    for (int k = 0; k < 3; ++k)
+      impl_->faces(k, f) = tree.getFaceVertex(f, k);
+  }
+  impl_->stack.reserve(tree.getNumFaces() + 2);
+}
+
+SupportFinder::~SupportFinder() = default;
+SupportFinder::SupportFinder(SupportFinder&&) noexcept = default;
+SupportFinder& SupportFinder::operator=(SupportFinder&&) noexcept = default;
+
+bool SupportFinder::find(const Eigen::Isometry3d& frame_from_object, double radius,
+                         double half_length, CylinderSupport& out) const {
+  Impl& impl = *impl_;
+  Best best;
+  impl.stack.clear();
+  const TriMesh::OBBTreeNode root = impl.tree->getOBBTreeNode();
+  impl.stack.push_back(
+      {root, Impl::lowerBound(root.getBounds(), frame_from_object, radius, half_length)});
+  while (!impl.stack.empty()) {
+    const Impl::Pending pending = impl.stack.back();
+    impl.stack.pop_back();
+    if (!(pending.bound < best.value)) continue;
+    if (pending.node.isLeafNode()) {
+      for (int face : pending.node.getTriangles()) {
+        triangleMinimum(frame_from_object * impl.vertices.col(impl.faces(0, face)),
+                        frame_from_object * impl.vertices.col(impl.faces(1, face)),
+                        frame_from_object * impl.vertices.col(impl.faces(2, face)), radius,
+                        half_length, best);
+      }
+      continue;
+    }
+    const TriMesh::OBBTreeNode first = pending.node.getFirstChildNode();
+    const TriMesh::OBBTreeNode second = pending.node.getSecondChildNode();
+    const double first_bound =
+        Impl::lowerBound(first.getBounds(), frame_from_object, radius, half_length);
+    const double second_bound =
+        Impl::lowerBound(second.getBounds(), frame_from_object, radius, half_length);
+    // Depth first, the more promising child on top so it tightens the bound early.
+    if (first_bound < second_bound) {
+      impl.stack.push_back({second, second_bound});
+      impl.stack.push_back({first, first_bound});
+    } else {
+      impl.stack.push_back({first, first_bound});
+      impl.stack.push_back({second, second_bound});
+    }
+  }
+  if (!std::isfinite(best.value)) return false;
+  out.offset = best.value;
+  out.contact = best.point;
+  return true;
+}
+
+}  // namespace tactex::sim::kinematic
