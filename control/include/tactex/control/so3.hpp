@@ -70,6 +70,46 @@ Eigen::Matrix<Scalar, 3, 1> logMap(const Eigen::Matrix<Scalar, 3, 3>& r) {
   return (angle / sine) * sine_axis;
 }
 
+// Right Jacobian of the exponential map: Exp(v + dv) = Exp(v) * Exp(rightJacobian(v) * dv)
+// to first order.
+template <typename Scalar>
+Eigen::Matrix<Scalar, 3, 3> rightJacobian(const Eigen::Matrix<Scalar, 3, 1>& v) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Eigen::Matrix<Scalar, 3, 3> k = skew(v);
+  const Scalar angle_squared = v.squaredNorm();
+  Scalar a, b;  // (1 - cos t) / t^2 and (t - sin t) / t^3
+  if (angle_squared < Scalar(1e-10)) {
+    a = Scalar(0.5) - angle_squared / Scalar(24);
+    b = Scalar(1.0 / 6.0) - angle_squared / Scalar(120);
+  } else {
+    const Scalar angle = sqrt(angle_squared);
+    a = (Scalar(1) - cos(angle)) / angle_squared;
+    b = (angle - sin(angle)) / (angle_squared * angle);
+  }
+  return Eigen::Matrix<Scalar, 3, 3>::Identity() - a * k + b * (k * k);
+}
+
+// Inverse of rightJacobian: d Log(R) = rightJacobianInverse(Log R) * delta for R * Exp(delta).
+// Valid below a half-turn.
+template <typename Scalar>
+Eigen::Matrix<Scalar, 3, 3> rightJacobianInverse(const Eigen::Matrix<Scalar, 3, 1>& v) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const Eigen::Matrix<Scalar, 3, 3> k = skew(v);
+  const Scalar angle_squared = v.squaredNorm();
+  Scalar c;  // 1 / t^2 - (1 + cos t) / (2 t sin t)
+  if (angle_squared < Scalar(1e-10)) {
+    c = Scalar(1.0 / 12.0) + angle_squared / Scalar(720);
+  } else {
+    const Scalar angle = sqrt(angle_squared);
+    c = Scalar(1) / angle_squared - (Scalar(1) + cos(angle)) / (Scalar(2) * angle * sin(angle));
+  }
+  return Eigen::Matrix<Scalar, 3, 3>::Identity() + Scalar(0.5) * k + c * (k * k);
+}
+
 // Geodesic distance between two orientations (rad).
 inline double angularDistance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return logMap<double>(a.transpose() * b).norm();

@@ -1,0 +1,83 @@
+// Optimal reorientation trajectories, solved with Ipopt.
+//
+// Direct multiple shooting over N intervals. Controls per interval: the common roller pitch
+// p_k, the roll-rate sum s_k and the wrist rate w_k; one interval length h for all. States at
+// the knots: the hand <- object rotation, as a rotation vector in a chart about a reference
+// trajectory (R_k = Exp(phi_k) * Rref_k), and the wrist angle. Within an interval the motion
+// is integrated exactly on SO(3): R_{k+1} = Exp(h * rolling(p_k, s_k)) * R_k. Constraints:
+// the defects of that step (log map), the wrist steps, and the terminal orientation error
+// Log(target^T * Rz(wrist_N) * R_N) = 0. Bounds: pitch limits, roll and wrist rate limits, the
+// longest allowed duration. Objective: duration (rolling plus pitch-change time), a small
+// effort term, and a smoothed absolute value of every pitch change, because each one costs a
+// surface press. The Jacobian is exact (Eigen forward-mode automatic differentiation) and
+// sparse; the Hessian is approximated by L-BFGS.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+
+#include "tactex/control/reorientation_plan.hpp"
+#include "tactex/robot/gripper_model.hpp"
+#include "tactex/robot/joints.hpp"
+
+namespace tactex::control {
+
+struct ReorientationRequest {
+  Eigen::Quaterniond start = Eigen::Quaterniond::Identity();   // flange <- object, now
+  Eigen::Quaterniond target = Eigen::Quaterniond::Identity();  // flange <- object, wanted
+  robot::JointVector joints = robot::JointVector::Zero();      // current reading
+  double half_separation = 0.02;  // m, from the belief's predicted width at the contacts
+};
+
+struct TrajectoryOptions {
+  int intervals = 40;                // N
+  double max_duration = 10.0;        // s of rolling and wrist motion
+  double min_interval = 1e-3;        // s
+  double rate_margin = 0.95;         // share of each rate limit a plan may use (feedback room)
+  double time_weight = 1.0;          // per second
+  double effort_weight = 0.05;       // per second at full rate
+  double pitch_change_weight = 2.0;  // per radian of pitch change (surface press cost)
+  // rad, rounds |dp| at zero. Changes well below it cost next to nothing, so a plan may
+  // drift its pitch by a few milliradians between intervals; executors make such small
+  // corrections without a press (see ReorientationPlan::pitchChanges).
+  double pitch_change_smoothing = 1e-2;
+  double constraint_tolerance = 1e-9;  // rad
+  double terminal_tolerance = 1e-6;    // rad, largest accepted planned final error
+  int max_iterations = 400;
+
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
+// A solve that did not give a feasible plan. Never replaced by a fallback plan.
+class PlanningError : public std::runtime_error {
+ public:
+  PlanningError(const std::string& message, std::string status, int iterations);
+  [[nodiscard]] const std::string& status() const { return status_; }
+  [[nodiscard]] int iterations() const { return iterations_; }
+
+ private:
+  std::string status_;
+  int iterations_;
+};
+
+class ReorientationPlanner {
+ public:
+  explicit ReorientationPlanner(robot::GripperModel model, TrajectoryOptions options = {});
+
+  // Plans from request.start to request.target. `warm_start`, when given, seeds the solver
+  // with its controls (it must have the same interval count): replanning after drift starts
+  // from the previous plan. Throws std::invalid_argument on bad input and PlanningError when
+  // Ipopt does not converge to a plan that reaches the target within the limits.
+  [[nodiscard]] ReorientationPlan plan(const ReorientationRequest& request,
+                                       const ReorientationPlan* warm_start = nullptr) const;
+
+  [[nodiscard]] const TrajectoryOptions& options() const { return options_; }
+  [[nodiscard]] const robot::GripperModel& model() const { return model_; }
+
+ private:
+  robot::GripperModel model_;
+  TrajectoryOptions options_;
+};
+
+}  // namespace tactex::control

@@ -1,0 +1,474 @@
+#include "reorientation_nlp.hpp"
+
+#include <IpIpoptData.hpp>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "tactex/control/so3.hpp"
+#include "tactex/robot/gripper_model.hpp"
+
+namespace tactex::control::detail {
+namespace {
+
+using Defect9 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 9, 1>>;
+using Terminal4 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 4, 1>>;
+
+template <typename Scalar>
+using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
+template <typename Scalar>
+using Matrix3 = Eigen::Matrix<Scalar, 3, 3>;
+
+// Rotation defect of interval k and its exact Jacobian in the nine local variables
+// (phi_k, phi_{k+1}, pitch, roll sum, h). The defect is zero when the chart states at both
+// knots are joined by rolling at `pitch` with `roll_sum` for h seconds:
+//   D = Log(E),  E = (Exp(phi_{k+1}) Rref_{k+1})^T Exp(u) Exp(phi_k) Rref_k,
+//   u = h * gain * roll_sum * a(pitch).
+// Perturbing a factor on the right, E * Exp(delta), moves D by Jr^-1(D) * delta, and each
+// factor's perturbation is carried to the right end of E by the adjoint of what follows it.
+template <typename Scalar>
+void rollingDefect(const ShootingProblem& problem, int k, const Scalar* local, Vector3<Scalar>& d,
+                   Eigen::Matrix<Scalar, 3, 9>* jacobian) {
+  using std::cos;
+  using std::sin;
+  const Vector3<Scalar> phi_k(local[0], local[1], local[2]);
+  const Vector3<Scalar> phi_next(local[3], local[4], local[5]);
+  const Scalar& pitch = local[6];
+  const Scalar& roll_sum = local[7];
+  const Scalar& h = local[8];
+  const Scalar gain(problem.rolling_gain);
+  const Vector3<Scalar> axis(Scalar(0), cos(pitch), sin(pitch));
+  const Vector3<Scalar> u = (h * gain * roll_sum) * axis;
+  const Matrix3<Scalar> reference_k = problem.reference[k].cast<Scalar>();
+  const Matrix3<Scalar> reference_next = problem.reference[k + 1].cast<Scalar>();
+  const Matrix3<Scalar> before = expMap<Scalar>(phi_k) * reference_k;
+  const Matrix3<Scalar> after = expMap<Scalar>(phi_next) * reference_next;
+  const Matrix3<Scalar> e = after.transpose() * expMap<Scalar>(u) * before;
+  d = logMap<Scalar>(e);
+  if (jacobian == nullptr) return;
+  const Matrix3<Scalar> log_inverse = rightJacobianInverse<Scalar>(d);
+  jacobian->template block<3, 3>(0, 0) =
+      log_inverse * reference_k.transpose() * rightJacobian<Scalar>(phi_k);
+  jacobian->template block<3, 3>(0, 3) =
+      -(log_inverse * e.transpose() * reference_next.transpose() * rightJacobian<Scalar>(phi_next));
+  const Matrix3<Scalar> d_u = log_inverse * before.transpose() * rightJacobian<Scalar>(u);
+  const Vector3<Scalar> axis_slope(Scalar(0), -sin(pitch), cos(pitch));
+  jacobian->col(6) = d_u * ((h * gain * roll_sum) * axis_slope);
+  jacobian->col(7) = d_u * ((h * gain) * axis);
+  jacobian->col(8) = d_u * ((gain * roll_sum) * axis);
+}
+
+// Terminal error Log(target^T Rz(wrist_N) Exp(phi_N) Rref_N) and its Jacobian in
+// (phi_N, wrist_N).
+template <typename Scalar>
+void terminalError(const ShootingProblem& problem, const Scalar* local, Vector3<Scalar>& t,
+                   Eigen::Matrix<Scalar, 3, 4>* jacobian) {
+  using std::cos;
+  using std::sin;
+  const Vector3<Scalar> phi(local[0], local[1], local[2]);
+  const Scalar& wrist_angle = local[3];
+  Matrix3<Scalar> wrist = Matrix3<Scalar>::Identity();
+  wrist(0, 0) = cos(wrist_angle);
+  wrist(0, 1) = -sin(wrist_angle);
+  wrist(1, 0) = sin(wrist_angle);
+  wrist(1, 1) = cos(wrist_angle);
+  const Matrix3<Scalar> reference = problem.reference[problem.intervals].cast<Scalar>();
+  const Matrix3<Scalar> in_hand = expMap<Scalar>(phi) * reference;
+  t = logMap<Scalar>(Matrix3<Scalar>(problem.target.transpose().cast<Scalar>() * wrist * in_hand));
+  if (jacobian == nullptr) return;
+  const Matrix3<Scalar> log_inverse = rightJacobianInverse<Scalar>(t);
+  jacobian->template block<3, 3>(0, 0) =
+      log_inverse * reference.transpose() * rightJacobian<Scalar>(phi);
+  jacobian->col(3) =
+      log_inverse * in_hand.transpose() * Vector3<Scalar>(Scalar(0), Scalar(0), Scalar(1));
+}
+
+double smoothAbs(double value, double smoothing) {
+  return std::sqrt(value * value + smoothing * smoothing) - smoothing;
+}
+
+double smoothAbsSlope(double value, double smoothing) {
+  return value / std::sqrt(value * value + smoothing * smoothing);
+}
+
+double smoothAbsCurvature(double value, double smoothing) {
+  const double r2 = value * value + smoothing * smoothing;
+  return smoothing * smoothing / (r2 * std::sqrt(r2));
+}
+
+// The nine local variables of interval k's rotation defect, in derivative order.
+std::array<int, 9> defectColumns(const ShootingProblem& problem, int k) {
+  const int a = problem.knotOffset(k);
+  const int b = problem.knotOffset(k + 1);
+  const int c = problem.controlOffset(k);
+  return {a, a + 1, a + 2, b, b + 1, b + 2, c, c + 1, problem.intervalIndex()};
+}
+
+std::array<int, 4> terminalColumns(const ShootingProblem& problem) {
+  const int last = problem.knotOffset(problem.intervals);
+  return {last, last + 1, last + 2, last + 3};
+}
+
+}  // namespace
+
+std::vector<Eigen::Matrix3d> integrateHandOrientations(const ShootingProblem& problem,
+                                                       const Eigen::Matrix3d& start_in_hand,
+                                                       const ShootingControls& controls) {
+  std::vector<Eigen::Matrix3d> knots{start_in_hand};
+  knots.reserve(controls.pitch.size() + 1);
+  for (std::size_t k = 0; k < controls.pitch.size(); ++k) {
+    const Eigen::Vector3d axis = robot::GripperModel::rollerAxis(controls.pitch[k]);
+    const Eigen::Vector3d turn =
+        controls.interval * controls.roll_sum[k] * problem.rolling_gain * axis;
+    knots.push_back(expMap<double>(turn) * knots.back());
+  }
+  return knots;
+}
+
+ReorientationNlp::ReorientationNlp(const ShootingProblem& problem, const ShootingControls& guess)
+    : problem_(problem), guess_(guess) {
+  buildHessianStructure();
+}
+
+void ReorientationNlp::buildHessianStructure() {
+  std::vector<std::pair<int, int>> entries;
+  auto add = [&entries](int i, int j) { entries.emplace_back(std::max(i, j), std::min(i, j)); };
+  const int h = problem_.intervalIndex();
+  for (int k = 0; k < problem_.intervals; ++k) {
+    const std::array<int, 9> columns = defectColumns(problem_, k);
+    for (int i = 0; i < 9; ++i) {
+      for (int j = 0; j <= i; ++j)
+        add(columns[i], columns[j]);
+    }
+    const int c = problem_.controlOffset(k);
+    add(c + 2, c + 2);
+    add(c + 2, h);
+    if (k > 0) add(c, problem_.controlOffset(k - 1));
+  }
+  const std::array<int, 4> terminal = terminalColumns(problem_);
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j <= i; ++j)
+      add(terminal[i], terminal[j]);
+  }
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+  hessian_entries_ = std::move(entries);
+}
+
+int ReorientationNlp::hessianSlot(int row, int col) const {
+  const std::pair<int, int> key(std::max(row, col), std::min(row, col));
+  const auto found = std::lower_bound(hessian_entries_.begin(), hessian_entries_.end(), key);
+  return static_cast<int>(found - hessian_entries_.begin());
+}
+
+bool ReorientationNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
+  n = problem_.variableCount();
+  m = problem_.constraintCount();
+  nnz_jac_g = problem_.intervals * (3 * 9 + 4) + 3 * 4;
+  nnz_h_lag = static_cast<Ipopt::Index>(hessian_entries_.size());
+  index_style = C_STYLE;
+  return true;
+}
+
+bool ReorientationNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u,
+                                       Ipopt::Index m, Ipopt::Number* g_l, Ipopt::Number* g_u) {
+  // Chart coordinates stay well inside the log map's injectivity radius (|phi| < pi).
+  constexpr double kChartBound = 1.8;
+  constexpr double kFree = 2e19;
+  for (int i = 0; i < n; ++i) {
+    x_l[i] = -kFree;
+    x_u[i] = kFree;
+  }
+  for (int k = 0; k <= problem_.intervals; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      const bool fixed = k == 0;  // the start is known
+      x_l[problem_.knotOffset(k) + i] = fixed ? 0.0 : -kChartBound;
+      x_u[problem_.knotOffset(k) + i] = fixed ? 0.0 : kChartBound;
+    }
+  }
+  x_l[problem_.knotOffset(0) + 3] = x_u[problem_.knotOffset(0) + 3] = problem_.initial_wrist;
+  for (int k = 0; k < problem_.intervals; ++k) {
+    const int c = problem_.controlOffset(k);
+    x_l[c] = problem_.pitch_min;
+    x_u[c] = problem_.pitch_max;
+    x_l[c + 1] = -problem_.roll_sum_max;
+    x_u[c + 1] = problem_.roll_sum_max;
+    x_l[c + 2] = -problem_.wrist_rate_max;
+    x_u[c + 2] = problem_.wrist_rate_max;
+  }
+  x_l[problem_.intervalIndex()] = problem_.interval_min;
+  x_u[problem_.intervalIndex()] = problem_.interval_max;
+  for (int j = 0; j < m; ++j)
+    g_l[j] = g_u[j] = 0.0;
+  return true;
+}
+
+bool ReorientationNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool,
+                                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool,
+                                          Ipopt::Number*) {
+  if (!init_x) return false;
+  // The charts are centred on the guess's own trajectory, so every chart coordinate starts
+  // at zero and every defect is satisfied; only the terminal error remains (if any).
+  for (int i = 0; i < n; ++i)
+    x[i] = 0.0;
+  double wrist = problem_.initial_wrist;
+  for (int k = 0; k < problem_.intervals; ++k) {
+    x[problem_.knotOffset(k) + 3] = wrist;
+    wrist += guess_.interval * guess_.wrist_rate[k];
+    const int c = problem_.controlOffset(k);
+    x[c] = guess_.pitch[k];
+    x[c + 1] = guess_.roll_sum[k];
+    x[c + 2] = guess_.wrist_rate[k];
+  }
+  x[problem_.knotOffset(problem_.intervals) + 3] = wrist;
+  x[problem_.intervalIndex()] = guess_.interval;
+  return true;
+}
+
+bool ReorientationNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool,
+                              Ipopt::Number& obj_value) {
+  const double h = x[problem_.intervalIndex()];
+  double effort = 0.0;
+  double pitch_travel = 0.0;
+  double previous_pitch = problem_.initial_pitch;
+  for (int k = 0; k < problem_.intervals; ++k) {
+    const int c = problem_.controlOffset(k);
+    const double roll = x[c + 1] / problem_.roll_sum_max;
+    const double wrist = x[c + 2] / problem_.wrist_rate_max;
+    effort += roll * roll + wrist * wrist;
+    pitch_travel += smoothAbs(x[c] - previous_pitch, problem_.pitch_smoothing);
+    previous_pitch = x[c];
+  }
+  obj_value = problem_.time_weight * problem_.intervals * h + problem_.effort_weight * h * effort +
+              (problem_.time_weight / problem_.pitch_rate_max + problem_.pitch_change_weight) *
+                  pitch_travel;
+  return true;
+}
+
+bool ReorientationNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool,
+                                   Ipopt::Number* grad_f) {
+  for (int i = 0; i < n; ++i)
+    grad_f[i] = 0.0;
+  const double h = x[problem_.intervalIndex()];
+  const double pitch_weight =
+      problem_.time_weight / problem_.pitch_rate_max + problem_.pitch_change_weight;
+  double effort = 0.0;
+  double previous_pitch = problem_.initial_pitch;
+  for (int k = 0; k < problem_.intervals; ++k) {
+    const int c = problem_.controlOffset(k);
+    const double roll_scale = 1.0 / (problem_.roll_sum_max * problem_.roll_sum_max);
+    const double wrist_scale = 1.0 / (problem_.wrist_rate_max * problem_.wrist_rate_max);
+    effort += x[c + 1] * x[c + 1] * roll_scale + x[c + 2] * x[c + 2] * wrist_scale;
+    grad_f[c + 1] = 2.0 * problem_.effort_weight * h * x[c + 1] * roll_scale;
+    grad_f[c + 2] = 2.0 * problem_.effort_weight * h * x[c + 2] * wrist_scale;
+    // Change k = p_k - p_{k-1} pulls on both its ends.
+    const double slope =
+        pitch_weight * smoothAbsSlope(x[c] - previous_pitch, problem_.pitch_smoothing);
+    grad_f[c] += slope;
+    if (k > 0) grad_f[problem_.controlOffset(k - 1)] -= slope;
+    previous_pitch = x[c];
+  }
+  grad_f[problem_.intervalIndex()] =
+      problem_.time_weight * problem_.intervals + problem_.effort_weight * effort;
+  return true;
+}
+
+bool ReorientationNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+                              Ipopt::Number* g) {
+  const double h = x[problem_.intervalIndex()];
+  for (int k = 0; k < problem_.intervals; ++k) {
+    const int c = problem_.controlOffset(k);
+    const std::array<int, 9> columns = defectColumns(problem_, k);
+    double local[9];
+    for (int v = 0; v < 9; ++v)
+      local[v] = x[columns[v]];
+    Eigen::Vector3d defect;
+    rollingDefect<double>(problem_, k, local, defect, nullptr);
+    for (int i = 0; i < 3; ++i)
+      g[4 * k + i] = defect[i];
+    g[4 * k + 3] = x[problem_.knotOffset(k + 1) + 3] - x[problem_.knotOffset(k) + 3] - h * x[c + 2];
+  }
+  const int last = problem_.intervals;
+  const std::array<int, 4> terminal_columns = terminalColumns(problem_);
+  double terminal_local[4];
+  for (int v = 0; v < 4; ++v)
+    terminal_local[v] = x[terminal_columns[v]];
+  Eigen::Vector3d terminal;
+  terminalError<double>(problem_, terminal_local, terminal, nullptr);
+  for (int i = 0; i < 3; ++i)
+    g[4 * last + i] = terminal[i];
+  return true;
+}
+
+bool ReorientationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+                                  Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                                  Ipopt::Number* values) {
+  const int h_index = problem_.intervalIndex();
+  int entry = 0;
+  for (int k = 0; k < problem_.intervals; ++k) {
+    const int a = problem_.knotOffset(k);
+    const int b = problem_.knotOffset(k + 1);
+    const int c = problem_.controlOffset(k);
+    const int columns[9] = {a, a + 1, a + 2, b, b + 1, b + 2, c, c + 1, h_index};
+    const int wrist_columns[4] = {a + 3, b + 3, c + 2, h_index};
+    if (values == nullptr) {
+      for (int i = 0; i < 3; ++i) {
+        for (int col : columns) {
+          iRow[entry] = 4 * k + i;
+          jCol[entry++] = col;
+        }
+      }
+      for (int col : wrist_columns) {
+        iRow[entry] = 4 * k + 3;
+        jCol[entry++] = col;
+      }
+      continue;
+    }
+    double local[9];
+    for (int v = 0; v < 9; ++v)
+      local[v] = x[columns[v]];
+    Eigen::Vector3d defect;
+    Eigen::Matrix<double, 3, 9> jacobian;
+    rollingDefect<double>(problem_, k, local, defect, &jacobian);
+    for (int i = 0; i < 3; ++i) {
+      for (int v = 0; v < 9; ++v)
+        values[entry++] = jacobian(i, v);
+    }
+    const double h = x[h_index];
+    values[entry++] = -1.0;
+    values[entry++] = 1.0;
+    values[entry++] = -h;
+    values[entry++] = -x[c + 2];
+  }
+  const int last = problem_.knotOffset(problem_.intervals);
+  const int terminal_columns[4] = {last, last + 1, last + 2, last + 3};
+  if (values == nullptr) {
+    for (int i = 0; i < 3; ++i) {
+      for (int col : terminal_columns) {
+        iRow[entry] = 4 * problem_.intervals + i;
+        jCol[entry++] = col;
+      }
+    }
+    return true;
+  }
+  double local[4];
+  for (int v = 0; v < 4; ++v)
+    local[v] = x[terminal_columns[v]];
+  Eigen::Vector3d terminal;
+  Eigen::Matrix<double, 3, 4> jacobian;
+  terminalError<double>(problem_, local, terminal, &jacobian);
+  for (int i = 0; i < 3; ++i) {
+    for (int v = 0; v < 4; ++v)
+      values[entry++] = jacobian(i, v);
+  }
+  return true;
+}
+
+bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
+                              Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
+                              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+  if (values == nullptr) {
+    for (std::size_t e = 0; e < hessian_entries_.size(); ++e) {
+      iRow[e] = hessian_entries_[e].first;
+      jCol[e] = hessian_entries_[e].second;
+    }
+    return true;
+  }
+  std::fill(values, values + hessian_entries_.size(), 0.0);
+  auto accumulate = [&](int i, int j, double value) { values[hessianSlot(i, j)] += value; };
+  const int h_index = problem_.intervalIndex();
+  const double h = x[h_index];
+
+  for (int k = 0; k < problem_.intervals; ++k) {
+    // Second derivatives: forward-mode differentiation of the analytic Jacobian.
+    const std::array<int, 9> columns = defectColumns(problem_, k);
+    Defect9 local[9];
+    for (int v = 0; v < 9; ++v)
+      local[v] = Defect9(x[columns[v]], 9, v);
+    Vector3<Defect9> defect;
+    Eigen::Matrix<Defect9, 3, 9> jacobian;
+    rollingDefect<Defect9>(problem_, k, local, defect, &jacobian);
+    for (int i = 0; i < 9; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        double sum = 0.0;
+        for (int r = 0; r < 3; ++r) {
+          sum += lambda[4 * k + r] * 0.5 *
+                 (jacobian(r, i).derivatives()[j] + jacobian(r, j).derivatives()[i]);
+        }
+        accumulate(columns[i], columns[j], sum);
+      }
+    }
+    // Wrist step psi_{k+1} - psi_k - h * w_k: only the bilinear term curves.
+    const int c = problem_.controlOffset(k);
+    accumulate(c + 2, h_index, -lambda[4 * k + 3]);
+  }
+
+  const std::array<int, 4> terminal_columns = terminalColumns(problem_);
+  Terminal4 terminal_local[4];
+  for (int v = 0; v < 4; ++v)
+    terminal_local[v] = Terminal4(x[terminal_columns[v]], 4, v);
+  Vector3<Terminal4> terminal;
+  Eigen::Matrix<Terminal4, 3, 4> terminal_jacobian;
+  terminalError<Terminal4>(problem_, terminal_local, terminal, &terminal_jacobian);
+  const int t = 4 * problem_.intervals;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j <= i; ++j) {
+      double sum = 0.0;
+      for (int r = 0; r < 3; ++r) {
+        sum +=
+            lambda[t + r] * 0.5 *
+            (terminal_jacobian(r, i).derivatives()[j] + terminal_jacobian(r, j).derivatives()[i]);
+      }
+      accumulate(terminal_columns[i], terminal_columns[j], sum);
+    }
+  }
+
+  // Objective: effort h * (s^2 / S^2 + w^2 / W^2) and the smoothed pitch changes.
+  const double roll_scale = 1.0 / (problem_.roll_sum_max * problem_.roll_sum_max);
+  const double wrist_scale = 1.0 / (problem_.wrist_rate_max * problem_.wrist_rate_max);
+  const double pitch_weight =
+      problem_.time_weight / problem_.pitch_rate_max + problem_.pitch_change_weight;
+  const double effort = obj_factor * problem_.effort_weight;
+  double previous_pitch = problem_.initial_pitch;
+  for (int k = 0; k < problem_.intervals; ++k) {
+    const int c = problem_.controlOffset(k);
+    accumulate(c + 1, c + 1, 2.0 * effort * h * roll_scale);
+    accumulate(c + 1, h_index, 2.0 * effort * x[c + 1] * roll_scale);
+    accumulate(c + 2, c + 2, 2.0 * effort * h * wrist_scale);
+    accumulate(c + 2, h_index, 2.0 * effort * x[c + 2] * wrist_scale);
+    const double curvature = obj_factor * pitch_weight *
+                             smoothAbsCurvature(x[c] - previous_pitch, problem_.pitch_smoothing);
+    accumulate(c, c, curvature);
+    if (k > 0) {
+      const int before = problem_.controlOffset(k - 1);
+      accumulate(before, before, curvature);
+      accumulate(c, before, -curvature);
+    }
+    previous_pitch = x[c];
+  }
+  return true;
+}
+
+void ReorientationNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number* x,
+                                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index m,
+                                         const Ipopt::Number* g, const Ipopt::Number*,
+                                         Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
+                                         Ipopt::IpoptCalculatedQuantities*) {
+  solution_ = ShootingControls{};
+  solution_.interval = x[problem_.intervalIndex()];
+  for (int k = 0; k < problem_.intervals; ++k) {
+    const int c = problem_.controlOffset(k);
+    solution_.pitch.push_back(x[c]);
+    solution_.roll_sum.push_back(x[c + 1]);
+    solution_.wrist_rate.push_back(x[c + 2]);
+  }
+  objective_ = obj_value;
+  iterations_ = ip_data != nullptr ? ip_data->iter_count() : 0;
+  violation_ = 0.0;
+  for (int j = 0; j < m; ++j)
+    violation_ = std::max(violation_, std::abs(g[j]));
+}
+
+}  // namespace tactex::control::detail

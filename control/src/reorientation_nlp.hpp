@@ -1,0 +1,94 @@
+// Private to tactex::control: the multiple-shooting problem of reorientation_planner.hpp as
+// an Ipopt TNLP. Variable layout: knot k = 0..N holds [phi_k (3), wrist_k]; interval k holds
+// [pitch_k, roll_sum_k, wrist_rate_k] after the knots; the interval length h is last.
+#pragma once
+
+#include <Eigen/Core>
+#include <IpTNLP.hpp>
+#include <utility>
+#include <vector>
+
+namespace tactex::control::detail {
+
+struct ShootingControls {
+  std::vector<double> pitch;
+  std::vector<double> roll_sum;
+  std::vector<double> wrist_rate;
+  double interval = 0.0;
+};
+
+struct ShootingProblem {
+  int intervals = 0;
+  double rolling_gain = 0.0;  // -r / (2d): object rad per roll-sum rad
+  double initial_pitch = 0.0;
+  double initial_wrist = 0.0;
+  Eigen::Matrix3d target = Eigen::Matrix3d::Identity();  // flange <- object
+  std::vector<Eigen::Matrix3d> reference;                // hand <- object charts, N + 1
+  double pitch_min = 0.0, pitch_max = 0.0;
+  double roll_sum_max = 0.0, wrist_rate_max = 0.0, pitch_rate_max = 0.0;
+  double interval_min = 0.0, interval_max = 0.0;
+  double time_weight = 0.0, effort_weight = 0.0, pitch_change_weight = 0.0;
+  double pitch_smoothing = 0.0;
+
+  [[nodiscard]] int knotOffset(int k) const { return 4 * k; }
+  [[nodiscard]] int controlOffset(int k) const { return 4 * (intervals + 1) + 3 * k; }
+  [[nodiscard]] int intervalIndex() const { return 4 * (intervals + 1) + 3 * intervals; }
+  [[nodiscard]] int variableCount() const { return intervalIndex() + 1; }
+  [[nodiscard]] int constraintCount() const { return 4 * intervals + 3; }
+};
+
+// Hand <- object orientations at the knots when `controls` are applied from `start`.
+std::vector<Eigen::Matrix3d> integrateHandOrientations(const ShootingProblem& problem,
+                                                       const Eigen::Matrix3d& start_in_hand,
+                                                       const ShootingControls& controls);
+
+class ReorientationNlp : public Ipopt::TNLP {
+ public:
+  ReorientationNlp(const ShootingProblem& problem, const ShootingControls& guess);
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override;
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+              Ipopt::Number& obj_value) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+                   Ipopt::Number* grad_f) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
+              Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
+                  Ipopt::Index nele_jac, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                  Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
+              Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess,
+              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                         const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
+                         Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+  [[nodiscard]] const ShootingControls& solution() const { return solution_; }
+  [[nodiscard]] double objective() const { return objective_; }
+  [[nodiscard]] int iterations() const { return iterations_; }
+  [[nodiscard]] double constraintViolation() const { return violation_; }
+
+ private:
+  // Index into the Hessian's value array of the lower-triangle entry (row, col).
+  int hessianSlot(int row, int col) const;
+  void buildHessianStructure();
+
+  ShootingProblem problem_;
+  ShootingControls guess_;
+  std::vector<std::pair<int, int>> hessian_entries_;  // (row, col), row >= col, sorted
+
+  ShootingControls solution_;
+  double objective_ = 0.0;
+  int iterations_ = 0;
+  double violation_ = 0.0;
+};
+
+}  // namespace tactex::control::detail
