@@ -4,9 +4,8 @@
 // gets grasper(); only evaluation code gets oracle().
 #pragma once
 
-#include <memory>
-
 #include <Eigen/Geometry>
+#include <memory>
 
 #include "tactex/robot/hole_contour.hpp"
 #include "tactex/robot/roller_grasper.hpp"
@@ -16,6 +15,35 @@
 
 namespace tactex::sim {
 
+// Physical and numerical choices of the Simbody model. The defaults are the values the
+// simulator was tuned with (see the comment block at the top of sim/src/simbody_world.cpp).
+struct SimbodyWorldOptions {
+  // Where the object's volume centroid sits in the hand frame at the start (m). Zero puts it
+  // at the grasp centre; a negative z holds it lower, so more of it hangs below the rollers
+  // (what an insertion needs).
+  Eigen::Vector3d object_offset_in_hand = Eigen::Vector3d::Zero();
+  // Height of the grasp centre above the support surface at the start (m); the hand starts
+  // over WorkCellLayout::surface_centre pointing down (hand z = world +z).
+  double initial_hand_height = 0.1;
+
+  double object_density = 1000.0;      // kg/m^3
+  int spheres_per_roller = 5;          // contact spheres standing in for each cylinder
+  double gel_stiffness = 3.0e6;        // Pa per unit strain of the roller gel layer
+  double gel_layer_thickness = 0.003;  // m, elastic-foundation layer of the object surface
+  double fixture_stiffness = 3.0e7;    // Pa per unit strain, table and plate
+  double dissipation = 5.0;            // s/m, Hunt-Crossley
+  double roller_friction = 1.5;        // static = dynamic, gel on the object
+  double fixture_friction = 0.8;       // static = dynamic, table and plate on the object
+  double transition_velocity = 5e-4;   // m/s, Stribeck transition of the friction model
+
+  double finger_stiffness = 600.0;  // N/m, spring toward the commanded finger setpoint
+  double finger_damping = 8.0;      // N s/m
+  double grip_squeeze = 0.005;      // m the initial setpoint lies inside first contact
+
+  double accuracy = 1e-3;     // CPodes relative accuracy
+  double settle_time = 0.15;  // s simulated in the constructor so the grasp is at rest
+};
+
 class SimbodyWorld {
  public:
   // Places the object in the grasp with the given hand <- object rotation. The hole plate gets
@@ -23,12 +51,18 @@ class SimbodyWorld {
   // not a closed manifold or an object wider than the gripper opens.
   SimbodyWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
                const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole);
+  SimbodyWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
+               const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole,
+               const SimbodyWorldOptions& options);
   ~SimbodyWorld();
   SimbodyWorld(const SimbodyWorld&) = delete;
   SimbodyWorld& operator=(const SimbodyWorld&) = delete;
 
   [[nodiscard]] robot::RollerGrasper& grasper();
   [[nodiscard]] const Oracle& oracle() const;
+
+  // Seconds simulated since the grasp settled (the time stamp of the newest reading).
+  [[nodiscard]] double simulatedTime() const;
 
  private:
   struct Impl;

@@ -1,0 +1,366 @@
+// SimbodyWorld: the robot interface and the oracle over the Simbody model.
+//
+// Model choices (measured on the 2-core development machine; bench/simbody_bench.cpp):
+//  - Rollers: Simbody 3.7 has no cylinder contact, so each roller is a row of
+//    `spheres_per_roller` (5) spheres of the roller's radius on its axis, one per fifth of its
+//    length; the spheres' outer points trace the cylinder's contact line. Sphere - mesh
+//    contact runs the elastic-foundation model on the object's faces inside a sphere and costs
+//    tens of microseconds per evaluation, where a meshed roller (mesh - mesh) costs
+//    milliseconds and ran at a tenth of real time.
+//  - Contact parameters: gel stiffness 3e5 Pa per unit strain over a 3 mm layer (silicone
+//    gels are 0.1-1 MPa) with a 5 N grip gives sub-millimetre indentation, so the contact
+//    patch spans several faces of a 2-3 mm tessellation (elastic foundation samples face
+//    centroids; a patch smaller than a face would make the force jump) while the change of
+//    rolling radius stays near 1 %. Friction 1.5 on the gel: at 1.0 a box jams at its corners
+//    and drops out of the grasp. The friction model's transition velocity is 1e-3 m/s: at
+//    1e-2 the object creeps out of a 10 s hold. Hunt-Crossley dissipation 5 s/m damps impacts.
+//  - Fingers: a 600 N/m spring toward the commanded setpoint with 8 N s/m damping (near
+//    critical for the 0.15 kg finger chain); the initial setpoint lies 5 mm inside first
+//    contact, a 3 N grip that holds a 100 g object with friction 1.5 and a wide margin.
+//  - Integrator: CPodes (BDF, Newton iteration) at accuracy 1e-3. The contact is stiff
+//    (indentation rates of kilohertz), where explicit Runge-Kutta-Merson took 20-100 times
+//    longer. Steps end exactly on each frame (no interpolation) so commands act on the state
+//    they were issued in; an unchanged command costs no integrator restart.
+//  - The flange, wrist, pitch and roll joints have prescribed velocities (an ideal stiff
+//    servo); the fingers are the only compliant gripper joints. Rollers and fixtures share a
+//    contact clique: the model assumes the arm keeps the rollers off the table and plate and
+//    only the object touches them. The table is a half-space at surface_height (it extends
+//    under the hole plate, 40 mm below it in the default layout); the plate is a closed mesh
+//    with the hole cut out.
+//  - Slip: Simbody's friction gives the physical slip. WorldConfig::slip adds emulated slip:
+//    the roll encoder integrates the commanded rate, while the gel shell turns at
+//    (1 - fraction) (1 + noise_sigma * N(0, 1)) of it, redrawn every step.
+#include "tactex/sim/simbody_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "simbody_model.hpp"
+#include "simbody_plate_mesh.hpp"
+#include "tactex/sim/tactile_renderer.hpp"
+
+namespace tactex::sim {
+namespace {
+
+using robot::index;
+using robot::kBothSides;
+using robot::Side;
+
+const char* sideName(Side side) {
+  return side == Side::kLeft ? "left" : "right";
+}
+
+void requireFiniteWithin(double value, double limit, const std::string& what) {
+  if (!std::isfinite(value) || std::abs(value) > limit) {
+    throw std::invalid_argument(
+        what + " = " + std::to_string(value) +
+        ", expected a finite value with magnitude <= " + std::to_string(limit));
+  }
+}
+
+void requirePositiveOption(double value, const char* name) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw std::invalid_argument(std::string("SimbodyWorldOptions::") + name + " = " +
+                                std::to_string(value) + ", expected a finite value > 0");
+  }
+}
+
+void validateOptions(const SimbodyWorldOptions& o) {
+  if (o.spheres_per_roller < 1) {
+    throw std::invalid_argument("SimbodyWorldOptions::spheres_per_roller = " +
+                                std::to_string(o.spheres_per_roller) + ", expected >= 1");
+  }
+  if (!o.object_offset_in_hand.allFinite()) {
+    throw std::invalid_argument("SimbodyWorldOptions::object_offset_in_hand is not finite");
+  }
+  requirePositiveOption(o.initial_hand_height, "initial_hand_height");
+  requirePositiveOption(o.object_density, "object_density");
+  requirePositiveOption(o.gel_stiffness, "gel_stiffness");
+  requirePositiveOption(o.gel_layer_thickness, "gel_layer_thickness");
+  requirePositiveOption(o.fixture_stiffness, "fixture_stiffness");
+  requirePositiveOption(o.roller_friction, "roller_friction");
+  requirePositiveOption(o.fixture_friction, "fixture_friction");
+  requirePositiveOption(o.transition_velocity, "transition_velocity");
+  requirePositiveOption(o.finger_stiffness, "finger_stiffness");
+  requirePositiveOption(o.accuracy, "accuracy");
+  if (!(o.dissipation >= 0.0) || !(o.finger_damping >= 0.0) || !(o.grip_squeeze >= 0.0) ||
+      !(o.settle_time >= 0.0)) {
+    throw std::invalid_argument(
+        "SimbodyWorldOptions: dissipation, finger_damping, grip_squeeze and settle_time must be "
+        ">= 0");
+  }
+  if (o.fixture_friction >= 2.0 * o.roller_friction) {
+    throw std::invalid_argument(
+        "SimbodyWorldOptions::fixture_friction = " + std::to_string(o.fixture_friction) +
+        ", expected below twice roller_friction");
+  }
+}
+
+// The finger position at which one roller's sphere row first touches the object (vertices in
+// the hand frame): the largest axis distance at which some vertex is still inside a sphere.
+std::optional<double> firstContactFinger(const robot::GripperModel& g, int spheres,
+                                         const Eigen::Matrix3Xd& vertices, Side side) {
+  const double r = g.roller_radius;
+  const double s = robot::sign(side);
+  std::optional<double> axis_distance;
+  for (int k = 0; k < spheres; ++k) {
+    const double y_k = g.roller_length * ((k + 0.5) / spheres - 0.5);
+    for (int v = 0; v < vertices.cols(); ++v) {
+      const double dy = vertices(1, v) - y_k;
+      const double rest = r * r - dy * dy - vertices(2, v) * vertices(2, v);
+      if (rest <= 0.0) continue;
+      const double needed = s * vertices(0, v) + std::sqrt(rest);
+      if (!axis_distance || needed > *axis_distance) axis_distance = needed;
+    }
+  }
+  if (!axis_distance) return std::nullopt;
+  return *axis_distance - g.finger_offset;
+}
+
+}  // namespace
+
+struct SimbodyWorld::Impl {
+  class Grasper final : public robot::RollerGrasper {
+   public:
+    explicit Grasper(Impl& world) : world_(world) {}
+    [[nodiscard]] const robot::GripperModel& model() const override {
+      return world_.config.gripper;
+    }
+    void commandJointRates(const robot::JointRates& rates) override;
+    void commandFingerSetpoint(Side side, double position) override;
+    void commandFlangeTwist(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) override;
+    robot::SensorFrame step(double dt) override { return world_.step(dt); }
+    [[nodiscard]] const robot::SensorFrame& latest() const override { return world_.latest; }
+
+   private:
+    Impl& world_;
+  };
+
+  class Truth final : public Oracle {
+   public:
+    explicit Truth(const Impl& world) : world_(world) {}
+    [[nodiscard]] const robot::TriangleMesh& objectMesh() const override { return world_.mesh; }
+    [[nodiscard]] Eigen::Isometry3d objectPose() const override {
+      return world_.model->worldFromObject();
+    }
+    [[nodiscard]] Eigen::Isometry3d objectInHand() const override {
+      const Eigen::Isometry3d hand =
+          robot::GripperModel::handFrame(world_.model->worldFromFlange(), world_.model->joints());
+      return hand.inverse() * world_.model->worldFromObject();
+    }
+
+   private:
+    const Impl& world_;
+  };
+
+  Impl(const WorldConfig& cfg, robot::TriangleMesh object_mesh, const Eigen::Quaterniond& q,
+       const robot::HoleContour& hole, const SimbodyWorldOptions& opt);
+
+  robot::SensorFrame& step(double dt);
+  void applyRates(double dt);
+  void makeReading();
+
+  WorldConfig config;
+  SimbodyWorldOptions options;
+  robot::TriangleMesh mesh;  // centred on its volume centroid
+  std::unique_ptr<SimbodyModel> model;
+  TactileRenderer renderer;
+  std::mt19937_64 rng;
+  std::normal_distribution<double> unit_normal{0.0, 1.0};
+  robot::JointRates rates;
+  std::array<double, 2> roll_encoder{0.0, 0.0};  // integral of the commanded roll rate
+  double time_origin = 0.0;
+  robot::SensorFrame latest;
+  Grasper grasper{*this};
+  Truth truth{*this};
+};
+
+namespace {
+
+robot::TriangleMesh centredMesh(robot::TriangleMesh mesh) {
+  robot::requireClosedManifold(mesh, "SimbodyWorld object mesh");
+  const Eigen::Vector3d centroid = mesh.volumeCentroid();
+  mesh.vertices.colwise() -= centroid;
+  return mesh;
+}
+
+SimbodyModelSpec placeGrasp(const WorldConfig& cfg, const SimbodyWorldOptions& opt,
+                            const robot::TriangleMesh& mesh, const Eigen::Quaterniond& q,
+                            const robot::HoleContour& hole) {
+  const robot::GripperModel& g = cfg.gripper;
+  if (!q.coeffs().allFinite() || q.norm() < 1e-9) {
+    throw std::invalid_argument("SimbodyWorld: object_in_hand quaternion is not finite/unit");
+  }
+  SimbodyModelSpec spec;
+  spec.config = cfg;
+  spec.options = opt;
+  spec.object_mesh = mesh;
+  spec.hand_from_object = Eigen::Translation3d(opt.object_offset_in_hand) * q.normalized();
+  const Eigen::Matrix3Xd in_hand = spec.hand_from_object * mesh.vertices;
+  for (Side side : kBothSides) {
+    const std::optional<double> contact =
+        firstContactFinger(g, opt.spheres_per_roller, in_hand, side);
+    if (!contact || *contact < g.limits.finger_min) {
+      throw std::invalid_argument(std::string("SimbodyWorld: the object does not reach the ") +
+                                  sideName(side) + " roller even with the finger closed to " +
+                                  std::to_string(g.limits.finger_min) + " m");
+    }
+    if (*contact > g.limits.finger_max) {
+      throw std::invalid_argument(std::string("SimbodyWorld: the object needs the ") +
+                                  sideName(side) + " finger at " + std::to_string(*contact) +
+                                  " m, wider than the gripper opens (" +
+                                  std::to_string(g.limits.finger_max) + " m)");
+    }
+    spec.finger_position[index(side)] = *contact;
+    spec.finger_setpoint[index(side)] = std::max(g.limits.finger_min, *contact - opt.grip_squeeze);
+  }
+  spec.world_from_flange = Eigen::Isometry3d::Identity();
+  spec.world_from_flange.translation() << cfg.cell.surface_centre,
+      cfg.cell.surface_height + opt.initial_hand_height;
+  const double lowest =
+      (spec.world_from_flange * in_hand.colwise().homogeneous()).row(2).minCoeff();
+  if (lowest <= cfg.cell.surface_height) {
+    throw std::invalid_argument("SimbodyWorld: initial_hand_height " +
+                                std::to_string(opt.initial_hand_height) +
+                                " m puts the object into the table");
+  }
+  spec.plate_mesh = makeHolePlateMesh(cfg.cell, hole);
+  return spec;
+}
+
+}  // namespace
+
+SimbodyWorld::Impl::Impl(const WorldConfig& cfg, robot::TriangleMesh object_mesh,
+                         const Eigen::Quaterniond& q, const robot::HoleContour& hole,
+                         const SimbodyWorldOptions& opt)
+    : config(cfg),
+      options(opt),
+      mesh(centredMesh(std::move(object_mesh))),
+      model(std::make_unique<SimbodyModel>(placeGrasp(cfg, opt, mesh, q, hole))),
+      renderer(cfg.gripper, mesh),
+      rng(cfg.seed) {
+  model->advanceTo(opt.settle_time);
+  time_origin = model->time();
+  makeReading();
+}
+
+void SimbodyWorld::Impl::Grasper::commandJointRates(const robot::JointRates& r) {
+  const robot::JointLimits& lim = world_.config.gripper.limits;
+  requireFiniteWithin(r.wrist, lim.wrist_rate_max, "commandJointRates: wrist rate (rad/s)");
+  for (Side side : kBothSides) {
+    const std::string name = sideName(side);
+    requireFiniteWithin(r.pitch[index(side)], lim.pitch_rate_max,
+                        "commandJointRates: " + name + " pitch rate (rad/s)");
+    requireFiniteWithin(r.roll[index(side)], lim.roll_rate_max,
+                        "commandJointRates: " + name + " roll rate (rad/s)");
+  }
+  world_.rates = r;
+}
+
+void SimbodyWorld::Impl::Grasper::commandFingerSetpoint(Side side, double position) {
+  const robot::JointLimits& lim = world_.config.gripper.limits;
+  if (!std::isfinite(position) || position < lim.finger_min || position > lim.finger_max) {
+    throw std::invalid_argument(std::string("commandFingerSetpoint: ") + sideName(side) +
+                                " finger = " + std::to_string(position) + " m, expected within [" +
+                                std::to_string(lim.finger_min) + ", " +
+                                std::to_string(lim.finger_max) + "]");
+  }
+  world_.model->setFingerSetpoint(side, position);
+}
+
+void SimbodyWorld::Impl::Grasper::commandFlangeTwist(const Eigen::Vector3d& linear,
+                                                     const Eigen::Vector3d& angular) {
+  for (int k = 0; k < 3; ++k) {
+    if (!std::isfinite(linear[k]) || !std::isfinite(angular[k])) {
+      throw std::invalid_argument("commandFlangeTwist: component " + std::to_string(k) +
+                                  " is not finite (linear " + std::to_string(linear[k]) +
+                                  " m/s, angular " + std::to_string(angular[k]) + " rad/s)");
+    }
+  }
+  world_.model->setFlangeTwist(linear, angular);
+}
+
+void SimbodyWorld::Impl::applyRates(double dt) {
+  const robot::JointVector q = model->joints();
+  const robot::JointLimits& lim = config.gripper.limits;
+  model->setWristRate(rates.wrist);
+  for (Side side : kBothSides) {
+    const int i = index(side);
+    // A pitch joint stops at its limit: the rate is cut so the step ends exactly there. Inside
+    // the limits the commanded rate goes through untouched (an unchanged rate is free).
+    const double pitch = q[robot::pitchJoint(side)];
+    const double free_target = pitch + rates.pitch[i] * dt;
+    const double target = std::clamp(free_target, lim.pitch_min, lim.pitch_max);
+    model->setPitchRate(side, target == free_target ? rates.pitch[i] : (target - pitch) / dt);
+    double share = 1.0 - config.slip.fraction;
+    if (config.slip.noise_sigma > 0.0) share *= 1.0 + config.slip.noise_sigma * unit_normal(rng);
+    model->setRollRate(side, rates.roll[i] * share);
+    roll_encoder[i] += rates.roll[i] * dt;
+  }
+}
+
+robot::SensorFrame& SimbodyWorld::Impl::step(double dt) {
+  if (!std::isfinite(dt) || !(dt > 0.0)) {
+    throw std::invalid_argument("step: dt = " + std::to_string(dt) + " s, expected > 0");
+  }
+  applyRates(dt);
+  model->advanceTo(model->time() + dt);
+  makeReading();
+  return latest;
+}
+
+void SimbodyWorld::Impl::makeReading() {
+  latest.time = model->time() - time_origin;
+  const robot::JointVector truth_q = model->joints();
+  latest.joints = truth_q;
+  for (Side side : kBothSides)
+    latest.joints[robot::rollJoint(side)] = roll_encoder[index(side)];
+  for (int j = 0; j < robot::kJointCount; ++j) {
+    latest.joints[j] += config.encoder_noise_sigma * unit_normal(rng);
+  }
+  latest.flange_pose = model->worldFromFlange();
+  const Eigen::Isometry3d world_from_object = model->worldFromObject();
+  for (Side side : kBothSides) {
+    const Eigen::Isometry3d roller_from_object =
+        model->worldFromRoller(side).inverse() * world_from_object;
+    renderer.render(roller_from_object, config.depth_noise_sigma, rng, latest.tactile[index(side)]);
+  }
+}
+
+SimbodyWorld::SimbodyWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
+                           const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole)
+    : SimbodyWorld(config, std::move(object_mesh), object_in_hand, hole, SimbodyWorldOptions{}) {}
+
+SimbodyWorld::SimbodyWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
+                           const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole,
+                           const SimbodyWorldOptions& options) {
+  config.gripper.validate();
+  validateOptions(options);
+  if (!(config.encoder_noise_sigma >= 0.0) || !(config.depth_noise_sigma >= 0.0) ||
+      !(config.slip.noise_sigma >= 0.0) || !(config.slip.fraction >= 0.0) ||
+      !(config.slip.fraction < 1.0)) {
+    throw std::invalid_argument(
+        "SimbodyWorld: noise sigmas must be >= 0 and slip.fraction within [0, 1)");
+  }
+  impl_ = std::make_unique<Impl>(config, std::move(object_mesh), object_in_hand, hole, options);
+}
+
+SimbodyWorld::~SimbodyWorld() = default;
+
+robot::RollerGrasper& SimbodyWorld::grasper() {
+  return impl_->grasper;
+}
+
+const Oracle& SimbodyWorld::oracle() const {
+  return impl_->truth;
+}
+
+double SimbodyWorld::simulatedTime() const {
+  return impl_->latest.time;
+}
+
+}  // namespace tactex::sim
