@@ -1,0 +1,75 @@
+#include "tactex/control/plan_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "tactex/control/so3.hpp"
+
+namespace tactex::control {
+
+PlanTracker::PlanTracker(GripperKinematics kinematics, PlanTrackerOptions options)
+    : kinematics_(std::move(kinematics)), options_(options) {
+  if (!(options_.feedback_gain >= 0.0) || !(options_.replan_threshold > 0.0) ||
+      !(options_.pitch_gain > 0.0)) {
+    throw std::invalid_argument(
+        "PlanTrackerOptions: feedback_gain must be >= 0, replan_threshold and pitch_gain > 0");
+  }
+}
+
+void PlanTracker::start(ReorientationPlan plan) {
+  if (plan.intervalCount() == 0 || !(plan.interval > 0.0) ||
+      static_cast<int>(plan.object_in_flange.size()) != plan.intervalCount() + 1) {
+    throw std::invalid_argument("PlanTracker::start: the plan has no intervals or no states");
+  }
+  plan_ = std::move(plan);
+  elapsed_ = 0.0;
+}
+
+void PlanTracker::advance(double dt) {
+  if (!(dt >= 0.0) || !std::isfinite(dt)) {
+    throw std::invalid_argument("PlanTracker::advance: dt must be finite and >= 0");
+  }
+  elapsed_ += dt;
+}
+
+TrackingCommand PlanTracker::update(const Eigen::Quaterniond& estimate,
+                                    const robot::JointVector& joints) const {
+  TrackingCommand command;
+  if (plan_.intervalCount() == 0) throw std::logic_error("PlanTracker::update before start");
+  const Eigen::Matrix3d planned = plan_.orientationAt(elapsed_).toRotationMatrix();
+  const Eigen::Vector3d error = logMap<double>(
+      Eigen::Matrix3d(planned * estimate.normalized().toRotationMatrix().transpose()));
+  command.tracking_error = error.norm();
+  command.replan = command.tracking_error > options_.replan_threshold;
+  if (elapsed_ >= plan_.motionDuration()) {
+    command.finished = true;
+    return command;
+  }
+  const int k = std::min(static_cast<int>(elapsed_ / plan_.interval), plan_.intervalCount() - 1);
+  command.interval = k;
+  const double pitch_now = 0.5 * (joints[robot::kLeftPitch] + joints[robot::kRightPitch]);
+  if (std::abs(plan_.pitch[k] - pitch_now) > ReorientationPlan::kPressTolerance) {
+    command.press_to_pitch = plan_.pitch[k];
+    return command;
+  }
+  command.rates = plan_.rates(k);
+  // Feedback through rolling and the wrist (pitch would need a press to leave the object be).
+  const Eigen::Vector3d correction_in_hand =
+      rotationAboutZ(-joints[robot::kWrist]) * (options_.feedback_gain * error);
+  const robot::JointRates correction =
+      kinematics_.inverse(correction_in_hand, joints, plan_.half_separation, false).rates;
+  command.rates.wrist += correction.wrist;
+  for (robot::Side side : robot::kBothSides) {
+    const int i = robot::index(side);
+    command.rates.roll[i] += correction.roll[i];
+    // Small pitch offsets are closed while free; they drag the object by at most the
+    // press tolerance, which the feedback above absorbs.
+    command.rates.pitch[i] =
+        options_.pitch_gain * (plan_.pitch[k] - joints[robot::pitchJoint(side)]);
+  }
+  kinematics_.scaleToLimits(command.rates);
+  return command;
+}
+
+}  // namespace tactex::control

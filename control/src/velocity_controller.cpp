@@ -1,0 +1,63 @@
+#include "tactex/control/velocity_controller.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "tactex/control/so3.hpp"
+
+namespace tactex::control {
+namespace {
+
+void requirePositive(double value, const char* field) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    std::ostringstream message;
+    message << "VelocityControllerOptions::" << field << " must be positive, got " << value;
+    throw std::invalid_argument(message.str());
+  }
+}
+
+}  // namespace
+
+VelocityController::VelocityController(GripperKinematics kinematics,
+                                       VelocityControllerOptions options)
+    : kinematics_(std::move(kinematics)), options_(options) {
+  requirePositive(options_.gain, "gain");
+  requirePositive(options_.tolerance, "tolerance");
+  requirePositive(options_.pitch_limit_horizon, "pitch_limit_horizon");
+}
+
+VelocityCommand VelocityController::update(const Eigen::Quaterniond& estimate,
+                                           const Eigen::Quaterniond& target,
+                                           const robot::JointVector& joints,
+                                           double half_separation) const {
+  if (!estimate.coeffs().allFinite() || !target.coeffs().allFinite()) {
+    throw std::invalid_argument("VelocityController::update: orientation is not finite");
+  }
+  // Spatial error in the flange frame: target = Exp(error) * estimate.
+  const Eigen::Vector3d error =
+      logMap<double>(Eigen::Matrix3d(target.normalized().toRotationMatrix() *
+                                     estimate.normalized().toRotationMatrix().transpose()));
+  VelocityCommand command;
+  command.error = error.norm();
+  if (command.error < options_.tolerance) {
+    command.converged = true;
+    return command;
+  }
+  const Eigen::Vector3d wanted_in_hand =
+      rotationAboutZ(-joints[robot::kWrist]) * (options_.gain * error);
+  command.rates = kinematics_.inverse(wanted_in_hand, joints, half_separation, true).rates;
+
+  // A roller at its pitch limit cannot twist further; drop that part rather than command a
+  // rate the gripper must refuse.
+  const robot::JointLimits& limits = kinematics_.model().limits;
+  for (robot::Side side : robot::kBothSides) {
+    double& rate = command.rates.pitch[robot::index(side)];
+    const double next = joints[robot::pitchJoint(side)] + rate * options_.pitch_limit_horizon;
+    if (next > limits.pitch_max || next < limits.pitch_min) rate = 0.0;
+  }
+  command.limit_scale = kinematics_.scaleToLimits(command.rates);
+  return command;
+}
+
+}  // namespace tactex::control
