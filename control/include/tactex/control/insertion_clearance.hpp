@@ -1,0 +1,38 @@
+// Before inserting: does the predicted object, in the chosen orientation, pass through the
+// hole? The object (its frame origin on the hole axis) is swept along the insertion axis
+// through the plate and FCL measures its distance to the plate mesh at each step. When it
+// passes, the report gives the smallest clearance met; when it does not, the interference
+// depth: the least radial dilation of the hole contour that lets it pass (found by bisection
+// on FCL collision checks), which is the amount the object's outline exceeds the hole, the
+// same quantity the scorer's orientation score predicts.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "tactex/control/hole_plate.hpp"
+#include "tactex/robot/triangle_mesh.hpp"
+
+namespace tactex::control {
+
+struct ClearanceOptions {
+  double sweep_step = 0.5e-3;                // m between sampled heights along the axis
+  double depth_resolution = 1e-5;            // m, bisection stops here
+  double max_depth = 0.05;                   // m, deeper interference is reported as this
+  Eigen::Vector2d lateral_offset{0.0, 0.0};  // m, object origin off the hole axis (plate x, y)
+};
+
+struct ClearanceReport {
+  bool passes = false;
+  double min_clearance = 0.0;       // m, smallest distance to the plate during the sweep
+  double interference_depth = 0.0;  // m, 0 when it passes
+  double critical_height = 0.0;     // m, plate-frame z of the object origin at the minimum
+};
+
+// `object` in its own frame; `object_in_plate` the plate <- object rotation of the chosen
+// orientation. Throws std::invalid_argument on an empty mesh or bad options.
+[[nodiscard]] ClearanceReport checkInsertionClearance(const robot::TriangleMesh& object,
+                                                      const Eigen::Quaterniond& object_in_plate,
+                                                      const HolePlate& plate,
+                                                      const ClearanceOptions& options = {});
+
+}  // namespace tactex::control

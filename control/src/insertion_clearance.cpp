@@ -1,0 +1,120 @@
+#include "tactex/control/insertion_clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "fcl_mesh.hpp"
+
+namespace tactex::control {
+namespace {
+
+struct SweepResult {
+  bool collided = false;
+  double min_distance = std::numeric_limits<double>::infinity();
+  double height = 0.0;
+};
+
+// Distance at each height where the object overlaps the plate's slab -thickness..0.
+// `first_height`, when finite, is checked before the others: during bisection the height that
+// collided last time is the likeliest to collide again.
+SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
+                  const Eigen::Quaterniond& rotation, const Eigen::AlignedBox3d& rotated_bounds,
+                  const robot::TriangleMesh& plate_mesh, double thickness,
+                  const ClearanceOptions& options, bool measure_distance,
+                  double first_height = std::numeric_limits<double>::quiet_NaN()) {
+  const auto plate_model = detail::toFclMesh(plate_mesh, "hole plate");
+  fcl::CollisionObjectd plate_object(plate_model, fcl::Transform3d::Identity());
+  // Heights of the object origin that bring some of it into the slab, plus one step of margin.
+  const double top = -rotated_bounds.min().z() + options.sweep_step;
+  const double bottom = -thickness - rotated_bounds.max().z() - options.sweep_step;
+  const int steps = std::max(2, static_cast<int>(std::ceil((top - bottom) / options.sweep_step)));
+  SweepResult result;
+  const int first = std::isfinite(first_height) ? -1 : 0;
+  for (int i = first; i <= steps; ++i) {
+    const double z = i < 0 ? first_height : top - (top - bottom) * i / steps;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = rotation.toRotationMatrix();
+    pose.translation() << options.lateral_offset, z;
+    fcl::CollisionObjectd moving(object_model, detail::toFcl(pose));
+    fcl::CollisionRequestd collision_request;
+    fcl::CollisionResultd collision_result;
+    fcl::collide(&moving, &plate_object, collision_request, collision_result);
+    if (collision_result.isCollision()) {
+      result.collided = true;
+      result.min_distance = 0.0;
+      result.height = z;
+      return result;
+    }
+    if (!measure_distance) continue;
+    fcl::DistanceRequestd distance_request;
+    distance_request.enable_nearest_points = false;
+    fcl::DistanceResultd distance_result;
+    fcl::distance(&moving, &plate_object, distance_request, distance_result);
+    if (distance_result.min_distance < result.min_distance) {
+      result.min_distance = distance_result.min_distance;
+      result.height = z;
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+ClearanceReport checkInsertionClearance(const robot::TriangleMesh& object,
+                                        const Eigen::Quaterniond& object_in_plate,
+                                        const HolePlate& plate, const ClearanceOptions& options) {
+  if (!(options.sweep_step > 0.0) || !(options.depth_resolution > 0.0) ||
+      !(options.max_depth > options.depth_resolution) || !options.lateral_offset.allFinite()) {
+    throw std::invalid_argument(
+        "ClearanceOptions: sweep_step, depth_resolution must be > 0 and max_depth above the "
+        "resolution");
+  }
+  if (!object_in_plate.coeffs().allFinite()) {
+    throw std::invalid_argument("checkInsertionClearance: orientation is not finite");
+  }
+  plate.validate();
+  const Eigen::Quaterniond rotation = object_in_plate.normalized();
+  const auto object_model = detail::toFclMesh(object, "predicted object");
+  Eigen::Isometry3d rotate = Eigen::Isometry3d::Identity();
+  rotate.linear() = rotation.toRotationMatrix();
+  const Eigen::AlignedBox3d bounds = object.transformed(rotate).bounds();
+
+  ClearanceReport report;
+  const robot::TriangleMesh plate_mesh = holePlateMesh(plate);
+  // Collision checks are far cheaper than distances: find out first whether it passes at all.
+  const SweepResult through =
+      sweep(object_model, rotation, bounds, plate_mesh, plate.thickness, options, false);
+  report.critical_height = through.height;
+  if (!through.collided) {
+    const SweepResult measured =
+        sweep(object_model, rotation, bounds, plate_mesh, plate.thickness, options, true);
+    report.passes = true;
+    report.min_clearance = measured.min_distance;
+    report.critical_height = measured.height;
+    return report;
+  }
+  // Bisection on the hole's dilation: passes(high) holds, passes(low) does not.
+  double low = 0.0;
+  double high = options.max_depth;
+  double last_collision = through.height;
+  auto passes = [&](double dilation) {
+    const SweepResult result = sweep(object_model, rotation, bounds, holePlateMesh(plate, dilation),
+                                     plate.thickness, options, false, last_collision);
+    if (result.collided) last_collision = result.height;
+    return !result.collided;
+  };
+  if (!passes(high)) {
+    report.interference_depth = options.max_depth;
+    return report;
+  }
+  while (high - low > options.depth_resolution) {
+    const double mid = 0.5 * (low + high);
+    (passes(mid) ? high : low) = mid;
+  }
+  report.interference_depth = high;
+  return report;
+}
+
+}  // namespace tactex::control
