@@ -18,34 +18,26 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-// Optimization coordinates: log length scale, log signal variance, log noise variance, mean.
-using Coordinates = Eigen::Matrix<double, 4, 1>;
-
-Coordinates toCoordinates(const GpHyperparameters& h) {
-  return {std::log(h.length_scale), std::log(h.signal_variance), std::log(h.noise_variance),
-          h.mean};
-}
-
-GpHyperparameters fromCoordinates(const Number* x) {
-  return {std::exp(x[0]), std::exp(x[1]), std::exp(x[2]), x[3]};
-}
-
-// Minimizes the negative log marginal likelihood; remembers the best point it evaluated so a
-// run that stops early (iteration limit, line-search trouble) still returns its best.
+// Ipopt searches log length scale and log noise-to-signal ratio; the mean and the common scale
+// of the variances are maximized in closed form at every point (evaluateProfiled). Besides
+// halving the dimension this removes the worst conditioning: in metres the mean's curvature is
+// ~N / noise variance, orders of magnitude above that of the log coordinates.
 class NegativeLikelihood : public Ipopt::TNLP {
  public:
   NegativeLikelihood(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
                      const GpHyperparameters& start)
-      : workspace_(workspace),
-        lower_(toCoordinates({bounds.min_length_scale, bounds.min_signal_variance,
-                              bounds.min_noise_variance, bounds.min_mean})),
-        upper_(toCoordinates({bounds.max_length_scale, bounds.max_signal_variance,
-                              bounds.max_noise_variance, bounds.max_mean})),
-        start_(toCoordinates(bounds.clamp(start))) {}
+      : workspace_(workspace), bounds_(bounds) {
+    const GpHyperparameters s = bounds.clamp(start);
+    lower_ = {std::log(bounds.min_length_scale),
+              std::log(bounds.min_noise_variance / bounds.max_signal_variance)};
+    upper_ = {std::log(bounds.max_length_scale),
+              std::log(bounds.max_noise_variance / bounds.min_signal_variance)};
+    start_ = {std::log(s.length_scale), std::log(s.noise_variance / s.signal_variance)};
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
-    n = 4;
+    n = 2;
     m = 0;
     nnz_jac_g = 0;
     nnz_h_lag = 0;
@@ -79,12 +71,12 @@ class NegativeLikelihood : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_grad_f(Index n, const Number* x, bool /*new_x*/, Number* grad_f) override {
+  bool eval_grad_f(Index /*n*/, const Number* x, bool /*new_x*/, Number* grad_f) override {
     GpLikelihood result;
     if (!evaluate(x, true, result)) return false;
-    // Chain rule is already in the gradient's coordinates (log variances, linear mean).
-    for (Index i = 0; i < n; ++i)
-      grad_f[i] = -result.gradient(i);
+    // Profiled derivatives: by log length scale and by log noise-to-signal ratio.
+    grad_f[0] = -result.gradient(0);
+    grad_f[1] = -result.gradient(2);
     return true;
   }
 
@@ -106,9 +98,12 @@ class NegativeLikelihood : public Ipopt::TNLP {
 
  private:
   bool evaluate(const Number* x, bool with_gradient, GpLikelihood& result) {
-    const GpHyperparameters h = fromCoordinates(x);
+    GpHyperparameters h;
     ++evaluations_;
-    if (!workspace_.evaluate(h, with_gradient, result)) return false;
+    if (!workspace_.evaluateProfiled(std::exp(x[0]), std::exp(x[1]), bounds_, with_gradient, result,
+                                     h)) {
+      return false;
+    }
     if (result.value > best_value_) {
       best_value_ = result.value;
       best_ = h;
@@ -117,7 +112,8 @@ class NegativeLikelihood : public Ipopt::TNLP {
   }
 
   GpLikelihoodWorkspace& workspace_;
-  Coordinates lower_, upper_, start_;
+  GpHyperparameterBounds bounds_;
+  Eigen::Vector2d lower_, upper_, start_;
   GpHyperparameters best_;
   double best_value_ = -std::numeric_limits<double>::infinity();
   int evaluations_ = 0;

@@ -129,7 +129,50 @@ bool GpLikelihoodWorkspace::evaluate(const GpHyperparameters& h, bool with_gradi
   }
   out.value = value_;
   if (!with_gradient) return true;
+  return addGradient(h, out);
+}
 
+bool GpLikelihoodWorkspace::evaluateProfiled(double length_scale, double noise_ratio,
+                                             const GpHyperparameterBounds& bounds,
+                                             bool with_gradient, GpLikelihood& out,
+                                             GpHyperparameters& best) {
+  const Eigen::Index n = radii_.size();
+  state_ = FactorState::kNone;
+  if (!factorize({length_scale, 1.0, noise_ratio, 0.0})) return false;
+  const auto lower = factor_.triangularView<Eigen::Lower>();
+  // Whitened radii and ones: the mean and the scale follow from their inner products.
+  alpha_ = lower.solve(radii_);
+  residual_ = lower.solve(Eigen::VectorXd::Ones(n));
+  const double mean =
+      std::clamp(residual_.dot(alpha_) / residual_.squaredNorm(), bounds.min_mean, bounds.max_mean);
+  alpha_ -= mean * residual_;
+  const double low = std::max(bounds.min_signal_variance, bounds.min_noise_variance / noise_ratio);
+  const double high = std::min(bounds.max_signal_variance, bounds.max_noise_variance / noise_ratio);
+  const double unclamped = alpha_.squaredNorm() / static_cast<double>(n);
+  const double scale = std::clamp(unclamped, low, high);
+  const bool on_noise_bound = (scale == low && low > bounds.min_signal_variance) ||
+                              (scale == high && high < bounds.max_signal_variance);
+  const double root = std::sqrt(scale);
+  factor_.triangularView<Eigen::Lower>() *= root;
+  alpha_ /= root;
+  const double log_determinant = 2.0 * factor_.diagonal().array().log().sum();
+  value_ = -0.5 * alpha_.squaredNorm() - 0.5 * log_determinant -
+           0.5 * static_cast<double>(n) * kLogTwoPi;
+  factor_.transpose().triangularView<Eigen::Upper>().solveInPlace(alpha_);
+  residual_ = radii_.array() - mean;
+  best = {length_scale, scale, scale * noise_ratio, mean};
+  if (!std::isfinite(value_)) return false;
+  state_ = FactorState::kFactor;
+  factored_at_ = best;
+  out.value = value_;
+  if (!with_gradient) return true;
+  if (!addGradient(best, out)) return false;
+  if (on_noise_bound) out.gradient(2) -= out.gradient(1) + out.gradient(2);
+  return true;
+}
+
+bool GpLikelihoodWorkspace::addGradient(const GpHyperparameters& h, GpLikelihood& out) {
+  const Eigen::Index n = radii_.size();
   state_ = FactorState::kInverse;
   invertFromCholeskyInPlace(factor_);
   const double inverse_square = 1.0 / (h.length_scale * h.length_scale);

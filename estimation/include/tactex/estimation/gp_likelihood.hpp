@@ -35,9 +35,21 @@ class GpLikelihoodWorkspace {
   // definite.
   bool evaluate(const GpHyperparameters& h, bool with_gradient, GpLikelihood& out);
 
+  // The likelihood maximized in closed form over the mean (generalized least squares) and the
+  // common scale c of both variances (signal c, noise c * noise_ratio), within `bounds`, at
+  // the given length scale and noise-to-signal ratio: one factorization, like evaluate().
+  // `best` receives the maximizing hyperparameters; out.gradient(0) and out.gradient(2) are
+  // the derivatives of the profiled likelihood by log length scale and log noise ratio (the
+  // envelope theorem makes them the partial derivatives at `best`, plus the scale's own
+  // derivative when the scale sits on a noise bound that moves with the ratio).
+  bool evaluateProfiled(double length_scale, double noise_ratio,
+                        const GpHyperparameterBounds& bounds, bool with_gradient, GpLikelihood& out,
+                        GpHyperparameters& best);
+
  private:
   enum class FactorState { kNone, kFactor, kInverse };
   bool factorize(const GpHyperparameters& h);
+  bool addGradient(const GpHyperparameters& h, GpLikelihood& out);
   Eigen::VectorXd radii_;
   FactorState state_ = FactorState::kNone;
   GpHyperparameters factored_at_;

@@ -1,0 +1,65 @@
+// Agreement with scikit-learn's GaussianProcessRegressor, an independent implementation.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "belief/belief_test_support.hpp"
+#include "tactex/estimation/shape_belief.hpp"
+
+namespace tactex::estimation {
+namespace {
+
+Eigen::Matrix3Xd sphereCloud(int per_band, std::mt19937_64& rng) {
+  return testing::sphereBands(Eigen::Vector3d(0.001, 0.002, -0.001), 0.02, per_band, 0.003, 0.001,
+                              rng);
+}
+
+double relativeError(const Eigen::VectorXd& ours, const Eigen::VectorXd& theirs) {
+  return (ours - theirs).cwiseAbs().cwiseQuotient(theirs.cwiseAbs()).maxCoeff();
+}
+
+TEST(SklearnAgreement, PosteriorAndLikelihoodAtFixedHyperparameters) {
+  std::mt19937_64 rng(21);
+  ShapeBelief belief;
+  const GpHyperparameters fixed{0.4, 9e-6, 1e-6, 0.0201};
+  belief.fit(sphereCloud(100, rng), fixed);
+  const Eigen::Matrix3Xd queries = testing::randomDirections(200, rng);
+  Eigen::VectorXd mean, variance;
+  belief.predict(queries, mean, variance);
+
+  testing::SklearnReference sklearn;
+  sklearn.writeData(belief.directions(), belief.radii(), fixed,
+                    GpHyperparameterBounds::forRadii(belief.radii()));
+  sklearn.writeMatrix("queries.txt", queries.transpose());
+  sklearn.run("fixed");
+  const double their_lml = sklearn.result().at("log_marginal_likelihood");
+  // scikit-learn's predictive variance includes the WhiteKernel's noise.
+  const Eigen::VectorXd noisy_variance = variance.array() + fixed.noise_variance;
+  EXPECT_LT(relativeError(mean, sklearn.readVector("predicted_mean.txt")), 1e-8);
+  EXPECT_LT(relativeError(noisy_variance, sklearn.readVector("predicted_variance.txt")), 1e-8);
+  EXPECT_NEAR(belief.logMarginalLikelihood(), their_lml, 1e-8 * std::abs(their_lml));
+}
+
+TEST(SklearnAgreement, FittedLikelihoodAtLeastSklearnOptimum) {
+  std::mt19937_64 rng(22);
+  ShapeBelief belief;
+  belief.fit(sphereCloud(100, rng), rng);
+  const GpHyperparameters& ours = belief.hyperparameters();
+
+  // scikit-learn fits the three kernel hyperparameters with our mean subtracted, within the
+  // same bounds, from a start different from our optimum, with restarts of its own.
+  testing::SklearnReference sklearn;
+  GpHyperparameters start{0.5, 1e-6, 1e-6, ours.mean};
+  sklearn.writeData(belief.directions(), belief.radii(), start,
+                    GpHyperparameterBounds::forRadii(belief.radii()), {{"restarts", 1}});
+  sklearn.run("fit");
+  const auto theirs = sklearn.result();
+  EXPECT_GE(belief.logMarginalLikelihood(), theirs.at("log_marginal_likelihood") - 1e-4)
+      << "sklearn optimum: length scale " << theirs.at("length_scale") << ", signal variance "
+      << theirs.at("signal_variance") << ", noise variance " << theirs.at("noise_variance")
+      << "; ours: " << ours.length_scale << ", " << ours.signal_variance << ", "
+      << ours.noise_variance;
+}
+
+}  // namespace
+}  // namespace tactex::estimation
