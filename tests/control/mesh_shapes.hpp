@@ -44,9 +44,10 @@ inline robot::TriangleMesh boxMesh(const Eigen::Vector3d& size,
     mesh.vertices.col(i) += centre;
   }
   mesh.faces.resize(3, 12);
+  // Outward counter-clockwise, two triangles per side: -z, +z, -y, +y, -x, +x.
   mesh.faces << 0, 0, 4, 4, 0, 0, 2, 2, 0, 0, 1, 1,  //
-      2, 3, 5, 7, 1, 5, 3, 7, 4, 6, 3, 7,            //
-      3, 1, 7, 6, 5, 4, 7, 6, 6, 2, 7, 5;
+      2, 3, 5, 7, 1, 5, 6, 7, 4, 6, 3, 7,            //
+      3, 1, 7, 6, 5, 4, 7, 3, 6, 2, 7, 5;
   return mesh;
 }
 
