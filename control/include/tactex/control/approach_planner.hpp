@@ -1,0 +1,71 @@
+// Approach planning: a collision-free SE(3) path of the hand holding the object, from where
+// the hand is to the pre-insertion pose above the hole, around the work cell's fixtures.
+// OMPL plans (RRTConnect with path simplification by default, any listed planner by name);
+// FCL checks every state of the hand-plus-object geometry against the fixtures, and OMPL's
+// motion validator checks each path segment at a fine resolution.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tactex/robot/gripper_model.hpp"
+#include "tactex/robot/joints.hpp"
+#include "tactex/robot/triangle_mesh.hpp"
+
+namespace tactex::control {
+
+struct ApproachOptions {
+  std::string planner = "RRTConnect";
+  double time_limit = 2.0;            // s of planning before giving up
+  bool simplify = true;               // shortcutting and smoothing of the found path
+  double segment_resolution = 0.002;  // m-ish: motion check step as a share of the space
+  Eigen::AlignedBox3d workspace{Eigen::Vector3d(-0.5, -0.5, 0.0), Eigen::Vector3d(0.8, 0.5, 0.6)};
+};
+
+struct ApproachPath {
+  std::vector<Eigen::Isometry3d> waypoints;  // world <- hand, first = start, last = goal
+  std::string planner;
+  double planning_seconds = 0.0;
+  [[nodiscard]] double translationLength() const;
+};
+
+// Planner names accepted by ApproachOptions::planner.
+[[nodiscard]] const std::vector<std::string>& approachPlannerNames();
+
+// The hand's own collision shape in the hand frame for the given joints: both rollers (as
+// boxes around the cylinders) and the palm above them.
+[[nodiscard]] robot::TriangleMesh handCollisionMesh(const robot::GripperModel& model,
+                                                    const robot::JointVector& joints);
+
+class ApproachPlanner {
+ public:
+  // `fixtures`: world-frame meshes (see WorkCell::obstacles). Throws std::invalid_argument on
+  // an empty or malformed mesh.
+  explicit ApproachPlanner(std::vector<std::pair<std::string, robot::TriangleMesh>> fixtures);
+  ~ApproachPlanner();
+  ApproachPlanner(const ApproachPlanner&) = delete;
+  ApproachPlanner& operator=(const ApproachPlanner&) = delete;
+
+  // `moving`: the hand plus the held object (the object's predicted mesh, e.g. the GP mean
+  // inflated by k sigma, placed by its estimated pose), in the hand frame. Throws
+  // std::invalid_argument for an unknown planner name (listing the valid ones) or a start or
+  // goal in collision (naming the fixture), and std::runtime_error when no path is found in
+  // the time limit. OMPL's sampler is seeded from `rng`.
+  [[nodiscard]] ApproachPath plan(const robot::TriangleMesh& moving, const Eigen::Isometry3d& start,
+                                  const Eigen::Isometry3d& goal, const ApproachOptions& options,
+                                  std::mt19937_64& rng) const;
+
+  // The first fixture the moving geometry hits at `pose`, or an empty string.
+  [[nodiscard]] std::string collidingFixture(const robot::TriangleMesh& moving,
+                                             const Eigen::Isometry3d& pose) const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace tactex::control

@@ -1,0 +1,227 @@
+#include "tactex/control/approach_planner.hpp"
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "fcl_mesh.hpp"
+#include "tactex/control/work_cell_file.hpp"
+
+namespace tactex::control {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+  if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
+  if (name == "RRT") return std::make_shared<og::RRT>(si);
+  if (name == "RRTstar") return std::make_shared<og::RRTstar>(si);
+  if (name == "BiTRRT") return std::make_shared<og::BiTRRT>(si);
+  if (name == "PRM") return std::make_shared<og::PRM>(si);
+  if (name == "PRMstar") return std::make_shared<og::PRMstar>(si);
+  if (name == "LazyPRM") return std::make_shared<og::LazyPRM>(si);
+  if (name == "KPIECE1") return std::make_shared<og::KPIECE1>(si);
+  if (name == "BKPIECE1") return std::make_shared<og::BKPIECE1>(si);
+  if (name == "LBKPIECE1") return std::make_shared<og::LBKPIECE1>(si);
+  if (name == "EST") return std::make_shared<og::EST>(si);
+  if (name == "SBL") return std::make_shared<og::SBL>(si);
+  return nullptr;
+}
+
+Eigen::Isometry3d toPose(const ob::State* state) {
+  const auto* se3 = state->as<ob::SE3StateSpace::StateType>();
+  const auto& rotation = se3->rotation();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Quaterniond(rotation.w, rotation.x, rotation.y, rotation.z)
+                      .normalized()
+                      .toRotationMatrix();
+  pose.translation() << se3->getX(), se3->getY(), se3->getZ();
+  return pose;
+}
+
+void fromPose(const Eigen::Isometry3d& pose, ob::State* state) {
+  auto* se3 = state->as<ob::SE3StateSpace::StateType>();
+  se3->setXYZ(pose.translation().x(), pose.translation().y(), pose.translation().z());
+  const Eigen::Quaterniond q(pose.linear());
+  se3->rotation().w = q.w();
+  se3->rotation().x = q.x();
+  se3->rotation().y = q.y();
+  se3->rotation().z = q.z();
+}
+
+}  // namespace
+
+struct ApproachPlanner::Impl {
+  std::vector<std::string> names;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> fixtures;
+
+  std::string firstHit(const std::shared_ptr<detail::FclMesh>& moving_model,
+                       const Eigen::Isometry3d& pose) const {
+    fcl::CollisionObjectd moving(moving_model, detail::toFcl(pose));
+    for (std::size_t i = 0; i < fixtures.size(); ++i) {
+      fcl::CollisionRequestd request;
+      fcl::CollisionResultd result;
+      fcl::collide(&moving, fixtures[i].get(), request, result);
+      if (result.isCollision()) return names[i];
+    }
+    return {};
+  }
+};
+
+const std::vector<std::string>& approachPlannerNames() {
+  static const std::vector<std::string> names{"RRTConnect", "RRT",       "RRTstar", "BiTRRT",
+                                              "PRM",        "PRMstar",   "LazyPRM", "KPIECE1",
+                                              "BKPIECE1",   "LBKPIECE1", "EST",     "SBL"};
+  return names;
+}
+
+double ApproachPath::translationLength() const {
+  double length = 0.0;
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    length += (waypoints[i].translation() - waypoints[i - 1].translation()).norm();
+  }
+  return length;
+}
+
+robot::TriangleMesh handCollisionMesh(const robot::GripperModel& model,
+                                      const robot::JointVector& joints) {
+  // Rollers as boxes 2r across and one roller length long around each roller frame, and a
+  // palm spanning both fingers above the rollers (toward +z, the wrist).
+  robot::TriangleMesh hand;
+  auto append = [&hand](const robot::TriangleMesh& part) {
+    const int offset = hand.vertexCount();
+    hand.vertices.conservativeResize(3, offset + part.vertexCount());
+    hand.vertices.rightCols(part.vertexCount()) = part.vertices;
+    hand.faces.conservativeResize(3, hand.faceCount() + part.faceCount());
+    hand.faces.rightCols(part.faceCount()) = part.faces.array() + offset;
+  };
+  const double r = model.roller_radius;
+  for (robot::Side side : robot::kBothSides) {
+    append(boxMesh(Eigen::Vector3d(2 * r, model.roller_length, 2 * r),
+                   model.rollerFrame(side, joints)));
+  }
+  const double span = 2.0 * (model.finger_offset + joints[robot::kRightFinger]) + 2.0 * r;
+  Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();
+  palm.translation() << 0.0, 0.0, r + 0.03;
+  append(boxMesh(Eigen::Vector3d(std::max(span, 2 * r), model.roller_length, 0.04), palm));
+  return hand;
+}
+
+ApproachPlanner::ApproachPlanner(std::vector<std::pair<std::string, robot::TriangleMesh>> fixtures)
+    : impl_(new Impl) {
+  try {
+    for (auto& [name, mesh] : fixtures) {
+      impl_->names.push_back(name);
+      impl_->fixtures.push_back(std::make_unique<fcl::CollisionObjectd>(
+          detail::toFclMesh(mesh, ("fixture " + name).c_str()), fcl::Transform3d::Identity()));
+    }
+  } catch (...) {
+    delete impl_;
+    throw;
+  }
+}
+
+ApproachPlanner::~ApproachPlanner() {
+  delete impl_;
+}
+
+std::string ApproachPlanner::collidingFixture(const robot::TriangleMesh& moving,
+                                              const Eigen::Isometry3d& pose) const {
+  return impl_->firstHit(detail::toFclMesh(moving, "hand and object"), pose);
+}
+
+ApproachPath ApproachPlanner::plan(const robot::TriangleMesh& moving,
+                                   const Eigen::Isometry3d& start, const Eigen::Isometry3d& goal,
+                                   const ApproachOptions& options, std::mt19937_64& rng) const {
+  auto space = std::make_shared<ob::SE3StateSpace>();
+  const ob::SpaceInformationPtr probe = std::make_shared<ob::SpaceInformation>(space);
+  if (makePlanner(options.planner, probe) == nullptr) {
+    std::ostringstream message;
+    message << "approach planner '" << options.planner << "' is unknown; valid planners:";
+    for (const std::string& name : approachPlannerNames())
+      message << " " << name;
+    throw std::invalid_argument(message.str());
+  }
+  if (!(options.time_limit > 0.0) || !(options.segment_resolution > 0.0)) {
+    throw std::invalid_argument("ApproachOptions: time_limit and segment_resolution must be > 0");
+  }
+  const auto moving_model = detail::toFclMesh(moving, "hand and object");
+  for (const auto& [pose, what] : {std::pair{start, "start"}, std::pair{goal, "goal"}}) {
+    if (!options.workspace.contains(pose.translation())) {
+      throw std::invalid_argument(std::string("approach ") + what + " lies outside the workspace");
+    }
+    const std::string hit = impl_->firstHit(moving_model, pose);
+    if (!hit.empty()) {
+      throw std::invalid_argument(std::string("approach ") + what + " pose collides with " + hit);
+    }
+  }
+
+  ob::RealVectorBounds bounds(3);
+  for (int i = 0; i < 3; ++i) {
+    bounds.setLow(i, options.workspace.min()[i]);
+    bounds.setHigh(i, options.workspace.max()[i]);
+  }
+  space->setBounds(bounds);
+  og::SimpleSetup setup(space);
+  setup.setStateValidityChecker([this, moving_model](const ob::State* state) {
+    return impl_->firstHit(moving_model, toPose(state)).empty();
+  });
+  const double extent = space->getMaximumExtent();
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(options.segment_resolution /
+                                                                  extent);
+  ob::ScopedState<ob::SE3StateSpace> start_state(space), goal_state(space);
+  fromPose(start, start_state.get());
+  fromPose(goal, goal_state.get());
+  setup.setStartAndGoalStates(start_state, goal_state);
+  setup.setPlanner(makePlanner(options.planner, setup.getSpaceInformation()));
+  // OMPL samples with its own process-wide generator, which takes a seed only before its first
+  // draw: the first plan seeds it from the caller's generator, later plans continue its stream.
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  static const bool seeded = [&rng] {
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(rng() & 0x7fffffff) + 1);
+    return true;
+  }();
+  (void)seeded;
+
+  const auto begin = std::chrono::steady_clock::now();
+  const ob::PlannerStatus status = setup.solve(options.time_limit);
+  ApproachPath path;
+  path.planner = options.planner;
+  path.planning_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    std::ostringstream message;
+    message << "approach planning failed: " << options.planner << " found no collision-free path"
+            << " to the pre-insertion pose in " << options.time_limit
+            << " s (status: " << status.asString() << "); the goal may be enclosed by fixtures";
+    throw std::runtime_error(message.str());
+  }
+  if (options.simplify) setup.simplifySolution();
+  og::PathGeometric& solution = setup.getSolutionPath();
+  for (std::size_t i = 0; i < solution.getStateCount(); ++i) {
+    path.waypoints.push_back(toPose(solution.getState(i)));
+  }
+  return path;
+}
+
+}  // namespace tactex::control

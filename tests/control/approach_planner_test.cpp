@@ -1,0 +1,173 @@
+#include "tactex/control/approach_planner.hpp"
+
+#include <fcl/fcl.h>
+#include <gtest/gtest.h>
+
+#include <random>
+#include <stdexcept>
+
+#include "control/mesh_shapes.hpp"
+#include "tactex/control/work_cell_file.hpp"
+
+namespace tactex::control {
+namespace {
+
+using Fixtures = std::vector<std::pair<std::string, robot::TriangleMesh>>;
+
+Eigen::Isometry3d handAt(double x, double y, double z) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() << x, y, z;
+  return pose;
+}
+
+// Hand plus a held cylinder, in the hand frame.
+robot::TriangleMesh handWithObject() {
+  const robot::GripperModel model;
+  robot::TriangleMesh moving = handCollisionMesh(model, robot::JointVector::Zero());
+  const robot::TriangleMesh object = testing::cylinderMesh(0.015, 0.04, 24);
+  const int offset = moving.vertexCount();
+  moving.vertices.conservativeResize(3, offset + object.vertexCount());
+  moving.vertices.rightCols(object.vertexCount()) = object.vertices;
+  moving.faces.conservativeResize(3, moving.faceCount() + object.faceCount());
+  moving.faces.rightCols(object.faceCount()) = object.faces.array() + offset;
+  return moving;
+}
+
+std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> fclModel(const robot::TriangleMesh& mesh) {
+  std::vector<fcl::Vector3d> points;
+  for (int i = 0; i < mesh.vertexCount(); ++i)
+    points.emplace_back(mesh.vertices.col(i));
+  std::vector<fcl::Triangle> triangles;
+  for (int f = 0; f < mesh.faceCount(); ++f) {
+    triangles.emplace_back(mesh.faces(0, f), mesh.faces(1, f), mesh.faces(2, f));
+  }
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  model->beginModel();
+  model->addSubModel(points, triangles);
+  model->endModel();
+  return model;
+}
+
+// Checks the path with FCL directly, independent of the planner's own checks: every waypoint
+// and every 1 mm (and 0.5 deg) along each segment, interpolated as OMPL's SE(3) space does.
+void expectCollisionFree(const ApproachPath& path, const robot::TriangleMesh& moving,
+                         const Fixtures& fixtures) {
+  const auto moving_model = fclModel(moving);
+  std::vector<fcl::CollisionObjectd> obstacles;
+  for (const auto& fixture : fixtures) {
+    obstacles.emplace_back(fclModel(fixture.second), fcl::Transform3d::Identity());
+  }
+  for (std::size_t i = 0; i + 1 < path.waypoints.size(); ++i) {
+    const Eigen::Isometry3d& a = path.waypoints[i];
+    const Eigen::Isometry3d& b = path.waypoints[i + 1];
+    const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+    const double distance = (b.translation() - a.translation()).norm();
+    const int steps =
+        std::max(2, static_cast<int>(std::max(distance / 0.001, qa.angularDistance(qb) / 0.0087)));
+    for (int s = 0; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / steps;
+      fcl::Transform3d pose = fcl::Transform3d::Identity();
+      pose.linear() = qa.slerp(t, qb).toRotationMatrix();
+      pose.translation() = (1 - t) * a.translation() + t * b.translation();
+      fcl::CollisionObjectd hand(moving_model, pose);
+      for (std::size_t o = 0; o < obstacles.size(); ++o) {
+        fcl::CollisionRequestd request;
+        fcl::CollisionResultd result;
+        fcl::collide(&hand, &obstacles[o], request, result);
+        ASSERT_FALSE(result.isCollision())
+            << "segment " << i << " t " << t << " hits " << fixtures[o].first;
+      }
+    }
+  }
+}
+
+Fixtures wallBetween() {
+  Eigen::Isometry3d wall = Eigen::Isometry3d::Identity();
+  wall.translation() << 0.15, 0.0, 0.15;
+  return {{"wall", boxMesh(Eigen::Vector3d(0.02, 0.6, 0.3), wall)}};
+}
+
+TEST(ApproachPlanner, FindsAPathAroundAWallThatIsCollisionFree) {
+  const Fixtures fixtures = wallBetween();
+  const ApproachPlanner planner(fixtures);
+  const robot::TriangleMesh moving = handWithObject();
+  std::mt19937_64 rng(1);
+  for (const char* name : {"RRTConnect", "KPIECE1"}) {
+    ApproachOptions options;
+    options.planner = name;
+    options.time_limit = 3.0;
+    const Eigen::Isometry3d start = handAt(0.0, 0.0, 0.15);
+    const Eigen::Isometry3d goal = handAt(0.3, 0.0, 0.15);
+    const ApproachPath path = planner.plan(moving, start, goal, options, rng);
+    ASSERT_GE(path.waypoints.size(), 3u) << "a straight line would cross the wall";
+    EXPECT_LT((path.waypoints.front().translation() - start.translation()).norm(), 1e-9);
+    EXPECT_LT((path.waypoints.back().translation() - goal.translation()).norm(), 1e-9);
+    EXPECT_GT(path.translationLength(), 0.3);
+    EXPECT_EQ(path.planner, name);
+    expectCollisionFree(path, moving, fixtures);
+  }
+}
+
+TEST(ApproachPlanner, EnclosedGoalIsAClearFailure) {
+  // A closed cage of six walls around the goal: the goal itself is free but unreachable.
+  Fixtures cage;
+  const Eigen::Vector3d centre(0.3, 0.0, 0.25);
+  const double inner = 0.3;
+  const double wall = 0.02;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double side : {-1.0, 1.0}) {
+      Eigen::Vector3d size = Eigen::Vector3d::Constant(inner + 2 * wall);
+      size[axis] = wall;
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translation() = centre;
+      pose.translation()[axis] += side * (0.5 * inner + 0.5 * wall);
+      cage.emplace_back("cage" + std::to_string(axis) + (side > 0 ? "+" : "-"),
+                        boxMesh(size, pose));
+    }
+  }
+  const ApproachPlanner planner(cage);
+  ApproachOptions options;
+  options.time_limit = 0.5;
+  std::mt19937_64 rng(2);
+  try {
+    (void)planner.plan(handWithObject(), handAt(-0.2, 0.0, 0.25), handAt(0.3, 0.0, 0.25), options,
+                       rng);
+    FAIL() << "expected a planning failure";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("no collision-free path"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(ApproachPlanner, UnknownPlannerListsTheValidOnes) {
+  const ApproachPlanner planner(wallBetween());
+  ApproachOptions options;
+  options.planner = "Dijkstra";
+  std::mt19937_64 rng(3);
+  try {
+    (void)planner.plan(handWithObject(), handAt(0, 0, 0.15), handAt(0.3, 0, 0.15), options, rng);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("Dijkstra"), std::string::npos);
+    for (const std::string& name : approachPlannerNames()) {
+      EXPECT_NE(what.find(name), std::string::npos) << name;
+    }
+  }
+}
+
+TEST(ApproachPlanner, StartInCollisionNamesTheFixture) {
+  const ApproachPlanner planner(wallBetween());
+  std::mt19937_64 rng(4);
+  try {
+    (void)planner.plan(handWithObject(), handAt(0.15, 0.0, 0.15), handAt(0.3, 0, 0.15),
+                       ApproachOptions{}, rng);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("start pose collides with wall"), std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace tactex::control
