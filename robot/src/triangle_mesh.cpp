@@ -151,22 +151,24 @@ void requireClosedManifold(const TriangleMesh& mesh, const std::string& what) {
     throw std::invalid_argument(what + ": the mesh has non-finite vertex coordinates");
   }
   const MeshTopology topology = analyzeTopology(mesh);
+  std::vector<std::string> defects;
+  auto note = [&](int count, const std::string& what_is_wrong) {
+    if (count > 0) defects.push_back(std::to_string(count) + " " + what_is_wrong);
+  };
+  note(topology.boundary_edges, "boundary edge(s) used by one face (open mesh)");
+  note(topology.non_manifold_edges, "non-manifold edge(s) used by 3 or more faces");
+  note(topology.inconsistent_edges,
+       "edge(s) walked the same way by both faces (inconsistent orientation)");
+  note(topology.degenerate_faces, "degenerate face(s) with zero area");
   std::ostringstream message;
   message << what << ": not a closed, consistently oriented 2-manifold: ";
-  if (topology.boundary_edges > 0) {
-    message << topology.boundary_edges << " boundary edge(s) used by one face (open mesh)";
-  } else if (topology.non_manifold_edges > 0) {
-    message << topology.non_manifold_edges << " non-manifold edge(s) used by 3 or more faces";
-  } else if (topology.inconsistent_edges > 0) {
-    message << topology.inconsistent_edges
-            << " edge(s) walked the same way by both faces (inconsistent orientation)";
-  } else if (topology.degenerate_faces > 0) {
-    message << topology.degenerate_faces << " degenerate face(s) with zero area";
-  } else if (const double volume = mesh.volume(); !(volume > 0.0)) {
-    message << "signed volume " << volume << " m^3, expected > 0 (faces point inwards?)";
-  } else {
-    return;
+  if (defects.empty()) {
+    const double volume = mesh.volume();
+    if (volume > 0.0) return;
+    message << "signed volume " << volume << ", expected > 0 (faces point inwards?)";
   }
+  for (std::size_t i = 0; i < defects.size(); ++i)
+    message << (i > 0 ? "; " : "") << defects[i];
   throw std::invalid_argument(message.str());
 }
 

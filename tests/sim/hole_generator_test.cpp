@@ -1,0 +1,100 @@
+#include "tactex/sim/hole_generator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "sim/geometry_test_meshes.hpp"
+#include "tactex/sim/object_generator.hpp"
+
+namespace tactex::sim {
+namespace {
+
+constexpr double kMm = 1e-3;
+
+TEST(HoleGenerator, TargetOrientationScoresExactlyTheClearance) {
+  const robot::TriangleMesh mesh = generateObject(21);
+  std::mt19937_64 rng(4);
+  for (const double clearance : {0.5 * kMm, 1.0 * kMm, 2.0 * kMm}) {
+    const Eigen::Matrix3d target = uniformRotation(rng).toRotationMatrix();
+    HoleOptions options;
+    options.clearance = clearance;
+    const robot::HoleContour hole = makeHole(mesh, target, options);
+    EXPECT_EQ(hole.size(), 360);
+    EXPECT_DOUBLE_EQ(hole.clearance(), clearance);
+    InsertionErrorEvaluator evaluator(mesh, hole);
+    // Never less than the clearance anywhere, and exactly it at the outline's farthest bin.
+    EXPECT_NEAR(evaluator.orientationScore(target), clearance, 1e-12);
+    const InsertionResult result = evaluator.evaluate(target);
+    EXPECT_EQ(result.insertion_error, 0.0);
+    EXPECT_GE(result.section_scores.minCoeff(), clearance - 1e-12);
+  }
+}
+
+TEST(HoleGenerator, BoxHoleIsTheDilatedRectangle) {
+  const double a = 15 * kMm, b = 6 * kMm, c = 1 * kMm;
+  const robot::TriangleMesh box = testing::centredBox(a, b, 10 * kMm);
+  HoleOptions options;
+  options.clearance = c;
+  const robot::HoleContour hole = makeHole(box, Eigen::Matrix3d::Identity(), options);
+  // Along the axes the sample takes the widest bin within one sample step: a / cos(1.25 deg).
+  EXPECT_NEAR(hole.radiusAt(0.0), a / std::cos(1.25 * M_PI / 180) + c, 1e-9);
+  EXPECT_NEAR(hole.radiusAt(M_PI / 2), b / std::cos(1.25 * M_PI / 180) + c, 1e-9);
+  // At the corner's ray the hole reaches the corner plus the clearance.
+  EXPECT_GE(hole.radiusAt(std::atan2(b, a)), std::hypot(a, b) + c - 1e-9);
+}
+
+TEST(HoleGenerator, SymmetricShapesDoNotGetAUniqueFamily) {
+  // A box fits again when turned half a turn about the axis; so does an upright cylinder
+  // turned by any angle.
+  for (const robot::TriangleMesh& mesh : {testing::centredBox(15 * kMm, 6 * kMm, 20 * kMm),
+                                          testing::centredCylinder(8 * kMm, 20 * kMm, 96)}) {
+    const robot::HoleContour hole = makeHole(mesh, Eigen::Matrix3d::Identity());
+    const FitFamilyReport report = checkFitFamily(mesh, hole, Eigen::Matrix3d::Identity());
+    EXPECT_EQ(report.target_error, 0.0);
+    EXPECT_FALSE(report.uniqueFamily());
+    EXPECT_LT(report.closest_far_error, report.required_far_error);
+    EXPECT_GT(report.closest_far_angle, 20.0 * M_PI / 180);
+  }
+}
+
+TEST(HoleGenerator, FullScanFindsTheBoxHalfTurn) {
+  const robot::TriangleMesh box = testing::centredBox(15 * kMm, 6 * kMm, 20 * kMm);
+  const robot::HoleContour hole = makeHole(box, Eigen::Matrix3d::Identity());
+  FitFamilyOptions options;
+  options.stop_at_first_fit = false;
+  const FitFamilyReport report = checkFitFamily(box, hole, Eigen::Matrix3d::Identity(), options);
+  // The half turns about x, y and z are exact symmetries: some far orientation fits exactly.
+  EXPECT_EQ(report.closest_far_error, 0.0);
+  EXPECT_GT(report.orientations_checked, 200000);
+  InsertionErrorEvaluator evaluator(box, hole);
+  EXPECT_EQ(evaluator.insertionError(report.closest_far_orientation), 0.0);
+}
+
+TEST(HoleGenerator, RotationHelpers) {
+  const Eigen::Matrix3d a = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d b =
+      a * Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  EXPECT_NEAR(rotationAngleBetween(a, b), 0.5, 1e-12);
+  EXPECT_NEAR(rotationAngleBetween(a, a), 0.0, 1e-7);
+  for (const Eigen::Vector3d& up :
+       {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 2, -0.5)}) {
+    const Eigen::Matrix3d r = orientationFromAxis(up, 0.7);
+    EXPECT_TRUE((r * up.normalized()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+    EXPECT_NEAR(r.determinant(), 1.0, 1e-12);
+  }
+}
+
+TEST(HoleGenerator, BadOptionsAreRejected) {
+  const robot::TriangleMesh box = testing::centredBox(0.01, 0.01, 0.01);
+  HoleOptions options;
+  options.clearance = 0.0;
+  EXPECT_THROW((void)makeHole(box, Eigen::Matrix3d::Identity(), options), std::invalid_argument);
+  options.clearance = 0.001;
+  options.samples = 8;
+  EXPECT_THROW((void)makeHole(box, Eigen::Matrix3d::Identity(), options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tactex::sim
