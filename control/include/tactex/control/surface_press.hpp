@@ -1,0 +1,37 @@
+// Pitch changes with a surface press (extrinsic dexterity): lower the hand until the object
+// rests lightly on the support surface, change the roller pitch while it is held there, lift.
+// Contact is detected from the finger compliance in the joint readings: when the surface
+// pushes the object up between the rollers the compliant fingers open a little.
+#pragma once
+
+#include "tactex/robot/roller_grasper.hpp"
+
+namespace tactex::control {
+
+struct SurfacePressOptions {
+  double lowering_speed = 0.01;      // m/s
+  double contact_widening = 0.4e-3;  // m of summed finger opening that means "resting"
+  double max_lowering = 0.15;        // m; no contact by then is an error
+  double pitch_tolerance = 0.003;    // rad
+  double pitch_gain = 8.0;           // 1/s, proportional pitch servo, capped at the rate limit
+  double max_pitch_time = 5.0;       // s
+  double period = 0.01;              // s per grasper step
+};
+
+struct SurfacePressReport {
+  double lowered = 0.0;              // m the flange went down before contact
+  double widening_at_contact = 0.0;  // m
+  double max_widening = 0.0;         // m while pitching (how hard it pressed)
+  double pitch_before = 0.0;         // rad, mean
+  double pitch_after = 0.0;          // rad, mean
+  double seconds = 0.0;
+};
+
+// Runs the whole press-pitch-lift sequence on `grasper`. Throws std::invalid_argument for a
+// target outside the pitch limits or bad options, std::runtime_error when no contact is found
+// within max_lowering or the pitch does not settle in max_pitch_time (the hand is stopped and
+// lifted back first).
+SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, double target_pitch,
+                                               const SurfacePressOptions& options = {});
+
+}  // namespace tactex::control

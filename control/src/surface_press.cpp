@@ -1,0 +1,128 @@
+#include "tactex/control/surface_press.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace tactex::control {
+namespace {
+
+double fingerOpening(const robot::SensorFrame& frame) {
+  return frame.joints[robot::kLeftFinger] + frame.joints[robot::kRightFinger];
+}
+
+double meanPitch(const robot::SensorFrame& frame) {
+  return 0.5 * (frame.joints[robot::kLeftPitch] + frame.joints[robot::kRightPitch]);
+}
+
+void stopAll(robot::RollerGrasper& grasper) {
+  grasper.commandJointRates(robot::JointRates{});
+  grasper.commandFlangeTwist(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+}
+
+// Raises the flange by `height` at `speed`.
+void lift(robot::RollerGrasper& grasper, double height, const SurfacePressOptions& options,
+          SurfacePressReport& report) {
+  const double start = grasper.latest().flange_pose.translation().z();
+  grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, options.lowering_speed),
+                             Eigen::Vector3d::Zero());
+  const int max_steps =
+      static_cast<int>(std::ceil(2.0 * height / (options.lowering_speed * options.period))) + 10;
+  for (int i = 0; i < max_steps; ++i) {
+    if (grasper.latest().flange_pose.translation().z() - start >= height) break;
+    grasper.step(options.period);
+    report.seconds += options.period;
+  }
+  grasper.commandFlangeTwist(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+}
+
+}  // namespace
+
+SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, double target_pitch,
+                                               const SurfacePressOptions& options) {
+  const robot::JointLimits& limits = grasper.model().limits;
+  if (!std::isfinite(target_pitch) || target_pitch < limits.pitch_min ||
+      target_pitch > limits.pitch_max) {
+    std::ostringstream message;
+    message << "surface press: target pitch " << target_pitch << " rad outside ["
+            << limits.pitch_min << ", " << limits.pitch_max << "]";
+    throw std::invalid_argument(message.str());
+  }
+  if (!(options.lowering_speed > 0.0) || !(options.contact_widening > 0.0) ||
+      !(options.max_lowering > 0.0) || !(options.pitch_tolerance > 0.0) ||
+      !(options.pitch_gain > 0.0) || !(options.period > 0.0) || !(options.max_pitch_time > 0.0)) {
+    throw std::invalid_argument("SurfacePressOptions: every field must be positive");
+  }
+  SurfacePressReport report;
+  stopAll(grasper);
+  const robot::SensorFrame& start = grasper.latest();
+  const double rest_opening = fingerOpening(start);
+  const double start_height = start.flange_pose.translation().z();
+  report.pitch_before = meanPitch(start);
+
+  // Lower until the surface pushes the object up between the rollers.
+  grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, -options.lowering_speed),
+                             Eigen::Vector3d::Zero());
+  while (true) {
+    const robot::SensorFrame& frame = grasper.step(options.period);
+    report.seconds += options.period;
+    report.lowered = start_height - frame.flange_pose.translation().z();
+    const double widening = fingerOpening(frame) - rest_opening;
+    if (widening >= options.contact_widening) {
+      report.widening_at_contact = widening;
+      break;
+    }
+    if (report.lowered > options.max_lowering) {
+      stopAll(grasper);
+      lift(grasper, report.lowered, options, report);
+      std::ostringstream message;
+      message << "surface press: no contact with the support surface after lowering "
+              << report.lowered << " m (fingers opened " << widening << " m, contact needs "
+              << options.contact_widening << " m)";
+      throw std::runtime_error(message.str());
+    }
+  }
+  grasper.commandFlangeTwist(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+
+  // Pitch both rollers while the object is held still on the surface.
+  double pitch_time = 0.0;
+  while (true) {
+    const robot::SensorFrame& frame = grasper.latest();
+    report.max_widening = std::max(report.max_widening, fingerOpening(frame) - rest_opening);
+    robot::JointRates rates;
+    bool settled = true;
+    for (robot::Side side : robot::kBothSides) {
+      const double error = target_pitch - frame.joints[robot::pitchJoint(side)];
+      settled = settled && std::abs(error) < options.pitch_tolerance;
+      // Do not overshoot within one period, and respect the rate limit.
+      const double rate =
+          std::clamp(options.pitch_gain * error, -limits.pitch_rate_max, limits.pitch_rate_max);
+      rates.pitch[robot::index(side)] =
+          std::abs(rate * options.period) > std::abs(error) ? error / options.period : rate;
+      rates.pitch[robot::index(side)] = std::clamp(rates.pitch[robot::index(side)],
+                                                   -limits.pitch_rate_max, limits.pitch_rate_max);
+    }
+    if (settled) break;
+    if (pitch_time > options.max_pitch_time) {
+      stopAll(grasper);
+      lift(grasper, report.lowered, options, report);
+      std::ostringstream message;
+      message << "surface press: pitch did not reach " << target_pitch << " rad within "
+              << options.max_pitch_time << " s (at " << meanPitch(frame) << " rad)";
+      throw std::runtime_error(message.str());
+    }
+    grasper.commandJointRates(rates);
+    grasper.step(options.period);
+    pitch_time += options.period;
+    report.seconds += options.period;
+  }
+  grasper.commandJointRates(robot::JointRates{});
+  report.pitch_after = meanPitch(grasper.latest());
+
+  // Lift back to where the press started.
+  lift(grasper, start_height - grasper.latest().flange_pose.translation().z(), options, report);
+  return report;
+}
+
+}  // namespace tactex::control

@@ -1,0 +1,91 @@
+#include <gtest/gtest.h>
+
+#include "control/fake_grasper.hpp"
+#include "tactex/control/insertion_motion.hpp"
+#include "tactex/control/surface_press.hpp"
+
+namespace tactex::control {
+namespace {
+
+TEST(SurfacePress, ChangesPitchOnlyWhileTheObjectRestsOnTheSurface) {
+  testing::FakeGrasper grasper;
+  grasper.surface_height = 0.05;  // object bottom starts 2 cm above it
+  const SurfacePressOptions options;
+  const double start_height = grasper.latest().flange_pose.translation().z();
+  const SurfacePressReport report = changePitchWithSurfacePress(grasper, 0.8, options);
+  EXPECT_NEAR(report.pitch_after, 0.8, options.pitch_tolerance);
+  EXPECT_NEAR(grasper.latest().joints[robot::kLeftPitch], 0.8, options.pitch_tolerance);
+  EXPECT_NEAR(grasper.latest().joints[robot::kRightPitch], 0.8, options.pitch_tolerance);
+  EXPECT_EQ(grasper.pitch_moved_while_free, 0.0);
+  EXPECT_NEAR(grasper.pitch_moved_while_pressed, 0.8, options.pitch_tolerance);
+  // Contact was found about where the object meets the surface, and the press was light:
+  // one lowering step past the threshold at most.
+  EXPECT_NEAR(report.lowered, 0.02,
+              options.contact_widening / grasper.finger_compliance +
+                  options.lowering_speed * options.period + 1e-9);
+  EXPECT_LT(report.max_widening,
+            options.contact_widening +
+                grasper.finger_compliance * options.lowering_speed * options.period + 1e-9);
+  // Lifted back: the object is free again at the starting height.
+  EXPECT_NEAR(grasper.latest().flange_pose.translation().z(), start_height,
+              options.lowering_speed * options.period + 1e-9);
+  EXPECT_EQ(grasper.push(grasper.latest().flange_pose.translation().z()), 0.0);
+}
+
+TEST(SurfacePress, NoSurfaceWithinReachIsAnErrorAndTheHandComesBack) {
+  testing::FakeGrasper grasper;
+  grasper.surface_height = -1.0;
+  SurfacePressOptions options;
+  options.max_lowering = 0.03;
+  const double start_height = grasper.latest().flange_pose.translation().z();
+  EXPECT_THROW(changePitchWithSurfacePress(grasper, 0.5, options), std::runtime_error);
+  EXPECT_EQ(grasper.pitch_moved_while_free, 0.0);
+  EXPECT_NEAR(grasper.latest().flange_pose.translation().z(), start_height, 2e-4);
+}
+
+TEST(SurfacePress, RejectsATargetOutsideThePitchLimits) {
+  testing::FakeGrasper grasper;
+  EXPECT_THROW(changePitchWithSurfacePress(grasper, 2.0), std::invalid_argument);
+}
+
+TEST(Insertion, AFittingObjectGoesThrough) {
+  testing::FakeGrasper grasper;
+  grasper.surface_height = -1.0;  // nothing in the way: the hole is wide enough
+  const InsertionOutcome outcome = insertAlongAxis(grasper, 0.04);
+  EXPECT_TRUE(outcome.success()) << outcome.reason;
+  EXPECT_GE(outcome.descended, 0.04);
+  EXPECT_LT(outcome.descended, 0.04 + 0.005 * 0.01 + 1e-9);
+}
+
+TEST(Insertion, AnObjectAgainstThePlateJamsWithTheReason) {
+  testing::FakeGrasper grasper;
+  grasper.surface_height = 0.06;  // the plate's top, 1 cm below the object
+  const InsertionOptions options;
+  const InsertionOutcome outcome = insertAlongAxis(grasper, 0.05, options);
+  EXPECT_EQ(outcome.result, InsertionResult::kJammed) << outcome.reason;
+  EXPECT_NE(outcome.reason.find("jammed"), std::string::npos);
+  // It stops right after the fingers pass the threshold: contact at 1 cm plus the push-up
+  // the threshold stands for.
+  EXPECT_NEAR(outcome.descended, 0.01 + options.jam_widening / grasper.finger_compliance,
+              options.speed * options.period + 1e-9);
+}
+
+TEST(Insertion, AStiffJamIsReportedAsNoProgress) {
+  testing::FakeGrasper grasper;
+  grasper.surface_height = 0.06;
+  grasper.stall_push = 0.001;  // the arm stops long before the fingers open 1.5 mm
+  const InsertionOutcome outcome = insertAlongAxis(grasper, 0.05);
+  EXPECT_EQ(outcome.result, InsertionResult::kNoProgress) << outcome.reason;
+  EXPECT_NE(outcome.reason.find("no progress"), std::string::npos);
+}
+
+TEST(Insertion, RejectsBadInput) {
+  testing::FakeGrasper grasper;
+  EXPECT_THROW((void)insertAlongAxis(grasper, 0.0), std::invalid_argument);
+  InsertionOptions options;
+  options.axis = Eigen::Vector3d(0, 0, -2);
+  EXPECT_THROW((void)insertAlongAxis(grasper, 0.01, options), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tactex::control
