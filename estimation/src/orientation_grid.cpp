@@ -28,9 +28,10 @@ int wholeSteps(double span_deg, double step_deg, const char* what) {
 }
 
 // Upper hemisphere with a tie-break on the equator, so exactly one of u and -u is upper.
+// Grid directions on the equator carry rounding in z (cos(pi / 2) = 6e-17), hence the margin.
 bool isUpper(const Eigen::Vector3d& u) {
-  if (u.z() != 0.0) return u.z() > 0.0;
-  if (u.y() != 0.0) return u.y() > 0.0;
+  if (std::abs(u.z()) > 1e-12) return u.z() > 0.0;
+  if (std::abs(u.y()) > 1e-12) return u.y() > 0.0;
   return u.x() > 0.0;
 }
 

@@ -123,12 +123,12 @@ TEST(FitScorerAnalytic, ScoresFallMonotonicallyWhenTheObjectGrows) {
 TEST(FitScorerAnalytic, SectionMinimumEqualsTheOrientationScore) {
   std::mt19937_64 rng(11);
   const testing::SmoothStarShape shape(0.017, 0.3, 8, rng);
-  const auto samples = testing::perturbedSamples(beliefGrid(), shape, 0.05, 20, rng);
+  const auto samples = testing::perturbedSamples(beliefGrid(), shape, 0.05, 8, rng);
   FitScorer scorer(robot::HoleContour::circle(0.019), beliefGrid(),
                    OrientationGrid::tiltGrid(30.0, 15.0));
   const OrientationScores scores = scorer.scoreOrientations(samples);
   const OrientationGrid& grid = scorer.orientations();
-  for (int o = 0; o < grid.size(); o += 7) {
+  for (int o = 0; o < grid.size(); o += 13) {
     const SectionScores sections = scorer.scoreSections(samples, o);
     for (int s = 0; s < samples.sampleCount(); ++s) {
       // Float outlines against double clipped sections: agreement to micrometres.

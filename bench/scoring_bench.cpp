@@ -1,0 +1,127 @@
+// Cost of one fit-scoring pass (all orientations, all samples) and of one acquisition step,
+// on a smooth random star-shaped belief with correlated per-sample perturbations. Run in
+// Release. Counters: ms per pass, and orientation-samples scored per second.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "tactex/estimation/acquisition.hpp"
+#include "tactex/estimation/fit_scorer.hpp"
+
+namespace {
+
+using namespace tactex::estimation;
+
+// A smooth star-shaped radius function: mean radius times exp of random harmonics.
+class StarShape {
+ public:
+  StarShape(double mean_radius, double amplitude, std::mt19937_64& rng) : radius_(mean_radius) {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    for (int t = 0; t < 8; ++t) {
+      axes_[t] = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+      phases_[t] = normal(rng);
+      amplitudes_[t] = amplitude * normal(rng) / std::sqrt(8.0);
+    }
+  }
+  double operator()(const Eigen::Vector3d& d) const {
+    double e = 0.0;
+    for (int t = 0; t < 8; ++t) {
+      e += amplitudes_[t] * std::cos((1 + t % 3) * M_PI * axes_[t].dot(d) + phases_[t]);
+    }
+    return radius_ * std::exp(e);
+  }
+
+ private:
+  double radius_;
+  Eigen::Vector3d axes_[8];
+  double phases_[8], amplitudes_[8];
+};
+
+struct Problem {
+  std::shared_ptr<const DirectionGrid> grid;
+  SurfaceSamples samples;
+  tactex::robot::HoleContour hole = tactex::robot::HoleContour::circle(0.02);
+};
+
+// Belief on a latLong(azimuths, azimuths / 2) grid; the hole is the mean shape's upright
+// outline dilated by 1 mm, so some orientations fit and the pruning sees a realistic hole.
+Problem makeProblem(int azimuths, int samples) {
+  std::mt19937_64 rng(42);
+  Problem p;
+  p.grid = std::make_shared<const DirectionGrid>(DirectionGrid::latLong(azimuths, azimuths / 2));
+  const StarShape shape(0.016, 0.35, rng);
+  p.samples.grid = p.grid;
+  p.samples.radius.resize(p.grid->size(), samples);
+  for (int s = 0; s < samples; ++s) {
+    const StarShape bump(1.0, 0.04, rng);
+    for (int i = 0; i < p.grid->size(); ++i) {
+      const Eigen::Vector3d d = p.grid->directions().col(i);
+      p.samples.radius(i, s) = shape(d) * bump(d);
+    }
+  }
+  const SectionContourer contourer(p.grid, 720);
+  Eigen::Matrix3Xd points;
+  Eigen::VectorXd mean_radius(p.grid->size());
+  for (int i = 0; i < p.grid->size(); ++i)
+    mean_radius[i] = shape(p.grid->directions().col(i));
+  contourer.surfacePoints(Eigen::Matrix3d::Identity(), mean_radius, points);
+  Eigen::VectorXd outline;
+  contourer.outline(points, outline);
+  p.hole = tactex::robot::HoleContour::fromUniformRadii(outline.array() + 0.001, 0.001);
+  return p;
+}
+
+void BM_ScoringPass(benchmark::State& state) {
+  const Problem p = makeProblem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  FitScorer scorer(p.hole, p.grid, OrientationGrid::tiltGrid());
+  OrientationScores scores;
+  for (auto _ : state) {
+    scorer.scoreOrientations(p.samples, scores);
+    benchmark::DoNotOptimize(scores.mean.data());
+  }
+  const double pairs = static_cast<double>(scorer.orientations().size()) * state.range(1);
+  state.counters["directions"] = p.grid->size();
+  state.counters["orientations"] = scorer.orientations().size();
+  state.counters["ori_x_samples_per_s"] =
+      benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel("latLong(" + std::to_string(state.range(0)) + "," +
+                 std::to_string(state.range(0) / 2) + ")");
+}
+// Default resolution first; then growth with grid resolution and with sample count.
+BENCHMARK(BM_ScoringPass)
+    ->Args({64, 64})
+    ->Args({32, 64})
+    ->Args({96, 64})
+    ->Args({128, 64})
+    ->Args({64, 16})
+    ->Args({64, 32})
+    ->Args({64, 128})
+    ->Unit(benchmark::kMillisecond);
+
+void BM_Acquisition(benchmark::State& state) {
+  const Problem p = makeProblem(64, 64);
+  FitScorer scorer(p.hole, p.grid, OrientationGrid::tiltGrid());
+  const OrientationScores scores = scorer.scoreOrientations(p.samples);
+  std::mt19937_64 rng(3);
+  const AcquisitionSettings settings{Policy::kUcb, 1.0};
+  for (auto _ : state) {
+    const SectionChoice choice = acquire(scorer, scores, p.samples, settings, rng);
+    benchmark::DoNotOptimize(choice.section_height);
+  }
+}
+BENCHMARK(BM_Acquisition)->Unit(benchmark::kMillisecond);
+
+void BM_ScorerConstruction(benchmark::State& state) {
+  const Problem p = makeProblem(64, 1);
+  for (auto _ : state) {
+    FitScorer scorer(p.hole, p.grid, OrientationGrid::tiltGrid());
+    benchmark::DoNotOptimize(&scorer);
+  }
+}
+BENCHMARK(BM_ScorerConstruction)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
