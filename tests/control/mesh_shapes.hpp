@@ -1,7 +1,11 @@
 // Closed test meshes with known geometry.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 #include "tactex/robot/triangle_mesh.hpp"
 
@@ -48,6 +52,47 @@ inline robot::TriangleMesh boxMesh(const Eigen::Vector3d& size,
   mesh.faces << 0, 0, 4, 4, 0, 0, 2, 2, 0, 0, 1, 1,  //
       2, 3, 5, 7, 1, 5, 6, 7, 4, 6, 3, 7,            //
       3, 1, 7, 6, 5, 4, 7, 3, 6, 2, 7, 5;
+  return mesh;
+}
+
+// A closed sphere: an icosahedron subdivided `levels` times, vertices pushed onto the sphere.
+inline robot::TriangleMesh sphereMesh(double radius, int levels) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> points{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                      {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                      {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Eigen::Vector3i> faces{{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                     {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                     {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                     {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (auto& p : points)
+    p.normalize();
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<int, int>, int> midpoints;
+    auto midpoint = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      const auto found = midpoints.find(key);
+      if (found != midpoints.end()) return found->second;
+      points.push_back((points[a] + points[b]).normalized());
+      return midpoints[key] = static_cast<int>(points.size()) - 1;
+    };
+    std::vector<Eigen::Vector3i> finer;
+    for (const auto& f : faces) {
+      const int ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+      finer.push_back({f[0], ab, ca});
+      finer.push_back({f[1], bc, ab});
+      finer.push_back({f[2], ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    faces = std::move(finer);
+  }
+  robot::TriangleMesh mesh;
+  mesh.vertices.resize(3, static_cast<int>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    mesh.vertices.col(static_cast<int>(i)) = radius * points[i];
+  mesh.faces.resize(3, static_cast<int>(faces.size()));
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    mesh.faces.col(static_cast<int>(f)) = faces[f];
   return mesh;
 }
 
