@@ -1,8 +1,10 @@
 // Hole plate mesh: both faces are annuli between the hole contour and the plate rim, sampled
-// at the same polar angles so each annulus is a ring of quads; walls join top and bottom.
+// at the same polar angles so each annulus is made of rings of quads; walls join top and
+// bottom.
 #include "simbody_plate_mesh.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -11,6 +13,7 @@ namespace tactex::sim {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
+constexpr std::array<double, 6> kTopRingFractions{0.02, 0.05, 0.1, 0.2, 0.4, 1.0};
 
 // Distance from the plate centre to the rectangle's rim along angle theta.
 double rimRadius(const Eigen::Vector2d& half_size, double theta) {
@@ -33,13 +36,21 @@ robot::TriangleMesh makeHolePlateMesh(const robot::WorkCellLayout& cell,
     throw std::invalid_argument("makeHolePlateMesh: plate size and thickness must be > 0");
   }
   const Eigen::Vector2d half_size = 0.5 * cell.plate_size;
-  const double top = cell.plate_height;
-  const double bottom = cell.plate_height - cell.plate_thickness;
+  const double top_z = cell.plate_height;
+  const double bottom_z = cell.plate_height - cell.plate_thickness;
   const int n = samples;
 
-  // Vertex rings: 0 inner top, 1 outer top, 2 inner bottom, 3 outer bottom.
+  // Top face: rings from the hole out to the rim at geometrically growing fractions of the
+  // span, so the triangles the object can touch (near the hole) are small and compact; long
+  // slivers there would make the mesh-mesh contact test many far-away faces. The bottom face
+  // is a single ring of quads (only an object coming from below would touch it).
+  const int rings = static_cast<int>(kTopRingFractions.size());  // including the rim
+  const int top_count = (rings + 1) * n;
+  auto top = [n](int ring, int k) { return ring * n + k % n; };
+  auto bottom_inner = [n, top_count](int k) { return top_count + k % n; };
+  auto bottom_outer = [n, top_count](int k) { return top_count + n + k % n; };
   robot::TriangleMesh mesh;
-  mesh.vertices.resize(3, 4 * n);
+  mesh.vertices.resize(3, top_count + 2 * n);
   for (int k = 0; k < n; ++k) {
     const double theta = kTwoPi * k / n;
     const double inner = hole.radiusAt(theta);
@@ -50,28 +61,27 @@ robot::TriangleMesh makeHolePlateMesh(const robot::WorkCellLayout& cell,
                                   " rad reaches the plate rim (" + std::to_string(outer) + " m)");
     }
     const Eigen::Vector2d dir(std::cos(theta), std::sin(theta));
-    const Eigen::Vector2d p_in = cell.plate_centre + inner * dir;
-    const Eigen::Vector2d p_out = cell.plate_centre + outer * dir;
-    mesh.vertices.col(k) << p_in, top;
-    mesh.vertices.col(n + k) << p_out, top;
-    mesh.vertices.col(2 * n + k) << p_in, bottom;
-    mesh.vertices.col(3 * n + k) << p_out, bottom;
+    auto at = [&](double radius) -> Eigen::Vector2d { return cell.plate_centre + radius * dir; };
+    mesh.vertices.col(top(0, k)) << at(inner), top_z;
+    for (int j = 0; j < rings; ++j) {
+      mesh.vertices.col(top(j + 1, k)) << at(inner + kTopRingFractions[j] * (outer - inner)), top_z;
+    }
+    mesh.vertices.col(bottom_inner(k)) << at(inner), bottom_z;
+    mesh.vertices.col(bottom_outer(k)) << at(outer), bottom_z;
   }
 
-  mesh.faces.resize(3, 8 * n);
+  mesh.faces.resize(3, 2 * n * (rings + 3));
   int f = 0;
   auto quad = [&](int a, int b, int c, int d) {  // a-b-c-d counter-clockwise from outside
     mesh.faces.col(f++) << a, b, c;
     mesh.faces.col(f++) << a, c, d;
   };
   for (int k = 0; k < n; ++k) {
-    const int j = (k + 1) % n;
-    const int it = k, ot = n + k, ib = 2 * n + k, ob = 3 * n + k;
-    const int it2 = j, ot2 = n + j, ib2 = 2 * n + j, ob2 = 3 * n + j;
-    quad(it, ot, ot2, it2);  // top, normal +z
-    quad(ib, ib2, ob2, ob);  // bottom, normal -z
-    quad(ot, ob, ob2, ot2);  // rim, normal away from the centre
-    quad(it, it2, ib2, ib);  // hole wall, normal toward the hole's axis
+    for (int j = 0; j < rings; ++j)
+      quad(top(j, k), top(j + 1, k), top(j + 1, k + 1), top(j, k + 1));
+    quad(bottom_inner(k), bottom_inner(k + 1), bottom_outer(k + 1), bottom_outer(k));  // -z
+    quad(top(rings, k), bottom_outer(k), bottom_outer(k + 1), top(rings, k + 1));      // rim
+    quad(top(0, k), top(0, k + 1), bottom_inner(k + 1), bottom_inner(k));              // hole wall
   }
   return mesh;
 }

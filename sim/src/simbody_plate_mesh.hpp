@@ -16,6 +16,6 @@ namespace tactex::sim {
 // hole reaches the plate's edge.
 [[nodiscard]] robot::TriangleMesh makeHolePlateMesh(const robot::WorkCellLayout& cell,
                                                     const robot::HoleContour& hole,
-                                                    int samples = 360);
+                                                    int samples = 120);
 
 }  // namespace tactex::sim
