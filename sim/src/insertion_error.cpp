@@ -18,23 +18,47 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-Eigen::Matrix2Xi uniqueEdges(const Eigen::Matrix3Xi& faces) {
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(static_cast<std::size_t>(faces.cols()) * 3);
+struct EdgeUse {
+  int low;
+  int high;
+  int face;
+};
+
+// Unique edges, and for each the two faces that share it (-1, -1 when it has any other
+// number of faces: such an edge is always treated as a silhouette).
+void uniqueEdges(const Eigen::Matrix3Xi& faces, Eigen::Matrix2Xi& edges,
+                 Eigen::Matrix2Xi& edge_faces) {
+  std::vector<EdgeUse> uses;
+  uses.reserve(static_cast<std::size_t>(faces.cols()) * 3);
   for (Eigen::Index f = 0; f < faces.cols(); ++f) {
     for (int k = 0; k < 3; ++k) {
       const int a = faces(k, f);
       const int b = faces((k + 1) % 3, f);
-      if (a != b) edges.emplace_back(std::min(a, b), std::max(a, b));
+      if (a != b) uses.push_back({std::min(a, b), std::max(a, b), static_cast<int>(f)});
     }
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  Eigen::Matrix2Xi out(2, static_cast<Eigen::Index>(edges.size()));
-  for (std::size_t i = 0; i < edges.size(); ++i) {
-    out.col(static_cast<Eigen::Index>(i)) << edges[i].first, edges[i].second;
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    return x.low != y.low ? x.low < y.low : x.high < y.high;
+  });
+  std::vector<Eigen::Vector4i> unique;
+  for (std::size_t first = 0; first < uses.size();) {
+    std::size_t last = first + 1;
+    while (last < uses.size() && uses[last].low == uses[first].low &&
+           uses[last].high == uses[first].high) {
+      ++last;
+    }
+    const bool two = last - first == 2;
+    unique.emplace_back(uses[first].low, uses[first].high, two ? uses[first].face : -1,
+                        two ? uses[first + 1].face : -1);
+    first = last;
   }
-  return out;
+  edges.resize(2, static_cast<Eigen::Index>(unique.size()));
+  edge_faces.resize(2, static_cast<Eigen::Index>(unique.size()));
+  for (std::size_t i = 0; i < unique.size(); ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    edges.col(e) << unique[i][0], unique[i][1];
+    edge_faces.col(e) << unique[i][2], unique[i][3];
+  }
 }
 
 void requireOptions(const InsertionErrorOptions& options) {
@@ -55,7 +79,13 @@ PolarProjector::PolarProjector(const robot::TriangleMesh& mesh, int angle_bins)
   if (mesh.faceCount() == 0) throw std::invalid_argument("polar projector: the mesh has no faces");
   vertices_ = mesh.vertices;
   faces_ = mesh.faces;
-  edges_ = uniqueEdges(faces_);
+  uniqueEdges(faces_, edges_, edge_faces_);
+  face_normals_.resize(3, faces_.cols());
+  for (Eigen::Index f = 0; f < faces_.cols(); ++f) {
+    const Eigen::Vector3d a = vertices_.col(faces_(0, f));
+    face_normals_.col(f) = (vertices_.col(faces_(1, f)) - a).cross(vertices_.col(faces_(2, f)) - a);
+  }
+  facing_.resize(faces_.cols());
   boundary_directions_.resize(2, bins_);
   for (int j = 0; j < bins_; ++j) {
     const double angle = (j + 0.5) * bin_width_;
@@ -126,12 +156,29 @@ void PolarProjector::rasterizeVertexEdge(int a, int b, double* row) const {
 }
 
 void PolarProjector::outline(const Eigen::Matrix3d& world_from_object, Eigen::VectorXd& outline) {
-  rotateVertices(world_from_object);
+  // The projection of a closed mesh is bounded by its silhouette edges, those between a face
+  // turned up and one turned down (or side-on). Inside every bin the outermost point of the
+  // projection lies on that boundary, so the silhouette alone gives the exact outline, from a
+  // small fraction of the edges.
+  facing_.noalias() = (world_from_object.row(2) * face_normals_).transpose();
+  rotated_.noalias() = world_from_object * vertices_;
+  vertex_bin_.setConstant(-1);  // polar data computed on first use
   outline.setZero(bins_);
   double* row = outline.data();
+  auto prepare = [&](int v) {
+    if (vertex_bin_[v] >= 0) return;
+    const Eigen::Vector2d p = rotated_.col(v).head<2>();
+    vertex_radius_[v] = p.norm();
+    vertex_bin_[v] = binOf(p);
+  };
   for (Eigen::Index e = 0; e < edges_.cols(); ++e) {
+    const int f1 = edge_faces_(0, e);
+    const int f2 = edge_faces_(1, e);
+    if (f1 >= 0 && facing_[f1] * facing_[f2] > 0.0) continue;
     const int a = edges_(0, e);
     const int b = edges_(1, e);
+    prepare(a);
+    prepare(b);
     if (vertex_bin_[a] == vertex_bin_[b]) {
       // Same bin: the segment stays inside it, so the endpoints are the whole story.
       const int k = vertex_bin_[a];
@@ -161,8 +208,12 @@ double PolarProjector::sectionContours(const Eigen::Matrix3d& world_from_object,
     const double t = (z - za) / (rotated_(2, b) - za);
     return (rotated_.col(a).head<2>() + t * (rotated_.col(b) - rotated_.col(a)).head<2>());
   };
-  // 1. Edge pieces: each edge split at the slab planes it crosses.
+  // 1. Edge pieces: each silhouette edge split at the slab planes it crosses. As for the
+  // outline, a slab part's projection is bounded by silhouette pieces and plane cuts only.
+  facing_.noalias() = (world_from_object.row(2) * face_normals_).transpose();
   for (Eigen::Index e = 0; e < edges_.cols(); ++e) {
+    const int f1 = edge_faces_(0, e);
+    if (f1 >= 0 && facing_[f1] * facing_[edge_faces_(1, e)] > 0.0) continue;
     int a = edges_(0, e);
     int b = edges_(1, e);
     if (rotated_(2, a) > rotated_(2, b)) std::swap(a, b);

@@ -63,11 +63,14 @@ class PolarProjector {
   Eigen::Matrix3Xd vertices_;
   Eigen::Matrix3Xi faces_;
   Eigen::Matrix2Xi edges_;
+  Eigen::Matrix2Xi edge_faces_;           // the two faces of each edge, or -1 -1
+  Eigen::Matrix3Xd face_normals_;         // object frame, unnormalized
   Eigen::Matrix2Xd boundary_directions_;  // unit vector at each bin's upper boundary angle
   // Per-call scratch: rotated vertices, their radius and bin.
   Eigen::Matrix3Xd rotated_;
   Eigen::VectorXd vertex_radius_;
   Eigen::VectorXi vertex_bin_;
+  Eigen::VectorXd facing_;  // world z of each face normal
 };
 
 struct InsertionResult {
