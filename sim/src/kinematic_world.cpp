@@ -286,6 +286,13 @@ void Simulation::updateGrip(const Eigen::Quaterniond& rotation) {
 }
 
 void Simulation::substep(double h) {
+  // A finger opened beyond its contact lets go of the object where it is.
+  if (gripped_ && (commands_.finger(Side::kLeft) > grip_.finger ||
+                   commands_.finger(Side::kRight) > grip_.finger)) {
+    released_pose_ = worldFromObject();
+    gripped_ = false;
+    press_ = 0.0;
+  }
   RollingField field;
   field.model = &config_.gripper;
   field.joints = joints_;
@@ -308,13 +315,6 @@ void Simulation::substep(double h) {
   }
   const Eigen::Quaterniond rotation = attitude_.advance(rotation_, h, field);
   updateGrip(rotation);
-  // A finger opened beyond its contact lets go of the object.
-  if (commands_.finger(Side::kLeft) > grip_.finger ||
-      commands_.finger(Side::kRight) > grip_.finger) {
-    released_pose_ = worldFromObject();
-    gripped_ = false;
-    press_ = 0.0;
-  }
 }
 
 void Simulation::record() {

@@ -15,11 +15,14 @@
 #include <simmath/internal/OrientedBoundingBox.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "tactile_regions.hpp"
 
 namespace tactex::sim {
 namespace {
@@ -89,6 +92,60 @@ std::unique_ptr<TriMesh> buildSimbodyMesh(const robot::TriangleMesh& mesh) {
   }
 }
 
+// Simbody's OBB tree copied into flat arrays (object frame), so the per-frame cull touches
+// plain memory only.
+struct FlatNode {
+  Eigen::Matrix3d axes;  // columns: the box's axes
+  Eigen::Vector3d centre;
+  Eigen::Vector3d half;         // half extents along the axes
+  int first = -1, second = -1;  // children; -1 for a leaf
+  int begin = 0, end = 0;       // leaf: range in FlatTree::triangles
+};
+
+struct FlatTree {
+  std::vector<FlatNode> nodes;
+  std::vector<int> triangles;
+};
+
+int flatten(const TriMesh::OBBTreeNode& node, FlatTree& tree) {
+  const int index = static_cast<int>(tree.nodes.size());
+  tree.nodes.emplace_back();
+  const SimTK::OrientedBoundingBox& box = node.getBounds();
+  const SimTK::Transform& frame = box.getTransform();
+  FlatNode flat;
+  for (int i = 0; i < 3; ++i) {
+    flat.half[i] = 0.5 * box.getSize()[i];
+    for (int j = 0; j < 3; ++j)
+      flat.axes(i, j) = frame.R().asMat33()(i, j);
+  }
+  const Eigen::Vector3d corner(frame.p()[0], frame.p()[1], frame.p()[2]);
+  flat.centre = corner + flat.axes * flat.half;
+  if (node.isLeafNode()) {
+    flat.begin = static_cast<int>(tree.triangles.size());
+    for (int face : node.getTriangles())
+      tree.triangles.push_back(face);
+    flat.end = static_cast<int>(tree.triangles.size());
+  } else {
+    flat.first = flatten(node.getFirstChildNode(), tree);
+    flat.second = flatten(node.getSecondChildNode(), tree);
+  }
+  tree.nodes[index] = flat;
+  return index;
+}
+
+// Separating-axis test of an oriented box (centre, axes, half extents, all in the roller
+// frame) against an axis-aligned one, on the six face normals: conservative (the nine edge
+// cross products are skipped), which only lets a few extra nodes through.
+bool mayOverlap(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
+                const Eigen::Vector3d& half, const Eigen::AlignedBox3d& box) {
+  const Eigen::Vector3d box_half = 0.5 * box.sizes();
+  const Eigen::Vector3d offset = centre - box.center();
+  const Eigen::Matrix3d reach = axes.cwiseAbs();
+  if (((offset.cwiseAbs() - reach * half).array() > box_half.array()).any()) return false;
+  const Eigen::Vector3d along = axes.transpose() * offset;
+  return !((along.cwiseAbs() - reach.transpose() * box_half).array() > half.array()).any();
+}
+
 // The per-pixel nearest crossing above the core, as the rasterizer accumulates it.
 struct PixelHit {
   double radius = kInfinity;
@@ -105,22 +162,27 @@ struct TactileRenderer::Impl {
   UniformAxis axial;                  // col -> y
   UniformAxis angular;                // row -> phi
   std::vector<Eigen::Vector3d> rays;  // per row, roller frame
-  Eigen::AlignedBox3d shell_box;      // bounds the gel shell sector the pixels see
-  double core_radius = 0.0;           // r - t
-  double gel_radius = 0.0;            // r
+  FlatTree flat_tree;
+  // The gel shell sector the pixel rays cross, bounded by one box per band of rows: a single
+  // box would take in flat surfaces well outside the curved shell.
+  static constexpr int kBands = 4;
+  std::array<Eigen::AlignedBox3d, kBands> shell_boxes;
+  double core_radius = 0.0;  // r - t
+  double gel_radius = 0.0;   // r
   double gel_thickness = 0.0;
 
   // Scratch reused by every render call (a renderer serves one thread at a time).
   mutable std::vector<int> candidates;
-  mutable std::vector<TriMesh::OBBTreeNode> stack;
+  mutable std::vector<int> stack;
   mutable std::vector<PixelHit> hits;
   mutable std::vector<double> depth;
-  mutable std::vector<int> region_queue;
-  mutable std::vector<std::uint8_t> region_seen;
+  mutable detail::RegionFiller regions;
 
   Impl(const robot::GripperModel& gripper, const robot::TriangleMesh& mesh);
 
-  void cull(const Eigen::Isometry3d& object_from_roller) const;
+  bool nearShell(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
+                 const Eigen::Vector3d& half) const;
+  void cull(const Eigen::Isometry3d& roller_from_object) const;
   void rasterize(const Eigen::Isometry3d& roller_from_object) const;
   void rasterizeTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                          const Eigen::Vector3d& c) const;
@@ -131,7 +193,9 @@ struct TactileRenderer::Impl {
 };
 
 TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const robot::TriangleMesh& mesh)
-    : model(gripper), tree(buildSimbodyMesh(mesh)) {
+    : model(gripper),
+      tree(buildSimbodyMesh(mesh)),
+      regions(gripper.sensor.rows, gripper.sensor.cols) {
   const robot::TactileSensorGeometry& sensor = model.sensor;
   gel_radius = model.roller_radius;
   gel_thickness = sensor.gel_thickness;
@@ -159,9 +223,9 @@ TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const robot::Tri
       faces(k, f) = tree->getFaceVertex(f, k);
   }
 
-  // The shell sector spanned by the pixel rays between the core and the gel surface.
   rays.resize(sensor.rows);
-  shell_box.setEmpty();
+  for (auto& box : shell_boxes)
+    box.setEmpty();
   for (int row = 0; row < sensor.rows; ++row) {
     rays[row] = model.pixelRay(row);
     // The footprint test measures phi as atan2(z, x); the ray must follow that convention.
@@ -170,51 +234,49 @@ TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const robot::Tri
       throw std::invalid_argument("TactileRenderer: pixelRay(" + std::to_string(row) +
                                   ") is not (cos phi, 0, sin phi) of arcAngle(row)");
     }
+    Eigen::AlignedBox3d& box = shell_boxes[row * kBands / sensor.rows];
     for (double radius : {core_radius, gel_radius}) {
       for (int col : {0, sensor.cols - 1}) {
-        shell_box.extend(Eigen::Vector3d(0.0, sensor.axialPosition(col), 0.0) + radius * rays[row]);
+        box.extend(Eigen::Vector3d(0.0, sensor.axialPosition(col), 0.0) + radius * rays[row]);
       }
     }
   }
-  shell_box.min().array() -= kBoxPadding;
-  shell_box.max().array() += kBoxPadding;
+  for (auto& box : shell_boxes) {
+    box.min().array() -= kBoxPadding;
+    box.max().array() += kBoxPadding;
+  }
+  flatten(tree->getOBBTreeNode(), flat_tree);
 
   candidates.reserve(face_count);
-  stack.reserve(face_count + 1);
+  stack.reserve(flat_tree.nodes.size());
   hits.resize(sensor.pixelCount());
   depth.resize(sensor.pixelCount());
-  region_queue.reserve(sensor.pixelCount());
-  region_seen.resize(sensor.pixelCount());
 }
 
-// Collects the faces in OBB-tree leaves that overlap the shell box (object frame).
-void TactileRenderer::Impl::cull(const Eigen::Isometry3d& object_from_roller) const {
-  const Eigen::Vector3d corner = object_from_roller * shell_box.min();
-  const Eigen::Vector3d size = shell_box.sizes();
-  const Eigen::Matrix3d rotation = object_from_roller.linear();
-  SimTK::Mat33 rotation_simbody;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j)
-      rotation_simbody(i, j) = rotation(i, j);
+bool TactileRenderer::Impl::nearShell(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
+                                      const Eigen::Vector3d& half) const {
+  for (const Eigen::AlignedBox3d& box : shell_boxes) {
+    if (mayOverlap(centre, axes, half, box)) return true;
   }
-  const SimTK::OrientedBoundingBox query(
-      SimTK::Transform(SimTK::Rotation(rotation_simbody, true),
-                       SimTK::Vec3(corner.x(), corner.y(), corner.z())),
-      SimTK::Vec3(size.x(), size.y(), size.z()));
+  return false;
+}
 
+// Collects the faces of tree leaves whose boxes may overlap the shell (roller frame tests).
+void TactileRenderer::Impl::cull(const Eigen::Isometry3d& roller_from_object) const {
+  const Eigen::Matrix3d rotation = roller_from_object.linear();
   candidates.clear();
   stack.clear();
-  stack.push_back(tree->getOBBTreeNode());
+  stack.push_back(0);
   while (!stack.empty()) {
-    const TriMesh::OBBTreeNode node = stack.back();
+    const FlatNode& node = flat_tree.nodes[stack.back()];
     stack.pop_back();
-    if (!node.getBounds().intersectsBox(query)) continue;
-    if (node.isLeafNode()) {
-      const SimTK::Array_<int>& triangles = node.getTriangles();
-      candidates.insert(candidates.end(), triangles.begin(), triangles.end());
+    if (!nearShell(roller_from_object * node.centre, rotation * node.axes, node.half)) continue;
+    if (node.first < 0) {
+      candidates.insert(candidates.end(), flat_tree.triangles.begin() + node.begin,
+                        flat_tree.triangles.begin() + node.end);
     } else {
-      stack.push_back(node.getFirstChildNode());
-      stack.push_back(node.getSecondChildNode());
+      stack.push_back(node.first);
+      stack.push_back(node.second);
     }
   }
 }
@@ -228,7 +290,12 @@ void TactileRenderer::Impl::rasterize(const Eigen::Isometry3d& roller_from_objec
     Eigen::AlignedBox3d bounds(a);
     bounds.extend(b);
     bounds.extend(c);
-    if (bounds.intersects(shell_box)) rasterizeTriangle(a, b, c);
+    for (const Eigen::AlignedBox3d& box : shell_boxes) {
+      if (bounds.intersects(box)) {
+        rasterizeTriangle(a, b, c);
+        break;
+      }
+    }
   }
 }
 
@@ -243,10 +310,10 @@ void TactileRenderer::Impl::rasterizeTriangle(const Eigen::Vector3d& a, const Ei
                    col_hi);
   int row_lo = 0, row_hi = angular.count - 1;
   if (a.x() > 0.0 && b.x() > 0.0 && c.x() > 0.0) {
-    const double pa = std::atan2(a.z(), a.x());
-    const double pb = std::atan2(b.z(), b.x());
-    const double pc = std::atan2(c.z(), c.x());
-    angular.indexRange(std::min({pa, pb, pc}), std::max({pa, pb, pc}), row_lo, row_hi);
+    // phi = atan(z / x) is monotonic in z / x here: two arctangents per triangle suffice.
+    const double ta = a.z() / a.x(), tb = b.z() / b.x(), tc = c.z() / c.x();
+    angular.indexRange(std::atan(std::min({ta, tb, tc})), std::atan(std::max({ta, tb, tc})), row_lo,
+                       row_hi);
   }
   if (col_lo > col_hi || row_lo > row_hi) return;
 
@@ -307,31 +374,9 @@ bool TactileRenderer::Impl::coreInside(int row, int col,
 // cast per region settles it.
 void TactileRenderer::Impl::resolveUntouchedRegions(
     const Eigen::Isometry3d& object_from_roller) const {
-  const int cols = axial.count;
-  const int rows = angular.count;
-  std::fill(region_seen.begin(), region_seen.end(), std::uint8_t{0});
-  for (int seed = 0; seed < cols * rows; ++seed) {
-    if (!std::isnan(depth[seed]) || region_seen[seed]) continue;
-    const double fill =
-        coreInside(seed / cols, seed % cols, object_from_roller) ? gel_thickness : 0.0;
-    region_queue.clear();
-    region_queue.push_back(seed);
-    region_seen[seed] = 1;
-    for (std::size_t head = 0; head < region_queue.size(); ++head) {
-      const int p = region_queue[head];
-      depth[p] = fill;
-      const int row = p / cols;
-      const int col = p % cols;
-      const int neighbours[4] = {col > 0 ? p - 1 : -1, col + 1 < cols ? p + 1 : -1,
-                                 row > 0 ? p - cols : -1, row + 1 < rows ? p + cols : -1};
-      for (int q : neighbours) {
-        if (q >= 0 && !region_seen[q] && std::isnan(depth[q])) {
-          region_seen[q] = 1;
-          region_queue.push_back(q);
-        }
-      }
-    }
-  }
+  regions.fill(depth, [&](int row, int col) {
+    return coreInside(row, col, object_from_roller) ? gel_thickness : 0.0;
+  });
 }
 
 void TactileRenderer::Impl::writeMap(double sigma, std::mt19937_64& rng,
@@ -372,7 +417,7 @@ void TactileRenderer::render(const Eigen::Isometry3d& roller_from_object, double
     throw std::invalid_argument("TactileRenderer::render: roller_from_object is not finite");
   }
   const Eigen::Isometry3d object_from_roller = roller_from_object.inverse();
-  impl_->cull(object_from_roller);
+  impl_->cull(roller_from_object);
   impl_->rasterize(roller_from_object);
   impl_->resolveCrossings();
   impl_->resolveUntouchedRegions(object_from_roller);
