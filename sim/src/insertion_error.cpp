@@ -76,7 +76,8 @@ PolarProjector::PolarProjector(const robot::TriangleMesh& mesh, int angle_bins)
     throw std::invalid_argument("polar projector: " + std::to_string(angle_bins) +
                                 " angle bins, expected at least 16");
   }
-  if (mesh.faceCount() == 0) throw std::invalid_argument("polar projector: the mesh has no faces");
+  // The silhouette shortcut needs a closed, consistently oriented surface.
+  robot::requireClosedManifold(mesh, "polar projector");
   vertices_ = mesh.vertices;
   faces_ = mesh.faces;
   uniqueEdges(faces_, edges_, edge_faces_);

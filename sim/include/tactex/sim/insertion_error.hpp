@@ -35,7 +35,8 @@ struct InsertionErrorOptions {
 // not thread-safe: use one projector per thread.
 class PolarProjector {
  public:
-  // Throws std::invalid_argument when the mesh has no faces, or angle_bins < 16.
+  // Throws std::invalid_argument when the mesh is not a closed, consistently oriented manifold
+  // (requireClosedManifold), or angle_bins < 16.
   PolarProjector(const robot::TriangleMesh& mesh, int angle_bins);
 
   [[nodiscard]] int angleBins() const { return bins_; }
