@@ -74,9 +74,11 @@ class BoxInRectangularHole : public ::testing::Test {
 TEST_F(BoxInRectangularHole, UprightFitsWithTheClearance) {
   const InsertionResult result = evaluator.evaluate(Eigen::Matrix3d::Identity());
   EXPECT_EQ(result.insertion_error, 0.0);
-  // Tightest along the axes, where hole and box sides are parallel and c apart; the bin
-  // interval of +-0.25 degrees adds at most a / cos(0.25 deg) - a = 0.2 um.
-  EXPECT_NEAR(result.orientation_score, c, 1e-6);
+  // Hole and box sides are parallel and c apart, a radial gap of c / cos(theta). A bin takes
+  // the box's largest radius over its +-0.25 degrees, which near the axes costs up to
+  // a tan(theta) pi / 720 (4 um at 5 degrees) against the gap at the bin centre.
+  EXPECT_LE(result.orientation_score, c + 1e-9);
+  EXPECT_NEAR(result.orientation_score, c, 1e-5);
 }
 
 TEST_F(BoxInRectangularHole, QuarterTurnAboutTheLongAxisJamsAtTheCorner) {
@@ -94,8 +96,9 @@ TEST_F(BoxInRectangularHole, QuarterTurnAboutTheAxisJamsByTheLengthDifference) {
   const double expected = std::hypot(a, b) * (1.0 - (b + c) / a);
   const double error = evaluator.insertionError(about(Eigen::Vector3d::UnitZ(), M_PI / 2));
   EXPECT_NEAR(error, expected, 0.15 * kMm);
-  // A half turn is a symmetry of the box: it fits again.
-  EXPECT_NEAR(evaluator.orientationScore(about(Eigen::Vector3d::UnitZ(), M_PI)), c, 1e-6);
+  // A half turn is a symmetry of the box: it fits again, as upright.
+  EXPECT_NEAR(evaluator.orientationScore(about(Eigen::Vector3d::UnitZ(), M_PI)),
+              evaluator.orientationScore(Eigen::Matrix3d::Identity()), 1e-9);
 }
 
 // Dense surface samples per slab: the outermost sampled point per bin, counting a sample in
