@@ -102,7 +102,6 @@ struct FitScorer::Impl {
           detail::projectTilt(orientations.tilt(t), grid->directions(), options.theta_bins));
     }
     const std::size_t bins = static_cast<std::size_t>(options.theta_bins);
-    inv_radius.resize(static_cast<std::size_t>(grid->size()) * kLanes);
     inv_contour.resize(bins * kLanes);
     contour.resize(bins * kLanes);
     mirrored.resize(bins * kLanes);
@@ -110,15 +109,28 @@ struct FitScorer::Impl {
     shift_scores.resize(static_cast<std::size_t>(orientations.axialCount()) * kLanes);
   }
 
-  void loadLanes(const Eigen::MatrixXd& radius, int first_sample) {
+  // Inverse radii, chunk by chunk of kLanes samples ([chunk][direction][lane]), and each
+  // direction's radius range over all samples (for pruning).
+  void loadSamples(const Eigen::MatrixXd& radius) {
     const int samples = static_cast<int>(radius.cols());
-    for (int l = 0; l < kLanes; ++l) {
-      // Lanes past the last sample repeat it; their scores are never read.
-      const int s = std::min(first_sample + l, samples - 1);
-      for (int i = 0; i < grid->size(); ++i) {
-        inv_radius[static_cast<std::size_t>(i) * kLanes + l] =
-            static_cast<float>(1.0 / radius(i, s));
+    const int n = grid->size();
+    const int chunks = (samples + kLanes - 1) / kLanes;
+    inv_radius.resize(static_cast<std::size_t>(chunks) * n * kLanes);
+    for (int c = 0; c < chunks; ++c) {
+      for (int l = 0; l < kLanes; ++l) {
+        // Lanes past the last sample repeat it; their scores are never read.
+        const int s = std::min(c * kLanes + l, samples - 1);
+        for (int i = 0; i < n; ++i) {
+          inv_radius[(static_cast<std::size_t>(c) * n + i) * kLanes + l] =
+              static_cast<float>(1.0 / radius(i, s));
+        }
       }
+    }
+    r_min.resize(n);
+    r_max.resize(n);
+    for (int i = 0; i < n; ++i) {
+      r_min[i] = static_cast<float>(radius.row(i).minCoeff());
+      r_max[i] = static_cast<float>(radius.row(i).maxCoeff());
     }
   }
 
@@ -141,6 +153,9 @@ struct FitScorer::Impl {
   std::vector<int> built_tilts;
   std::vector<detail::TiltProjection> projections;
   std::vector<float> inv_radius, inv_contour, contour, mirrored, block_max, shift_scores;
+  std::vector<float> r_min, r_max;
+  detail::PruneScratch prune;
+  detail::OutlineTerms terms;
 };
 
 FitScorer::FitScorer(const robot::HoleContour& hole, std::shared_ptr<const DirectionGrid> grid,
@@ -178,17 +193,21 @@ void FitScorer::scoreOrientations(const SurfaceSamples& samples, OrientationScor
   const int sample_count = samples.sampleCount();
   const int orientation_count = m.orientations.size();
   out.per_sample.resize(orientation_count, sample_count);
-  for (int first = 0; first < sample_count; first += kLanes) {
-    const int lanes = std::min(kLanes, sample_count - first);
-    m.loadLanes(samples.radius, first);
-    for (std::size_t p = 0; p < m.built_tilts.size(); ++p) {
-      const int tilt = m.built_tilts[p];
-      detail::buildOutline(m.geometry, m.projections[p], m.inv_radius.data(), m.inv_contour.data(),
-                           m.contour.data());
+  m.loadSamples(samples.radius);
+  const std::size_t chunk_size = static_cast<std::size_t>(m.grid->size()) * kLanes;
+  for (std::size_t p = 0; p < m.built_tilts.size(); ++p) {
+    const int tilt = m.built_tilts[p];
+    const int twin = m.orientations.mirrorTilt(tilt);
+    detail::collectTerms(m.geometry, m.projections[p], m.r_min.data(), m.r_max.data(), m.prune,
+                         m.terms);
+    for (int first = 0; first < sample_count; first += kLanes) {
+      const int lanes = std::min(kLanes, sample_count - first);
+      const float* inv_radius = m.inv_radius.data() + (first / kLanes) * chunk_size;
+      detail::evaluateTerms(m.terms, m.options.theta_bins, inv_radius, m.inv_contour.data(),
+                            m.contour.data());
       detail::compareShifts(m.hole_table, m.contour.data(), m.block_max.data(),
                             m.shift_scores.data());
       m.storeShifts(tilt, first, lanes, out.per_sample);
-      const int twin = m.orientations.mirrorTilt(tilt);
       if (twin < 0 || twin == tilt) continue;
       detail::mirrorOutline(m.contour.data(), m.options.theta_bins, m.mirrored.data());
       detail::compareShifts(m.hole_table, m.mirrored.data(), m.block_max.data(),

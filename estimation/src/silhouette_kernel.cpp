@@ -28,12 +28,14 @@ TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& 
   out.uy.resize(n);
   out.inv_rho.resize(n);
   out.bin.resize(n);
+  out.rho.resize(n);
   const double bin_width = kTwoPi / bins;
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector3d q = tilt * directions.col(i);
     const double rho = std::hypot(q.x(), q.y());
     out.ux[i] = static_cast<float>(q.x());
     out.uy[i] = static_cast<float>(q.y());
+    out.rho[i] = static_cast<float>(rho);
     if (rho < 1e-9) {
       out.inv_rho[i] = 0.0F;
       out.bin[i] = -1;
@@ -65,55 +67,161 @@ OutlineGeometry makeOutlineGeometry(const Eigen::Matrix2Xi& edges, int bins) {
   return g;
 }
 
-TACTEX_VECTOR_CLONES
-void buildOutline(const OutlineGeometry& geometry, const TiltProjection& tilt,
-                  const float* inv_radius, float* inv_contour, float* contour) {
+void OutlineTerms::clear() {
+  a.clear();
+  b.clear();
+  low.clear();
+  high.clear();
+  alpha.clear();
+  beta.clear();
+}
+
+void OutlineTerms::add(int first, int second, float first_weight, float second_weight, int low_bin,
+                       int high_bin) {
+  a.push_back(first);
+  b.push_back(second);
+  alpha.push_back(first_weight);
+  beta.push_back(second_weight);
+  low.push_back(low_bin);
+  high.push_back(high_bin);
+}
+
+namespace {
+
+// Walks the bin boundaries edge (a, b) crosses: calls visit(bin, next, alpha, beta) with the
+// weights of 1 / rho = alpha / r_a + beta / r_b at each crossing; nothing for an edge that
+// stays in one bin or lies on a line through the centre.
+template <typename Visit>
+void forEachCrossing(const OutlineGeometry& geometry, const TiltProjection& tilt, int a, int b,
+                     Visit visit) {
   const int bins = geometry.bins;
-  std::fill(inv_contour, inv_contour + static_cast<std::size_t>(bins) * kLanes, kInfinity);
-  // Vertices: 1 / (r_i |u_i|).
-  const int n = static_cast<int>(tilt.bin.size());
-  for (int i = 0; i < n; ++i) {
-    const int k = tilt.bin[i];
-    if (k < 0) continue;
-    const float c = tilt.inv_rho[i];
-    const float* inv_r = inv_radius + static_cast<std::size_t>(i) * kLanes;
-    float* target = inv_contour + static_cast<std::size_t>(k) * kLanes;
-    for (int l = 0; l < kLanes; ++l)
-      target[l] = std::min(target[l], c * inv_r[l]);
+  const int ka = tilt.bin[a];
+  const int kb = tilt.bin[b];
+  if (ka == kb || ka < 0 || kb < 0) return;
+  const float ax = tilt.ux[a], ay = tilt.uy[a], bx = tilt.ux[b], by = tilt.uy[b];
+  const float area = ax * by - ay * bx;
+  // On a line through the centre the edge only has its endpoints' two angles.
+  if (std::abs(area) * tilt.inv_rho[a] * tilt.inv_rho[b] <= 1e-6F) return;
+  int bin = area > 0.0F ? ka : kb;
+  int crossings = (area > 0.0F ? kb - ka : ka - kb) % bins;
+  if (crossings < 0) crossings += bins;
+  const float inv_area = 1.0F / area;
+  for (int c = 0; c < crossings; ++c) {
+    const float ex = geometry.boundary_cos[bin];
+    const float ey = geometry.boundary_sin[bin];
+    const int next = bin + 1 == bins ? 0 : bin + 1;
+    visit(bin, next, (ex * by - ey * bx) * inv_area, -(ex * ay - ey * ax) * inv_area);
+    bin = next;
   }
-  // Edges: every bin boundary they cross, counted in both bins it separates.
+}
+
+// Sparse table for the minimum of `lower` over cyclic bin ranges.
+void buildRangeMinimum(PruneScratch& s, int bins) {
+  int levels = 1;
+  while ((1 << levels) <= bins)
+    ++levels;
+  s.range_minimum.resize(static_cast<std::size_t>(levels) * bins);
+  std::copy(s.lower.begin(), s.lower.end(), s.range_minimum.begin());
+  for (int l = 1; l < levels; ++l) {
+    const float* previous = s.range_minimum.data() + static_cast<std::size_t>(l - 1) * bins;
+    float* current = s.range_minimum.data() + static_cast<std::size_t>(l) * bins;
+    const int half = 1 << (l - 1);
+    for (int k = 0; k < bins; ++k)
+      current[k] = std::min(previous[k], previous[(k + half) % bins]);
+  }
+}
+
+// Minimum of `lower` over the `count` bins starting at `first` (cyclic), count <= bins.
+float rangeMinimum(const PruneScratch& s, int bins, int first, int count) {
+  int level = 0;
+  while ((2 << level) <= count)
+    ++level;
+  const float* row = s.range_minimum.data() + static_cast<std::size_t>(level) * bins;
+  return std::min(row[first], row[(first + count - (1 << level)) % bins]);
+}
+
+}  // namespace
+
+void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt, const float* r_min,
+                  const float* r_max, PruneScratch& scratch, OutlineTerms& terms) {
+  const int bins = geometry.bins;
+  const int n = static_cast<int>(tilt.bin.size());
+  scratch.lower.assign(bins, 0.0F);
+  float widest = 0.0F;
+  for (int i = 0; i < n; ++i) {
+    if (tilt.bin[i] < 0) continue;
+    const float reach = r_min[i] * tilt.rho[i];
+    scratch.lower[tilt.bin[i]] = std::max(scratch.lower[tilt.bin[i]], reach);
+    widest = std::max(widest, reach);
+  }
+  // Bins without a vertex get their lower bound from the crossings of edges near the rim.
   const int edges = static_cast<int>(geometry.edge_a.size());
   for (int e = 0; e < edges; ++e) {
     const int a = geometry.edge_a[e];
     const int b = geometry.edge_b[e];
+    if (std::min(r_min[a] * tilt.rho[a], r_min[b] * tilt.rho[b]) < 0.6F * widest) continue;
+    const float inv_a = 1.0F / r_min[a];
+    const float inv_b = 1.0F / r_min[b];
+    forEachCrossing(geometry, tilt, a, b, [&](int bin, int next, float alpha, float beta) {
+      const float reach = 1.0F / (alpha * inv_a + beta * inv_b);
+      scratch.lower[bin] = std::max(scratch.lower[bin], reach);
+      scratch.lower[next] = std::max(scratch.lower[next], reach);
+    });
+  }
+  buildRangeMinimum(scratch, bins);
+  const float lowest = rangeMinimum(scratch, bins, 0, bins);
+
+  terms.clear();
+  for (int i = 0; i < n; ++i) {
+    const int k = tilt.bin[i];
+    if (k >= 0 && r_max[i] * tilt.rho[i] >= scratch.lower[k]) {
+      terms.add(i, i, tilt.inv_rho[i], 0.0F, k, -1);
+    }
+  }
+  for (int e = 0; e < edges; ++e) {
+    const int a = geometry.edge_a[e];
+    const int b = geometry.edge_b[e];
+    // Along a segment the radius never exceeds the farther endpoint's.
+    const float reach = std::max(r_max[a] * tilt.rho[a], r_max[b] * tilt.rho[b]);
+    if (reach < lowest) continue;
     const int ka = tilt.bin[a];
     const int kb = tilt.bin[b];
     if (ka == kb || ka < 0 || kb < 0) continue;
-    const float ax = tilt.ux[a], ay = tilt.uy[a], bx = tilt.ux[b], by = tilt.uy[b];
-    const float area = ax * by - ay * bx;
-    // On a line through the centre the edge has only its endpoints' two angles.
-    if (std::abs(area) <= 1e-6F * std::hypot(ax, ay) * std::hypot(bx, by)) continue;
-    int bin = area > 0.0F ? ka : kb;
-    int crossings = (area > 0.0F ? kb - ka : ka - kb) % bins;
-    if (crossings < 0) crossings += bins;
-    const float* inv_ra = inv_radius + static_cast<std::size_t>(a) * kLanes;
-    const float* inv_rb = inv_radius + static_cast<std::size_t>(b) * kLanes;
-    const float inv_area = 1.0F / area;
-    for (int c = 0; c < crossings; ++c) {
-      const float ex = geometry.boundary_cos[bin];
-      const float ey = geometry.boundary_sin[bin];
-      const float alpha = (ex * by - ey * bx) * inv_area;
-      const float beta = -(ex * ay - ey * ax) * inv_area;
-      const int next = bin + 1 == bins ? 0 : bin + 1;
-      float* low = inv_contour + static_cast<std::size_t>(bin) * kLanes;
-      float* high = inv_contour + static_cast<std::size_t>(next) * kLanes;
-      for (int l = 0; l < kLanes; ++l) {
-        const float value = alpha * inv_ra[l] + beta * inv_rb[l];
-        low[l] = std::min(low[l], value);
-        high[l] = std::min(high[l], value);
-      }
-      bin = next;
-    }
+    // The bins swept, in the same direction as forEachCrossing walks them.
+    const bool counter_clockwise = tilt.ux[a] * tilt.uy[b] - tilt.uy[a] * tilt.ux[b] > 0.0F;
+    const int first = counter_clockwise ? ka : kb;
+    int span = (counter_clockwise ? kb - ka : ka - kb) % bins;
+    if (span < 0) span += bins;
+    span = std::min(span + 1, bins);
+    if (reach < rangeMinimum(scratch, bins, first, span)) continue;
+    forEachCrossing(geometry, tilt, a, b, [&](int bin, int next, float alpha, float beta) {
+      const bool low = reach >= scratch.lower[bin];
+      const bool high = reach >= scratch.lower[next];
+      if (low || high) terms.add(a, b, alpha, beta, low ? bin : next, low && high ? next : -1);
+    });
+  }
+}
+
+TACTEX_VECTOR_CLONES
+void evaluateTerms(const OutlineTerms& terms, int bins, const float* inv_radius, float* inv_contour,
+                   float* contour) {
+  std::fill(inv_contour, inv_contour + static_cast<std::size_t>(bins) * kLanes, kInfinity);
+  const std::size_t count = terms.size();
+  for (std::size_t t = 0; t < count; ++t) {
+    const float alpha = terms.alpha[t];
+    const float beta = terms.beta[t];
+    const float* inv_ra = inv_radius + static_cast<std::size_t>(terms.a[t]) * kLanes;
+    const float* inv_rb = inv_radius + static_cast<std::size_t>(terms.b[t]) * kLanes;
+    float value[kLanes];
+    for (int l = 0; l < kLanes; ++l)
+      value[l] = alpha * inv_ra[l] + beta * inv_rb[l];
+    float* low = inv_contour + static_cast<std::size_t>(terms.low[t]) * kLanes;
+    for (int l = 0; l < kLanes; ++l)
+      low[l] = std::min(low[l], value[l]);
+    if (terms.high[t] < 0) continue;
+    float* high = inv_contour + static_cast<std::size_t>(terms.high[t]) * kLanes;
+    for (int l = 0; l < kLanes; ++l)
+      high[l] = std::min(high[l], value[l]);
   }
   for (int i = 0; i < bins * kLanes; ++i) {
     contour[i] = inv_contour[i] == kInfinity ? 0.0F : 1.0F / inv_contour[i];

@@ -20,6 +20,7 @@ constexpr int kLanes = 16;
 struct TiltProjection {
   std::vector<float> ux, uy;   // x, y of tilt * d_i
   std::vector<float> inv_rho;  // 1 / |(ux, uy)|; 0 for directions on the axis
+  std::vector<float> rho;      // |(ux, uy)|
   std::vector<int> bin;        // polar-angle bin of each direction (-1 on the axis)
 };
 
@@ -35,10 +36,32 @@ struct OutlineGeometry {
 
 OutlineGeometry makeOutlineGeometry(const Eigen::Matrix2Xi& edges, int bins);
 
+// The outline as a list of linear forms: term t raises bins low[t] and high[t] (-1: none)
+// to the radius 1 / (alpha[t] / r[a[t]] + beta[t] / r[b[t]]). A vertex is a term with a = b.
+struct OutlineTerms {
+  std::vector<int> a, b, low, high;
+  std::vector<float> alpha, beta;
+  void clear();
+  void add(int a, int b, float alpha, float beta, int low, int high);
+  [[nodiscard]] std::size_t size() const { return a.size(); }
+};
+
+// Scratch for pruning, sized once per scorer.
+struct PruneScratch {
+  std::vector<float> lower;          // per bin: a radius every sample reaches
+  std::vector<float> range_minimum;  // sparse table over `lower`, log2(bins) + 1 levels
+};
+
+// Collects the terms that can be the outermost in their bin for some radius within
+// [r_min_i, r_max_i] per direction: a term whose largest possible radius stays below a radius
+// every sample reaches in that bin (radius grows with r_a and r_b) is never the maximum.
+void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt, const float* r_min,
+                  const float* r_max, PruneScratch& scratch, OutlineTerms& terms);
+
 // contour[k * kLanes + l] = outline radius in bin k for lane l. inv_radius holds
 // [direction][lane]; inv_contour is scratch of bins * kLanes floats.
-void buildOutline(const OutlineGeometry& geometry, const TiltProjection& tilt,
-                  const float* inv_radius, float* inv_contour, float* contour);
+void evaluateTerms(const OutlineTerms& terms, int bins, const float* inv_radius, float* inv_contour,
+                   float* contour);
 
 // The outline of the upside-down twin: bin k takes bin -k.
 void mirrorOutline(const float* contour, int bins, float* mirrored);
