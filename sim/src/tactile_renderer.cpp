@@ -167,6 +167,7 @@ struct TactileRenderer::Impl {
   // box would take in flat surfaces well outside the curved shell.
   static constexpr int kBands = 4;
   std::array<Eigen::AlignedBox3d, kBands> shell_boxes;
+  Eigen::AlignedBox3d shell_union;
   double core_radius = 0.0;  // r - t
   double gel_radius = 0.0;   // r
   double gel_thickness = 0.0;
@@ -241,9 +242,11 @@ TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const robot::Tri
       }
     }
   }
+  shell_union.setEmpty();
   for (auto& box : shell_boxes) {
     box.min().array() -= kBoxPadding;
     box.max().array() += kBoxPadding;
+    shell_union.extend(box);
   }
   flatten(tree->getOBBTreeNode(), flat_tree);
 
@@ -255,6 +258,8 @@ TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const robot::Tri
 
 bool TactileRenderer::Impl::nearShell(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
                                       const Eigen::Vector3d& half) const {
+  // Most nodes miss the whole shell: one test against the bands' union rejects them.
+  if (!mayOverlap(centre, axes, half, shell_union)) return false;
   for (const Eigen::AlignedBox3d& box : shell_boxes) {
     if (mayOverlap(centre, axes, half, box)) return true;
   }
@@ -386,14 +391,15 @@ void TactileRenderer::Impl::writeMap(double sigma, std::mt19937_64& rng,
   if (out.depth.rows() != rows || out.depth.cols() != cols) out.depth.resize(rows, cols);
   if (out.valid.rows() != rows || out.valid.cols() != cols) out.valid.resize(rows, cols);
   std::normal_distribution<double> noise(0.0, sigma > 0.0 ? sigma : 1.0);
-  for (int row = 0; row < rows; ++row) {
-    for (int col = 0; col < cols; ++col) {
-      double d = depth[row * cols + col];
-      const bool contact = d > 0.0;
-      if (contact && sigma > 0.0) d = std::clamp(d + noise(rng), 0.0, gel_thickness);
-      out.depth(row, col) = static_cast<float>(contact ? d : 0.0);
-      out.valid(row, col) = contact ? 1 : 0;
-    }
+  float* depth_out = out.depth.data();
+  std::uint8_t* valid_out = out.valid.data();
+  const int count = rows * cols;
+  for (int p = 0; p < count; ++p) {
+    double d = depth[p];
+    const bool contact = d > 0.0;
+    if (contact && sigma > 0.0) d = std::clamp(d + noise(rng), 0.0, gel_thickness);
+    depth_out[p] = static_cast<float>(contact ? d : 0.0);
+    valid_out[p] = contact ? 1 : 0;
   }
 }
 
