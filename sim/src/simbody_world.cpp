@@ -7,16 +7,19 @@
 //    contact runs the elastic-foundation model on the object's faces inside a sphere and costs
 //    tens of microseconds per evaluation, where a meshed roller (mesh - mesh) costs
 //    milliseconds and ran at a tenth of real time.
-//  - Contact parameters: gel stiffness 3e5 Pa per unit strain over a 3 mm layer (silicone
-//    gels are 0.1-1 MPa) with a 5 N grip gives sub-millimetre indentation, so the contact
-//    patch spans several faces of a 2-3 mm tessellation (elastic foundation samples face
-//    centroids; a patch smaller than a face would make the force jump) while the change of
-//    rolling radius stays near 1 %. Friction 1.5 on the gel: at 1.0 a box jams at its corners
-//    and drops out of the grasp. The friction model's transition velocity is 1e-3 m/s: at
-//    1e-2 the object creeps out of a 10 s hold. Hunt-Crossley dissipation 5 s/m damps impacts.
-//  - Fingers: a 600 N/m spring toward the commanded setpoint with 8 N s/m damping (near
-//    critical for the 0.15 kg finger chain); the initial setpoint lies 5 mm inside first
-//    contact, a 3 N grip that holds a 100 g object with friction 1.5 and a wide margin.
+//  - Contact parameters: gel 3e6 Pa per unit strain over a 3 mm elastic-foundation layer. A
+//    3 N grip then indents the gel 0.2-0.3 mm: the rolling radius shrinks by about 1 % (a
+//    40 mm sphere turned 357.9 degrees per revolution where no-slip kinematics says 360.1;
+//    3e5 gave 352 and 1e6 355.5), yet the patch still spans several faces of a 1-3 mm
+//    tessellation (elastic foundation samples face centroids). Stiffer was also faster here
+//    (fewer faces in contact). Table and plate 3e6: at 3e7 the box jamming on the plate cost
+//    twice the steps. Friction 1.5 on the gel: at 1.0 a box jams at its corners and drops.
+//    The friction is regularized (no true stiction): a held object creeps at a rate
+//    proportional to the transition velocity, 0.15 mm/s at 1e-3 m/s and 0.08 mm/s at 5e-4
+//    (chosen; 1e-4 halved the speed while rolling). Hunt-Crossley dissipation 5 s/m.
+//  - Fingers: a 600 N/m spring toward the commanded setpoint with 8 N s/m damping; the
+//    initial setpoint lies 5 mm inside first contact, a 3 N grip that holds a 100 g object
+//    with friction 1.5 and a wide margin.
 //  - Integrator: CPodes (BDF, Newton iteration) at accuracy 1e-3. The contact is stiff
 //    (indentation rates of kilohertz), where explicit Runge-Kutta-Merson took 20-100 times
 //    longer. Steps end exactly on each frame (no interpolation) so commands act on the state
@@ -26,7 +29,9 @@
 //    contact clique: the model assumes the arm keeps the rollers off the table and plate and
 //    only the object touches them. The table is a half-space at surface_height (it extends
 //    under the hole plate, 40 mm below it in the default layout); the plate is a closed mesh
-//    with the hole cut out.
+//    with the hole cut out (120 polar samples, top face in rings that grow away from the
+//    hole). Mesh-mesh contact with the plate is the expensive case (milliseconds per force
+//    evaluation), so a jam on the plate runs well below real time.
 //  - Slip: Simbody's friction gives the physical slip. WorldConfig::slip adds emulated slip:
 //    the roll encoder integrates the commanded rate, while the gel shell turns at
 //    (1 - fraction) (1 + noise_sigma * N(0, 1)) of it, redrawn every step.
