@@ -10,6 +10,7 @@ usage: sklearn_reference.py MODE DIR
   signal_variance, noise_variance, mean, bounds min_/max_*, restarts, repeats) and for
   prediction queries.txt (M x 3). Results go to DIR/result.txt as key value lines and
   DIR/predicted_mean.txt, DIR/predicted_variance.txt.
+  Times are CPU seconds (time.process_time), steadier than wall time on a shared machine.
   MODE: fixed  - fit with fixed hyperparameters, predict mean and variance (with noise), LML
         fit    - maximize the LML over the bounds from the given start with `restarts` restarts
         time   - wall-clock seconds of fixed-hyperparameter LML with gradient, of a fit, and of
@@ -83,16 +84,16 @@ def main():
         queries = np.loadtxt(directory + "/queries.txt", ndmin=2)
         fixed = regressor(params, True).fit(x, y)
         theta = fixed.kernel_.theta
-        start = time.perf_counter()
+        start = time.process_time()
         for _ in range(repeats):
             fixed.log_marginal_likelihood(theta, eval_gradient=True)
-        lml_seconds = (time.perf_counter() - start) / repeats
-        start = time.perf_counter()
+        lml_seconds = (time.process_time() - start) / repeats
+        start = time.process_time()
         fitted = regressor(params, False).fit(x, y)
-        fit_seconds = time.perf_counter() - start
-        start = time.perf_counter()
+        fit_seconds = time.process_time() - start
+        start = time.process_time()
         regressor(params, True).fit(x, y).predict(queries, return_std=True)
-        predict_seconds = time.perf_counter() - start
+        predict_seconds = time.process_time() - start
         write_result(directory, {"lml_gradient_seconds": lml_seconds,
                                  "fit_seconds": fit_seconds,
                                  "fit_log_marginal_likelihood":

@@ -1,5 +1,8 @@
 // Maximum-likelihood hyperparameters of the shape belief's Gaussian process, by Ipopt with
 // analytic gradients (limited-memory Hessian), box bounds, random restarts and warm starts.
+// Ipopt searches the length scale and the noise-to-signal ratio (log coordinates); the mean and
+// the common scale of both variances are maximized in closed form at each point
+// (GpLikelihoodWorkspace::evaluateProfiled), so the result maximizes all four.
 #pragma once
 
 #include <Eigen/Core>
