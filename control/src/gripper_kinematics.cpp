@@ -114,10 +114,13 @@ double GripperKinematics::scaleToLimits(robot::JointRates& rates) const {
     throw std::invalid_argument("GripperKinematics::scaleToLimits: rates are not finite");
   }
   const double factor = largest_ratio > 1.0 ? 1.0 / largest_ratio : 1.0;
-  rates.wrist *= factor;
+  // The clamp only removes rounding: after scaling every rate is within its limit up to an
+  // ulp, and a gripper rejects even that.
+  rates.wrist = std::clamp(rates.wrist * factor, -limits.wrist_rate_max, limits.wrist_rate_max);
   for (int i = 0; i < 2; ++i) {
-    rates.pitch[i] *= factor;
-    rates.roll[i] *= factor;
+    rates.pitch[i] =
+        std::clamp(rates.pitch[i] * factor, -limits.pitch_rate_max, limits.pitch_rate_max);
+    rates.roll[i] = std::clamp(rates.roll[i] * factor, -limits.roll_rate_max, limits.roll_rate_max);
   }
   return factor;
 }
