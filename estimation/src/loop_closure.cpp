@@ -1,0 +1,53 @@
+// Candidate search by patch footprints: cheap (a few numbers per keyframe), so every pair can
+// be compared; the expensive check (ICP against the earlier keyframes) runs only on the winners.
+#include "tactex/estimation/loop_closure.hpp"
+
+#include <limits>
+
+namespace tactex::estimation {
+namespace {
+
+// Closest centre distance over the four roller pairings with compatible normals.
+double footprintDistance(const KeyframeFootprint& a, const KeyframeFootprint& b,
+                         double min_normal_cosine) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      if (!a.touching[i] || !b.touching[j]) continue;
+      if (a.normal[i].dot(b.normal[j]) < min_normal_cosine) continue;
+      best = std::min(best, (a.centre[i] - b.centre[j]).norm());
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<LoopCandidate> findLoopCandidates(const std::vector<KeyframeFootprint>& footprints,
+                                              const LoopClosureOptions& options) {
+  std::vector<LoopCandidate> candidates;
+  const int count = static_cast<int>(footprints.size());
+  const int stride = std::max(1, options.stride);
+  int eligible = 0;
+  for (int later = 0; later < count; ++later) {
+    const double turned = footprints[later].turned;
+    if (footprints[0].turned > turned - options.min_turn) continue;  // nothing far enough back
+    if (eligible++ % stride != 0) continue;
+    LoopCandidate best;
+    best.later = later;
+    best.distance = std::numeric_limits<double>::infinity();
+    for (int earlier = 0; earlier < later; ++earlier) {
+      if (turned - footprints[earlier].turned < options.min_turn) continue;
+      const double distance =
+          footprintDistance(footprints[later], footprints[earlier], options.min_normal_cosine);
+      if (distance < best.distance) {
+        best.distance = distance;
+        best.earlier = earlier;
+      }
+    }
+    if (best.distance <= options.max_centre_distance) candidates.push_back(best);
+  }
+  return candidates;
+}
+
+}  // namespace tactex::estimation

@@ -1,0 +1,266 @@
+// PCL point-to-plane ICP on recentred patches, followed by a check of the result: the
+// point-to-plane Hessian at the solution tells which directions the geometry pins down.
+// The step is PCL's Levenberg-Marquardt point-to-plane estimator, not its linear least-squares
+// one: the LLS step inverts the normal equations outright, and on tactile patches (parts of
+// nearly round surfaces) they are close to singular, so LLS runs away along the weak
+// directions within a few iterations. LM's damping keeps those steps small. Whatever the
+// weak directions still picked up is dropped afterwards (the seed, i.e. odometry, stands
+// there) and gets zero information in the pose graph.
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/registration/icp.h>
+#include <pcl/registration/transformation_estimation_point_to_plane.h>
+#include <pcl/search/kdtree.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "tactex/estimation/patch_registration.hpp"
+
+namespace tactex::estimation {
+namespace {
+
+using Cloud = pcl::PointCloud<pcl::PointNormal>;
+
+pcl::PointNormal makePoint(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
+  pcl::PointNormal p;
+  p.x = static_cast<float>(point.x());
+  p.y = static_cast<float>(point.y());
+  p.z = static_cast<float>(point.z());
+  p.normal_x = static_cast<float>(normal.x());
+  p.normal_y = static_cast<float>(normal.y());
+  p.normal_z = static_cast<float>(normal.z());
+  p.curvature = 0.0F;
+  return p;
+}
+
+Eigen::Isometry3d translation(const Eigen::Vector3d& offset) {
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  motion.translation() = offset;
+  return motion;
+}
+
+// Point-to-plane statistics of the (recentred) source under `motion` against the target.
+struct FitStatistics {
+  Matrix6d hessian = Matrix6d::Zero();  // sum of J^T J, J = [(p x n)^T, n^T]
+  double rms = 0.0;
+  int inliers = 0;
+};
+
+}  // namespace
+
+const char* toString(RegistrationStatus status) {
+  switch (status) {
+    case RegistrationStatus::kConstrained:
+      return "constrained";
+    case RegistrationStatus::kPartiallyConstrained:
+      return "partially constrained";
+    case RegistrationStatus::kRejected:
+      return "rejected";
+  }
+  return "unknown";
+}
+
+struct PatchRegistration::Impl {
+  Cloud::Ptr target{new Cloud};
+  Cloud::Ptr source{new Cloud};
+  Cloud aligned;
+  pcl::search::KdTree<pcl::PointNormal>::Ptr tree{new pcl::search::KdTree<pcl::PointNormal>};
+  pcl::IterativeClosestPoint<pcl::PointNormal, pcl::PointNormal, double> icp;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0.0;  // RMS distance of target points from the centre
+  bool has_target = false;
+  std::vector<int> index{0};
+  std::vector<float> squared_distance{0.0F};
+
+  FitStatistics evaluate(const Eigen::Isometry3d& motion, double max_distance) {
+    FitStatistics stats;
+    double sum_squared = 0.0;
+    const double max_squared = max_distance * max_distance;
+    for (const pcl::PointNormal& s : source->points) {
+      const Eigen::Vector3d p = motion * Eigen::Vector3d(s.x, s.y, s.z);
+      pcl::PointNormal query = s;
+      query.x = static_cast<float>(p.x());
+      query.y = static_cast<float>(p.y());
+      query.z = static_cast<float>(p.z());
+      if (tree->nearestKSearch(query, 1, index, squared_distance) < 1) continue;
+      if (squared_distance[0] > max_squared) continue;
+      const pcl::PointNormal& t = target->points[index[0]];
+      const Eigen::Vector3d q(t.x, t.y, t.z);
+      const Eigen::Vector3d n(t.normal_x, t.normal_y, t.normal_z);
+      const double residual = n.dot(p - q);
+      Vector6d jacobian;
+      jacobian.head<3>() = p.cross(n);
+      jacobian.tail<3>() = n;
+      stats.hessian.noalias() += jacobian * jacobian.transpose();
+      sum_squared += residual * residual;
+      ++stats.inliers;
+    }
+    if (stats.inliers > 0) stats.rms = std::sqrt(sum_squared / stats.inliers);
+    return stats;
+  }
+};
+
+PatchRegistration::PatchRegistration(const RegistrationOptions& options)
+    : options_(options), impl_(std::make_unique<Impl>()) {
+  if (!(options.max_correspondence_distance > 0.0) || !(options.capture_distance > 0.0) ||
+      options.max_iterations < 1 || options.source_stride < 1 || !(options.residual_sigma > 0.0)) {
+    throw std::invalid_argument(
+        "RegistrationOptions: capture_distance, max_correspondence_distance, residual_sigma must "
+        "be > 0 and "
+        "max_iterations, source_stride >= 1");
+  }
+  auto& icp = impl_->icp;
+  icp.setTransformationEstimation(
+      pcl::make_shared<pcl::registration::TransformationEstimationPointToPlane<
+          pcl::PointNormal, pcl::PointNormal, double>>());
+  icp.setMaximumIterations(options.max_iterations);
+  icp.setTransformationEpsilon(1e-14);               // squared translation step, m^2
+  icp.setTransformationRotationEpsilon(1.0 - 1e-9);  // cosine of the rotation step
+  icp.setEuclideanFitnessEpsilon(1e-7);              // relative change of the mean error
+}
+
+PatchRegistration::~PatchRegistration() = default;
+PatchRegistration::PatchRegistration(PatchRegistration&&) noexcept = default;
+PatchRegistration& PatchRegistration::operator=(PatchRegistration&&) noexcept = default;
+
+void PatchRegistration::setTarget(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
+                                  const Eigen::Ref<const Eigen::Matrix3Xd>& normals) {
+  if (points.cols() != normals.cols() || !points.allFinite() || !normals.allFinite()) {
+    std::ostringstream message;
+    message << "PatchRegistration::setTarget: " << points.cols() << " points and " << normals.cols()
+            << " normals, expected equal counts of finite values";
+    throw std::invalid_argument(message.str());
+  }
+  Impl& impl = *impl_;
+  impl.centre =
+      points.cols() > 0 ? Eigen::Vector3d(points.rowwise().mean()) : Eigen::Vector3d::Zero();
+  impl.radius = points.cols() > 0
+                    ? std::sqrt((points.colwise() - impl.centre).squaredNorm() / points.cols())
+                    : 0.0;
+  impl.target->clear();
+  impl.target->reserve(points.cols());
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    impl.target->push_back(makePoint(points.col(i) - impl.centre, normals.col(i)));
+  }
+  impl.has_target = true;
+  if (impl.target->empty()) return;
+  impl.tree->setInputCloud(impl.target);
+  impl.icp.setInputTarget(impl.target);
+  impl.icp.setSearchMethodTarget(impl.tree, true);
+}
+
+RegistrationResult PatchRegistration::align(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
+                                            const Eigen::Ref<const Eigen::Matrix3Xd>& normals,
+                                            const Eigen::Isometry3d& seed) {
+  Impl& impl = *impl_;
+  if (!impl.has_target) throw std::logic_error("PatchRegistration::align before setTarget");
+  if (points.cols() != normals.cols()) {
+    throw std::invalid_argument("PatchRegistration::align: point and normal counts differ");
+  }
+  RegistrationResult result;
+  result.target_from_source = seed;
+
+  // Source in the target's recentred coordinates; the seed becomes centred_seed there.
+  const Eigen::Isometry3d to_centre = translation(-impl.centre);
+  const Eigen::Isometry3d centred_seed = to_centre * seed;
+  impl.source->clear();
+  for (Eigen::Index i = 0; i < points.cols(); i += options_.source_stride) {
+    impl.source->push_back(makePoint(points.col(i), normals.col(i)));
+  }
+  if (static_cast<int>(impl.source->size()) < options_.min_points ||
+      static_cast<int>(impl.target->size()) < options_.min_points) {
+    result.reason = "too few points";
+    return result;
+  }
+
+  // PCL moves the source from its original coordinates; the guess carries the seed.
+  impl.icp.setInputSource(impl.source);
+  impl.icp.setMaxCorrespondenceDistance(options_.capture_distance);
+  impl.icp.align(impl.aligned, centred_seed.matrix());
+  const Eigen::Matrix4d coarse = impl.icp.getFinalTransformation();
+  if (!coarse.allFinite()) {
+    result.reason = "ICP diverged";
+    return result;
+  }
+  impl.icp.setMaxCorrespondenceDistance(options_.max_correspondence_distance);
+  impl.icp.align(impl.aligned, coarse);
+  const Eigen::Matrix4d raw = impl.icp.getFinalTransformation();
+  if (!raw.allFinite()) {
+    result.reason = "ICP diverged";
+    return result;
+  }
+  Eigen::Isometry3d centred = Eigen::Isometry3d::Identity();
+  centred.linear() = Eigen::Quaterniond(raw.topLeftCorner<3, 3>()).normalized().toRotationMatrix();
+  centred.translation() = raw.topRightCorner<3, 1>();
+
+  // Statistics are taken with the source's own points moved, so express the correction as a
+  // left twist in the recentred frame: centred = exp(xi) centred_seed.
+  for (pcl::PointNormal& p : impl.source->points) {
+    const Eigen::Vector3d moved = centred_seed * Eigen::Vector3d(p.x, p.y, p.z);
+    p.x = static_cast<float>(moved.x());
+    p.y = static_cast<float>(moved.y());
+    p.z = static_cast<float>(moved.z());
+  }
+  const Vector6d correction = se3Log(centred * centred_seed.inverse());
+  FitStatistics stats = impl.evaluate(se3Exp(correction), options_.max_correspondence_distance);
+
+  // Curvature per direction with translation scaled by the patch radius, so rotation and
+  // translation eigenvalues compare in the same units.
+  const double lever = std::max(impl.radius, 1e-3);
+  Vector6d scale;
+  scale << 1.0, 1.0, 1.0, lever, lever, lever;
+  const Matrix6d scaled = scale.asDiagonal() * stats.hessian * scale.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> eigen(scaled);
+  const double largest = eigen.eigenvalues().maxCoeff();
+  Matrix6d keep = Matrix6d::Zero();
+  Vector6d kept_curvature = Vector6d::Zero();
+  for (int k = 0; k < 6; ++k) {
+    if (largest > 0.0 && eigen.eigenvalues()[k] >= options_.degeneracy_ratio * largest) {
+      keep += eigen.eigenvectors().col(k) * eigen.eigenvectors().col(k).transpose();
+      kept_curvature[k] = eigen.eigenvalues()[k];
+      ++result.constrained_directions;
+    }
+  }
+  const Vector6d projected =
+      scale.asDiagonal() * (keep * scale.cwiseInverse().asDiagonal() * correction);
+  if (result.constrained_directions < 6) {
+    stats = impl.evaluate(se3Exp(projected), options_.max_correspondence_distance);
+  }
+  result.rms_residual = stats.rms;
+  result.inlier_fraction = static_cast<double>(stats.inliers) / impl.source->size();
+
+  if (result.constrained_directions == 0) {
+    result.reason = "no direction constrained";
+  } else if (result.inlier_fraction < options_.min_inlier_fraction) {
+    result.reason = "too few inliers";
+  } else if (result.rms_residual > options_.max_rms_residual) {
+    result.reason = "residual too large";
+  } else if (projected.head<3>().norm() > options_.max_correction_angle ||
+             projected.tail<3>().norm() > options_.max_correction_translation) {
+    result.reason = "correction beyond the plausible range";
+  }
+  if (*result.reason != '\0') return result;
+
+  result.status = result.constrained_directions == 6 ? RegistrationStatus::kConstrained
+                                                     : RegistrationStatus::kPartiallyConstrained;
+  // centred_final = exp(projected) centred_seed; back to the caller's coordinates.
+  const Eigen::Isometry3d centred_final = se3Exp(projected) * centred_seed;
+  result.target_from_source = to_centre.inverse() * centred_final;
+
+  // Information in the recentred frame (unconstrained directions zeroed), then moved to the
+  // target frame: eta = Ad(T(c)) xi.
+  const Matrix6d scaled_information =
+      eigen.eigenvectors() * kept_curvature.asDiagonal() * eigen.eigenvectors().transpose();
+  const Matrix6d centred_information = scale.cwiseInverse().asDiagonal() * scaled_information *
+                                       scale.cwiseInverse().asDiagonal() /
+                                       (options_.residual_sigma * options_.residual_sigma);
+  const Matrix6d ad_inverse = adjoint(to_centre);  // Ad(T(c))^-1 = Ad(T(-c))
+  result.information = ad_inverse.transpose() * centred_information * ad_inverse;
+  return result;
+}
+
+}  // namespace tactex::estimation
