@@ -55,3 +55,8 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
     LIBS Eigen3::Eigen PNG::PNG)
   target_include_directories(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 endif()
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_test(NAME apps.tools_chain
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/tools_chain_test.sh $<TARGET_FILE:tactex>)
+  set_tests_properties(apps.tools_chain PROPERTIES LABELS apps TIMEOUT 600)
+endif()

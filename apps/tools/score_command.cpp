@@ -141,7 +141,10 @@ int runScore(const std::vector<std::string>& args) {
   auto grid =
       std::make_shared<const estimation::DirectionGrid>(estimation::DirectionGrid::latLong(64, 32));
   std::mt19937_64 rng(parsed.count("--seed", 1));
-  const estimation::SurfaceSamples surface = belief.sample(grid, samples, rng);
+  estimation::SurfaceSamples surface = belief.sample(grid, samples, rng);
+  // Far from the touched sections a sample may dip below zero radius; there is no surface
+  // there, so it is held at a tenth of a millimetre (material right at the centre).
+  surface.radius = surface.radius.cwiseMax(1e-4);
   estimation::FitScorer scorer(
       hole, grid,
       estimation::OrientationGrid::tiltGrid(parseDegrees(parsed, "--tilt-step", 9.0),

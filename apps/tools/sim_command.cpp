@@ -1,6 +1,7 @@
 // `tactex sim`: the simulated world from the command line. `objects` writes the evaluation set
 // (meshes, holes, pictures); `roll` records what the gripper senses while rolling one object.
 // This is evaluation tooling: it holds the simulator's ground truth and says so in its output.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -124,9 +125,11 @@ int runObjects(const ParsedArgs& parsed) {
     for (int i = 0; i < count; ++i)
       tasks.push_back(sim::generateTask(first + i));
   } else {
-    tasks = sim::canonicalTasks();
-    const auto count = static_cast<std::size_t>(parsed.count("--count", tasks.size()));
-    if (count < tasks.size()) tasks.resize(count);
+    const auto count = static_cast<int>(parsed.count("--count", 15));
+    if (count > 15)
+      throw UsageError("--count without --seed expects at most 15 (the canonical set)");
+    for (int i = 0; i < count; ++i)
+      tasks.push_back(sim::canonicalTask(i));
   }
   std::ofstream index(out / "tasks.json");
   index << std::setprecision(10) << "[\n";
@@ -206,7 +209,7 @@ int runRoll(const ParsedArgs& parsed) {
   rates.roll = {rate, rate};
   grasper.commandJointRates(rates);
   std::vector<Eigen::Vector3d> contacts;
-  const auto steps = static_cast<int>(std::ceil(seconds / config.frame_period));
+  const int steps = std::max(1, static_cast<int>(std::lround(seconds / config.frame_period)));
   for (int i = 0; i < steps; ++i) {
     const robot::SensorFrame& frame = grasper.step(config.frame_period);
     log.append(frame);
