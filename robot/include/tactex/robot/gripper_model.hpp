@@ -73,12 +73,13 @@ struct GripperModel {
   // Distance between the two roller surfaces along the grasp axis (m); negative when closed.
   [[nodiscard]] double rollerGap(const JointVector& joints) const;
 
-  // Object angular velocity in the hand frame under no-slip rolling, for joint readings
-  // `joints`, joint rates `rates` and contact half-separation d (m, from the grasp centre to
-  // each contact). Rolling contributes -(r / 2d) (roll_L + roll_R) about the mean roller axis;
-  // the wrist contributes its rate about z. While the object is free in the grasp, torsional
-  // friction makes it follow the mean pitch rate about x; while it is pressed on a surface,
-  // pitching leaves it still (pass pitch_drags_object = false).
+  // Object angular velocity under no-slip rolling relative to the flange (the arm), in
+  // hand-frame axes, for joint readings `joints`, joint rates `rates` and contact
+  // half-separation d (m, from the grasp centre to each contact). Rolling contributes
+  // -(r / 2d) (roll_L + roll_R) about the mean roller axis; the wrist turns hand and object
+  // together about z (pass rates.wrist = 0 for the motion relative to the hand). While the
+  // object is free in the grasp, torsional friction makes it follow the mean pitch rate about
+  // x; while it is pressed on a surface, pitching leaves it still (pitch_drags_object = false).
   [[nodiscard]] Eigen::Vector3d objectAngularVelocity(const JointVector& joints,
                                                       const JointRates& rates,
                                                       double half_separation,
