@@ -1,9 +1,8 @@
 // Joint posterior samples of the object's surface: what the shape belief hands to the scorer.
 #pragma once
 
-#include <memory>
-
 #include <Eigen/Core>
+#include <memory>
 
 #include "tactex/estimation/direction_grid.hpp"
 

@@ -4,10 +4,9 @@
 // saturated at the gel thickness, with i.i.d. Gaussian depth noise.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <memory>
 #include <random>
-
-#include <Eigen/Geometry>
 
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/robot/sensor_frame.hpp"

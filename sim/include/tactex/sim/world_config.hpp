@@ -9,8 +9,8 @@
 namespace tactex::sim {
 
 struct SlipModel {
-  double fraction = 0.0;    // share of the commanded roll not transmitted to the object
-  double noise_sigma = 0.0; // relative std-dev of the transmitted share, per frame
+  double fraction = 0.0;     // share of the commanded roll not transmitted to the object
+  double noise_sigma = 0.0;  // relative std-dev of the transmitted share, per frame
 };
 
 struct WorldConfig {
