@@ -66,6 +66,16 @@ if(TACTEX_BUILD_BENCHMARKS AND NOT TACTEX_EXECUTIVE_ONLY)
 endif()
 
 # ---- targets: one library per folder ---------------------------------------------------------
+# A robot-side library: every src/*.cpp of the calling folder, its include/ as the public
+# headers, target tactex_<name> with alias tactex::<name>.
+function(tactex_add_folder_library name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  add_library(tactex_${name} ${sources})
+  add_library(tactex::${name} ALIAS tactex_${name})
+  target_include_directories(tactex_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+endfunction()
+
 add_subdirectory(executive)
 if(NOT TACTEX_EXECUTIVE_ONLY)
   add_subdirectory(robot)

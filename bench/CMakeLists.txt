@@ -9,10 +9,6 @@ list(REMOVE_ITEM library_benches ${CMAKE_CURRENT_SOURCE_DIR}/executive_bench.cpp
 foreach(source ${library_benches})
   get_filename_component(stem ${source} NAME_WE)
   add_executable(tactex_${stem} ${source})
-  target_link_libraries(tactex_${stem} PRIVATE tactex::robot benchmark::benchmark)
-  foreach(library control estimation sim)
-    if(TARGET tactex_${library})
-      target_link_libraries(tactex_${stem} PRIVATE tactex::${library})
-    endif()
-  endforeach()
+  target_link_libraries(tactex_${stem} PRIVATE tactex::control tactex::estimation tactex::sim
+                        tactex::robot benchmark::benchmark)
 endforeach()

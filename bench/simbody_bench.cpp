@@ -7,12 +7,10 @@
 // from the object generator (marching-cubes mesh of an SDF union).
 #include <benchmark/benchmark.h>
 
-#include <array>
-#include <map>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
+#include "../tests/simbody/simbody_test_meshes.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
@@ -20,52 +18,6 @@ namespace {
 
 using tactex::robot::HoleContour;
 using tactex::robot::TriangleMesh;
-
-// A box of full size `size` with n x n quads on each face (12 n^2 triangles).
-TriangleMesh gridBox(double size, int n) {
-  std::map<std::array<int, 3>, int> index_of;
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<Eigen::Vector3i> faces;
-  auto vertex = [&](const std::array<int, 3>& p) {
-    const auto found = index_of.find(p);
-    if (found != index_of.end()) return found->second;
-    vertices.push_back(size *
-                       (Eigen::Vector3d(p[0], p[1], p[2]) / n - Eigen::Vector3d::Constant(0.5)));
-    return index_of[p] = static_cast<int>(vertices.size()) - 1;
-  };
-  for (int axis = 0; axis < 3; ++axis) {
-    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    for (int high = 0; high <= 1; ++high) {
-      for (int a = 0; a < n; ++a) {
-        for (int b = 0; b < n; ++b) {
-          auto corner = [&](int da, int db) {
-            std::array<int, 3> p{};
-            p[axis] = high * n;
-            p[u] = a + da;
-            p[v] = b + db;
-            return vertex(p);
-          };
-          const int c00 = corner(0, 0), c10 = corner(1, 0), c11 = corner(1, 1), c01 = corner(0, 1);
-          if (high) {
-            faces.emplace_back(c00, c10, c11);
-            faces.emplace_back(c00, c11, c01);
-          } else {
-            faces.emplace_back(c00, c11, c10);
-            faces.emplace_back(c00, c01, c11);
-          }
-        }
-      }
-    }
-  }
-  TriangleMesh mesh;
-  mesh.vertices.resize(3, static_cast<int>(vertices.size()));
-  for (size_t i = 0; i < vertices.size(); ++i)
-    mesh.vertices.col(static_cast<int>(i)) = vertices[i];
-  mesh.faces.resize(3, static_cast<int>(faces.size()));
-  for (size_t i = 0; i < faces.size(); ++i)
-    mesh.faces.col(static_cast<int>(i)) = faces[i];
-  return mesh;
-}
 
 void rollObject(benchmark::State& state, const TriangleMesh& mesh,
                 const tactex::sim::SimbodyWorldOptions& options = {}) {
@@ -90,7 +42,7 @@ void rollObject(benchmark::State& state, const TriangleMesh& mesh,
 }
 
 void BM_SimbodyRollBox2028Faces(benchmark::State& state) {
-  rollObject(state, gridBox(0.03, 13));
+  rollObject(state, tactex::sim::testing::makeBox(Eigen::Vector3d::Constant(0.03), 13));
 }
 BENCHMARK(BM_SimbodyRollBox2028Faces)->Unit(benchmark::kMillisecond)->Iterations(200);
 

@@ -1,14 +1,6 @@
 # tactex::control - roller-grasper kinematics and velocity control, Ipopt reorientation
 # trajectories, surface-press pitch changes, OMPL approach planning, FCL clearance, insertion.
-file(GLOB control_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(NOT control_sources)
-  message(STATUS "tactex_control: no sources yet, target skipped")
-  return()
-endif()
-add_library(tactex_control ${control_sources})
-add_library(tactex::control ALIAS tactex_control)
-target_include_directories(tactex_control PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+tactex_add_folder_library(control)
 target_link_libraries(tactex_control
   PUBLIC tactex::estimation tactex::robot
   PRIVATE PkgConfig::IPOPT ${OMPL_LIBRARIES} fcl)

@@ -3,15 +3,7 @@
 # ground-truth oracle.
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral
              ImagingCore IOGeometry IOPLY)
-file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(NOT sim_sources)
-  message(STATUS "tactex_sim: no sources yet, target skipped")
-  return()
-endif()
-add_library(tactex_sim ${sim_sources})
-add_library(tactex::sim ALIAS tactex_sim)
-target_include_directories(tactex_sim PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+tactex_add_folder_library(sim)
 # SimTKmath exports its own, older SUNDIALS N_Vector functions (CPodes). With both shared
 # libraries loaded, one of the two solvers binds the other's N_V* and crashes. So SUNDIALS is
 # linked statically, ahead of Simbody, and its symbols stay out of the executable's dynamic
