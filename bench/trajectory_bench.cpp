@@ -1,7 +1,14 @@
-// Ipopt reorientation planning: solve time for random start/target pairs (40 intervals by
-// default), cold start from the analytic seed and warm start from a previous plan.
+// Ipopt reorientation planning: solve time over 50 seeded random start/target pairs (with
+// random pitch, wrist and grasp width, as in the planner test), cold start from the analytic
+// seed and warm start from a previous plan. Each benchmark run solves every pair exactly once,
+// so the counters are the median and spread over the same 50 problems, not a mean dominated
+// by a few slow solves. Times are per solve, wall clock and thread CPU time, in milliseconds;
+// run on one core (taskset -c 0, OPENBLAS_NUM_THREADS=1) for the headline number.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -9,59 +16,124 @@
 
 namespace {
 
+using tactex::control::PlanningError;
 using tactex::control::ReorientationPlan;
 using tactex::control::ReorientationPlanner;
 using tactex::control::ReorientationRequest;
 using tactex::control::TrajectoryOptions;
+namespace robot = tactex::robot;
+
+constexpr int kPairs = 50;
 
 std::vector<ReorientationRequest> randomRequests(int count) {
   std::mt19937_64 rng(42);
   std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> pitch(-1.2, 1.2);
+  std::uniform_real_distribution<double> wrist(-3.0, 3.0);
+  std::uniform_real_distribution<double> separation(0.01, 0.025);
   std::vector<ReorientationRequest> requests(count);
   for (ReorientationRequest& request : requests) {
     request.start =
         Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
     request.target =
         Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
+    request.joints[robot::kLeftPitch] = request.joints[robot::kRightPitch] = pitch(rng);
+    request.joints[robot::kWrist] = wrist(rng);
+    request.half_separation = separation(rng);
   }
   return requests;
+}
+
+double threadCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double position = q * static_cast<double>(values.size() - 1);
+  const auto below = static_cast<std::size_t>(position);
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  const double fraction = position - static_cast<double>(below);
+  return values[below] + fraction * (values[above] - values[below]);
+}
+
+// Per-solve samples of one benchmark run, turned into counters at the end.
+struct SolveSamples {
+  std::vector<double> wall_ms, cpu_ms, iterations;
+  int failures = 0;
+
+  void report(benchmark::State& state) const {
+    state.counters["median_ms"] = quantile(wall_ms, 0.5);
+    state.counters["p10_ms"] = quantile(wall_ms, 0.1);
+    state.counters["p90_ms"] = quantile(wall_ms, 0.9);
+    state.counters["max_ms"] = quantile(wall_ms, 1.0);
+    state.counters["median_cpu_ms"] = quantile(cpu_ms, 0.5);
+    state.counters["median_iter"] = quantile(iterations, 0.5);
+    state.counters["max_iter"] = quantile(iterations, 1.0);
+    state.counters["failures"] = failures;
+  }
+};
+
+// Solves `request` once, timing it; a PlanningError is counted (the planner test is where
+// correctness is checked), never hidden.
+void timedSolve(const ReorientationPlanner& planner, const ReorientationRequest& request,
+                const ReorientationPlan* warm_start, SolveSamples& samples) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = threadCpuSeconds();
+  try {
+    const ReorientationPlan plan = planner.plan(request, warm_start);
+    samples.iterations.push_back(plan.iterations);
+    benchmark::DoNotOptimize(plan.interval);
+  } catch (const PlanningError& error) {
+    ++samples.failures;
+    samples.iterations.push_back(error.iterations());
+  }
+  samples.cpu_ms.push_back(1e3 * (threadCpuSeconds() - cpu_start));
+  samples.wall_ms.push_back(
+      1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
 }
 
 void BM_PlanColdStart(benchmark::State& state) {
   TrajectoryOptions options;
   options.intervals = static_cast<int>(state.range(0));
-  const ReorientationPlanner planner(tactex::robot::GripperModel{}, options);
-  const std::vector<ReorientationRequest> requests = randomRequests(16);
+  const ReorientationPlanner planner(robot::GripperModel{}, options);
+  const std::vector<ReorientationRequest> requests = randomRequests(kPairs);
+  SolveSamples samples;
   std::size_t next = 0;
-  double iterations = 0.0;
-  for (auto _ : state) {
-    const ReorientationPlan plan = planner.plan(requests[next++ % requests.size()]);
-    iterations += plan.iterations;
-    benchmark::DoNotOptimize(plan.interval);
-  }
-  state.counters["ipopt_iterations"] =
-      benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  for (auto _ : state)
+    timedSolve(planner, requests[next++ % requests.size()], nullptr, samples);
+  samples.report(state);
 }
-BENCHMARK(BM_PlanColdStart)->Arg(20)->Arg(40)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanColdStart)->Arg(20)->Arg(40)->Iterations(kPairs)->Unit(benchmark::kMillisecond);
 
-// Replanning after 2 degrees of drift, seeded with the plan it replaces.
+// Replanning after 2 degrees of drift, seeded with the plan it replaces (40 intervals).
 void BM_ReplanWarmStart(benchmark::State& state) {
-  const ReorientationPlanner planner(tactex::robot::GripperModel{});
-  const std::vector<ReorientationRequest> requests = randomRequests(8);
+  const ReorientationPlanner planner(robot::GripperModel{});
+  const std::vector<ReorientationRequest> requests = randomRequests(kPairs);
+  std::vector<ReorientationRequest> drifted;
   std::vector<ReorientationPlan> previous;
-  for (const ReorientationRequest& request : requests)
-    previous.push_back(planner.plan(request));
+  for (const ReorientationRequest& request : requests) {
+    try {
+      previous.push_back(planner.plan(request));
+    } catch (const PlanningError&) {
+      continue;  // counted by the cold-start benchmark
+    }
+    drifted.push_back(request);
+    drifted.back().start =
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.035, Eigen::Vector3d::UnitX())) * request.start;
+  }
+  SolveSamples samples;
   std::size_t next = 0;
   for (auto _ : state) {
-    const std::size_t i = next++ % requests.size();
-    ReorientationRequest drifted = requests[i];
-    drifted.start =
-        Eigen::Quaterniond(Eigen::AngleAxisd(0.035, Eigen::Vector3d::UnitX())) * drifted.start;
-    const ReorientationPlan plan = planner.plan(drifted, &previous[i]);
-    benchmark::DoNotOptimize(plan.interval);
+    const std::size_t i = next++ % drifted.size();
+    timedSolve(planner, drifted[i], &previous[i], samples);
   }
+  samples.report(state);
 }
-BENCHMARK(BM_ReplanWarmStart)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReplanWarmStart)->Iterations(kPairs)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
