@@ -2,6 +2,7 @@
 #include "tactex/robot/frame_log.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -38,7 +39,10 @@ SensorFrame randomFrame(const GripperModel& model, std::mt19937_64& rng, double 
 
 class FrameLogTest : public ::testing::Test {
  protected:
-  std::string path_ = ::testing::TempDir() + "/tactex_frame_log_test.bin";
+  // One file per test and process: ctest runs the tests of this fixture side by side.
+  std::string path_ = ::testing::TempDir() + "/tactex_frame_log_" +
+                      ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                      std::to_string(::getpid()) + ".bin";
   void TearDown() override { std::remove(path_.c_str()); }
 };
 
