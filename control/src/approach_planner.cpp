@@ -69,6 +69,22 @@ void fromPose(const Eigen::Isometry3d& pose, ob::State* state) {
   se3->rotation().z = q.z();
 }
 
+// OMPL draws the seed of every sampler and planner from one process-wide generator. Re-seeding
+// it before this plan builds any OMPL object makes the plan a function of the caller's
+// generator alone, also when earlier plans ran in the same process. OMPL reports such a
+// re-seed as an error; here it is intended, so its logging is muted for the call.
+void seedOmplFrom(std::mt19937_64& rng) {
+  const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(rng() % 0x7ffffffeU) + 1U);
+  ompl::msg::setLogLevel(level);
+}
+
+// The largest distance of a vertex from the hand frame's origin.
+double maximumReach(const robot::TriangleMesh& moving) {
+  return moving.vertices.colwise().norm().maxCoeff();
+}
+
 }  // namespace
 
 struct ApproachPlanner::Impl {
@@ -85,6 +101,22 @@ struct ApproachPlanner::Impl {
       if (result.isCollision()) return names[i];
     }
     return {};
+  }
+
+  // True when the moving geometry at `pose` is at least `margin` away from every fixture.
+  bool keepsMargin(const std::shared_ptr<detail::FclMesh>& moving_model,
+                   const Eigen::Isometry3d& pose, double margin) const {
+    fcl::CollisionObjectd moving(moving_model, detail::toFcl(pose));
+    for (const auto& fixture : fixtures) {
+      // Bounding boxes far enough apart settle it: most samples are nowhere near a fixture,
+      // and the exact mesh distance is the planner's dominant cost.
+      if (moving.getAABB().distance(fixture->getAABB()) >= margin) continue;
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      fcl::distance(&moving, fixture.get(), request, result);
+      if (result.min_distance < margin) return false;
+    }
+    return true;
   }
 };
 
@@ -153,6 +185,7 @@ std::string ApproachPlanner::collidingFixture(const robot::TriangleMesh& moving,
 ApproachPath ApproachPlanner::plan(const robot::TriangleMesh& moving,
                                    const Eigen::Isometry3d& start, const Eigen::Isometry3d& goal,
                                    const ApproachOptions& options, std::mt19937_64& rng) const {
+  seedOmplFrom(rng);
   auto space = std::make_shared<ob::SE3StateSpace>();
   const ob::SpaceInformationPtr probe = std::make_shared<ob::SpaceInformation>(space);
   if (makePlanner(options.planner, probe) == nullptr) {
@@ -162,8 +195,8 @@ ApproachPath ApproachPlanner::plan(const robot::TriangleMesh& moving,
       message << " " << name;
     throw std::invalid_argument(message.str());
   }
-  if (!(options.time_limit > 0.0) || !(options.segment_resolution > 0.0)) {
-    throw std::invalid_argument("ApproachOptions: time_limit and segment_resolution must be > 0");
+  if (!(options.time_limit > 0.0) || !(options.clearance_margin > 0.0)) {
+    throw std::invalid_argument("ApproachOptions: time_limit and clearance_margin must be > 0");
   }
   const auto moving_model = detail::toFclMesh(moving, "hand and object");
   for (const auto& [pose, what] : {std::pair{start, "start"}, std::pair{goal, "goal"}}) {
@@ -174,6 +207,12 @@ ApproachPath ApproachPlanner::plan(const robot::TriangleMesh& moving,
     if (!hit.empty()) {
       throw std::invalid_argument(std::string("approach ") + what + " pose collides with " + hit);
     }
+    if (!impl_->keepsMargin(moving_model, pose, options.clearance_margin)) {
+      std::ostringstream message;
+      message << "approach " << what << " pose is closer than the clearance margin ("
+              << options.clearance_margin << " m) to a fixture";
+      throw std::invalid_argument(message.str());
+    }
   }
 
   ob::RealVectorBounds bounds(3);
@@ -183,25 +222,21 @@ ApproachPath ApproachPlanner::plan(const robot::TriangleMesh& moving,
   }
   space->setBounds(bounds);
   og::SimpleSetup setup(space);
-  setup.setStateValidityChecker([this, moving_model](const ob::State* state) {
-    return impl_->firstHit(moving_model, toPose(state)).empty();
+  setup.setStateValidityChecker([this, moving_model, &options](const ob::State* state) {
+    return impl_->keepsMargin(moving_model, toPose(state), options.clearance_margin);
   });
-  const double extent = space->getMaximumExtent();
-  setup.getSpaceInformation()->setStateValidityCheckingResolution(options.segment_resolution /
-                                                                  extent);
+  // OMPL's SO(3) distance is half the rotation angle, so weighting it by twice the reach of the
+  // hand makes the SE(3) distance bound how far any point of the hand moves; one margin per
+  // motion check then keeps the motion between checks inside the margin (see ApproachOptions).
+  space->setSubspaceWeight(1, 2.0 * maximumReach(moving));
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(options.clearance_margin /
+                                                                  space->getMaximumExtent());
   ob::ScopedState<ob::SE3StateSpace> start_state(space), goal_state(space);
   fromPose(start, start_state.get());
   fromPose(goal, goal_state.get());
   setup.setStartAndGoalStates(start_state, goal_state);
   setup.setPlanner(makePlanner(options.planner, setup.getSpaceInformation()));
-  // OMPL samples with its own process-wide generator, which takes a seed only before its first
-  // draw: the first plan seeds it from the caller's generator, later plans continue its stream.
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  static const bool seeded = [&rng] {
-    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(rng() & 0x7fffffff) + 1);
-    return true;
-  }();
-  (void)seeded;
 
   const auto begin = std::chrono::steady_clock::now();
   const ob::PlannerStatus status = setup.solve(options.time_limit);

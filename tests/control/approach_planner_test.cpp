@@ -95,7 +95,7 @@ TEST(ApproachPlanner, FindsAPathAroundAWallThatIsCollisionFree) {
   for (const char* name : {"RRTConnect", "KPIECE1"}) {
     ApproachOptions options;
     options.planner = name;
-    options.time_limit = 3.0;
+    options.time_limit = 10.0;  // an upper bound for a loaded CI machine; plans take ~0.1 s
     const Eigen::Isometry3d start = handAt(0.0, 0.0, 0.15);
     const Eigen::Isometry3d goal = handAt(0.3, 0.0, 0.15);
     const ApproachPath path = planner.plan(moving, start, goal, options, rng);
@@ -105,6 +105,23 @@ TEST(ApproachPlanner, FindsAPathAroundAWallThatIsCollisionFree) {
     EXPECT_GT(path.translationLength(), 0.3);
     EXPECT_EQ(path.planner, name);
     expectCollisionFree(path, moving, fixtures);
+  }
+}
+
+TEST(ApproachPlanner, TheSameSeedGivesTheSamePathWithinOneProcess) {
+  const ApproachPlanner planner(wallBetween());
+  const robot::TriangleMesh moving = handWithObject();
+  auto planWithSeed = [&](std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    return planner.plan(moving, handAt(0.0, 0.0, 0.15), handAt(0.3, 0.0, 0.15), ApproachOptions{},
+                        rng);
+  };
+  const ApproachPath first = planWithSeed(7);
+  (void)planWithSeed(8);  // moves OMPL's generators on
+  const ApproachPath again = planWithSeed(7);
+  ASSERT_EQ(first.waypoints.size(), again.waypoints.size());
+  for (std::size_t i = 0; i < first.waypoints.size(); ++i) {
+    EXPECT_TRUE(first.waypoints[i].isApprox(again.waypoints[i], 1e-12)) << "waypoint " << i;
   }
 }
 
@@ -135,6 +152,28 @@ TEST(ApproachPlanner, EnclosedGoalIsAClearFailure) {
     FAIL() << "expected a planning failure";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("no collision-free path"), std::string::npos)
+        << error.what();
+  }
+}
+
+TEST(ApproachPlanner, AStartInsideTheClearanceMarginIsRefused) {
+  const ApproachPlanner planner(wallBetween());
+  const robot::TriangleMesh moving = handWithObject();
+  // Bisect for the x where the hand first touches the wall, then back off by half a margin.
+  double free_x = 0.0;
+  double hit_x = 0.15;
+  while (hit_x - free_x > 1e-5) {
+    const double mid = 0.5 * (free_x + hit_x);
+    (planner.collidingFixture(moving, handAt(mid, 0.0, 0.15)).empty() ? free_x : hit_x) = mid;
+  }
+  ApproachOptions options;
+  std::mt19937_64 rng(5);
+  const Eigen::Isometry3d start = handAt(free_x - 0.5 * options.clearance_margin, 0.0, 0.15);
+  try {
+    (void)planner.plan(moving, start, handAt(0.3, 0.0, 0.15), options, rng);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("closer than the clearance margin"), std::string::npos)
         << error.what();
   }
 }

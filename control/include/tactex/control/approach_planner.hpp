@@ -20,9 +20,13 @@ namespace tactex::control {
 
 struct ApproachOptions {
   std::string planner = "RRTConnect";
-  double time_limit = 2.0;            // s of planning before giving up
-  bool simplify = true;               // shortcutting and smoothing of the found path
-  double segment_resolution = 0.002;  // m-ish: motion check step as a share of the space
+  double time_limit = 2.0;  // s of planning before giving up
+  bool simplify = true;     // shortcutting and smoothing of the found path
+  // Every pose the planner checks keeps this distance (m) from every fixture, and consecutive
+  // checks along a motion move no point of the hand by more than it: then every pose between
+  // two checks is within half a margin of a checked one, so the whole motion is collision-free
+  // and not only its samples.
+  double clearance_margin = 0.002;
   Eigen::AlignedBox3d workspace{Eigen::Vector3d(-0.5, -0.5, 0.0), Eigen::Vector3d(0.8, 0.5, 0.6)};
 };
 
@@ -54,7 +58,8 @@ class ApproachPlanner {
   // inflated by k sigma, placed by its estimated pose), in the hand frame. Throws
   // std::invalid_argument for an unknown planner name (listing the valid ones) or a start or
   // goal in collision (naming the fixture), and std::runtime_error when no path is found in
-  // the time limit. OMPL's sampler is seeded from `rng`.
+  // the time limit. The path is a function of `rng`: every plan re-seeds OMPL's process-wide
+  // seed generator from it, so plans must not run concurrently in one process.
   [[nodiscard]] ApproachPath plan(const robot::TriangleMesh& moving, const Eigen::Isometry3d& start,
                                   const Eigen::Isometry3d& goal, const ApproachOptions& options,
                                   std::mt19937_64& rng) const;
