@@ -102,10 +102,10 @@ struct FitScorer::Impl {
           detail::projectTilt(orientations.tilt(t), grid->directions(), options.theta_bins));
     }
     const std::size_t bins = static_cast<std::size_t>(options.theta_bins);
-    inv_contour.resize(bins * kLanes);
+    inv_contour.resize(2 * bins * kLanes);
     contour.resize(bins * kLanes);
     mirrored.resize(bins * kLanes);
-    block_max.resize(static_cast<std::size_t>(orientations.axialCount()) * kLanes);
+    shift_scratch.resize(orientations.axialCount());
     shift_scores.resize(static_cast<std::size_t>(orientations.axialCount()) * kLanes);
   }
 
@@ -152,7 +152,8 @@ struct FitScorer::Impl {
   detail::HoleShiftTable hole_table;
   std::vector<int> built_tilts;
   std::vector<detail::TiltProjection> projections;
-  std::vector<float> inv_radius, inv_contour, contour, mirrored, block_max, shift_scores;
+  std::vector<float> inv_radius, inv_contour, contour, mirrored, shift_scores;
+  detail::ShiftScratch shift_scratch;
   std::vector<float> r_min, r_max;
   detail::PruneScratch prune;
   detail::OutlineTerms terms;
@@ -205,12 +206,11 @@ void FitScorer::scoreOrientations(const SurfaceSamples& samples, OrientationScor
       const float* inv_radius = m.inv_radius.data() + (first / kLanes) * chunk_size;
       detail::evaluateTerms(m.terms, m.options.theta_bins, inv_radius, m.inv_contour.data(),
                             m.contour.data());
-      detail::compareShifts(m.hole_table, m.contour.data(), m.block_max.data(),
-                            m.shift_scores.data());
+      detail::compareShifts(m.hole_table, m.contour.data(), m.shift_scratch, m.shift_scores.data());
       m.storeShifts(tilt, first, lanes, out.per_sample);
       if (twin < 0 || twin == tilt) continue;
       detail::mirrorOutline(m.contour.data(), m.options.theta_bins, m.mirrored.data());
-      detail::compareShifts(m.hole_table, m.mirrored.data(), m.block_max.data(),
+      detail::compareShifts(m.hole_table, m.mirrored.data(), m.shift_scratch,
                             m.shift_scores.data());
       m.storeShifts(twin, first, lanes, out.per_sample);
     }

@@ -12,11 +12,47 @@
 #define TACTEX_VECTOR_CLONES
 #endif
 
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace tactex::estimation::detail {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+// One value per lane in a single vector (GCC/Clang vector extension): the compiler emits one
+// AVX-512 register, two AVX2 registers or four SSE registers, whichever clone runs. Written
+// out because the plain lane loops did not vectorize (the accumulators may alias the inputs).
+using Lanes = float __attribute__((vector_size(kLanes * sizeof(float))));
+
+// The helpers are always inlined, so passing vectors by value never crosses a call (the ABI
+// note GCC gives for 64-byte vectors in the default clone does not apply).
+#define TACTEX_LANES_INLINE inline __attribute__((always_inline))
+
+TACTEX_LANES_INLINE Lanes load(const float* p) {
+  Lanes v;
+  __builtin_memcpy(&v, p, sizeof(v));
+  return v;
+}
+TACTEX_LANES_INLINE void store(float* p, Lanes v) {
+  __builtin_memcpy(p, &v, sizeof(v));
+}
+TACTEX_LANES_INLINE Lanes splat(float x) {
+  return Lanes{} + x;
+}
+TACTEX_LANES_INLINE Lanes lanesMin(Lanes a, Lanes b) {
+  return a < b ? a : b;
+}
+TACTEX_LANES_INLINE Lanes lanesMax(Lanes a, Lanes b) {
+  return a > b ? a : b;
+}
+TACTEX_LANES_INLINE bool anyLess(Lanes a, Lanes b) {
+  const auto less = a < b;
+  int any = 0;
+  for (int l = 0; l < kLanes; ++l)
+    any |= less[l];
+  return any != 0;
+}
 
 }  // namespace
 
@@ -68,22 +104,63 @@ OutlineGeometry makeOutlineGeometry(const Eigen::Matrix2Xi& edges, int bins) {
 }
 
 void OutlineTerms::clear() {
-  a.clear();
-  b.clear();
-  low.clear();
-  high.clear();
-  alpha.clear();
-  beta.clear();
+  pending_group.clear();
+  pending_a.clear();
+  pending_b.clear();
+  pending_alpha.clear();
+  pending_beta.clear();
 }
 
-void OutlineTerms::add(int first, int second, float first_weight, float second_weight, int low_bin,
-                       int high_bin) {
-  a.push_back(first);
-  b.push_back(second);
-  alpha.push_back(first_weight);
-  beta.push_back(second_weight);
-  low.push_back(low_bin);
-  high.push_back(high_bin);
+void OutlineTerms::add(int group, int first, int second, float first_weight, float second_weight) {
+  pending_group.push_back(group);
+  pending_a.push_back(first);
+  pending_b.push_back(second);
+  pending_alpha.push_back(first_weight);
+  pending_beta.push_back(second_weight);
+}
+
+namespace {
+
+// Counting sort of the pending terms by group into start / the per-term outputs.
+template <typename Place>
+void groupPending(const std::vector<int>& group, int bins, std::vector<int>& start,
+                  std::vector<int>& cursor, Place place) {
+  start.assign(static_cast<std::size_t>(bins) + 1, 0);
+  for (const int g : group)
+    ++start[static_cast<std::size_t>(g) + 1];
+  for (int k = 0; k < bins; ++k)
+    start[k + 1] += start[k];
+  cursor.assign(start.begin(), start.end() - 1);
+  for (std::size_t t = 0; t < group.size(); ++t)
+    place(t, cursor[group[t]]++);
+}
+
+}  // namespace
+
+void OutlineTerms::groupVertices(int bins) {
+  const std::size_t n = pending_group.size();
+  vertex.resize(n);
+  vertex_weight.resize(n);
+  groupPending(pending_group, bins, vertex_start, cursor, [&](std::size_t t, int at) {
+    vertex[at] = pending_a[t];
+    vertex_weight[at] = pending_alpha[t];
+  });
+  clear();
+}
+
+void OutlineTerms::groupCrossings(int bins) {
+  const std::size_t n = pending_group.size();
+  crossing_a.resize(n);
+  crossing_b.resize(n);
+  alpha.resize(n);
+  beta.resize(n);
+  groupPending(pending_group, bins, crossing_start, cursor, [&](std::size_t t, int at) {
+    crossing_a[at] = pending_a[t];
+    crossing_b[at] = pending_b[t];
+    alpha[at] = pending_alpha[t];
+    beta[at] = pending_beta[t];
+  });
+  clear();
 }
 
 namespace {
@@ -175,9 +252,10 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt, c
   for (int i = 0; i < n; ++i) {
     const int k = tilt.bin[i];
     if (k >= 0 && r_max[i] * tilt.rho[i] >= scratch.lower[k]) {
-      terms.add(i, i, tilt.inv_rho[i], 0.0F, k, -1);
+      terms.add(k, i, -1, tilt.inv_rho[i], 0.0F);
     }
   }
+  terms.groupVertices(bins);
   for (int e = 0; e < edges; ++e) {
     const int a = geometry.edge_a[e];
     const int b = geometry.edge_b[e];
@@ -194,37 +272,55 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt, c
     if (span < 0) span += bins;
     span = std::min(span + 1, bins);
     if (reach < rangeMinimum(scratch, bins, first, span)) continue;
+    const float inv_a = 1.0F / r_max[a];
+    const float inv_b = 1.0F / r_max[b];
     forEachCrossing(geometry, tilt, a, b, [&](int bin, int next, float alpha, float beta) {
-      const bool low = reach >= scratch.lower[bin];
-      const bool high = reach >= scratch.lower[next];
-      if (low || high) terms.add(a, b, alpha, beta, low ? bin : next, low && high ? next : -1);
+      // With both weights positive the crossing grows with r_a and r_b: its largest radius
+      // is the one at r_max (tighter than the endpoint bound).
+      const float crossing_reach =
+          alpha >= 0.0F && beta >= 0.0F ? 1.0F / (alpha * inv_a + beta * inv_b) : reach;
+      if (crossing_reach >= scratch.lower[bin] || crossing_reach >= scratch.lower[next]) {
+        terms.add(bin, a, b, alpha, beta);
+      }
     });
   }
+  terms.groupCrossings(bins);
 }
 
+// Each group's minimum stays in a register; a bin then takes the smallest of its vertices'
+// and its two boundaries' inverse radii.
 TACTEX_VECTOR_CLONES
 void evaluateTerms(const OutlineTerms& terms, int bins, const float* inv_radius, float* inv_contour,
                    float* contour) {
-  std::fill(inv_contour, inv_contour + static_cast<std::size_t>(bins) * kLanes, kInfinity);
-  const std::size_t count = terms.size();
-  for (std::size_t t = 0; t < count; ++t) {
-    const float alpha = terms.alpha[t];
-    const float beta = terms.beta[t];
-    const float* inv_ra = inv_radius + static_cast<std::size_t>(terms.a[t]) * kLanes;
-    const float* inv_rb = inv_radius + static_cast<std::size_t>(terms.b[t]) * kLanes;
-    float value[kLanes];
-    for (int l = 0; l < kLanes; ++l)
-      value[l] = alpha * inv_ra[l] + beta * inv_rb[l];
-    float* low = inv_contour + static_cast<std::size_t>(terms.low[t]) * kLanes;
-    for (int l = 0; l < kLanes; ++l)
-      low[l] = std::min(low[l], value[l]);
-    if (terms.high[t] < 0) continue;
-    float* high = inv_contour + static_cast<std::size_t>(terms.high[t]) * kLanes;
-    for (int l = 0; l < kLanes; ++l)
-      high[l] = std::min(high[l], value[l]);
+  float* vertex_min = inv_contour;
+  float* boundary_min = inv_contour + static_cast<std::size_t>(bins) * kLanes;
+  for (int k = 0; k < bins; ++k) {
+    Lanes best = splat(kInfinity);
+    for (int t = terms.vertex_start[k]; t < terms.vertex_start[k + 1]; ++t) {
+      const Lanes inv_r = load(inv_radius + static_cast<std::size_t>(terms.vertex[t]) * kLanes);
+      best = lanesMin(best, terms.vertex_weight[t] * inv_r);
+    }
+    store(vertex_min + static_cast<std::size_t>(k) * kLanes, best);
   }
-  for (int i = 0; i < bins * kLanes; ++i) {
-    contour[i] = inv_contour[i] == kInfinity ? 0.0F : 1.0F / inv_contour[i];
+  for (int k = 0; k < bins; ++k) {
+    Lanes best = splat(kInfinity);
+    for (int t = terms.crossing_start[k]; t < terms.crossing_start[k + 1]; ++t) {
+      const Lanes inv_a = load(inv_radius + static_cast<std::size_t>(terms.crossing_a[t]) * kLanes);
+      const Lanes inv_b = load(inv_radius + static_cast<std::size_t>(terms.crossing_b[t]) * kLanes);
+      best = lanesMin(best, terms.alpha[t] * inv_a + terms.beta[t] * inv_b);
+    }
+    store(boundary_min + static_cast<std::size_t>(k) * kLanes, best);
+  }
+  const Lanes infinity = splat(kInfinity);
+  const Lanes one = splat(1.0F);
+  for (int k = 0; k < bins; ++k) {
+    const int below = k == 0 ? bins - 1 : k - 1;
+    const Lanes inv =
+        lanesMin(load(vertex_min + static_cast<std::size_t>(k) * kLanes),
+                 lanesMin(load(boundary_min + static_cast<std::size_t>(k) * kLanes),
+                          load(boundary_min + static_cast<std::size_t>(below) * kLanes)));
+    // An empty bin (no surface point) has contour 0.
+    store(contour + static_cast<std::size_t>(k) * kLanes, inv == infinity ? Lanes{} : one / inv);
   }
 }
 
@@ -245,59 +341,99 @@ HoleShiftTable makeHoleShiftTable(const Eigen::VectorXd& hole_radii, int axial_c
   t.radius2.resize(2 * static_cast<std::size_t>(t.bins));
   for (int k = 0; k < 2 * t.bins; ++k)
     t.radius2[k] = static_cast<float>(hole_radii[k % t.bins]);
-  const int blocks2 = 2 * axial_count;
-  t.block_min2.resize(blocks2);
-  t.block_max2.resize(blocks2);
-  for (int b = 0; b < blocks2; ++b) {
-    const auto first = t.radius2.begin() + static_cast<std::ptrdiff_t>(b) * t.step;
+  t.block_min2.resize(2 * static_cast<std::size_t>(axial_count) + kLanes);
+  for (std::size_t b = 0; b < t.block_min2.size(); ++b) {
+    const auto first = t.radius2.begin() + static_cast<std::ptrdiff_t>(b % axial_count) * t.step;
     t.block_min2[b] = *std::min_element(first, first + t.step);
-    t.block_max2[b] = *std::max_element(first, first + t.step);
   }
   return t;
 }
 
-// Blocks of `step` bins move as a whole under a shift, so block bounds prune exactly: block B
-// (contour maximum M_B) turned by j blocks meets hole values within [min, max] of block B + j.
-// Every score is at most min_B (max - M_B) and block B cannot go below min - M_B, so only
-// blocks whose lower bound beats the running minimum are evaluated bin by bin.
+void ShiftScratch::resize(int axial_count) {
+  const std::size_t padded = (static_cast<std::size_t>(axial_count) + kLanes - 1) / kLanes * kLanes;
+  block_max.resize(static_cast<std::size_t>(axial_count) * kLanes);
+  block_top.resize(axial_count);
+  threshold.resize(padded);
+  first_block.resize(padded);
+}
+
+namespace {
+
+using BlockIndex = int __attribute__((vector_size(kLanes * sizeof(int))));
+
+// score[j] = min(score[j], min over block b's bins of hole(k + j step) - contour(k)).
+TACTEX_LANES_INLINE void scoreBlock(const HoleShiftTable& hole, const float* contour, int b, int j,
+                                    float* scores) {
+  float* score = scores + static_cast<std::size_t>(j) * kLanes;
+  Lanes best = load(score);
+  for (int k = b * hole.step; k < (b + 1) * hole.step; ++k) {
+    best = lanesMin(best, hole.radius2[k + j * hole.step] -
+                              load(contour + static_cast<std::size_t>(k) * kLanes));
+  }
+  store(score, best);
+}
+
+}  // namespace
+
+// Blocks of `step` bins move as a whole under a shift, and block b turned by j blocks meets
+// hole radii no smaller than hmin(b + j), so no sample scores below hmin(b + j) - top(b) there
+// (top: the block's largest contour over all lanes). Per shift, the block where that bound is
+// lowest is scored first; its worst lane gives a threshold, and then only the (block, shift)
+// pairs whose bound is below the threshold are scored bin by bin. The bounds are computed for
+// 16 shifts at once.
 TACTEX_VECTOR_CLONES
-void compareShifts(const HoleShiftTable& hole, const float* contour, float* block_max,
+void compareShifts(const HoleShiftTable& hole, const float* contour, ShiftScratch& scratch,
                    float* scores) {
   const int step = hole.step;
   const int blocks = hole.axial_count;
+  const int shift_vectors = (blocks + kLanes - 1) / kLanes;
   for (int b = 0; b < blocks; ++b) {
-    float* m = block_max + static_cast<std::size_t>(b) * kLanes;
-    std::fill(m, m + kLanes, 0.0F);
-    for (int k = b * step; k < (b + 1) * step; ++k) {
-      const float* c = contour + static_cast<std::size_t>(k) * kLanes;
-      for (int l = 0; l < kLanes; ++l)
-        m[l] = std::max(m[l], c[l]);
-    }
+    Lanes m = Lanes{};
+    for (int k = b * step; k < (b + 1) * step; ++k)
+      m = lanesMax(m, load(contour + static_cast<std::size_t>(k) * kLanes));
+    store(scratch.block_max.data() + static_cast<std::size_t>(b) * kLanes, m);
+    float top = m[0];
+    for (int l = 1; l < kLanes; ++l)
+      top = std::max(top, m[l]);
+    scratch.block_top[b] = top;
   }
-  for (int j = 0; j < blocks; ++j) {
-    float best[kLanes];
-    std::fill(best, best + kLanes, kInfinity);
+  const float* hole_min = hole.block_min2.data();
+  for (int v = 0; v < shift_vectors; ++v) {
+    Lanes lowest = splat(kInfinity);
+    BlockIndex first = BlockIndex{};
     for (int b = 0; b < blocks; ++b) {
-      const float top = hole.block_max2[b + j];
-      const float* m = block_max + static_cast<std::size_t>(b) * kLanes;
-      for (int l = 0; l < kLanes; ++l)
-        best[l] = std::min(best[l], top - m[l]);
+      const Lanes bound = load(hole_min + b + v * kLanes) - scratch.block_top[b];
+      const auto lower = bound < lowest;
+      lowest = lower ? bound : lowest;
+      first = lower ? (BlockIndex{} + b) : first;
     }
-    for (int b = 0; b < blocks; ++b) {
-      const float bottom = hole.block_min2[b + j];
-      const float* m = block_max + static_cast<std::size_t>(b) * kLanes;
-      bool needed = false;
-      for (int l = 0; l < kLanes; ++l)
-        needed |= (bottom - m[l] < best[l]);
-      if (!needed) continue;
-      for (int k = b * step; k < (b + 1) * step; ++k) {
-        const float h = hole.radius2[k + j * step];
-        const float* c = contour + static_cast<std::size_t>(k) * kLanes;
-        for (int l = 0; l < kLanes; ++l)
-          best[l] = std::min(best[l], h - c[l]);
+    __builtin_memcpy(scratch.first_block.data() + v * kLanes, &first, sizeof(first));
+  }
+  const Lanes infinity = splat(kInfinity);
+  for (int j = 0; j < blocks; ++j) {
+    store(scores + static_cast<std::size_t>(j) * kLanes, infinity);
+    scoreBlock(hole, contour, scratch.first_block[j], j, scores);
+    const Lanes best = load(scores + static_cast<std::size_t>(j) * kLanes);
+    float worst = best[0];
+    for (int l = 1; l < kLanes; ++l)
+      worst = std::max(worst, best[l]);
+    scratch.threshold[j] = worst;
+  }
+  for (int j = blocks; j < shift_vectors * kLanes; ++j) {
+    scratch.threshold[j] = -kInfinity;  // padding: never scored
+    scratch.first_block[j] = -1;
+  }
+  for (int b = 0; b < blocks; ++b) {
+    for (int v = 0; v < shift_vectors; ++v) {
+      const Lanes bound = load(hole_min + b + v * kLanes) - scratch.block_top[b];
+      if (!anyLess(bound, load(scratch.threshold.data() + v * kLanes))) continue;
+      for (int j = v * kLanes; j < std::min(blocks, (v + 1) * kLanes); ++j) {
+        if (hole_min[b + j] - scratch.block_top[b] < scratch.threshold[j] &&
+            b != scratch.first_block[j]) {
+          scoreBlock(hole, contour, b, j, scores);
+        }
       }
     }
-    std::copy(best, best + kLanes, scores + static_cast<std::size_t>(j) * kLanes);
   }
 }
 

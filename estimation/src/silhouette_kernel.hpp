@@ -36,14 +36,28 @@ struct OutlineGeometry {
 
 OutlineGeometry makeOutlineGeometry(const Eigen::Matrix2Xi& edges, int bins);
 
-// The outline as a list of linear forms: term t raises bins low[t] and high[t] (-1: none)
-// to the radius 1 / (alpha[t] / r[a[t]] + beta[t] / r[b[t]]). A vertex is a term with a = b.
+// The outline as linear forms in the inverse radii, grouped so that each group reduces into
+// one accumulator: vertex terms by bin (1 / rho = weight / r[vertex]) and edge crossings by
+// bin boundary (boundary k lies between bins k and k + 1, 1 / rho = alpha / r[a] + beta / r[b]).
+// A crossing point belongs to both bins it separates (bins are closed).
 struct OutlineTerms {
-  std::vector<int> a, b, low, high;
+  std::vector<int> vertex_start;  // bins + 1 offsets into vertex, vertex_weight
+  std::vector<int> vertex;
+  std::vector<float> vertex_weight;
+  std::vector<int> crossing_start;  // bins + 1 offsets into crossing_a, crossing_b, alpha, beta
+  std::vector<int> crossing_a, crossing_b;
   std::vector<float> alpha, beta;
+  // Ungrouped terms while collecting: group index, then the term.
+  std::vector<int> pending_group, pending_a, pending_b;
+  std::vector<float> pending_alpha, pending_beta;
+  std::vector<int> cursor;  // grouping scratch
+
   void clear();
-  void add(int a, int b, float alpha, float beta, int low, int high);
-  [[nodiscard]] std::size_t size() const { return a.size(); }
+  void add(int group, int a, int b, float alpha, float beta);
+  // Sorts the pending terms into groups: vertex terms (b < 0) or crossings.
+  void groupVertices(int bins);
+  void groupCrossings(int bins);
+  [[nodiscard]] std::size_t size() const { return vertex.size() + crossing_a.size(); }
 };
 
 // Scratch for pruning, sized once per scorer.
@@ -59,27 +73,35 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt, c
                   const float* r_max, PruneScratch& scratch, OutlineTerms& terms);
 
 // contour[k * kLanes + l] = outline radius in bin k for lane l. inv_radius holds
-// [direction][lane]; inv_contour is scratch of bins * kLanes floats.
+// [direction][lane]; inv_contour is scratch of 2 * bins * kLanes floats.
 void evaluateTerms(const OutlineTerms& terms, int bins, const float* inv_radius, float* inv_contour,
                    float* contour);
 
 // The outline of the upside-down twin: bin k takes bin -k.
 void mirrorOutline(const float* contour, int bins, float* mirrored);
 
-// Hole data for shift comparisons, over two turns so a shift never wraps.
+// Hole data for shift comparisons, over two turns (and a vector's width) so a shift never wraps.
 struct HoleShiftTable {
   int bins = 0;
   int step = 0;  // bins per axial rotation
   int axial_count = 0;
-  std::vector<float> radius2;                 // 2 * bins
-  std::vector<float> block_min2, block_max2;  // per block of `step` bins, 2 * bins / step
+  std::vector<float> radius2;     // 2 * bins
+  std::vector<float> block_min2;  // per block of `step` bins, 2 * axial_count + kLanes
 };
 
 HoleShiftTable makeHoleShiftTable(const Eigen::VectorXd& hole_radii, int axial_count);
 
+// Scratch for compareShifts, sized by resize() once per scorer.
+struct ShiftScratch {
+  std::vector<float> block_max;  // [block][lane]: the contour's maximum in each block
+  std::vector<float> block_top;  // per block: the largest block_max over the lanes
+  std::vector<float> threshold;  // per shift (padded to whole vectors)
+  std::vector<int> first_block;  // per shift (padded): the block evaluated first
+  void resize(int axial_count);
+};
+
 // scores[j * kLanes + l] = min_k (hole[k] - contour[k - j * step]) for every axial rotation j.
-// block_max is scratch of (bins / step) * kLanes floats.
-void compareShifts(const HoleShiftTable& hole, const float* contour, float* block_max,
+void compareShifts(const HoleShiftTable& hole, const float* contour, ShiftScratch& scratch,
                    float* scores);
 
 }  // namespace tactex::estimation::detail
