@@ -37,11 +37,14 @@ void rollingDefect(const ShootingProblem& problem, int k, const Scalar* local, V
   const Scalar& pitch = local[6];
   const Scalar& roll_sum = local[7];
   const Scalar& h = local[8];
-  const Scalar gain(problem.rolling_gain);
+  const double gain = problem.rolling_gain;
   const Vector3<Scalar> axis(Scalar(0), cos(pitch), sin(pitch));
-  const Vector3<Scalar> u = (h * gain * roll_sum) * axis;
-  const Matrix3<Scalar> reference_k = problem.reference[k].cast<Scalar>();
-  const Matrix3<Scalar> reference_next = problem.reference[k + 1].cast<Scalar>();
+  const Scalar turn = (h * roll_sum) * gain;
+  const Vector3<Scalar> u = turn * axis;
+  // The references are constants: mixed products keep them out of the derivative arithmetic
+  // when Scalar is an automatic-differentiation type.
+  const Eigen::Matrix3d& reference_k = problem.reference[k];
+  const Eigen::Matrix3d& reference_next = problem.reference[k + 1];
   const Matrix3<Scalar> before = expMap<Scalar>(phi_k) * reference_k;
   const Matrix3<Scalar> after = expMap<Scalar>(phi_next) * reference_next;
   const Matrix3<Scalar> e = after.transpose() * expMap<Scalar>(u) * before;
@@ -49,14 +52,15 @@ void rollingDefect(const ShootingProblem& problem, int k, const Scalar* local, V
   if (jacobian == nullptr) return;
   const Matrix3<Scalar> log_inverse = rightJacobianInverse<Scalar>(d);
   jacobian->template block<3, 3>(0, 0) =
-      log_inverse * reference_k.transpose() * rightJacobian<Scalar>(phi_k);
+      (log_inverse * reference_k.transpose()) * rightJacobian<Scalar>(phi_k);
   jacobian->template block<3, 3>(0, 3) =
-      -(log_inverse * e.transpose() * reference_next.transpose() * rightJacobian<Scalar>(phi_next));
-  const Matrix3<Scalar> d_u = log_inverse * before.transpose() * rightJacobian<Scalar>(u);
+      -((log_inverse * e.transpose()) * reference_next.transpose()) *
+      rightJacobian<Scalar>(phi_next);
+  const Matrix3<Scalar> d_u = (log_inverse * before.transpose()) * rightJacobian<Scalar>(u);
   const Vector3<Scalar> axis_slope(Scalar(0), -sin(pitch), cos(pitch));
-  jacobian->col(6) = d_u * ((h * gain * roll_sum) * axis_slope);
+  jacobian->col(6) = d_u * (turn * axis_slope);
   jacobian->col(7) = d_u * ((h * gain) * axis);
-  jacobian->col(8) = d_u * ((gain * roll_sum) * axis);
+  jacobian->col(8) = d_u * ((roll_sum * gain) * axis);
 }
 
 // Terminal error Log(target^T Rz(wrist_N) Exp(phi_N) Rref_N) and its Jacobian in
@@ -73,15 +77,14 @@ void terminalError(const ShootingProblem& problem, const Scalar* local, Vector3<
   wrist(0, 1) = -sin(wrist_angle);
   wrist(1, 0) = sin(wrist_angle);
   wrist(1, 1) = cos(wrist_angle);
-  const Matrix3<Scalar> reference = problem.reference[problem.intervals].cast<Scalar>();
+  const Eigen::Matrix3d& reference = problem.reference[problem.intervals];
   const Matrix3<Scalar> in_hand = expMap<Scalar>(phi) * reference;
-  t = logMap<Scalar>(Matrix3<Scalar>(problem.target.transpose().cast<Scalar>() * wrist * in_hand));
+  t = logMap<Scalar>(Matrix3<Scalar>((problem.target.transpose() * wrist) * in_hand));
   if (jacobian == nullptr) return;
   const Matrix3<Scalar> log_inverse = rightJacobianInverse<Scalar>(t);
   jacobian->template block<3, 3>(0, 0) =
-      log_inverse * reference.transpose() * rightJacobian<Scalar>(phi);
-  jacobian->col(3) =
-      log_inverse * in_hand.transpose() * Vector3<Scalar>(Scalar(0), Scalar(0), Scalar(1));
+      (log_inverse * reference.transpose()) * rightJacobian<Scalar>(phi);
+  jacobian->col(3) = (log_inverse * in_hand.transpose()).col(2);
 }
 
 double smoothAbs(double value, double smoothing) {
@@ -154,6 +157,35 @@ void ReorientationNlp::buildHessianStructure() {
   std::sort(entries.begin(), entries.end());
   entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
   hessian_entries_ = std::move(entries);
+
+  // eval_h runs every iteration: look each value's slot up once here.
+  defect_slots_.clear();
+  interval_slots_.clear();
+  for (int k = 0; k < problem_.intervals; ++k) {
+    const std::array<int, 9> columns = defectColumns(problem_, k);
+    for (int i = 0; i < 9; ++i) {
+      for (int j = 0; j <= i; ++j)
+        defect_slots_.push_back(hessianSlot(columns[i], columns[j]));
+    }
+    const int c = problem_.controlOffset(k);
+    IntervalSlots slots;
+    slots.roll_roll = hessianSlot(c + 1, c + 1);
+    slots.roll_h = hessianSlot(c + 1, h);
+    slots.wrist_wrist = hessianSlot(c + 2, c + 2);
+    slots.wrist_h = hessianSlot(c + 2, h);
+    slots.pitch_pitch = hessianSlot(c, c);
+    if (k > 0) {
+      const int before = problem_.controlOffset(k - 1);
+      slots.previous_previous = hessianSlot(before, before);
+      slots.pitch_previous = hessianSlot(c, before);
+    }
+    interval_slots_.push_back(slots);
+  }
+  terminal_slots_.clear();
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j <= i; ++j)
+      terminal_slots_.push_back(hessianSlot(terminal[i], terminal[j]));
+  }
 }
 
 int ReorientationNlp::hessianSlot(int row, int col) const {
@@ -377,7 +409,6 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
     return true;
   }
   std::fill(values, values + hessian_entries_.size(), 0.0);
-  auto accumulate = [&](int i, int j, double value) { values[hessianSlot(i, j)] += value; };
   const int h_index = problem_.intervalIndex();
   const double h = x[h_index];
 
@@ -390,19 +421,21 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
     Vector3<Defect9> defect;
     Eigen::Matrix<Defect9, 3, 9> jacobian;
     rollingDefect<Defect9>(problem_, k, local, defect, &jacobian);
+    const double* multipliers = lambda + 4 * k;
+    // Contract with the multipliers first: sum_r lambda_r * dJ(r, i) / dx_j.
+    Eigen::Matrix<double, 9, 9> curvature;
     for (int i = 0; i < 9; ++i) {
-      for (int j = 0; j <= i; ++j) {
-        double sum = 0.0;
-        for (int r = 0; r < 3; ++r) {
-          sum += lambda[4 * k + r] * 0.5 *
-                 (jacobian(r, i).derivatives()[j] + jacobian(r, j).derivatives()[i]);
-        }
-        accumulate(columns[i], columns[j], sum);
-      }
+      curvature.col(i) = multipliers[0] * jacobian(0, i).derivatives() +
+                         multipliers[1] * jacobian(1, i).derivatives() +
+                         multipliers[2] * jacobian(2, i).derivatives();
+    }
+    const int* slot = defect_slots_.data() + 45 * k;
+    for (int i = 0; i < 9; ++i) {
+      for (int j = 0; j <= i; ++j)
+        values[*slot++] += 0.5 * (curvature(j, i) + curvature(i, j));
     }
     // Wrist step psi_{k+1} - psi_k - h * w_k: only the bilinear term curves.
-    const int c = problem_.controlOffset(k);
-    accumulate(c + 2, h_index, -lambda[4 * k + 3]);
+    values[interval_slots_[k].wrist_h] -= lambda[4 * k + 3];
   }
 
   const std::array<int, 4> terminal_columns = terminalColumns(problem_);
@@ -413,6 +446,7 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
   Eigen::Matrix<Terminal4, 3, 4> terminal_jacobian;
   terminalError<Terminal4>(problem_, terminal_local, terminal, &terminal_jacobian);
   const int t = 4 * problem_.intervals;
+  const int* terminal_slot = terminal_slots_.data();
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j <= i; ++j) {
       double sum = 0.0;
@@ -421,7 +455,7 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
             lambda[t + r] * 0.5 *
             (terminal_jacobian(r, i).derivatives()[j] + terminal_jacobian(r, j).derivatives()[i]);
       }
-      accumulate(terminal_columns[i], terminal_columns[j], sum);
+      values[*terminal_slot++] += sum;
     }
   }
 
@@ -434,17 +468,17 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
   double previous_pitch = problem_.initial_pitch;
   for (int k = 0; k < problem_.intervals; ++k) {
     const int c = problem_.controlOffset(k);
-    accumulate(c + 1, c + 1, 2.0 * effort * h * roll_scale);
-    accumulate(c + 1, h_index, 2.0 * effort * x[c + 1] * roll_scale);
-    accumulate(c + 2, c + 2, 2.0 * effort * h * wrist_scale);
-    accumulate(c + 2, h_index, 2.0 * effort * x[c + 2] * wrist_scale);
+    const IntervalSlots& slots = interval_slots_[k];
+    values[slots.roll_roll] += 2.0 * effort * h * roll_scale;
+    values[slots.roll_h] += 2.0 * effort * x[c + 1] * roll_scale;
+    values[slots.wrist_wrist] += 2.0 * effort * h * wrist_scale;
+    values[slots.wrist_h] += 2.0 * effort * x[c + 2] * wrist_scale;
     const double curvature = obj_factor * pitch_weight *
                              smoothAbsCurvature(x[c] - previous_pitch, problem_.pitch_smoothing);
-    accumulate(c, c, curvature);
+    values[slots.pitch_pitch] += curvature;
     if (k > 0) {
-      const int before = problem_.controlOffset(k - 1);
-      accumulate(before, before, curvature);
-      accumulate(c, before, -curvature);
+      values[slots.previous_previous] += curvature;
+      values[slots.pitch_previous] -= curvature;
     }
     previous_pitch = x[c];
   }

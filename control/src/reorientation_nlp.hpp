@@ -81,9 +81,18 @@ class ReorientationNlp : public Ipopt::TNLP {
   int hessianSlot(int row, int col) const;
   void buildHessianStructure();
 
+  // Hessian value slots of the objective terms of one interval.
+  struct IntervalSlots {
+    int roll_roll = -1, roll_h = -1, wrist_wrist = -1, wrist_h = -1, pitch_pitch = -1;
+    int previous_previous = -1, pitch_previous = -1;  // with the previous pitch; k > 0
+  };
+
   ShootingProblem problem_;
   ShootingControls guess_;
   std::vector<std::pair<int, int>> hessian_entries_;  // (row, col), row >= col, sorted
+  std::vector<int> defect_slots_;                     // 45 per interval, lower triangle 9 x 9
+  std::vector<IntervalSlots> interval_slots_;
+  std::vector<int> terminal_slots_;  // 10, lower triangle 4 x 4
 
   ShootingControls solution_;
   double objective_ = 0.0;

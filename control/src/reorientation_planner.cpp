@@ -268,6 +268,10 @@ ReorientationPlan ReorientationPlanner::plan(const ReorientationRequest& request
   app->Options()->SetNumericValue("mu_init", 1e-4);
   app->Options()->SetNumericValue("bound_push", 1e-6);
   app->Options()->SetNumericValue("bound_frac", 1e-6);
+  // MUMPS by default reserves ten times its workspace estimate, and for a KKT system of a few
+  // hundred rows allocating and touching that memory at every factorization cost more than
+  // the factorization itself. Ipopt enlarges the workspace and refactors if it runs short.
+  app->Options()->SetIntegerValue("mumps_mem_percent", 5);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     throw PlanningError("Ipopt failed to initialise", "Initialize_Failed", 0);
   }
