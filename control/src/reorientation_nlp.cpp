@@ -14,6 +14,7 @@ namespace {
 
 using Defect9 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 9, 1>>;
 using Terminal4 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 4, 1>>;
+using Small3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
 
 template <typename Scalar>
 using Vector3 = Eigen::Matrix<Scalar, 3, 1>;
@@ -61,6 +62,104 @@ void rollingDefect(const ShootingProblem& problem, int k, const Scalar* local, V
   jacobian->col(6) = d_u * (turn * axis_slope);
   jacobian->col(7) = d_u * ((h * gain) * axis);
   jacobian->col(8) = d_u * ((roll_sum * gain) * axis);
+}
+
+// A 3 x 3 matrix function of one 3-vector v, differentiated with three-variable automatic
+// differentiation and carried to the nine local variables by the chain rule through dv/dx.
+// Each factor of the defect Jacobian depends on one such vector, so this is exact and far
+// cheaper than differentiating the whole chain in nine variables.
+template <typename Function>
+Matrix3<Defect9> liftToLocal(const Eigen::Vector3d& v, const Eigen::Matrix<double, 3, 9>& dv_dx,
+                             Function function) {
+  Vector3<Small3> v_small;
+  for (int i = 0; i < 3; ++i)
+    v_small[i] = Small3(v[i], 3, i);
+  const Matrix3<Small3> value = function(v_small);
+  Matrix3<Defect9> lifted;
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) {
+      lifted(r, c) = Defect9(value(r, c).value(), dv_dx.transpose() * value(r, c).derivatives());
+    }
+  }
+  return lifted;
+}
+
+// sum_r lambda_r * d^2 D_r / (dx_i dx_j) for interval k's rotation defect (as the (j, i)
+// entry; the caller symmetrises). The analytic Jacobian of rollingDefect is differentiated
+// once more: its factors Jr^-1(D), Jr(phi_k), Jr(phi_{k+1}), Jr(u) and B = Exp(phi_k) Rref_k
+// each depend on one 3-vector whose derivative in the local variables is known, E moves by
+// E * hat(Jr(D) * J * dx), and the control-dependent columns are differentiated directly.
+void rollingDefectCurvature(const ShootingProblem& problem, int k, const double* local,
+                            const double* multipliers, Eigen::Matrix<double, 9, 9>& curvature) {
+  Eigen::Vector3d d;
+  Eigen::Matrix<double, 3, 9> jacobian;
+  rollingDefect<double>(problem, k, local, d, &jacobian);
+  const Eigen::Vector3d phi_k(local[0], local[1], local[2]);
+  const Eigen::Vector3d phi_next(local[3], local[4], local[5]);
+  const double pitch = local[6], roll_sum = local[7], h = local[8];
+  const double gain = problem.rolling_gain;
+  const Eigen::Matrix3d& reference_k = problem.reference[k];
+  const Eigen::Matrix3d& reference_next = problem.reference[k + 1];
+  const Eigen::Vector3d axis(0.0, std::cos(pitch), std::sin(pitch));
+  const Eigen::Vector3d axis_slope(0.0, -std::sin(pitch), std::cos(pitch));
+  const double turn = gain * h * roll_sum;
+  const Eigen::Vector3d u = turn * axis;
+  const Eigen::Matrix3d e = (expMap<double>(phi_next) * reference_next).transpose() *
+                            expMap<double>(u) * expMap<double>(phi_k) * reference_k;
+
+  Eigen::Matrix<double, 3, 9> select_k = Eigen::Matrix<double, 3, 9>::Zero();
+  select_k.leftCols<3>().setIdentity();
+  Eigen::Matrix<double, 3, 9> select_next = Eigen::Matrix<double, 3, 9>::Zero();
+  select_next.middleCols<3>(3).setIdentity();
+  Eigen::Matrix<double, 3, 9> du_dx = Eigen::Matrix<double, 3, 9>::Zero();
+  du_dx.col(6) = turn * axis_slope;
+  du_dx.col(7) = (gain * h) * axis;
+  du_dx.col(8) = (gain * roll_sum) * axis;
+
+  const Matrix3<Defect9> log_inverse =
+      liftToLocal(d, jacobian, [](const Vector3<Small3>& v) { return rightJacobianInverse(v); });
+  const Matrix3<Defect9> jr_k =
+      liftToLocal(phi_k, select_k, [](const Vector3<Small3>& v) { return rightJacobian(v); });
+  const Matrix3<Defect9> jr_next =
+      liftToLocal(phi_next, select_next, [](const Vector3<Small3>& v) { return rightJacobian(v); });
+  const Matrix3<Defect9> jr_u =
+      liftToLocal(u, du_dx, [](const Vector3<Small3>& v) { return rightJacobian(v); });
+  const Matrix3<Defect9> before_transposed =
+      liftToLocal(phi_k, select_k, [&reference_k](const Vector3<Small3>& v) {
+        return Matrix3<Small3>((expMap(v) * reference_k).transpose());
+      });
+  // E * Exp(delta): delta = Jr(D) * J * dx, so dE/dx_j = E * hat(delta_j).
+  const Eigen::Matrix<double, 3, 9> delta = rightJacobian<double>(d) * jacobian;
+  Matrix3<Defect9> e_transposed;
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r)
+      e_transposed(r, c) = Defect9(e(c, r), Eigen::Matrix<double, 9, 1>::Zero());
+  }
+  for (int j = 0; j < 9; ++j) {
+    const Eigen::Matrix3d slope = e * skew<double>(delta.col(j));
+    for (int c = 0; c < 3; ++c) {
+      for (int r = 0; r < 3; ++r)
+        e_transposed(r, c).derivatives()[j] = slope(c, r);
+    }
+  }
+
+  Eigen::Matrix<Defect9, 3, 9> second;
+  second.leftCols<3>() = (log_inverse * reference_k.transpose()) * jr_k;
+  second.middleCols<3>(3) = -((log_inverse * e_transposed) * reference_next.transpose()) * jr_next;
+  const Matrix3<Defect9> d_u = (log_inverse * before_transposed) * jr_u;
+  const Defect9 pitch_ad(pitch, 9, 6), roll_ad(roll_sum, 9, 7), h_ad(h, 9, 8);
+  const Vector3<Defect9> axis_ad(Defect9(0.0, Eigen::Matrix<double, 9, 1>::Zero()), cos(pitch_ad),
+                                 sin(pitch_ad));
+  const Vector3<Defect9> slope_ad(Defect9(0.0, Eigen::Matrix<double, 9, 1>::Zero()), -sin(pitch_ad),
+                                  cos(pitch_ad));
+  second.col(6) = d_u * (((h_ad * roll_ad) * gain) * slope_ad);
+  second.col(7) = d_u * ((h_ad * gain) * axis_ad);
+  second.col(8) = d_u * ((roll_ad * gain) * axis_ad);
+  for (int i = 0; i < 9; ++i) {
+    curvature.col(i) = multipliers[0] * second(0, i).derivatives() +
+                       multipliers[1] * second(1, i).derivatives() +
+                       multipliers[2] * second(2, i).derivatives();
+  }
 }
 
 // Terminal error Log(target^T Rz(wrist_N) Exp(phi_N) Rref_N) and its Jacobian in
@@ -413,22 +512,12 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
   const double h = x[h_index];
 
   for (int k = 0; k < problem_.intervals; ++k) {
-    // Second derivatives: forward-mode differentiation of the analytic Jacobian.
     const std::array<int, 9> columns = defectColumns(problem_, k);
-    Defect9 local[9];
+    double local[9];
     for (int v = 0; v < 9; ++v)
-      local[v] = Defect9(x[columns[v]], 9, v);
-    Vector3<Defect9> defect;
-    Eigen::Matrix<Defect9, 3, 9> jacobian;
-    rollingDefect<Defect9>(problem_, k, local, defect, &jacobian);
-    const double* multipliers = lambda + 4 * k;
-    // Contract with the multipliers first: sum_r lambda_r * dJ(r, i) / dx_j.
+      local[v] = x[columns[v]];
     Eigen::Matrix<double, 9, 9> curvature;
-    for (int i = 0; i < 9; ++i) {
-      curvature.col(i) = multipliers[0] * jacobian(0, i).derivatives() +
-                         multipliers[1] * jacobian(1, i).derivatives() +
-                         multipliers[2] * jacobian(2, i).derivatives();
-    }
+    rollingDefectCurvature(problem_, k, local, lambda + 4 * k, curvature);
     const int* slot = defect_slots_.data() + 45 * k;
     for (int i = 0; i < 9; ++i) {
       for (int j = 0; j <= i; ++j)

@@ -9,8 +9,10 @@
 // Log(target^T * Rz(wrist_N) * R_N) = 0. Bounds: pitch limits, roll and wrist rate limits, the
 // longest allowed duration. Objective: duration (rolling plus pitch-change time), a small
 // effort term, and a smoothed absolute value of every pitch change, because each one costs a
-// surface press. The Jacobian is exact (Eigen forward-mode automatic differentiation) and
-// sparse; the Hessian is approximated by L-BFGS.
+// surface press. The Jacobian is analytic and the Lagrangian Hessian exact (the analytic
+// Jacobian differentiated once more with Eigen forward-mode automatic differentiation), both
+// given to Ipopt with their sparse structure. (Ipopt's limited-memory Hessian was measured:
+// it did not converge within 400 iterations on the benchmark pairs.)
 #pragma once
 
 #include <Eigen/Geometry>
