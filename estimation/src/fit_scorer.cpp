@@ -99,7 +99,7 @@ struct FitScorer::Impl {
       if (twin >= 0 && twin < t) continue;
       built_tilts.push_back(t);
       projections.push_back(
-          detail::projectTilt(orientations.tilt(t), grid->directions(), options.theta_bins));
+          detail::projectTilt(orientations.tilt(t), grid->directions(), geometry));
     }
     const std::size_t bins = static_cast<std::size_t>(options.theta_bins);
     inv_contour.resize(2 * bins * kLanes);
@@ -126,12 +126,7 @@ struct FitScorer::Impl {
         }
       }
     }
-    r_min.resize(n);
-    r_max.resize(n);
-    for (int i = 0; i < n; ++i) {
-      r_min[i] = static_cast<float>(radius.row(i).minCoeff());
-      r_max[i] = static_cast<float>(radius.row(i).maxCoeff());
-    }
+    bounds.set(radius);
   }
 
   void storeShifts(int tilt, int first_sample, int lanes, Eigen::MatrixXf& per_sample) const {
@@ -154,7 +149,7 @@ struct FitScorer::Impl {
   std::vector<detail::TiltProjection> projections;
   std::vector<float> inv_radius, inv_contour, contour, mirrored, shift_scores;
   detail::ShiftScratch shift_scratch;
-  std::vector<float> r_min, r_max;
+  detail::RadiusBounds bounds;
   detail::PruneScratch prune;
   detail::OutlineTerms terms;
 };
@@ -199,8 +194,7 @@ void FitScorer::scoreOrientations(const SurfaceSamples& samples, OrientationScor
   for (std::size_t p = 0; p < m.built_tilts.size(); ++p) {
     const int tilt = m.built_tilts[p];
     const int twin = m.orientations.mirrorTilt(tilt);
-    detail::collectTerms(m.geometry, m.projections[p], m.r_min.data(), m.r_max.data(), m.prune,
-                         m.terms);
+    detail::collectTerms(m.geometry, m.projections[p], m.bounds, m.prune, m.terms);
     for (int first = 0; first < sample_count; first += kLanes) {
       const int lanes = std::min(kLanes, sample_count - first);
       const float* inv_radius = m.inv_radius.data() + (first / kLanes) * chunk_size;

@@ -46,18 +46,20 @@ TACTEX_LANES_INLINE Lanes lanesMin(Lanes a, Lanes b) {
 TACTEX_LANES_INLINE Lanes lanesMax(Lanes a, Lanes b) {
   return a > b ? a : b;
 }
-TACTEX_LANES_INLINE bool anyLess(Lanes a, Lanes b) {
+// Bit l set where a[l] < b[l].
+TACTEX_LANES_INLINE unsigned lessMask(Lanes a, Lanes b) {
   const auto less = a < b;
-  int any = 0;
+  unsigned bits = 0;
   for (int l = 0; l < kLanes; ++l)
-    any |= less[l];
-  return any != 0;
+    bits |= static_cast<unsigned>(less[l] & 1) << l;
+  return bits;
 }
 
 }  // namespace
 
 TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& directions,
-                           int bins) {
+                           const OutlineGeometry& geometry) {
+  const int bins = geometry.bins;
   const Eigen::Index n = directions.cols();
   TiltProjection out;
   out.ux.resize(n);
@@ -80,6 +82,23 @@ TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& 
     out.inv_rho[i] = static_cast<float>(1.0 / rho);
     int k = static_cast<int>(std::floor(std::atan2(q.y(), q.x()) / bin_width + 0.5)) % bins;
     out.bin[i] = k < 0 ? k + bins : k;
+  }
+  // An edge in one bin, touching the axis or on a line through the centre only has its
+  // endpoints' two angles: no crossings.
+  for (std::size_t e = 0; e < geometry.edge_a.size(); ++e) {
+    const int a = geometry.edge_a[e];
+    const int b = geometry.edge_b[e];
+    const int ka = out.bin[a];
+    const int kb = out.bin[b];
+    if (ka == kb || ka < 0 || kb < 0) continue;
+    const float area = out.ux[a] * out.uy[b] - out.uy[a] * out.ux[b];
+    if (std::abs(area) * out.inv_rho[a] * out.inv_rho[b] <= 1e-6F) continue;
+    int crossings = area > 0.0F ? kb - ka : ka - kb;
+    if (crossings < 0) crossings += bins;
+    out.span_edge.push_back(static_cast<int>(e));
+    out.span_first.push_back(area > 0.0F ? ka : kb);
+    out.span_count.push_back(crossings);
+    out.span_inv_area.push_back(1.0F / area);
   }
   return out;
 }
@@ -104,44 +123,43 @@ OutlineGeometry makeOutlineGeometry(const Eigen::Matrix2Xi& edges, int bins) {
 }
 
 void OutlineTerms::clear() {
-  pending_group.clear();
-  pending_a.clear();
-  pending_b.clear();
-  pending_alpha.clear();
-  pending_beta.clear();
+  pending = 0;
 }
 
-void OutlineTerms::add(int group, int first, int second, float first_weight, float second_weight) {
-  pending_group.push_back(group);
-  pending_a.push_back(first);
-  pending_b.push_back(second);
-  pending_alpha.push_back(first_weight);
-  pending_beta.push_back(second_weight);
+void OutlineTerms::reserve(int extra) {
+  const std::size_t needed = static_cast<std::size_t>(pending) + extra;
+  if (needed <= pending_group.size()) return;
+  const std::size_t size = std::max<std::size_t>(needed, 2 * pending_group.size());
+  pending_group.resize(size);
+  pending_a.resize(size);
+  pending_b.resize(size);
+  pending_alpha.resize(size);
+  pending_beta.resize(size);
 }
 
 namespace {
 
 // Counting sort of the pending terms by group into start / the per-term outputs.
 template <typename Place>
-void groupPending(const std::vector<int>& group, int bins, std::vector<int>& start,
+void groupPending(const std::vector<int>& group, int count, int bins, std::vector<int>& start,
                   std::vector<int>& cursor, Place place) {
   start.assign(static_cast<std::size_t>(bins) + 1, 0);
-  for (const int g : group)
-    ++start[static_cast<std::size_t>(g) + 1];
+  for (int t = 0; t < count; ++t)
+    ++start[static_cast<std::size_t>(group[t]) + 1];
   for (int k = 0; k < bins; ++k)
     start[k + 1] += start[k];
   cursor.assign(start.begin(), start.end() - 1);
-  for (std::size_t t = 0; t < group.size(); ++t)
+  for (int t = 0; t < count; ++t)
     place(t, cursor[group[t]]++);
 }
 
 }  // namespace
 
 void OutlineTerms::groupVertices(int bins) {
-  const std::size_t n = pending_group.size();
+  const std::size_t n = static_cast<std::size_t>(pending);
   vertex.resize(n);
   vertex_weight.resize(n);
-  groupPending(pending_group, bins, vertex_start, cursor, [&](std::size_t t, int at) {
+  groupPending(pending_group, pending, bins, vertex_start, cursor, [&](int t, int at) {
     vertex[at] = pending_a[t];
     vertex_weight[at] = pending_alpha[t];
   });
@@ -149,12 +167,12 @@ void OutlineTerms::groupVertices(int bins) {
 }
 
 void OutlineTerms::groupCrossings(int bins) {
-  const std::size_t n = pending_group.size();
+  const std::size_t n = static_cast<std::size_t>(pending);
   crossing_a.resize(n);
   crossing_b.resize(n);
   alpha.resize(n);
   beta.resize(n);
-  groupPending(pending_group, bins, crossing_start, cursor, [&](std::size_t t, int at) {
+  groupPending(pending_group, pending, bins, crossing_start, cursor, [&](int t, int at) {
     crossing_a[at] = pending_a[t];
     crossing_b[at] = pending_b[t];
     alpha[at] = pending_alpha[t];
@@ -168,22 +186,19 @@ namespace {
 // Walks the bin boundaries edge (a, b) crosses: calls visit(bin, next, alpha, beta) with the
 // weights of 1 / rho = alpha / r_a + beta / r_b at each crossing; nothing for an edge that
 // stays in one bin or lies on a line through the centre.
+// Walks the bin boundaries span p crosses: calls visit(bin, next, alpha, beta) with the
+// weights of 1 / rho = alpha / r_a + beta / r_b at each crossing.
 template <typename Visit>
-void forEachCrossing(const OutlineGeometry& geometry, const TiltProjection& tilt, int a, int b,
+void forEachCrossing(const OutlineGeometry& geometry, const TiltProjection& tilt, int p,
                      Visit visit) {
   const int bins = geometry.bins;
-  const int ka = tilt.bin[a];
-  const int kb = tilt.bin[b];
-  if (ka == kb || ka < 0 || kb < 0) return;
+  const int e = tilt.span_edge[p];
+  const int a = geometry.edge_a[e];
+  const int b = geometry.edge_b[e];
   const float ax = tilt.ux[a], ay = tilt.uy[a], bx = tilt.ux[b], by = tilt.uy[b];
-  const float area = ax * by - ay * bx;
-  // On a line through the centre the edge only has its endpoints' two angles.
-  if (std::abs(area) * tilt.inv_rho[a] * tilt.inv_rho[b] <= 1e-6F) return;
-  int bin = area > 0.0F ? ka : kb;
-  int crossings = (area > 0.0F ? kb - ka : ka - kb) % bins;
-  if (crossings < 0) crossings += bins;
-  const float inv_area = 1.0F / area;
-  for (int c = 0; c < crossings; ++c) {
+  const float inv_area = tilt.span_inv_area[p];
+  int bin = tilt.span_first[p];
+  for (int c = tilt.span_count[p]; c > 0; --c) {
     const float ex = geometry.boundary_cos[bin];
     const float ey = geometry.boundary_sin[bin];
     const int next = bin + 1 == bins ? 0 : bin + 1;
@@ -203,85 +218,126 @@ void buildRangeMinimum(PruneScratch& s, int bins) {
     const float* previous = s.range_minimum.data() + static_cast<std::size_t>(l - 1) * bins;
     float* current = s.range_minimum.data() + static_cast<std::size_t>(l) * bins;
     const int half = 1 << (l - 1);
-    for (int k = 0; k < bins; ++k)
-      current[k] = std::min(previous[k], previous[(k + half) % bins]);
+    for (int k = 0; k < bins; ++k) {
+      const int other = k + half < bins ? k + half : k + half - bins;
+      current[k] = std::min(previous[k], previous[other]);
+    }
   }
 }
 
-// Minimum of `lower` over the `count` bins starting at `first` (cyclic), count <= bins.
+// Minimum of `lower` over the `count` bins starting at `first` (cyclic), 1 <= count <= bins.
 float rangeMinimum(const PruneScratch& s, int bins, int first, int count) {
-  int level = 0;
-  while ((2 << level) <= count)
-    ++level;
+  const int level = 31 - __builtin_clz(static_cast<unsigned>(count));
   const float* row = s.range_minimum.data() + static_cast<std::size_t>(level) * bins;
-  return std::min(row[first], row[(first + count - (1 << level)) % bins]);
+  int last = first + count - (1 << level);
+  if (last >= bins) last -= bins;
+  return std::min(row[first], row[last]);
+}
+
+// Bounds over the samples of a crossing's inverse radius alpha / r_a + beta / r_b, from the
+// per-direction bounds of 1 / r (either weight may be slightly negative from rounding).
+float smallestInverse(float alpha, float beta, const RadiusBounds& r, int a, int b) {
+  return alpha * (alpha >= 0.0F ? r.inv_min[a] : r.inv_max[a]) +
+         beta * (beta >= 0.0F ? r.inv_min[b] : r.inv_max[b]);
+}
+float largestInverse(float alpha, float beta, const RadiusBounds& r, int a, int b) {
+  return alpha * (alpha >= 0.0F ? r.inv_max[a] : r.inv_min[a]) +
+         beta * (beta >= 0.0F ? r.inv_max[b] : r.inv_min[b]);
 }
 
 }  // namespace
 
-void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt, const float* r_min,
-                  const float* r_max, PruneScratch& scratch, OutlineTerms& terms) {
+void RadiusBounds::set(const Eigen::MatrixXd& radius) {
+  const Eigen::Index n = radius.rows();
+  r_min.resize(n);
+  r_max.resize(n);
+  inv_min.resize(n);
+  inv_max.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    r_min[i] = static_cast<float>(radius.row(i).minCoeff());
+    r_max[i] = static_cast<float>(radius.row(i).maxCoeff());
+    inv_min[i] = 1.0F / r_max[i];
+    inv_max[i] = 1.0F / r_min[i];
+  }
+}
+
+// Lower bounds are kept as inverse radii while collecting (no division per crossing; a larger
+// inverse is a smaller radius). Which edges pass a test is irregular, so the tests write
+// compact lists without branching on the outcome.
+void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
+                  const RadiusBounds& r, PruneScratch& scratch, OutlineTerms& terms) {
   const int bins = geometry.bins;
   const int n = static_cast<int>(tilt.bin.size());
-  scratch.lower.assign(bins, 0.0F);
+  std::vector<float>& inv_lower = scratch.inv_lower;
+  inv_lower.assign(bins, kInfinity);
+  scratch.reach_low.resize(n);
+  scratch.reach_high.resize(n);
   float widest = 0.0F;
   for (int i = 0; i < n; ++i) {
+    scratch.reach_low[i] = r.r_min[i] * tilt.rho[i];
+    scratch.reach_high[i] = r.r_max[i] * tilt.rho[i];
     if (tilt.bin[i] < 0) continue;
-    const float reach = r_min[i] * tilt.rho[i];
-    scratch.lower[tilt.bin[i]] = std::max(scratch.lower[tilt.bin[i]], reach);
-    widest = std::max(widest, reach);
+    inv_lower[tilt.bin[i]] = std::min(inv_lower[tilt.bin[i]], tilt.inv_rho[i] * r.inv_max[i]);
+    widest = std::max(widest, scratch.reach_low[i]);
   }
   // Bins without a vertex get their lower bound from the crossings of edges near the rim.
-  const int edges = static_cast<int>(geometry.edge_a.size());
-  for (int e = 0; e < edges; ++e) {
-    const int a = geometry.edge_a[e];
-    const int b = geometry.edge_b[e];
-    if (std::min(r_min[a] * tilt.rho[a], r_min[b] * tilt.rho[b]) < 0.6F * widest) continue;
-    const float inv_a = 1.0F / r_min[a];
-    const float inv_b = 1.0F / r_min[b];
-    forEachCrossing(geometry, tilt, a, b, [&](int bin, int next, float alpha, float beta) {
-      const float reach = 1.0F / (alpha * inv_a + beta * inv_b);
-      scratch.lower[bin] = std::max(scratch.lower[bin], reach);
-      scratch.lower[next] = std::max(scratch.lower[next], reach);
+  const int spans = static_cast<int>(tilt.span_edge.size());
+  scratch.edge_list.resize(spans);
+  int listed = 0;
+  const float rim = 0.6F * widest;
+  for (int p = 0; p < spans; ++p) {
+    const int e = tilt.span_edge[p];
+    scratch.edge_list[listed] = p;
+    listed += std::min(scratch.reach_low[geometry.edge_a[e]],
+                       scratch.reach_low[geometry.edge_b[e]]) >= rim;
+  }
+  for (int i = 0; i < listed; ++i) {
+    const int p = scratch.edge_list[i];
+    const int a = geometry.edge_a[tilt.span_edge[p]];
+    const int b = geometry.edge_b[tilt.span_edge[p]];
+    forEachCrossing(geometry, tilt, p, [&](int bin, int next, float alpha, float beta) {
+      const float inv = largestInverse(alpha, beta, r, a, b);
+      const float bound = inv > 0.0F ? inv : kInfinity;
+      inv_lower[bin] = std::min(inv_lower[bin], bound);
+      inv_lower[next] = std::min(inv_lower[next], bound);
     });
   }
+  scratch.lower.resize(bins);
+  for (int k = 0; k < bins; ++k)
+    scratch.lower[k] = inv_lower[k] == kInfinity ? 0.0F : 1.0F / inv_lower[k];
   buildRangeMinimum(scratch, bins);
   const float lowest = rangeMinimum(scratch, bins, 0, bins);
 
   terms.clear();
+  terms.reserve(n);
   for (int i = 0; i < n; ++i) {
     const int k = tilt.bin[i];
-    if (k >= 0 && r_max[i] * tilt.rho[i] >= scratch.lower[k]) {
-      terms.add(k, i, -1, tilt.inv_rho[i], 0.0F);
-    }
+    terms.addIf((k >= 0) & (scratch.reach_high[i] >= scratch.lower[k < 0 ? 0 : k]), k, i, -1,
+                tilt.inv_rho[i], 0.0F);
   }
   terms.groupVertices(bins);
-  for (int e = 0; e < edges; ++e) {
-    const int a = geometry.edge_a[e];
-    const int b = geometry.edge_b[e];
-    // Along a segment the radius never exceeds the farther endpoint's.
-    const float reach = std::max(r_max[a] * tilt.rho[a], r_max[b] * tilt.rho[b]);
-    if (reach < lowest) continue;
-    const int ka = tilt.bin[a];
-    const int kb = tilt.bin[b];
-    if (ka == kb || ka < 0 || kb < 0) continue;
-    // The bins swept, in the same direction as forEachCrossing walks them.
-    const bool counter_clockwise = tilt.ux[a] * tilt.uy[b] - tilt.uy[a] * tilt.ux[b] > 0.0F;
-    const int first = counter_clockwise ? ka : kb;
-    int span = (counter_clockwise ? kb - ka : ka - kb) % bins;
-    if (span < 0) span += bins;
-    span = std::min(span + 1, bins);
-    if (reach < rangeMinimum(scratch, bins, first, span)) continue;
-    const float inv_a = 1.0F / r_max[a];
-    const float inv_b = 1.0F / r_max[b];
-    forEachCrossing(geometry, tilt, a, b, [&](int bin, int next, float alpha, float beta) {
-      // With both weights positive the crossing grows with r_a and r_b: its largest radius
-      // is the one at r_max (tighter than the endpoint bound).
-      const float crossing_reach =
-          alpha >= 0.0F && beta >= 0.0F ? 1.0F / (alpha * inv_a + beta * inv_b) : reach;
-      if (crossing_reach >= scratch.lower[bin] || crossing_reach >= scratch.lower[next]) {
-        terms.add(bin, a, b, alpha, beta);
-      }
+  // Along a segment the radius never exceeds the farther endpoint's: spans whose endpoints
+  // stay below every bin they sweep are never outermost.
+  listed = 0;
+  for (int p = 0; p < spans; ++p) {
+    const int e = tilt.span_edge[p];
+    const float reach =
+        std::max(scratch.reach_high[geometry.edge_a[e]], scratch.reach_high[geometry.edge_b[e]]);
+    const int swept = std::min(tilt.span_count[p] + 1, bins);
+    scratch.edge_list[listed] = p;
+    listed += (reach >= lowest) & (reach >= rangeMinimum(scratch, bins, tilt.span_first[p], swept));
+  }
+  for (int i = 0; i < listed; ++i) {
+    const int p = scratch.edge_list[i];
+    const int a = geometry.edge_a[tilt.span_edge[p]];
+    const int b = geometry.edge_b[tilt.span_edge[p]];
+    terms.reserve(tilt.span_count[p]);
+    forEachCrossing(geometry, tilt, p, [&](int bin, int next, float alpha, float beta) {
+      // The crossing's own largest radius over the samples (tighter than the endpoints').
+      const float inv = smallestInverse(alpha, beta, r, a, b);
+      // Bitwise ors: the outcome is irregular, a branch on it would mispredict.
+      terms.addIf(!(inv > 0.0F) | (inv <= inv_lower[bin]) | (inv <= inv_lower[next]), bin, a, b,
+                  alpha, beta);
     });
   }
   terms.groupCrossings(bins);
@@ -426,12 +482,11 @@ void compareShifts(const HoleShiftTable& hole, const float* contour, ShiftScratc
   for (int b = 0; b < blocks; ++b) {
     for (int v = 0; v < shift_vectors; ++v) {
       const Lanes bound = load(hole_min + b + v * kLanes) - scratch.block_top[b];
-      if (!anyLess(bound, load(scratch.threshold.data() + v * kLanes))) continue;
-      for (int j = v * kLanes; j < std::min(blocks, (v + 1) * kLanes); ++j) {
-        if (hole_min[b + j] - scratch.block_top[b] < scratch.threshold[j] &&
-            b != scratch.first_block[j]) {
-          scoreBlock(hole, contour, b, j, scores);
-        }
+      unsigned pending = lessMask(bound, load(scratch.threshold.data() + v * kLanes));
+      while (pending != 0) {
+        const int j = v * kLanes + __builtin_ctz(pending);
+        pending &= pending - 1;
+        if (b != scratch.first_block[j]) scoreBlock(hole, contour, b, j, scores);
       }
     }
   }
