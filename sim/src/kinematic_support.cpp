@@ -17,6 +17,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "flat_obb_tree.hpp"
+
 namespace tactex::sim::kinematic {
 namespace {
 
@@ -93,31 +95,22 @@ void triangleMinimum(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const E
 
 struct SupportFinder::Impl {
   std::unique_ptr<TriMesh> tree;
+  detail::FlatObbTree flat_tree;
   Eigen::Matrix3Xd vertices;
   Eigen::Matrix3Xi faces;
 
   struct Pending {
-    TriMesh::OBBTreeNode node;
+    int node;
     double bound;
   };
   mutable std::vector<Pending> stack;
 
   // Lower bound of g over a tree node's box, or +inf when the box misses the cylinder's reach.
-  static double lowerBound(const SimTK::OrientedBoundingBox& box,
+  static double lowerBound(const detail::FlatObbNode& box,
                            const Eigen::Isometry3d& frame_from_object, double radius,
                            double half_length) {
-    const SimTK::Transform& t = box.getTransform();
-    const SimTK::Vec3& size = box.getSize();
-    Eigen::Matrix3d axes;
-    Eigen::Vector3d corner;
-    for (int i = 0; i < 3; ++i) {
-      corner[i] = t.p()[i];
-      for (int j = 0; j < 3; ++j)
-        axes(i, j) = t.R().asMat33()(i, j);
-    }
-    const Eigen::Vector3d half(size[0] / 2, size[1] / 2, size[2] / 2);
-    const Eigen::Vector3d centre = frame_from_object * (corner + axes * half);
-    const Eigen::Vector3d reach = (frame_from_object.linear() * axes).cwiseAbs() * half;
+    const Eigen::Vector3d centre = frame_from_object * box.centre;
+    const Eigen::Vector3d reach = (frame_from_object.linear() * box.axes).cwiseAbs() * box.half;
     if (centre.y() - reach.y() > half_length || centre.y() + reach.y() < -half_length) {
       return std::numeric_limits<double>::infinity();
     }
@@ -150,7 +143,8 @@ SupportFinder::SupportFinder(const robot::TriangleMesh& mesh) : impl_(std::make_
     for (int k = 0; k < 3; ++k)
       impl_->faces(k, f) = tree.getFaceVertex(f, k);
   }
-  impl_->stack.reserve(tree.getNumFaces() + 2);
+  impl_->flat_tree = detail::flattenObbTree(tree);
+  impl_->stack.reserve(impl_->flat_tree.nodes.size() + 2);
 }
 
 SupportFinder::~SupportFinder() = default;
@@ -160,17 +154,18 @@ SupportFinder& SupportFinder::operator=(SupportFinder&&) noexcept = default;
 bool SupportFinder::find(const Eigen::Isometry3d& frame_from_object, double radius,
                          double half_length, CylinderSupport& out) const {
   Impl& impl = *impl_;
+  const std::vector<detail::FlatObbNode>& nodes = impl.flat_tree.nodes;
   Best best;
   impl.stack.clear();
-  const TriMesh::OBBTreeNode root = impl.tree->getOBBTreeNode();
-  impl.stack.push_back(
-      {root, Impl::lowerBound(root.getBounds(), frame_from_object, radius, half_length)});
+  impl.stack.push_back({0, Impl::lowerBound(nodes[0], frame_from_object, radius, half_length)});
   while (!impl.stack.empty()) {
     const Impl::Pending pending = impl.stack.back();
     impl.stack.pop_back();
     if (!(pending.bound < best.value)) continue;
-    if (pending.node.isLeafNode()) {
-      for (int face : pending.node.getTriangles()) {
+    const detail::FlatObbNode& node = nodes[pending.node];
+    if (node.isLeaf()) {
+      for (int i = node.begin; i < node.end; ++i) {
+        const int face = impl.flat_tree.triangles[i];
         triangleMinimum(frame_from_object * impl.vertices.col(impl.faces(0, face)),
                         frame_from_object * impl.vertices.col(impl.faces(1, face)),
                         frame_from_object * impl.vertices.col(impl.faces(2, face)), radius,
@@ -178,19 +173,17 @@ bool SupportFinder::find(const Eigen::Isometry3d& frame_from_object, double radi
       }
       continue;
     }
-    const TriMesh::OBBTreeNode first = pending.node.getFirstChildNode();
-    const TriMesh::OBBTreeNode second = pending.node.getSecondChildNode();
     const double first_bound =
-        Impl::lowerBound(first.getBounds(), frame_from_object, radius, half_length);
+        Impl::lowerBound(nodes[node.first], frame_from_object, radius, half_length);
     const double second_bound =
-        Impl::lowerBound(second.getBounds(), frame_from_object, radius, half_length);
+        Impl::lowerBound(nodes[node.second], frame_from_object, radius, half_length);
     // Depth first, the more promising child on top so it tightens the bound early.
     if (first_bound < second_bound) {
-      impl.stack.push_back({second, second_bound});
-      impl.stack.push_back({first, first_bound});
+      impl.stack.push_back({node.second, second_bound});
+      impl.stack.push_back({node.first, first_bound});
     } else {
-      impl.stack.push_back({first, first_bound});
-      impl.stack.push_back({second, second_bound});
+      impl.stack.push_back({node.first, first_bound});
+      impl.stack.push_back({node.second, second_bound});
     }
   }
   if (!std::isfinite(best.value)) return false;

@@ -12,7 +12,6 @@
 
 #include <SimTKcommon.h>
 #include <simmath/internal/ContactGeometry.h>
-#include <simmath/internal/OrientedBoundingBox.h>
 
 #include <algorithm>
 #include <array>
@@ -22,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "flat_obb_tree.hpp"
 #include "tactile_regions.hpp"
 
 namespace tactex::sim {
@@ -92,47 +92,6 @@ std::unique_ptr<TriMesh> buildSimbodyMesh(const robot::TriangleMesh& mesh) {
   }
 }
 
-// Simbody's OBB tree copied into flat arrays (object frame), so the per-frame cull touches
-// plain memory only.
-struct FlatNode {
-  Eigen::Matrix3d axes;  // columns: the box's axes
-  Eigen::Vector3d centre;
-  Eigen::Vector3d half;         // half extents along the axes
-  int first = -1, second = -1;  // children; -1 for a leaf
-  int begin = 0, end = 0;       // leaf: range in FlatTree::triangles
-};
-
-struct FlatTree {
-  std::vector<FlatNode> nodes;
-  std::vector<int> triangles;
-};
-
-int flatten(const TriMesh::OBBTreeNode& node, FlatTree& tree) {
-  const int index = static_cast<int>(tree.nodes.size());
-  tree.nodes.emplace_back();
-  const SimTK::OrientedBoundingBox& box = node.getBounds();
-  const SimTK::Transform& frame = box.getTransform();
-  FlatNode flat;
-  for (int i = 0; i < 3; ++i) {
-    flat.half[i] = 0.5 * box.getSize()[i];
-    for (int j = 0; j < 3; ++j)
-      flat.axes(i, j) = frame.R().asMat33()(i, j);
-  }
-  const Eigen::Vector3d corner(frame.p()[0], frame.p()[1], frame.p()[2]);
-  flat.centre = corner + flat.axes * flat.half;
-  if (node.isLeafNode()) {
-    flat.begin = static_cast<int>(tree.triangles.size());
-    for (int face : node.getTriangles())
-      tree.triangles.push_back(face);
-    flat.end = static_cast<int>(tree.triangles.size());
-  } else {
-    flat.first = flatten(node.getFirstChildNode(), tree);
-    flat.second = flatten(node.getSecondChildNode(), tree);
-  }
-  tree.nodes[index] = flat;
-  return index;
-}
-
 // Separating-axis test of an oriented box (centre, axes, half extents, all in the roller
 // frame) against an axis-aligned one, on the six face normals: conservative (the nine edge
 // cross products are skipped), which only lets a few extra nodes through.
@@ -146,12 +105,6 @@ bool mayOverlap(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
   return !((along.cwiseAbs() - reach.transpose() * box_half).array() > half.array()).any();
 }
 
-// The per-pixel nearest crossing above the core, as the rasterizer accumulates it.
-struct PixelHit {
-  double radius = kInfinity;
-  bool entry = false;
-};
-
 }  // namespace
 
 struct TactileRenderer::Impl {
@@ -162,7 +115,7 @@ struct TactileRenderer::Impl {
   UniformAxis axial;                  // col -> y
   UniformAxis angular;                // row -> phi
   std::vector<Eigen::Vector3d> rays;  // per row, roller frame
-  FlatTree flat_tree;
+  detail::FlatObbTree flat_tree;
   // The gel shell sector the pixel rays cross, bounded by one box per band of rows: a single
   // box would take in flat surfaces well outside the curved shell.
   static constexpr int kBands = 4;
@@ -175,19 +128,21 @@ struct TactileRenderer::Impl {
   // Scratch reused by every render call (a renderer serves one thread at a time).
   mutable std::vector<int> candidates;
   mutable std::vector<int> stack;
-  mutable std::vector<PixelHit> hits;
+  // Per pixel, the nearest crossing above the core found so far and the depth it implies
+  // (NaN while none lies within the gel): kept side by side so both fill as plain arrays.
+  mutable std::vector<double> hit_radius;
   mutable std::vector<double> depth;
   mutable detail::RegionFiller regions;
 
   Impl(const robot::GripperModel& gripper, const robot::TriangleMesh& mesh);
 
+  bool sphereNearShell(const Eigen::Vector3d& centre, double radius) const;
   bool nearShell(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
                  const Eigen::Vector3d& half) const;
   void cull(const Eigen::Isometry3d& roller_from_object) const;
   void rasterize(const Eigen::Isometry3d& roller_from_object) const;
   void rasterizeTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                          const Eigen::Vector3d& c) const;
-  void resolveCrossings() const;
   void resolveUntouchedRegions(const Eigen::Isometry3d& object_from_roller) const;
   bool coreInside(int row, int col, const Eigen::Isometry3d& object_from_roller) const;
   void writeMap(double sigma, std::mt19937_64& rng, robot::TactileMap& out) const;
@@ -248,12 +203,20 @@ TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const robot::Tri
     box.max().array() += kBoxPadding;
     shell_union.extend(box);
   }
-  flatten(tree->getOBBTreeNode(), flat_tree);
+  flat_tree = detail::flattenObbTree(*tree);
 
   candidates.reserve(face_count);
   stack.reserve(flat_tree.nodes.size());
-  hits.resize(sensor.pixelCount());
+  hit_radius.resize(sensor.pixelCount());
   depth.resize(sensor.pixelCount());
+}
+
+// The shell is a thin curved sector: most nodes lie wholly inside the core or beyond the gel
+// surface, which the node's bounding sphere shows for a fraction of the box tests' cost.
+bool TactileRenderer::Impl::sphereNearShell(const Eigen::Vector3d& centre, double radius) const {
+  const double axis_distance = std::sqrt(centre.x() * centre.x() + centre.z() * centre.z());
+  return axis_distance + radius >= core_radius - kBoxPadding &&
+         axis_distance - radius <= gel_radius + kBoxPadding;
 }
 
 bool TactileRenderer::Impl::nearShell(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
@@ -273,10 +236,12 @@ void TactileRenderer::Impl::cull(const Eigen::Isometry3d& roller_from_object) co
   stack.clear();
   stack.push_back(0);
   while (!stack.empty()) {
-    const FlatNode& node = flat_tree.nodes[stack.back()];
+    const detail::FlatObbNode& node = flat_tree.nodes[stack.back()];
     stack.pop_back();
-    if (!nearShell(roller_from_object * node.centre, rotation * node.axes, node.half)) continue;
-    if (node.first < 0) {
+    const Eigen::Vector3d centre = roller_from_object * node.centre;
+    if (!sphereNearShell(centre, node.bounding_radius)) continue;
+    if (!nearShell(centre, rotation * node.axes, node.half)) continue;
+    if (node.isLeaf()) {
       candidates.insert(candidates.end(), flat_tree.triangles.begin() + node.begin,
                         flat_tree.triangles.begin() + node.end);
     } else {
@@ -287,7 +252,8 @@ void TactileRenderer::Impl::cull(const Eigen::Isometry3d& roller_from_object) co
 }
 
 void TactileRenderer::Impl::rasterize(const Eigen::Isometry3d& roller_from_object) const {
-  std::fill(hits.begin(), hits.end(), PixelHit{});
+  std::fill(hit_radius.begin(), hit_radius.end(), kInfinity);
+  std::fill(depth.begin(), depth.end(), std::numeric_limits<double>::quiet_NaN());
   for (int face : candidates) {
     const Eigen::Vector3d a = roller_from_object * vertices.col(faces(0, face));
     const Eigen::Vector3d b = roller_from_object * vertices.col(faces(1, face));
@@ -341,20 +307,13 @@ void TactileRenderer::Impl::rasterizeTriangle(const Eigen::Vector3d& a, const Ei
       const double v = ray.dot(qvec) * inv_det;
       if (v < -kBarycentricSlack || u + v > 1.0 + kBarycentricSlack) continue;
       const double radius = e2.dot(qvec) * inv_det;
-      PixelHit& hit = hits[row * cols + col];
-      if (radius >= core_radius && radius < hit.radius) hit = PixelHit{radius, entry};
-    }
-  }
-}
-
-// Depth from the nearest crossing on [core, gel surface]; NaN marks a segment without one.
-void TactileRenderer::Impl::resolveCrossings() const {
-  for (std::size_t p = 0; p < hits.size(); ++p) {
-    const PixelHit& hit = hits[p];
-    if (hit.radius > gel_radius) {
-      depth[p] = std::numeric_limits<double>::quiet_NaN();
-    } else {
-      depth[p] = hit.entry ? gel_radius - hit.radius : gel_thickness;
+      const int pixel = row * cols + col;
+      if (radius >= core_radius && radius < hit_radius[pixel]) {
+        // An entry at radius s puts the surface at s; an exit means the core is inside.
+        hit_radius[pixel] = radius;
+        depth[pixel] = radius > gel_radius ? std::numeric_limits<double>::quiet_NaN()
+                                           : (entry ? gel_radius - radius : gel_thickness);
+      }
     }
   }
 }
@@ -391,15 +350,18 @@ void TactileRenderer::Impl::writeMap(double sigma, std::mt19937_64& rng,
   if (out.depth.rows() != rows || out.depth.cols() != cols) out.depth.resize(rows, cols);
   if (out.valid.rows() != rows || out.valid.cols() != cols) out.valid.resize(rows, cols);
   std::normal_distribution<double> noise(0.0, sigma > 0.0 ? sigma : 1.0);
+  // Most pixels are out of contact: clear everything, then visit the contact pixels.
+  out.depth.setZero();
+  out.valid.setZero();
   float* depth_out = out.depth.data();
   std::uint8_t* valid_out = out.valid.data();
   const int count = rows * cols;
   for (int p = 0; p < count; ++p) {
     double d = depth[p];
-    const bool contact = d > 0.0;
-    if (contact && sigma > 0.0) d = std::clamp(d + noise(rng), 0.0, gel_thickness);
-    depth_out[p] = static_cast<float>(contact ? d : 0.0);
-    valid_out[p] = contact ? 1 : 0;
+    if (!(d > 0.0)) continue;
+    if (sigma > 0.0) d = std::clamp(d + noise(rng), 0.0, gel_thickness);
+    depth_out[p] = static_cast<float>(d);
+    valid_out[p] = 1;
   }
 }
 
@@ -425,7 +387,6 @@ void TactileRenderer::render(const Eigen::Isometry3d& roller_from_object, double
   const Eigen::Isometry3d object_from_roller = roller_from_object.inverse();
   impl_->cull(roller_from_object);
   impl_->rasterize(roller_from_object);
-  impl_->resolveCrossings();
   impl_->resolveUntouchedRegions(object_from_roller);
   impl_->writeMap(depth_noise_sigma, rng, out);
 }

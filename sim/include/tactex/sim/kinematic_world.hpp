@@ -30,14 +30,14 @@
 namespace tactex::sim {
 
 struct KinematicOptions {
-  double gel_indentation = 0.0008;      // m, gel compression at each contact while gripped
-  double hang_below_axes = 0.005;       // m, object centroid below the roller axes plane
-  double max_press_travel = 0.005;      // m, how far the surface can push the object up
-  double initial_squeeze = 0.005;       // m, finger setpoints start this far inside the contact
-  double max_flange_speed = 0.5;        // m/s, limit of commandFlangeTwist's linear part
-  double max_flange_rate = 3.1416;      // rad/s, limit of its angular part
-  double initial_clearance = 0.05;      // m, from the object's lowest point down to the surface
-  double integrator_tolerance = 1e-10;  // CVODE relative tolerance (absolute: 1e-3 of it)
+  double gel_indentation = 0.0008;     // m, gel compression at each contact while gripped
+  double hang_below_axes = 0.005;      // m, object centroid below the roller axes plane
+  double max_press_travel = 0.005;     // m, how far the surface can push the object up
+  double initial_squeeze = 0.005;      // m, finger setpoints start this far inside the contact
+  double max_flange_speed = 0.5;       // m/s, limit of commandFlangeTwist's linear part
+  double max_flange_rate = 3.1416;     // rad/s, limit of its angular part
+  double initial_clearance = 0.05;     // m, from the object's lowest point down to the surface
+  double integrator_tolerance = 1e-8;  // CVODE relative tolerance (absolute: 1e-3 of it)
 };
 
 class KinematicWorld {
