@@ -191,6 +191,41 @@ detail::ShootingControls warmSeed(const detail::ShootingProblem& problem,
   return seed;
 }
 
+// Solver settings, measured on the 50 seeded pairs of bench/trajectory_bench.cpp.
+void configureSolver(Ipopt::IpoptApplication& app, const TrajectoryOptions& options) {
+  Ipopt::OptionsList& list = *app.Options();
+  list.SetIntegerValue("print_level", 0);
+  list.SetStringValue("sb", "yes");
+  // Feasibility is what the plan must get right. Defects add up along the plan at most
+  // linearly (left-multiplying rotations preserves distance), so holding each of the N + 1
+  // residuals to half of terminal_tolerance / (N + 1) keeps the re-integrated plan within
+  // the terminal tolerance.
+  const double feasibility = std::min(options.constraint_tolerance,
+                                      0.5 * options.terminal_tolerance / (options.intervals + 1));
+  list.SetNumericValue("constr_viol_tol", feasibility);
+  // The overall optimality error only decides how close to the best duration the plan is;
+  // 1e-6 of it is far below anything an executor can feel, and the barrier steps that would
+  // push it to 1e-9 cost iterations and change nothing.
+  constexpr double kOptimalityTolerance = 1e-6;
+  list.SetNumericValue("tol", std::max(kOptimalityTolerance, feasibility));
+  // An "acceptable" stop must still pass the terminal check.
+  list.SetNumericValue("acceptable_constr_viol_tol", feasibility);
+  // Looser barrier subproblems and no second-order corrections: fewer iterations (median 26
+  // -> 22.5, largest 64 -> 54), same plans.
+  list.SetNumericValue("barrier_tol_factor", 100.0);
+  list.SetIntegerValue("max_soc", 0);
+  list.SetIntegerValue("max_iter", options.max_iterations);
+  // The seed is already feasible (or nearly) and close to optimal: a small initial barrier
+  // and bound push keep Ipopt from first pushing it into the interior.
+  list.SetNumericValue("mu_init", 1e-4);
+  list.SetNumericValue("bound_push", 1e-6);
+  list.SetNumericValue("bound_frac", 1e-6);
+  // MUMPS by default reserves ten times its workspace estimate, and for a KKT system of a few
+  // hundred rows allocating and touching that memory at every factorization cost more than
+  // the factorization itself. Ipopt enlarges the workspace and refactors if it runs short.
+  list.SetIntegerValue("mumps_mem_percent", 5);
+}
+
 }  // namespace
 
 void TrajectoryOptions::validate() const {
@@ -258,32 +293,7 @@ ReorientationPlan ReorientationPlanner::plan(const ReorientationRequest& request
   problem.reference = detail::integrateHandOrientations(problem, start_in_hand, seed);
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", 0);
-  app->Options()->SetStringValue("sb", "yes");
-  // Feasibility is what the plan must get right: the defects and the terminal error are held
-  // to constraint_tolerance (rad). The overall optimality error only decides how close to the
-  // best duration the plan is, and 1e-6 of it is far below anything an executor can feel; the
-  // last barrier steps that would push it to 1e-9 cost iterations and change nothing.
-  constexpr double kOptimalityTolerance = 1e-6;
-  app->Options()->SetNumericValue("tol",
-                                  std::max(kOptimalityTolerance, options_.constraint_tolerance));
-  app->Options()->SetNumericValue("constr_viol_tol", options_.constraint_tolerance);
-  // An "acceptable" stop must still pass the terminal check below.
-  app->Options()->SetNumericValue("acceptable_constr_viol_tol", 0.1 * options_.terminal_tolerance);
-  // Looser barrier subproblems and no second-order corrections: fewer iterations over the 50
-  // seeded pairs of the benchmark (median 26 -> 22.5, largest 64 -> 54), same plans.
-  app->Options()->SetNumericValue("barrier_tol_factor", 100.0);
-  app->Options()->SetIntegerValue("max_soc", 0);
-  app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
-  // The seed is already feasible (or nearly) and close to optimal: a small initial barrier
-  // and bound push keep Ipopt from first pushing it into the interior.
-  app->Options()->SetNumericValue("mu_init", 1e-4);
-  app->Options()->SetNumericValue("bound_push", 1e-6);
-  app->Options()->SetNumericValue("bound_frac", 1e-6);
-  // MUMPS by default reserves ten times its workspace estimate, and for a KKT system of a few
-  // hundred rows allocating and touching that memory at every factorization cost more than
-  // the factorization itself. Ipopt enlarges the workspace and refactors if it runs short.
-  app->Options()->SetIntegerValue("mumps_mem_percent", 5);
+  configureSolver(*app, options_);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     throw PlanningError("Ipopt failed to initialise", "Initialize_Failed", 0);
   }

@@ -44,8 +44,10 @@ struct TrajectoryOptions {
   // drift its pitch by a few milliradians between intervals; executors make such small
   // corrections without a press (see ReorientationPlan::pitchChanges).
   double pitch_change_smoothing = 1e-2;
-  double constraint_tolerance = 1e-9;  // rad
-  double terminal_tolerance = 1e-6;    // rad, largest accepted planned final error
+  // rad, largest defect or terminal residual the solver may leave (capped by the planner at
+  // half of terminal_tolerance / (intervals + 1), so the residuals cannot add up past it).
+  double constraint_tolerance = 1e-8;
+  double terminal_tolerance = 1e-6;  // rad, largest accepted planned final error
   int max_iterations = 400;
 
   void validate() const;  // throws std::invalid_argument naming the field
