@@ -224,6 +224,9 @@ void configureSolver(Ipopt::IpoptApplication& app, const TrajectoryOptions& opti
   // hundred rows allocating and touching that memory at every factorization cost more than
   // the factorization itself. Ipopt enlarges the workspace and refactors if it runs short.
   list.SetIntegerValue("mumps_mem_percent", 5);
+  // Iterative refinement only when the backsolve residual asks for it (residual_ratio_max):
+  // the forced extra MUMPS solve per iteration was about a tenth of the solve time.
+  list.SetIntegerValue("min_refinement_steps", 0);
 }
 
 }  // namespace
@@ -294,7 +297,8 @@ ReorientationPlan ReorientationPlanner::plan(const ReorientationRequest& request
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   configureSolver(*app, options_);
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  // No options file: an ipopt.opt lying in the working directory must not change the plans.
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw PlanningError("Ipopt failed to initialise", "Initialize_Failed", 0);
   }
   Ipopt::SmartPtr<detail::ReorientationNlp> nlp = new detail::ReorientationNlp(problem, seed);
