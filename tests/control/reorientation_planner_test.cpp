@@ -1,10 +1,14 @@
 #include "tactex/control/reorientation_planner.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <string>
 
 #include "tactex/control/so3.hpp"
 
@@ -164,6 +168,27 @@ TEST(ReorientationPlanner, TooShortAHorizonIsAClearError) {
   ReorientationRequest request;
   request.target = Eigen::Quaterniond(Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitY()));
   EXPECT_THROW((void)planner.plan(request), PlanningError);
+}
+
+// Ipopt reads ipopt.opt from the working directory unless told not to; the planner's settings
+// must not depend on where it runs. One iteration could not reach this target.
+TEST(ReorientationPlanner, IgnoresAnIpoptOptionsFileInTheWorkingDirectory) {
+  const std::filesystem::path previous = std::filesystem::current_path();
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("tactex_ipopt_opt_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(scratch);
+  std::ofstream(scratch / "ipopt.opt") << "max_iter 1\n";
+  std::filesystem::current_path(scratch);
+  const ReorientationPlanner planner(robot::GripperModel{});
+  ReorientationRequest request;
+  request.target =
+      Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()));
+  ReorientationPlan plan;
+  EXPECT_NO_THROW(plan = planner.plan(request));
+  std::filesystem::current_path(previous);
+  std::filesystem::remove_all(scratch);
+  EXPECT_GT(plan.iterations, 1);
+  EXPECT_LT(plan.terminal_error, planner.options().terminal_tolerance);
 }
 
 TEST(ReorientationPlanner, RejectsBadRequests) {
