@@ -12,6 +12,7 @@
 namespace tactex::estimation {
 namespace {
 
+using detail::kGroupLanes;
 using detail::kLanes;
 
 void requirePositiveFinite(double value, const char* what) {
@@ -45,6 +46,40 @@ std::pair<double, double> meanAndStddev(const Row& values) {
   if (n < 2) return {origin, 0.0};
   const double variance = std::max(0.0, (squares - offset * sum) / static_cast<double>(n - 1));
   return {origin + offset, std::sqrt(variance)};
+}
+
+// Per orientation over the samples, the same arithmetic as meanAndStddev, but sample by sample
+// down contiguous columns (the per-sample matrix is column-major).
+void orientationStatistics(OrientationScores& out, double success_error) {
+  const Eigen::MatrixXf& values = out.per_sample;
+  const Eigen::Index rows = values.rows();
+  const Eigen::Index n = values.cols();
+  out.mean = values.col(0).cast<double>();  // the origin until the end
+  out.stddev.setZero(rows);                 // the sum of squares until the end
+  out.fit_probability.setZero(rows);        // the count of fits until the end
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(rows);
+  const float fit_above = static_cast<float>(-success_error);
+  double* __restrict sums = sum.data();
+  double* __restrict squares = out.stddev.data();
+  double* __restrict fits = out.fit_probability.data();
+  const double* __restrict origin = out.mean.data();
+  for (Eigen::Index s = 0; s < n; ++s) {
+    const float* __restrict column = values.col(s).data();
+    for (Eigen::Index o = 0; o < rows; ++o) {
+      const double d = static_cast<double>(column[o]) - origin[o];
+      sums[o] += d;
+      squares[o] += d * d;
+      fits[o] += column[o] > fit_above ? 1.0 : 0.0;
+    }
+  }
+  for (Eigen::Index o = 0; o < rows; ++o) {
+    const double offset = sum[o] / static_cast<double>(n);
+    const double variance =
+        n < 2 ? 0.0 : std::max(0.0, (out.stddev[o] - offset * sum[o]) / static_cast<double>(n - 1));
+    if (n >= 2) out.mean[o] += offset;
+    out.stddev[o] = std::sqrt(variance);
+    out.fit_probability[o] /= static_cast<double>(n);
+  }
 }
 
 }  // namespace
@@ -102,39 +137,48 @@ struct FitScorer::Impl {
           detail::projectTilt(orientations.tilt(t), grid->directions(), geometry));
     }
     const std::size_t bins = static_cast<std::size_t>(options.theta_bins);
-    inv_contour.resize(2 * bins * kLanes);
-    contour.resize(bins * kLanes);
-    mirrored.resize(bins * kLanes);
+    inv_contour.resize(2 * bins * kGroupLanes);
+    contour.resize(bins * kGroupLanes);
+    mirrored.resize(bins * kGroupLanes);
     shift_scratch.resize(orientations.axialCount());
-    shift_scores.resize(static_cast<std::size_t>(orientations.axialCount()) * kLanes);
+    shift_scores.resize(static_cast<std::size_t>(orientations.axialCount()) * kGroupLanes);
   }
 
-  // Inverse radii, chunk by chunk of kLanes samples ([chunk][direction][lane]), and each
-  // direction's radius range over all samples (for pruning).
+  // Inverse radii, group by group of kGroupLanes samples, each group as [direction][lane]
+  // with its lanes rounded up to whole vectors; and each direction's radius range over all
+  // samples (for pruning).
   void loadSamples(const Eigen::MatrixXd& radius) {
     const int samples = static_cast<int>(radius.cols());
     const int n = grid->size();
-    const int chunks = (samples + kLanes - 1) / kLanes;
-    inv_radius.resize(static_cast<std::size_t>(chunks) * n * kLanes);
-    for (int c = 0; c < chunks; ++c) {
-      for (int l = 0; l < kLanes; ++l) {
+    // Every group but the last has kGroupLanes lanes, so group g starts at first * n.
+    inv_radius.resize(static_cast<std::size_t>((samples + kLanes - 1) / kLanes * kLanes) * n);
+    for (int first = 0; first < samples; first += kGroupLanes) {
+      const int row = groupVectors(samples, first) * kLanes;
+      float* group = inv_radius.data() + static_cast<std::size_t>(first) * n;
+      for (int l = 0; l < row; ++l) {
         // Lanes past the last sample repeat it; their scores are never read.
-        const int s = std::min(c * kLanes + l, samples - 1);
+        const int s = std::min(first + l, samples - 1);
         for (int i = 0; i < n; ++i) {
-          inv_radius[(static_cast<std::size_t>(c) * n + i) * kLanes + l] =
-              static_cast<float>(1.0 / radius(i, s));
+          group[static_cast<std::size_t>(i) * row + l] = static_cast<float>(1.0 / radius(i, s));
         }
       }
     }
     bounds.set(radius);
   }
 
-  void storeShifts(int tilt, int first_sample, int lanes, Eigen::MatrixXf& per_sample) const {
+  // Vectors in the group of samples starting at `first` (the last group may be partial).
+  static int groupVectors(int samples, int first) {
+    const int lanes = std::min(kGroupLanes, samples - first);
+    return lanes <= 0 ? 0 : (lanes + kLanes - 1) / kLanes;
+  }
+
+  void storeShifts(int tilt, int first_sample, int lanes, int row,
+                   Eigen::MatrixXf& per_sample) const {
     for (int j = 0; j < orientations.axialCount(); ++j) {
       const int o = orientations.index(tilt, j);
-      for (int l = 0; l < lanes; ++l) {
-        per_sample(o, first_sample + l) = shift_scores[static_cast<std::size_t>(j) * kLanes + l];
-      }
+      const float* score = shift_scores.data() + static_cast<std::size_t>(j) * row;
+      for (int l = 0; l < lanes; ++l)
+        per_sample(o, first_sample + l) = score[l];
     }
   }
 
@@ -190,36 +234,30 @@ void FitScorer::scoreOrientations(const SurfaceSamples& samples, OrientationScor
   const int orientation_count = m.orientations.size();
   out.per_sample.resize(orientation_count, sample_count);
   m.loadSamples(samples.radius);
-  const std::size_t chunk_size = static_cast<std::size_t>(m.grid->size()) * kLanes;
+  const int bins = m.options.theta_bins;
   for (std::size_t p = 0; p < m.built_tilts.size(); ++p) {
     const int tilt = m.built_tilts[p];
     const int twin = m.orientations.mirrorTilt(tilt);
     detail::collectTerms(m.geometry, m.projections[p], m.bounds, m.prune, m.terms);
-    for (int first = 0; first < sample_count; first += kLanes) {
-      const int lanes = std::min(kLanes, sample_count - first);
-      const float* inv_radius = m.inv_radius.data() + (first / kLanes) * chunk_size;
-      detail::evaluateTerms(m.terms, m.options.theta_bins, inv_radius, m.inv_contour.data(),
+    for (int first = 0; first < sample_count; first += kGroupLanes) {
+      const int lanes = std::min(kGroupLanes, sample_count - first);
+      const int vectors = Impl::groupVectors(sample_count, first);
+      const int row = vectors * kLanes;
+      const float* inv_radius =
+          m.inv_radius.data() + static_cast<std::size_t>(first) * m.grid->size();
+      detail::evaluateTerms(m.terms, bins, vectors, inv_radius, m.inv_contour.data(),
                             m.contour.data());
-      detail::compareShifts(m.hole_table, m.contour.data(), m.shift_scratch, m.shift_scores.data());
-      m.storeShifts(tilt, first, lanes, out.per_sample);
-      if (twin < 0 || twin == tilt) continue;
-      detail::mirrorOutline(m.contour.data(), m.options.theta_bins, m.mirrored.data());
-      detail::compareShifts(m.hole_table, m.mirrored.data(), m.shift_scratch,
+      detail::compareShifts(m.hole_table, m.contour.data(), vectors, m.shift_scratch,
                             m.shift_scores.data());
-      m.storeShifts(twin, first, lanes, out.per_sample);
+      m.storeShifts(tilt, first, lanes, row, out.per_sample);
+      if (twin < 0 || twin == tilt) continue;
+      detail::mirrorOutline(m.contour.data(), bins, vectors, m.mirrored.data());
+      detail::compareShifts(m.hole_table, m.mirrored.data(), vectors, m.shift_scratch,
+                            m.shift_scores.data());
+      m.storeShifts(twin, first, lanes, row, out.per_sample);
     }
   }
-  out.mean.resize(orientation_count);
-  out.stddev.resize(orientation_count);
-  out.fit_probability.resize(orientation_count);
-  const float fit_above = static_cast<float>(-m.options.success_error);
-  for (int o = 0; o < orientation_count; ++o) {
-    const auto row = out.per_sample.row(o);
-    const auto [mean, stddev] = meanAndStddev(row);
-    out.mean[o] = mean;
-    out.stddev[o] = stddev;
-    out.fit_probability[o] = static_cast<double>((row.array() > fit_above).count()) / sample_count;
-  }
+  orientationStatistics(out, m.options.success_error);
 }
 
 SectionScores FitScorer::scoreSections(const SurfaceSamples& samples, int orientation) const {

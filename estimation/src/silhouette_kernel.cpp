@@ -55,6 +55,14 @@ TACTEX_LANES_INLINE unsigned lessMask(Lanes a, Lanes b) {
   return bits;
 }
 
+// Offsets of buckets holding count[k] entries plus one spare each.
+std::vector<int> bucketStarts(const std::vector<int>& count) {
+  std::vector<int> start(count.size() + 1, 0);
+  for (std::size_t k = 0; k < count.size(); ++k)
+    start[k + 1] = start[k] + count[k] + 1;
+  return start;
+}
+
 }  // namespace
 
 TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& directions,
@@ -100,6 +108,18 @@ TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& 
     out.span_count.push_back(crossings);
     out.span_inv_area.push_back(1.0F / area);
   }
+  std::vector<int> per_bin(static_cast<std::size_t>(bins), 0);
+  for (const int k : out.bin) {
+    if (k >= 0) ++per_bin[k];
+  }
+  out.vertex_start = bucketStarts(per_bin);
+  std::fill(per_bin.begin(), per_bin.end(), 0);
+  for (std::size_t p = 0; p < out.span_first.size(); ++p) {
+    for (int c = 0, k = out.span_first[p]; c < out.span_count[p];
+         ++c, k = k + 1 == bins ? 0 : k + 1)
+      ++per_bin[k];
+  }
+  out.crossing_start = bucketStarts(per_bin);
   return out;
 }
 
@@ -122,70 +142,37 @@ OutlineGeometry makeOutlineGeometry(const Eigen::Matrix2Xi& edges, int bins) {
   return g;
 }
 
-void OutlineTerms::clear() {
-  pending = 0;
+void OutlineTerms::reset(const TiltProjection& tilt) {
+  const std::size_t bins = tilt.vertex_start.size() - 1;
+  vertex_start = tilt.vertex_start.data();
+  vertex_end.assign(tilt.vertex_start.begin(), tilt.vertex_start.end() - 1);
+  crossing_start = tilt.crossing_start.data();
+  crossing_end.assign(tilt.crossing_start.begin(), tilt.crossing_start.end() - 1);
+  const std::size_t vertices = static_cast<std::size_t>(tilt.vertex_start[bins]);
+  if (vertex.size() < vertices) {
+    vertex.resize(vertices);
+    vertex_weight.resize(vertices);
+  }
+  const std::size_t crossings = static_cast<std::size_t>(tilt.crossing_start[bins]);
+  if (crossing_a.size() < crossings) {
+    crossing_a.resize(crossings);
+    crossing_b.resize(crossings);
+    alpha.resize(crossings);
+    beta.resize(crossings);
+  }
 }
 
-void OutlineTerms::reserve(int extra) {
-  const std::size_t needed = static_cast<std::size_t>(pending) + extra;
-  if (needed <= pending_group.size()) return;
-  const std::size_t size = std::max<std::size_t>(needed, 2 * pending_group.size());
-  pending_group.resize(size);
-  pending_a.resize(size);
-  pending_b.resize(size);
-  pending_alpha.resize(size);
-  pending_beta.resize(size);
-}
-
-namespace {
-
-// Counting sort of the pending terms by group into start / the per-term outputs.
-template <typename Place>
-void groupPending(const std::vector<int>& group, int count, int bins, std::vector<int>& start,
-                  std::vector<int>& cursor, Place place) {
-  start.assign(static_cast<std::size_t>(bins) + 1, 0);
-  for (int t = 0; t < count; ++t)
-    ++start[static_cast<std::size_t>(group[t]) + 1];
-  for (int k = 0; k < bins; ++k)
-    start[k + 1] += start[k];
-  cursor.assign(start.begin(), start.end() - 1);
-  for (int t = 0; t < count; ++t)
-    place(t, cursor[group[t]]++);
-}
-
-}  // namespace
-
-void OutlineTerms::groupVertices(int bins) {
-  const std::size_t n = static_cast<std::size_t>(pending);
-  vertex.resize(n);
-  vertex_weight.resize(n);
-  groupPending(pending_group, pending, bins, vertex_start, cursor, [&](int t, int at) {
-    vertex[at] = pending_a[t];
-    vertex_weight[at] = pending_alpha[t];
-  });
-  clear();
-}
-
-void OutlineTerms::groupCrossings(int bins) {
-  const std::size_t n = static_cast<std::size_t>(pending);
-  crossing_a.resize(n);
-  crossing_b.resize(n);
-  alpha.resize(n);
-  beta.resize(n);
-  groupPending(pending_group, pending, bins, crossing_start, cursor, [&](int t, int at) {
-    crossing_a[at] = pending_a[t];
-    crossing_b[at] = pending_b[t];
-    alpha[at] = pending_alpha[t];
-    beta[at] = pending_beta[t];
-  });
-  clear();
+std::size_t OutlineTerms::size() const {
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < vertex_end.size(); ++k)
+    count += static_cast<std::size_t>(vertex_end[k] - vertex_start[k]);
+  for (std::size_t k = 0; k < crossing_end.size(); ++k)
+    count += static_cast<std::size_t>(crossing_end[k] - crossing_start[k]);
+  return count;
 }
 
 namespace {
 
-// Walks the bin boundaries edge (a, b) crosses: calls visit(bin, next, alpha, beta) with the
-// weights of 1 / rho = alpha / r_a + beta / r_b at each crossing; nothing for an edge that
-// stays in one bin or lies on a line through the centre.
 // Walks the bin boundaries span p crosses: calls visit(bin, next, alpha, beta) with the
 // weights of 1 / rho = alpha / r_a + beta / r_b at each crossing.
 template <typename Visit>
@@ -308,14 +295,12 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
   buildRangeMinimum(scratch, bins);
   const float lowest = rangeMinimum(scratch, bins, 0, bins);
 
-  terms.clear();
-  terms.reserve(n);
+  terms.reset(tilt);
   for (int i = 0; i < n; ++i) {
     const int k = tilt.bin[i];
-    terms.addIf((k >= 0) & (scratch.reach_high[i] >= scratch.lower[k < 0 ? 0 : k]), k, i, -1,
-                tilt.inv_rho[i], 0.0F);
+    if (k < 0) continue;
+    terms.addVertexIf(scratch.reach_high[i] >= scratch.lower[k], k, i, tilt.inv_rho[i]);
   }
-  terms.groupVertices(bins);
   // Along a segment the radius never exceeds the farther endpoint's: spans whose endpoints
   // stay below every bin they sweep are never outermost.
   listed = 0;
@@ -331,61 +316,115 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
     const int p = scratch.edge_list[i];
     const int a = geometry.edge_a[tilt.span_edge[p]];
     const int b = geometry.edge_b[tilt.span_edge[p]];
-    terms.reserve(tilt.span_count[p]);
     forEachCrossing(geometry, tilt, p, [&](int bin, int next, float alpha, float beta) {
       // The crossing's own largest radius over the samples (tighter than the endpoints').
       const float inv = smallestInverse(alpha, beta, r, a, b);
       // Bitwise ors: the outcome is irregular, a branch on it would mispredict.
-      terms.addIf(!(inv > 0.0F) | (inv <= inv_lower[bin]) | (inv <= inv_lower[next]), bin, a, b,
-                  alpha, beta);
+      terms.addCrossingIf(!(inv > 0.0F) | (inv <= inv_lower[bin]) | (inv <= inv_lower[next]), bin,
+                          a, b, alpha, beta);
     });
   }
-  terms.groupCrossings(bins);
 }
 
-// Each group's minimum stays in a register; a bin then takes the smallest of its vertices'
+namespace {
+
+// V vectors of kLanes samples side by side: rows of V * kLanes floats.
+template <int V>
+struct Wide {
+  Lanes v[V];
+};
+
+template <int V>
+TACTEX_LANES_INLINE Wide<V> loadWide(const float* p) {
+  Wide<V> w;
+  for (int q = 0; q < V; ++q)
+    w.v[q] = load(p + q * kLanes);
+  return w;
+}
+
+template <int V>
+TACTEX_LANES_INLINE void storeWide(float* p, const Wide<V>& w) {
+  for (int q = 0; q < V; ++q)
+    store(p + q * kLanes, w.v[q]);
+}
+
+template <int V>
+TACTEX_LANES_INLINE Wide<V> splatWide(float x) {
+  Wide<V> w;
+  for (int q = 0; q < V; ++q)
+    w.v[q] = splat(x);
+  return w;
+}
+
+// Each group's minimum stays in registers; a bin then takes the smallest of its vertices'
 // and its two boundaries' inverse radii.
-TACTEX_VECTOR_CLONES
-void evaluateTerms(const OutlineTerms& terms, int bins, const float* inv_radius, float* inv_contour,
-                   float* contour) {
+template <int V>
+TACTEX_LANES_INLINE void evaluateWide(const OutlineTerms& terms, int bins, const float* inv_radius,
+                                      float* inv_contour, float* contour) {
+  constexpr std::size_t kRow = static_cast<std::size_t>(V) * kLanes;
   float* vertex_min = inv_contour;
-  float* boundary_min = inv_contour + static_cast<std::size_t>(bins) * kLanes;
+  float* boundary_min = inv_contour + bins * kRow;
   for (int k = 0; k < bins; ++k) {
-    Lanes best = splat(kInfinity);
-    for (int t = terms.vertex_start[k]; t < terms.vertex_start[k + 1]; ++t) {
-      const Lanes inv_r = load(inv_radius + static_cast<std::size_t>(terms.vertex[t]) * kLanes);
-      best = lanesMin(best, terms.vertex_weight[t] * inv_r);
+    Wide<V> best = splatWide<V>(kInfinity);
+    for (int t = terms.vertex_start[k]; t < terms.vertex_end[k]; ++t) {
+      const float* inv_r = inv_radius + terms.vertex[t] * kRow;
+      const float weight = terms.vertex_weight[t];
+      for (int q = 0; q < V; ++q)
+        best.v[q] = lanesMin(best.v[q], weight * load(inv_r + q * kLanes));
     }
-    store(vertex_min + static_cast<std::size_t>(k) * kLanes, best);
+    storeWide(vertex_min + k * kRow, best);
   }
   for (int k = 0; k < bins; ++k) {
-    Lanes best = splat(kInfinity);
-    for (int t = terms.crossing_start[k]; t < terms.crossing_start[k + 1]; ++t) {
-      const Lanes inv_a = load(inv_radius + static_cast<std::size_t>(terms.crossing_a[t]) * kLanes);
-      const Lanes inv_b = load(inv_radius + static_cast<std::size_t>(terms.crossing_b[t]) * kLanes);
-      best = lanesMin(best, terms.alpha[t] * inv_a + terms.beta[t] * inv_b);
+    Wide<V> best = splatWide<V>(kInfinity);
+    for (int t = terms.crossing_start[k]; t < terms.crossing_end[k]; ++t) {
+      const float* inv_a = inv_radius + terms.crossing_a[t] * kRow;
+      const float* inv_b = inv_radius + terms.crossing_b[t] * kRow;
+      const float alpha = terms.alpha[t];
+      const float beta = terms.beta[t];
+      for (int q = 0; q < V; ++q) {
+        best.v[q] =
+            lanesMin(best.v[q], alpha * load(inv_a + q * kLanes) + beta * load(inv_b + q * kLanes));
+      }
     }
-    store(boundary_min + static_cast<std::size_t>(k) * kLanes, best);
+    storeWide(boundary_min + k * kRow, best);
   }
   const Lanes infinity = splat(kInfinity);
   const Lanes one = splat(1.0F);
   for (int k = 0; k < bins; ++k) {
-    const int below = k == 0 ? bins - 1 : k - 1;
-    const Lanes inv =
-        lanesMin(load(vertex_min + static_cast<std::size_t>(k) * kLanes),
-                 lanesMin(load(boundary_min + static_cast<std::size_t>(k) * kLanes),
-                          load(boundary_min + static_cast<std::size_t>(below) * kLanes)));
-    // An empty bin (no surface point) has contour 0.
-    store(contour + static_cast<std::size_t>(k) * kLanes, inv == infinity ? Lanes{} : one / inv);
+    const std::size_t below = (k == 0 ? bins - 1 : k - 1) * kRow;
+    for (int q = 0; q < V; ++q) {
+      const std::size_t at = k * kRow + q * kLanes;
+      const Lanes inv =
+          lanesMin(load(vertex_min + at),
+                   lanesMin(load(boundary_min + at), load(boundary_min + below + q * kLanes)));
+      // An empty bin (no surface point) has contour 0.
+      store(contour + at, inv == infinity ? Lanes{} : one / inv);
+    }
   }
 }
 
-void mirrorOutline(const float* contour, int bins, float* mirrored) {
+}  // namespace
+
+TACTEX_VECTOR_CLONES
+void evaluateTerms(const OutlineTerms& terms, int bins, int vectors, const float* inv_radius,
+                   float* inv_contour, float* contour) {
+  switch (vectors) {
+    case 1:
+      return evaluateWide<1>(terms, bins, inv_radius, inv_contour, contour);
+    case 2:
+      return evaluateWide<2>(terms, bins, inv_radius, inv_contour, contour);
+    case 3:
+      return evaluateWide<3>(terms, bins, inv_radius, inv_contour, contour);
+    default:
+      return evaluateWide<4>(terms, bins, inv_radius, inv_contour, contour);
+  }
+}
+
+void mirrorOutline(const float* contour, int bins, int vectors, float* mirrored) {
+  const std::size_t row = static_cast<std::size_t>(vectors) * kLanes;
   for (int k = 0; k < bins; ++k) {
     const int source = k == 0 ? 0 : bins - k;
-    std::copy(contour + static_cast<std::size_t>(source) * kLanes,
-              contour + static_cast<std::size_t>(source + 1) * kLanes,
-              mirrored + static_cast<std::size_t>(k) * kLanes);
+    std::copy(contour + source * row, contour + (source + 1) * row, mirrored + k * row);
   }
 }
 
@@ -407,7 +446,6 @@ HoleShiftTable makeHoleShiftTable(const Eigen::VectorXd& hole_radii, int axial_c
 
 void ShiftScratch::resize(int axial_count) {
   const std::size_t padded = (static_cast<std::size_t>(axial_count) + kLanes - 1) / kLanes * kLanes;
-  block_max.resize(static_cast<std::size_t>(axial_count) * kLanes);
   block_top.resize(axial_count);
   threshold.resize(padded);
   first_block.resize(padded);
@@ -418,40 +456,51 @@ namespace {
 using BlockIndex = int __attribute__((vector_size(kLanes * sizeof(int))));
 
 // score[j] = min(score[j], min over block b's bins of hole(k + j step) - contour(k)).
+template <int V>
 TACTEX_LANES_INLINE void scoreBlock(const HoleShiftTable& hole, const float* contour, int b, int j,
                                     float* scores) {
-  float* score = scores + static_cast<std::size_t>(j) * kLanes;
-  Lanes best = load(score);
+  constexpr std::size_t kRow = static_cast<std::size_t>(V) * kLanes;
+  float* score = scores + j * kRow;
+  Wide<V> best = loadWide<V>(score);
   for (int k = b * hole.step; k < (b + 1) * hole.step; ++k) {
-    best = lanesMin(best, hole.radius2[k + j * hole.step] -
-                              load(contour + static_cast<std::size_t>(k) * kLanes));
+    const float h = hole.radius2[k + j * hole.step];
+    for (int q = 0; q < V; ++q)
+      best.v[q] = lanesMin(best.v[q], h - load(contour + k * kRow + q * kLanes));
   }
-  store(score, best);
+  storeWide(score, best);
 }
 
-}  // namespace
+template <int V>
+TACTEX_LANES_INLINE float largest(const Wide<V>& w) {
+  Lanes m = w.v[0];
+  for (int q = 1; q < V; ++q)
+    m = lanesMax(m, w.v[q]);
+  float top = m[0];
+  for (int l = 1; l < kLanes; ++l)
+    top = std::max(top, m[l]);
+  return top;
+}
 
 // Blocks of `step` bins move as a whole under a shift, and block b turned by j blocks meets
 // hole radii no smaller than hmin(b + j), so no sample scores below hmin(b + j) - top(b) there
 // (top: the block's largest contour over all lanes). Per shift, the block where that bound is
 // lowest is scored first; its worst lane gives a threshold, and then only the (block, shift)
 // pairs whose bound is below the threshold are scored bin by bin. The bounds are computed for
-// 16 shifts at once.
-TACTEX_VECTOR_CLONES
-void compareShifts(const HoleShiftTable& hole, const float* contour, ShiftScratch& scratch,
-                   float* scores) {
+// kLanes shifts at once.
+template <int V>
+TACTEX_LANES_INLINE void compareWide(const HoleShiftTable& hole, const float* contour,
+                                     ShiftScratch& scratch, float* scores) {
+  constexpr std::size_t kRow = static_cast<std::size_t>(V) * kLanes;
   const int step = hole.step;
   const int blocks = hole.axial_count;
   const int shift_vectors = (blocks + kLanes - 1) / kLanes;
   for (int b = 0; b < blocks; ++b) {
-    Lanes m = Lanes{};
-    for (int k = b * step; k < (b + 1) * step; ++k)
-      m = lanesMax(m, load(contour + static_cast<std::size_t>(k) * kLanes));
-    store(scratch.block_max.data() + static_cast<std::size_t>(b) * kLanes, m);
-    float top = m[0];
-    for (int l = 1; l < kLanes; ++l)
-      top = std::max(top, m[l]);
-    scratch.block_top[b] = top;
+    Wide<V> m = splatWide<V>(0.0F);
+    for (int k = b * step; k < (b + 1) * step; ++k) {
+      for (int q = 0; q < V; ++q)
+        m.v[q] = lanesMax(m.v[q], load(contour + k * kRow + q * kLanes));
+    }
+    scratch.block_top[b] = largest(m);
   }
   const float* hole_min = hole.block_min2.data();
   for (int v = 0; v < shift_vectors; ++v) {
@@ -465,15 +514,10 @@ void compareShifts(const HoleShiftTable& hole, const float* contour, ShiftScratc
     }
     __builtin_memcpy(scratch.first_block.data() + v * kLanes, &first, sizeof(first));
   }
-  const Lanes infinity = splat(kInfinity);
   for (int j = 0; j < blocks; ++j) {
-    store(scores + static_cast<std::size_t>(j) * kLanes, infinity);
-    scoreBlock(hole, contour, scratch.first_block[j], j, scores);
-    const Lanes best = load(scores + static_cast<std::size_t>(j) * kLanes);
-    float worst = best[0];
-    for (int l = 1; l < kLanes; ++l)
-      worst = std::max(worst, best[l]);
-    scratch.threshold[j] = worst;
+    storeWide(scores + j * kRow, splatWide<V>(kInfinity));
+    scoreBlock<V>(hole, contour, scratch.first_block[j], j, scores);
+    scratch.threshold[j] = largest(loadWide<V>(scores + j * kRow));
   }
   for (int j = blocks; j < shift_vectors * kLanes; ++j) {
     scratch.threshold[j] = -kInfinity;  // padding: never scored
@@ -486,9 +530,26 @@ void compareShifts(const HoleShiftTable& hole, const float* contour, ShiftScratc
       while (pending != 0) {
         const int j = v * kLanes + __builtin_ctz(pending);
         pending &= pending - 1;
-        if (b != scratch.first_block[j]) scoreBlock(hole, contour, b, j, scores);
+        if (b != scratch.first_block[j]) scoreBlock<V>(hole, contour, b, j, scores);
       }
     }
+  }
+}
+
+}  // namespace
+
+TACTEX_VECTOR_CLONES
+void compareShifts(const HoleShiftTable& hole, const float* contour, int vectors,
+                   ShiftScratch& scratch, float* scores) {
+  switch (vectors) {
+    case 1:
+      return compareWide<1>(hole, contour, scratch, scores);
+    case 2:
+      return compareWide<2>(hole, contour, scratch, scores);
+    case 3:
+      return compareWide<3>(hole, contour, scratch, scores);
+    default:
+      return compareWide<4>(hole, contour, scratch, scores);
   }
 }
 

@@ -15,7 +15,9 @@
 
 namespace tactex::estimation::detail {
 
-constexpr int kLanes = 16;
+constexpr int kLanes = 16;        // samples per vector
+constexpr int kGroupVectors = 4;  // vectors evaluated together (shares the term loads)
+constexpr int kGroupLanes = kLanes * kGroupVectors;
 
 // Geometry shared by every tilt: the grid's edges and the bin boundary directions.
 struct OutlineGeometry {
@@ -36,43 +38,49 @@ struct TiltProjection {
   // counter-clockwise), how many, and 1 / (u_a x u_b).
   std::vector<int> span_edge, span_first, span_count;
   std::vector<float> span_inv_area;
+  // Bucket layout for OutlineTerms: bins + 1 offsets, room for every vertex in its bin and
+  // every crossing at its boundary, plus one spare slot per bucket (a write that is not kept).
+  std::vector<int> vertex_start, crossing_start;
 };
 
 TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& directions,
                            const OutlineGeometry& geometry);
 
-// The outline as linear forms in the inverse radii, grouped so that each group reduces into
-// one accumulator: vertex terms by bin (1 / rho = weight / r[vertex]) and edge crossings by
-// bin boundary (boundary k lies between bins k and k + 1, 1 / rho = alpha / r[a] + beta / r[b]).
-// A crossing point belongs to both bins it separates (bins are closed).
+// The outline as linear forms in the inverse radii, in buckets so that each bucket reduces
+// into one accumulator: vertex terms by bin (1 / rho = weight / r[vertex]) and edge crossings
+// by bin boundary (boundary k lies between bins k and k + 1, 1 / rho = alpha / r[a] +
+// beta / r[b]). A crossing point belongs to both bins it separates (bins are closed). Bucket
+// k holds entries [start[k], end[k]); the starts come from the tilt (room for every vertex and
+// crossing), so collecting writes each kept term straight into its bucket.
 struct OutlineTerms {
-  std::vector<int> vertex_start;  // bins + 1 offsets into vertex, vertex_weight
+  const int* vertex_start = nullptr;
+  std::vector<int> vertex_end;
   std::vector<int> vertex;
   std::vector<float> vertex_weight;
-  std::vector<int> crossing_start;  // bins + 1 offsets into crossing_a, crossing_b, alpha, beta
+  const int* crossing_start = nullptr;
+  std::vector<int> crossing_end;
   std::vector<int> crossing_a, crossing_b;
   std::vector<float> alpha, beta;
-  // Ungrouped terms while collecting (the first `pending` entries): group index, then the term.
-  int pending = 0;
-  std::vector<int> pending_group, pending_a, pending_b;
-  std::vector<float> pending_alpha, pending_beta;
-  std::vector<int> cursor;  // grouping scratch
 
-  void clear();
-  void reserve(int extra);  // room for `extra` more pending terms
-  // Writes the term after the pending ones and keeps it only if `keep` (no branch on it).
-  void addIf(bool keep, int group, int a, int b, float alpha, float beta) {
-    pending_group[pending] = group;
-    pending_a[pending] = a;
-    pending_b[pending] = b;
-    pending_alpha[pending] = alpha;
-    pending_beta[pending] = beta;
-    pending += keep ? 1 : 0;
+  // Empty buckets laid out as in the tilt.
+  void reset(const TiltProjection& tilt);
+  // Write the term at its bucket's end and keep it only if `keep` (no branch on it).
+  void addVertexIf(bool keep, int bin, int direction, float weight) {
+    const int at = vertex_end[bin];
+    vertex[at] = direction;
+    vertex_weight[at] = weight;
+    vertex_end[bin] = at + (keep ? 1 : 0);
   }
-  // Sorts the pending terms into groups: vertex terms (b < 0) or crossings.
-  void groupVertices(int bins);
-  void groupCrossings(int bins);
-  [[nodiscard]] std::size_t size() const { return vertex.size() + crossing_a.size(); }
+  void addCrossingIf(bool keep, int boundary, int first, int second, float first_weight,
+                     float second_weight) {
+    const int at = crossing_end[boundary];
+    crossing_a[at] = first;
+    crossing_b[at] = second;
+    alpha[at] = first_weight;
+    beta[at] = second_weight;
+    crossing_end[boundary] = at + (keep ? 1 : 0);
+  }
+  [[nodiscard]] std::size_t size() const;
 };
 
 // Per-direction bounds of the radius over all samples of a pass, and of its inverse.
@@ -97,13 +105,14 @@ struct PruneScratch {
 void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
                   const RadiusBounds& bounds, PruneScratch& scratch, OutlineTerms& terms);
 
-// contour[k * kLanes + l] = outline radius in bin k for lane l. inv_radius holds
-// [direction][lane]; inv_contour is scratch of 2 * bins * kLanes floats.
-void evaluateTerms(const OutlineTerms& terms, int bins, const float* inv_radius, float* inv_contour,
-                   float* contour);
+// For a group of `vectors` (1..kGroupVectors) vectors of samples, rows of R = vectors * kLanes
+// lanes: contour[k * R + l] = outline radius in bin k for lane l. inv_radius holds
+// [direction][lane]; inv_contour is scratch of 2 * bins * R floats.
+void evaluateTerms(const OutlineTerms& terms, int bins, int vectors, const float* inv_radius,
+                   float* inv_contour, float* contour);
 
 // The outline of the upside-down twin: bin k takes bin -k.
-void mirrorOutline(const float* contour, int bins, float* mirrored);
+void mirrorOutline(const float* contour, int bins, int vectors, float* mirrored);
 
 // Hole data for shift comparisons, over two turns (and a vector's width) so a shift never wraps.
 struct HoleShiftTable {
@@ -118,15 +127,15 @@ HoleShiftTable makeHoleShiftTable(const Eigen::VectorXd& hole_radii, int axial_c
 
 // Scratch for compareShifts, sized by resize() once per scorer.
 struct ShiftScratch {
-  std::vector<float> block_max;  // [block][lane]: the contour's maximum in each block
-  std::vector<float> block_top;  // per block: the largest block_max over the lanes
+  std::vector<float> block_top;  // per block: the largest contour in it over all lanes
   std::vector<float> threshold;  // per shift (padded to whole vectors)
   std::vector<int> first_block;  // per shift (padded): the block evaluated first
   void resize(int axial_count);
 };
 
-// scores[j * kLanes + l] = min_k (hole[k] - contour[k - j * step]) for every axial rotation j.
-void compareShifts(const HoleShiftTable& hole, const float* contour, ShiftScratch& scratch,
-                   float* scores);
+// scores[j * R + l] = min_k (hole[k] - contour[k - j * step]) for every axial rotation j, rows
+// of R = vectors * kLanes lanes as in evaluateTerms.
+void compareShifts(const HoleShiftTable& hole, const float* contour, int vectors,
+                   ShiftScratch& scratch, float* scores);
 
 }  // namespace tactex::estimation::detail
