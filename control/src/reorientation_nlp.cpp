@@ -209,7 +209,7 @@ std::array<int, 9> defectColumns(const ShootingProblem& problem, int k) {
 
 std::array<int, 4> terminalColumns(const ShootingProblem& problem) {
   const int last = problem.knotOffset(problem.intervals);
-  return {last, last + 1, last + 2, last + 3};
+  return {last, last + 1, last + 2, problem.finalWristIndex()};
 }
 
 }  // namespace
@@ -297,7 +297,7 @@ bool ReorientationNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Ind
                                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   n = problem_.variableCount();
   m = problem_.constraintCount();
-  nnz_jac_g = problem_.intervals * (3 * 9 + 4) + 3 * 4;
+  nnz_jac_g = problem_.intervals * 3 * 9 + (problem_.intervals + 2) + 3 * 4;
   nnz_h_lag = static_cast<Ipopt::Index>(hessian_entries_.size());
   index_style = C_STYLE;
   return true;
@@ -319,7 +319,6 @@ bool ReorientationNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt
       x_u[problem_.knotOffset(k) + i] = fixed ? 0.0 : kChartBound;
     }
   }
-  x_l[problem_.knotOffset(0) + 3] = x_u[problem_.knotOffset(0) + 3] = problem_.initial_wrist;
   for (int k = 0; k < problem_.intervals; ++k) {
     const int c = problem_.controlOffset(k);
     x_l[c] = problem_.pitch_min;
@@ -346,14 +345,13 @@ bool ReorientationNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Nu
     x[i] = 0.0;
   double wrist = problem_.initial_wrist;
   for (int k = 0; k < problem_.intervals; ++k) {
-    x[problem_.knotOffset(k) + 3] = wrist;
     wrist += guess_.interval * guess_.wrist_rate[k];
     const int c = problem_.controlOffset(k);
     x[c] = guess_.pitch[k];
     x[c + 1] = guess_.roll_sum[k];
     x[c + 2] = guess_.wrist_rate[k];
   }
-  x[problem_.knotOffset(problem_.intervals) + 3] = wrist;
+  x[problem_.finalWristIndex()] = wrist;
   x[problem_.intervalIndex()] = guess_.interval;
   return true;
 }
@@ -409,8 +407,8 @@ bool ReorientationNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool,
 bool ReorientationNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
                               Ipopt::Number* g) {
   const double h = x[problem_.intervalIndex()];
+  double wrist_rate_sum = 0.0;
   for (int k = 0; k < problem_.intervals; ++k) {
-    const int c = problem_.controlOffset(k);
     const std::array<int, 9> columns = defectColumns(problem_, k);
     double local[9];
     for (int v = 0; v < 9; ++v)
@@ -418,10 +416,11 @@ bool ReorientationNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
     Eigen::Vector3d defect;
     rollingDefect<double>(problem_, k, local, defect, nullptr);
     for (int i = 0; i < 3; ++i)
-      g[4 * k + i] = defect[i];
-    g[4 * k + 3] = x[problem_.knotOffset(k + 1) + 3] - x[problem_.knotOffset(k) + 3] - h * x[c + 2];
+      g[problem_.defectRow(k) + i] = defect[i];
+    wrist_rate_sum += x[problem_.controlOffset(k) + 2];
   }
-  const int last = problem_.intervals;
+  g[problem_.wristRow()] =
+      x[problem_.finalWristIndex()] - problem_.initial_wrist - h * wrist_rate_sum;
   const std::array<int, 4> terminal_columns = terminalColumns(problem_);
   double terminal_local[4];
   for (int v = 0; v < 4; ++v)
@@ -429,7 +428,7 @@ bool ReorientationNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
   Eigen::Vector3d terminal;
   terminalError<double>(problem_, terminal_local, terminal, nullptr);
   for (int i = 0; i < 3; ++i)
-    g[4 * last + i] = terminal[i];
+    g[problem_.terminalRow() + i] = terminal[i];
   return true;
 }
 
@@ -439,21 +438,13 @@ bool ReorientationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
   const int h_index = problem_.intervalIndex();
   int entry = 0;
   for (int k = 0; k < problem_.intervals; ++k) {
-    const int a = problem_.knotOffset(k);
-    const int b = problem_.knotOffset(k + 1);
-    const int c = problem_.controlOffset(k);
-    const int columns[9] = {a, a + 1, a + 2, b, b + 1, b + 2, c, c + 1, h_index};
-    const int wrist_columns[4] = {a + 3, b + 3, c + 2, h_index};
+    const std::array<int, 9> columns = defectColumns(problem_, k);
     if (values == nullptr) {
       for (int i = 0; i < 3; ++i) {
         for (int col : columns) {
-          iRow[entry] = 4 * k + i;
+          iRow[entry] = problem_.defectRow(k) + i;
           jCol[entry++] = col;
         }
-      }
-      for (int col : wrist_columns) {
-        iRow[entry] = 4 * k + 3;
-        jCol[entry++] = col;
       }
       continue;
     }
@@ -467,18 +458,34 @@ bool ReorientationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
       for (int v = 0; v < 9; ++v)
         values[entry++] = jacobian(i, v);
     }
-    const double h = x[h_index];
-    values[entry++] = -1.0;
-    values[entry++] = 1.0;
-    values[entry++] = -h;
-    values[entry++] = -x[c + 2];
   }
-  const int last = problem_.knotOffset(problem_.intervals);
-  const int terminal_columns[4] = {last, last + 1, last + 2, last + 3};
+
+  // Wrist sum: wrist_N - wrist_0 - h * sum(w_k).
+  if (values == nullptr) {
+    iRow[entry] = problem_.wristRow();
+    jCol[entry++] = problem_.finalWristIndex();
+    for (int k = 0; k < problem_.intervals; ++k) {
+      iRow[entry] = problem_.wristRow();
+      jCol[entry++] = problem_.controlOffset(k) + 2;
+    }
+    iRow[entry] = problem_.wristRow();
+    jCol[entry++] = h_index;
+  } else {
+    const double h = x[h_index];
+    double wrist_rate_sum = 0.0;
+    values[entry++] = 1.0;
+    for (int k = 0; k < problem_.intervals; ++k) {
+      values[entry++] = -h;
+      wrist_rate_sum += x[problem_.controlOffset(k) + 2];
+    }
+    values[entry++] = -wrist_rate_sum;
+  }
+
+  const std::array<int, 4> terminal_columns = terminalColumns(problem_);
   if (values == nullptr) {
     for (int i = 0; i < 3; ++i) {
       for (int col : terminal_columns) {
-        iRow[entry] = 4 * problem_.intervals + i;
+        iRow[entry] = problem_.terminalRow() + i;
         jCol[entry++] = col;
       }
     }
@@ -517,14 +524,14 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
     for (int v = 0; v < 9; ++v)
       local[v] = x[columns[v]];
     Eigen::Matrix<double, 9, 9> curvature;
-    rollingDefectCurvature(problem_, k, local, lambda + 4 * k, curvature);
+    rollingDefectCurvature(problem_, k, local, lambda + problem_.defectRow(k), curvature);
     const int* slot = defect_slots_.data() + 45 * k;
     for (int i = 0; i < 9; ++i) {
       for (int j = 0; j <= i; ++j)
         values[*slot++] += 0.5 * (curvature(j, i) + curvature(i, j));
     }
-    // Wrist step psi_{k+1} - psi_k - h * w_k: only the bilinear term curves.
-    values[interval_slots_[k].wrist_h] -= lambda[4 * k + 3];
+    // Wrist sum wrist_N - wrist_0 - h * sum(w_k): only the bilinear terms curve.
+    values[interval_slots_[k].wrist_h] -= lambda[problem_.wristRow()];
   }
 
   const std::array<int, 4> terminal_columns = terminalColumns(problem_);
@@ -534,7 +541,7 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
   Vector3<Terminal4> terminal;
   Eigen::Matrix<Terminal4, 3, 4> terminal_jacobian;
   terminalError<Terminal4>(problem_, terminal_local, terminal, &terminal_jacobian);
-  const int t = 4 * problem_.intervals;
+  const int t = problem_.terminalRow();
   const int* terminal_slot = terminal_slots_.data();
   for (int i = 0; i < 4; ++i) {
     for (int j = 0; j <= i; ++j) {

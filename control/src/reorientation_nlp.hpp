@@ -1,6 +1,10 @@
 // Private to tactex::control: the multiple-shooting problem of reorientation_planner.hpp as
-// an Ipopt TNLP. Variable layout: knot k = 0..N holds [phi_k (3), wrist_k]; interval k holds
-// [pitch_k, roll_sum_k, wrist_rate_k] after the knots; the interval length h is last.
+// an Ipopt TNLP. Variable layout: knot k = 0..N holds the chart coordinates phi_k (3); interval
+// k holds [pitch_k, roll_sum_k, wrist_rate_k] after the knots; then the final wrist angle and
+// the interval length h. The wrist angle enters only the terminal error, and it is linear in
+// the controls, so one constraint wrist_N = wrist_0 + h * sum(w_k) replaces a wrist state per
+// knot (a smaller KKT system for the same problem). Constraints: the 3 N rotation defects, the
+// wrist sum, the terminal error.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,11 +34,15 @@ struct ShootingProblem {
   double time_weight = 0.0, effort_weight = 0.0, pitch_change_weight = 0.0;
   double pitch_smoothing = 0.0;
 
-  [[nodiscard]] int knotOffset(int k) const { return 4 * k; }
-  [[nodiscard]] int controlOffset(int k) const { return 4 * (intervals + 1) + 3 * k; }
-  [[nodiscard]] int intervalIndex() const { return 4 * (intervals + 1) + 3 * intervals; }
+  [[nodiscard]] int knotOffset(int k) const { return 3 * k; }
+  [[nodiscard]] int controlOffset(int k) const { return 3 * (intervals + 1) + 3 * k; }
+  [[nodiscard]] int finalWristIndex() const { return 3 * (intervals + 1) + 3 * intervals; }
+  [[nodiscard]] int intervalIndex() const { return finalWristIndex() + 1; }
   [[nodiscard]] int variableCount() const { return intervalIndex() + 1; }
-  [[nodiscard]] int constraintCount() const { return 4 * intervals + 3; }
+  [[nodiscard]] int defectRow(int k) const { return 3 * k; }
+  [[nodiscard]] int wristRow() const { return 3 * intervals; }
+  [[nodiscard]] int terminalRow() const { return 3 * intervals + 1; }
+  [[nodiscard]] int constraintCount() const { return 3 * intervals + 4; }
 };
 
 // Hand <- object orientations at the knots when `controls` are applied from `start`.

@@ -3,9 +3,10 @@
 // Direct multiple shooting over N intervals. Controls per interval: the common roller pitch
 // p_k, the roll-rate sum s_k and the wrist rate w_k; one interval length h for all. States at
 // the knots: the hand <- object rotation, as a rotation vector in a chart about a reference
-// trajectory (R_k = Exp(phi_k) * Rref_k), and the wrist angle. Within an interval the motion
-// is integrated exactly on SO(3): R_{k+1} = Exp(h * rolling(p_k, s_k)) * R_k. Constraints:
-// the defects of that step (log map), the wrist steps, and the terminal orientation error
+// trajectory (R_k = Exp(phi_k) * Rref_k). Within an interval the motion is integrated exactly
+// on SO(3): R_{k+1} = Exp(h * rolling(p_k, s_k)) * R_k. The wrist angle is linear in the
+// controls, wrist_N = wrist_0 + h * sum(w_k), and only its final value matters. Constraints:
+// the defects of each step (log map), that wrist sum, and the terminal orientation error
 // Log(target^T * Rz(wrist_N) * R_N) = 0. Bounds: pitch limits, roll and wrist rate limits, the
 // longest allowed duration. Objective: duration (rolling plus pitch-change time), a small
 // effort term, and a smoothed absolute value of every pitch change, because each one costs a
