@@ -103,10 +103,19 @@ TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& 
     if (std::abs(area) * out.inv_rho[a] * out.inv_rho[b] <= 1e-6F) continue;
     int crossings = area > 0.0F ? kb - ka : ka - kb;
     if (crossings < 0) crossings += bins;
-    out.span_edge.push_back(static_cast<int>(e));
-    out.span_first.push_back(area > 0.0F ? ka : kb);
+    const int first = area > 0.0F ? ka : kb;
+    out.span_a.push_back(a);
+    out.span_b.push_back(b);
+    out.span_first.push_back(first);
     out.span_count.push_back(crossings);
     out.span_inv_area.push_back(1.0F / area);
+    // Two overlapping power-of-two windows cover the swept bins.
+    const int swept = std::min(crossings + 1, bins);
+    const int level = 31 - __builtin_clz(static_cast<unsigned>(swept));
+    int last = first + swept - (1 << level);
+    if (last >= bins) last -= bins;
+    out.span_range_first.push_back(level * bins + first);
+    out.span_range_last.push_back(level * bins + last);
   }
   std::vector<int> per_bin(static_cast<std::size_t>(bins), 0);
   for (const int k : out.bin) {
@@ -179,9 +188,8 @@ template <typename Visit>
 void forEachCrossing(const OutlineGeometry& geometry, const TiltProjection& tilt, int p,
                      Visit visit) {
   const int bins = geometry.bins;
-  const int e = tilt.span_edge[p];
-  const int a = geometry.edge_a[e];
-  const int b = geometry.edge_b[e];
+  const int a = tilt.span_a[p];
+  const int b = tilt.span_b[p];
   const float ax = tilt.ux[a], ay = tilt.uy[a], bx = tilt.ux[b], by = tilt.uy[b];
   const float inv_area = tilt.span_inv_area[p];
   int bin = tilt.span_first[p];
@@ -212,15 +220,6 @@ void buildRangeMinimum(PruneScratch& s, int bins) {
   }
 }
 
-// Minimum of `lower` over the `count` bins starting at `first` (cyclic), 1 <= count <= bins.
-float rangeMinimum(const PruneScratch& s, int bins, int first, int count) {
-  const int level = 31 - __builtin_clz(static_cast<unsigned>(count));
-  const float* row = s.range_minimum.data() + static_cast<std::size_t>(level) * bins;
-  int last = first + count - (1 << level);
-  if (last >= bins) last -= bins;
-  return std::min(row[first], row[last]);
-}
-
 // Bounds over the samples of a crossing's inverse radius alpha / r_a + beta / r_b, from the
 // per-direction bounds of 1 / r (either weight may be slightly negative from rounding).
 float smallestInverse(float alpha, float beta, const RadiusBounds& r, int a, int b) {
@@ -230,6 +229,16 @@ float smallestInverse(float alpha, float beta, const RadiusBounds& r, int a, int
 float largestInverse(float alpha, float beta, const RadiusBounds& r, int a, int b) {
   return alpha * (alpha >= 0.0F ? r.inv_max[a] : r.inv_min[a]) +
          beta * (beta >= 0.0F ? r.inv_max[b] : r.inv_min[b]);
+}
+
+// Writes the indices p with keep[p] to list; returns how many.
+int compact(const unsigned char* keep, int count, int* list) {
+  int listed = 0;
+  for (int p = 0; p < count; ++p) {
+    list[listed] = p;
+    listed += keep[p];
+  }
+  return listed;
 }
 
 }  // namespace
@@ -268,20 +277,22 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
     widest = std::max(widest, scratch.reach_low[i]);
   }
   // Bins without a vertex get their lower bound from the crossings of edges near the rim.
-  const int spans = static_cast<int>(tilt.span_edge.size());
+  const int spans = static_cast<int>(tilt.span_a.size());
+  const int* span_a = tilt.span_a.data();
+  const int* span_b = tilt.span_b.data();
+  const float* reach_low = scratch.reach_low.data();
+  const float* reach_high = scratch.reach_high.data();
   scratch.edge_list.resize(spans);
-  int listed = 0;
+  scratch.span_keep.resize(spans);
+  unsigned char* keep = scratch.span_keep.data();
   const float rim = 0.6F * widest;
-  for (int p = 0; p < spans; ++p) {
-    const int e = tilt.span_edge[p];
-    scratch.edge_list[listed] = p;
-    listed += std::min(scratch.reach_low[geometry.edge_a[e]],
-                       scratch.reach_low[geometry.edge_b[e]]) >= rim;
-  }
+  for (int p = 0; p < spans; ++p)
+    keep[p] = std::min(reach_low[span_a[p]], reach_low[span_b[p]]) >= rim;
+  int listed = compact(keep, spans, scratch.edge_list.data());
   for (int i = 0; i < listed; ++i) {
     const int p = scratch.edge_list[i];
-    const int a = geometry.edge_a[tilt.span_edge[p]];
-    const int b = geometry.edge_b[tilt.span_edge[p]];
+    const int a = span_a[p];
+    const int b = span_b[p];
     forEachCrossing(geometry, tilt, p, [&](int bin, int next, float alpha, float beta) {
       const float inv = largestInverse(alpha, beta, r, a, b);
       const float bound = inv > 0.0F ? inv : kInfinity;
@@ -293,7 +304,6 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
   for (int k = 0; k < bins; ++k)
     scratch.lower[k] = inv_lower[k] == kInfinity ? 0.0F : 1.0F / inv_lower[k];
   buildRangeMinimum(scratch, bins);
-  const float lowest = rangeMinimum(scratch, bins, 0, bins);
 
   terms.reset(tilt);
   for (int i = 0; i < n; ++i) {
@@ -303,19 +313,19 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
   }
   // Along a segment the radius never exceeds the farther endpoint's: spans whose endpoints
   // stay below every bin they sweep are never outermost.
-  listed = 0;
+  // (The range minimum is at least `lowest`, so that test is implied.)
+  const float* table = scratch.range_minimum.data();
+  const int* range_first = tilt.span_range_first.data();
+  const int* range_last = tilt.span_range_last.data();
   for (int p = 0; p < spans; ++p) {
-    const int e = tilt.span_edge[p];
-    const float reach =
-        std::max(scratch.reach_high[geometry.edge_a[e]], scratch.reach_high[geometry.edge_b[e]]);
-    const int swept = std::min(tilt.span_count[p] + 1, bins);
-    scratch.edge_list[listed] = p;
-    listed += (reach >= lowest) & (reach >= rangeMinimum(scratch, bins, tilt.span_first[p], swept));
+    keep[p] = std::max(reach_high[span_a[p]], reach_high[span_b[p]]) >=
+              std::min(table[range_first[p]], table[range_last[p]]);
   }
+  listed = compact(keep, spans, scratch.edge_list.data());
   for (int i = 0; i < listed; ++i) {
     const int p = scratch.edge_list[i];
-    const int a = geometry.edge_a[tilt.span_edge[p]];
-    const int b = geometry.edge_b[tilt.span_edge[p]];
+    const int a = span_a[p];
+    const int b = span_b[p];
     forEachCrossing(geometry, tilt, p, [&](int bin, int next, float alpha, float beta) {
       // The crossing's own largest radius over the samples (tighter than the endpoints').
       const float inv = smallestInverse(alpha, beta, r, a, b);

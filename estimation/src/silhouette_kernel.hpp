@@ -34,10 +34,12 @@ struct TiltProjection {
   std::vector<float> inv_rho;  // 1 / |(ux, uy)|; 0 for directions on the axis
   std::vector<float> rho;      // |(ux, uy)|
   std::vector<int> bin;        // polar-angle bin of each direction (-1 on the axis)
-  // The edges that cross bin boundaries: edge index, first boundary crossed (walking
-  // counter-clockwise), how many, and 1 / (u_a x u_b).
-  std::vector<int> span_edge, span_first, span_count;
+  // The edges that cross bin boundaries: endpoints, first boundary crossed (walking
+  // counter-clockwise), how many, and 1 / (u_a x u_b); and where the range minimum over the
+  // bins swept (span_count + 1 from span_first) reads the sparse table (see PruneScratch).
+  std::vector<int> span_a, span_b, span_first, span_count;
   std::vector<float> span_inv_area;
+  std::vector<int> span_range_first, span_range_last;
   // Bucket layout for OutlineTerms: bins + 1 offsets, room for every vertex in its bin and
   // every crossing at its boundary, plus one spare slot per bucket (a write that is not kept).
   std::vector<int> vertex_start, crossing_start;
@@ -96,6 +98,7 @@ struct PruneScratch {
   std::vector<float> lower;                  // the same as a radius (0: none known)
   std::vector<float> range_minimum;          // sparse table over `lower`, log2(bins) + 1 levels
   std::vector<float> reach_low, reach_high;  // per direction: r_min |u|, r_max |u|
+  std::vector<unsigned char> span_keep;      // per span: passes the current test
   std::vector<int> edge_list;                // spans passing a test
 };
 
