@@ -300,9 +300,13 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
       inv_lower[next] = std::min(inv_lower[next], bound);
     });
   }
+  // The bounds are loosened by far more than float rounding, so that the term a bound came
+  // from (equal to it in exact arithmetic, e.g. with one sample r_min = r_max) always passes.
   scratch.lower.resize(bins);
-  for (int k = 0; k < bins; ++k)
+  for (int k = 0; k < bins; ++k) {
+    inv_lower[k] *= 1.0F + 1e-5F;
     scratch.lower[k] = inv_lower[k] == kInfinity ? 0.0F : 1.0F / inv_lower[k];
+  }
   buildRangeMinimum(scratch, bins);
 
   terms.reset(tilt);
