@@ -282,12 +282,10 @@ SectionScores FitScorer::scoreSections(const SurfaceSamples& samples, int orient
   out.height =
       Eigen::VectorXd::LinSpaced(slabs, z_low + 0.5 * width, z_low + (slabs - 0.5) * width);
   out.per_sample.resize(slabs, sample_count);
-  Eigen::MatrixXd contours;
+  Eigen::VectorXd scores;
   for (int s = 0; s < sample_count; ++s) {
-    m.contourer.sections(points[s], z_low, width, slabs, contours);
-    for (int k = 0; k < slabs; ++k) {
-      out.per_sample(k, s) = (m.hole_radii - contours.col(k)).minCoeff();
-    }
+    m.contourer.sectionScores(points[s], z_low, width, slabs, m.hole_radii, scores);
+    out.per_sample.col(s) = scores;
   }
   out.mean.resize(slabs);
   out.stddev.resize(slabs);

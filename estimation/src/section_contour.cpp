@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -16,9 +17,12 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-// A convex polygon of at most 5 corners: a triangle clipped by two parallel planes.
+// A convex polygon of at most 5 corners: a triangle clipped by two parallel planes. Each
+// corner carries its projected radius and angle bin (bin -1: not computed yet, for cuts).
 struct SmallPolygon {
   Eigen::Vector3d corner[6];
+  double radius[6];
+  int bin[6];
   int count = 0;
 };
 
@@ -26,16 +30,22 @@ struct SmallPolygon {
 SmallPolygon clipByPlane(const SmallPolygon& in, double plane, double sign) {
   SmallPolygon out;
   for (int i = 0; i < in.count; ++i) {
+    const int j = (i + 1) % in.count;
     const Eigen::Vector3d& a = in.corner[i];
-    const Eigen::Vector3d& b = in.corner[(i + 1) % in.count];
+    const Eigen::Vector3d& b = in.corner[j];
     const double da = sign * (a.z() - plane);
     const double db = sign * (b.z() - plane);
-    if (da >= 0.0) out.corner[out.count++] = a;
+    if (da >= 0.0) {
+      out.corner[out.count] = a;
+      out.radius[out.count] = in.radius[i];
+      out.bin[out.count++] = in.bin[i];
+    }
     if ((da > 0.0 && db < 0.0) || (da < 0.0 && db > 0.0)) {
       const double t = da / (da - db);
       Eigen::Vector3d cut = a + t * (b - a);
       cut.z() = plane;  // exactly on the plane, so both neighbouring slabs see it
-      out.corner[out.count++] = cut;
+      out.corner[out.count] = cut;
+      out.bin[out.count++] = -1;
     }
   }
   return out;
@@ -96,10 +106,11 @@ void SectionContourer::surfacePoints(const Eigen::Matrix3d& rotation,
 // enters or leaves the bin: at an endpoint or where it crosses a bin boundary ray.
 void SectionContourer::addSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& q,
                                   double* row) const {
-  const double rp = p.norm();
-  const double rq = q.norm();
-  const int kp = binOf(p.x(), p.y());
-  const int kq = binOf(q.x(), q.y());
+  addBinnedSegment(p, q, p.norm(), q.norm(), binOf(p.x(), p.y()), binOf(q.x(), q.y()), row);
+}
+
+void SectionContourer::addBinnedSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& q,
+                                        double rp, double rq, int kp, int kq, double* row) const {
   row[kp] = std::max(row[kp], rp);
   row[kq] = std::max(row[kq], rq);
   const double area = cross2(p, q);
@@ -133,33 +144,161 @@ void SectionContourer::outline(const Eigen::Matrix3Xd& points, Eigen::VectorXd& 
   }
 }
 
+// Pruning for sectionScores. A piece lies inside its triangle, whose projected radius peaks at
+// a corner (the radius is convex), and covers only bins its triangle's edges sweep. So in
+// slab s it offers nothing below hole_min(coverage) - max corner radius; when that is not
+// below best[s], a score some vertex of the slab already achieves, the piece cannot change
+// the slab's score (the vertices themselves are added to the contours).
+struct SectionContourer::ScorePruning {
+  int bins = 0;
+  std::vector<double> hole_minimum;  // sparse table: level l holds min over 2^l bins from k
+  std::vector<double> best;          // per slab
+  std::vector<int> vertex_first_slab, vertex_last_slab;
+
+  void build(const Eigen::VectorXd& hole_radii) {
+    bins = static_cast<int>(hole_radii.size());
+    int levels = 1;
+    while ((1 << levels) <= bins)
+      ++levels;
+    hole_minimum.resize(static_cast<std::size_t>(levels) * bins);
+    for (int k = 0; k < bins; ++k)
+      hole_minimum[k] = hole_radii[k];
+    for (int l = 1; l < levels; ++l) {
+      const int half = 1 << (l - 1);
+      for (int k = 0; k < bins; ++k) {
+        hole_minimum[static_cast<std::size_t>(l) * bins + k] =
+            std::min(hole_minimum[static_cast<std::size_t>(l - 1) * bins + k],
+                     hole_minimum[static_cast<std::size_t>(l - 1) * bins + (k + half) % bins]);
+      }
+    }
+  }
+  // Minimum hole radius over `count` bins from `first` (cyclic), 1 <= count <= bins.
+  [[nodiscard]] double holeMinimum(int first, int count) const {
+    int level = 0;
+    while ((2 << level) <= count)
+      ++level;
+    const double* row = hole_minimum.data() + static_cast<std::size_t>(level) * bins;
+    return std::min(row[first], row[(first + count - (1 << level)) % bins]);
+  }
+  // Hole minimum over the bins segment p-q sweeps, one spare bin either side for rounding.
+  [[nodiscard]] double holeMinimumAlong(const Eigen::Vector2d& p, const Eigen::Vector2d& q, int kp,
+                                        int kq) const {
+    const double area = cross2(p, q);
+    if (std::abs(area) <= 1e-12 * p.norm() * q.norm()) return holeMinimum(0, bins);
+    const int from = area > 0.0 ? kp : kq;
+    int span = (area > 0.0 ? kq - kp : kp - kq) % bins;
+    if (span < 0) span += bins;
+    const int count = std::min(span + 3, bins);
+    return holeMinimum((from - 1 + bins) % bins, count);
+  }
+};
+
 void SectionContourer::sections(const Eigen::Matrix3Xd& points, double z0, double slab_width,
                                 int slabs, Eigen::MatrixXd& contours) const {
+  clippedContours(points, z0, slab_width, slabs, contours, nullptr);
+}
+
+void SectionContourer::sectionScores(const Eigen::Matrix3Xd& points, double z0, double slab_width,
+                                     int slabs, const Eigen::VectorXd& hole_radii,
+                                     Eigen::VectorXd& scores) const {
+  if (hole_radii.size() != bins_) {
+    throw std::invalid_argument("SectionContourer: " + std::to_string(hole_radii.size()) +
+                                " hole radii, expected one per bin (" + std::to_string(bins_) +
+                                ")");
+  }
+  ScorePruning pruning;
+  pruning.build(hole_radii);
+  Eigen::MatrixXd contours;
+  clippedContours(points, z0, slab_width, slabs, contours, &pruning);
+  scores.resize(slabs);
+  for (int s = 0; s < slabs; ++s)
+    scores[s] = (hole_radii - contours.col(s)).minCoeff();
+}
+
+void SectionContourer::clippedContours(const Eigen::Matrix3Xd& points, double z0, double slab_width,
+                                       int slabs, Eigen::MatrixXd& contours,
+                                       const ScorePruning* pruning_in) const {
   if (!(slab_width > 0.0) || slabs < 1) {
     throw std::invalid_argument("SectionContourer: slab width " + std::to_string(slab_width) +
                                 " and " + std::to_string(slabs) + " slabs, expected > 0 and >= 1");
   }
   contours.setZero(bins_, slabs);
+  // Every mesh vertex's radius and bin once, not once per triangle and segment using it.
+  // (Local buffers keep this const member safe to call from several threads.)
+  const Eigen::Index n = points.cols();
+  std::vector<double> vertex_radius(static_cast<std::size_t>(n));
+  std::vector<int> vertex_bin(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    vertex_radius[static_cast<std::size_t>(i)] = points.col(i).head<2>().norm();
+    vertex_bin[static_cast<std::size_t>(i)] = binOf(points(0, i), points(1, i));
+  }
+  // Closed slabs: s touches z range [low, high] when low <= top(s) and high >= bottom(s).
+  const auto firstSlab = [&](double low) {
+    return std::max(0, static_cast<int>(std::ceil((low - z0) / slab_width)) - 1);
+  };
+  const auto lastSlab = [&](double high) {
+    return std::min(slabs - 1, static_cast<int>(std::floor((high - z0) / slab_width)));
+  };
+  std::vector<double> best;
+  if (pruning_in) {
+    // The vertices raise their slabs' contours directly and give each slab a score it reaches.
+    best.assign(static_cast<std::size_t>(slabs), std::numeric_limits<double>::infinity());
+    const double* hole = pruning_in->hole_minimum.data();  // level 0: the radii themselves
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int k = vertex_bin[static_cast<std::size_t>(i)];
+      const double r = vertex_radius[static_cast<std::size_t>(i)];
+      for (int s = firstSlab(points(2, i)); s <= lastSlab(points(2, i)); ++s) {
+        contours(k, s) = std::max(contours(k, s), r);
+        best[static_cast<std::size_t>(s)] =
+            std::min(best[static_cast<std::size_t>(s)], hole[k] - r);
+      }
+    }
+  }
   const Eigen::Matrix3Xi& triangles = grid_->triangles();
   for (Eigen::Index f = 0; f < triangles.cols(); ++f) {
     SmallPolygon triangle;
-    for (int k = 0; k < 3; ++k)
-      triangle.corner[k] = points.col(triangles(k, f));
+    for (int k = 0; k < 3; ++k) {
+      const int v = triangles(k, f);
+      triangle.corner[k] = points.col(v);
+      triangle.radius[k] = vertex_radius[static_cast<std::size_t>(v)];
+      triangle.bin[k] = vertex_bin[static_cast<std::size_t>(v)];
+    }
     triangle.count = 3;
     const double low =
         std::min({triangle.corner[0].z(), triangle.corner[1].z(), triangle.corner[2].z()});
     const double high =
         std::max({triangle.corner[0].z(), triangle.corner[1].z(), triangle.corner[2].z()});
-    // Closed slabs: s touches the triangle when low <= top(s) and high >= bottom(s).
-    const int first = std::max(0, static_cast<int>(std::ceil((low - z0) / slab_width)) - 1);
-    const int last = std::min(slabs - 1, static_cast<int>(std::floor((high - z0) / slab_width)));
+    const int first = firstSlab(low);
+    const int last = lastSlab(high);
+    // The least any piece of this triangle can score, in any slab.
+    double floor_score = -std::numeric_limits<double>::infinity();
+    if (pruning_in) {
+      double hole_low = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3;
+        hole_low =
+            std::min(hole_low, pruning_in->holeMinimumAlong(triangle.corner[i].head<2>(),
+                                                            triangle.corner[j].head<2>(),
+                                                            triangle.bin[i], triangle.bin[j]));
+      }
+      floor_score =
+          hole_low - std::max({triangle.radius[0], triangle.radius[1], triangle.radius[2]});
+    }
     for (int s = first; s <= last; ++s) {
+      if (pruning_in && floor_score >= best[static_cast<std::size_t>(s)]) continue;
       const double bottom = z0 + s * slab_width;
       const double top = bottom + slab_width;
-      const SmallPolygon piece = clipByPlane(clipByPlane(triangle, bottom, 1.0), top, -1.0);
+      SmallPolygon piece = clipByPlane(clipByPlane(triangle, bottom, 1.0), top, -1.0);
+      for (int i = 0; i < piece.count; ++i) {
+        if (piece.bin[i] >= 0) continue;
+        piece.radius[i] = piece.corner[i].head<2>().norm();
+        piece.bin[i] = binOf(piece.corner[i].x(), piece.corner[i].y());
+      }
       double* row = contours.col(s).data();
       for (int i = 0; i < piece.count; ++i) {
-        addSegment(piece.corner[i].head<2>(), piece.corner[(i + 1) % piece.count].head<2>(), row);
+        const int j = (i + 1) % piece.count;
+        addBinnedSegment(piece.corner[i].head<2>(), piece.corner[j].head<2>(), piece.radius[i],
+                         piece.radius[j], piece.bin[i], piece.bin[j], row);
       }
     }
   }

@@ -143,5 +143,34 @@ TEST(FitScorerShift, ScoresDoNotDependOnTheOtherSamplesInThePass) {
   }
 }
 
+// sectionScores skips pieces by bounds; the scores must equal those of the full contours.
+TEST(FitScorerShift, PrunedSectionScoresEqualThoseOfTheFullContours) {
+  std::mt19937_64 rng(21);
+  const SurfaceSamples samples = beliefSamples(6, rng);
+  const robot::HoleContour hole = starHole(rng);
+  FitScorer scorer(hole, grid(), OrientationGrid::tiltGrid(30.0, 10.0), options());
+  const SectionContourer contourer(grid(), kBins);
+  Eigen::Matrix3Xd points;
+  Eigen::MatrixXd contours;
+  Eigen::VectorXd pruned;
+  int slabs_compared = 0;
+  for (int o = 0; o < scorer.orientations().size(); o += 11) {
+    for (int s = 0; s < samples.sampleCount(); ++s) {
+      contourer.surfacePoints(scorer.orientations().rotation(o), samples.radius.col(s), points);
+      const double z0 = points.row(2).minCoeff();
+      const int slabs = static_cast<int>(std::ceil((points.row(2).maxCoeff() - z0) / 0.004));
+      contourer.sections(points, z0, 0.004, slabs, contours);
+      contourer.sectionScores(points, z0, 0.004, slabs, scorer.holeRadii(), pruned);
+      ASSERT_EQ(pruned.size(), slabs);
+      for (int k = 0; k < slabs; ++k) {
+        EXPECT_EQ(pruned[k], (scorer.holeRadii() - contours.col(k)).minCoeff())
+            << "orientation " << o << " sample " << s << " slab " << k;
+        ++slabs_compared;
+      }
+    }
+  }
+  EXPECT_GT(slabs_compared, 100);
+}
+
 }  // namespace
 }  // namespace tactex::estimation

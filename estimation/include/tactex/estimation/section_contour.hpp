@@ -38,12 +38,27 @@ class SectionContourer {
   void sections(const Eigen::Matrix3Xd& points, double z0, double slab_width, int slabs,
                 Eigen::MatrixXd& contours) const;
 
+  // The section scores these contours give against a hole, min_k (hole[k] - contour_s(k)) for
+  // every slab s (scores resized to slabs): the same values as from sections(), but pieces
+  // that cannot lower a slab's score below what its vertices already give are skipped.
+  // hole_radii has bins entries.
+  void sectionScores(const Eigen::Matrix3Xd& points, double z0, double slab_width, int slabs,
+                     const Eigen::VectorXd& hole_radii, Eigen::VectorXd& scores) const;
+
   // Raises row[k] to the largest radius segment p-q reaches in bin k (row has bins entries).
   void addSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double* row) const;
 
   [[nodiscard]] int binOf(double x, double y) const;
 
  private:
+  struct ScorePruning;
+  // sections(), skipping the pieces `pruning` rules out (none when it is null).
+  void clippedContours(const Eigen::Matrix3Xd& points, double z0, double slab_width, int slabs,
+                       Eigen::MatrixXd& contours, const ScorePruning* pruning) const;
+  // addSegment with the endpoints' radii and bins already known.
+  void addBinnedSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double rp, double rq,
+                        int kp, int kq, double* row) const;
+
   std::shared_ptr<const DirectionGrid> grid_;
   int bins_;
   double bin_width_;
