@@ -1,6 +1,10 @@
-// Cost of one fit-scoring pass (all orientations, all samples) and of one acquisition step,
-// on a smooth random star-shaped belief with correlated per-sample perturbations. Run in
-// Release. Counters: ms per pass, and orientation-samples scored per second.
+// Cost of one fit-scoring pass (all orientations of the default grid, 510 tilts x 72 axial
+// steps, all samples) and of one acquisition step (UCB choice plus the exact section scores of
+// the chosen orientation), on a smooth random star-shaped belief with correlated per-sample
+// perturbations. Run in Release on one core. The Time/CPU columns are ms per pass or step;
+// counters: orientation x sample pairs scored per second and time per pair; the argument sweeps
+// show how the time grows with the direction-grid size (first argument: latLong(a, a / 2)) and with
+// the sample count (second).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -83,21 +87,28 @@ void BM_ScoringPass(benchmark::State& state) {
   }
   const double pairs = static_cast<double>(scorer.orientations().size()) * state.range(1);
   state.counters["directions"] = p.grid->size();
+  state.counters["samples"] = static_cast<double>(state.range(1));
   state.counters["orientations"] = scorer.orientations().size();
   state.counters["ori_x_samples_per_s"] =
       benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
+  // An inverted rate: seconds per pair, printed with an SI prefix.
+  state.counters["time_per_ori_x_sample"] = benchmark::Counter(
+      pairs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.SetLabel("latLong(" + std::to_string(state.range(0)) + "," +
                  std::to_string(state.range(0) / 2) + ")");
 }
-// Default resolution first; then growth with grid resolution and with sample count.
+// Default resolution first (2,050 directions, 64 samples); then growth with grid resolution
+// (514 to 8,194 directions) and with sample count (16 to 256).
 BENCHMARK(BM_ScoringPass)
     ->Args({64, 64})
     ->Args({32, 64})
+    ->Args({48, 64})
     ->Args({96, 64})
     ->Args({128, 64})
     ->Args({64, 16})
     ->Args({64, 32})
     ->Args({64, 128})
+    ->Args({64, 256})
     ->Unit(benchmark::kMillisecond);
 
 void BM_Acquisition(benchmark::State& state) {
