@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "recent_mean.hpp"
+
 namespace tactex::control {
 namespace {
 
@@ -23,14 +25,19 @@ InsertionOutcome insertAlongAxis(robot::RollerGrasper& grasper, double required_
   }
   if (!options.axis.allFinite() || std::abs(options.axis.norm() - 1.0) > 1e-6 ||
       !(options.speed > 0.0) || !(options.jam_widening > 0.0) || !(options.stall_window > 0.0) ||
-      !(options.min_progress > 0.0) || !(options.period > 0.0) || !(options.max_time > 0.0)) {
+      !(options.min_progress > 0.0) || !(options.period > 0.0) || !(options.max_time > 0.0) ||
+      options.rest_frames < 1 || options.jam_frames < 1) {
     throw std::invalid_argument(
         "InsertionOptions: the axis must be a unit vector and every other field positive");
   }
   grasper.commandJointRates(robot::JointRates{});
-  const robot::SensorFrame& start = grasper.latest();
-  const Eigen::Vector3d start_position = start.flange_pose.translation();
-  const double rest_opening = fingerOpening(start);
+  grasper.commandFlangeTwist(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  double rest_opening = 0.0;
+  for (int i = 0; i < options.rest_frames; ++i)
+    rest_opening += fingerOpening(grasper.step(options.period));
+  rest_opening /= options.rest_frames;
+  const Eigen::Vector3d start_position = grasper.latest().flange_pose.translation();
+  detail::RecentMean recent_widening(options.jam_frames);
   const int window_steps =
       std::max(1, static_cast<int>(std::lround(options.stall_window / options.period)));
   std::deque<double> history{0.0};  // descent at each of the last window_steps steps
@@ -42,7 +49,7 @@ InsertionOutcome insertAlongAxis(robot::RollerGrasper& grasper, double required_
     const robot::SensorFrame& frame = grasper.step(options.period);
     outcome.seconds += options.period;
     outcome.descended = (frame.flange_pose.translation() - start_position).dot(options.axis);
-    const double widening = fingerOpening(frame) - rest_opening;
+    const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
     outcome.max_widening = std::max(outcome.max_widening, widening);
     history.push_back(outcome.descended);
     if (static_cast<int>(history.size()) > window_steps + 1) history.pop_front();
@@ -52,7 +59,7 @@ InsertionOutcome insertAlongAxis(robot::RollerGrasper& grasper, double required_
       reason << "inserted: descended " << outcome.descended << " m of " << required_descent << " m";
       break;
     }
-    if (widening > options.jam_widening) {
+    if (recent_widening.full() && widening > options.jam_widening) {
       outcome.result = InsertionResult::kJammed;
       reason << "jammed: the fingers opened " << widening << " m (threshold "
              << options.jam_widening << " m) after " << outcome.descended << " m of descent";

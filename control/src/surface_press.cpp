@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "recent_mean.hpp"
+
 namespace tactex::control {
 namespace {
 
@@ -51,15 +53,24 @@ SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, do
   }
   if (!(options.lowering_speed > 0.0) || !(options.contact_widening > 0.0) ||
       !(options.max_lowering > 0.0) || !(options.pitch_tolerance > 0.0) ||
-      !(options.pitch_gain > 0.0) || !(options.period > 0.0) || !(options.max_pitch_time > 0.0)) {
-    throw std::invalid_argument("SurfacePressOptions: every field must be positive");
+      !(options.pitch_gain > 0.0) || !(options.period > 0.0) || !(options.max_pitch_time > 0.0) ||
+      options.rest_frames < 1 || options.contact_frames < 1 || !(options.press_speed >= 0.0) ||
+      !(options.max_pitch_rate > 0.0) || !(options.max_press_widening > options.contact_widening)) {
+    throw std::invalid_argument(
+        "SurfacePressOptions: every field must be positive (press_speed may be 0) and "
+        "max_press_widening above contact_widening");
   }
   SurfacePressReport report;
   stopAll(grasper);
-  const robot::SensorFrame& start = grasper.latest();
-  const double rest_opening = fingerOpening(start);
-  const double start_height = start.flange_pose.translation().z();
-  report.pitch_before = meanPitch(start);
+  const double start_height = grasper.latest().flange_pose.translation().z();
+  report.pitch_before = meanPitch(grasper.latest());
+  double rest_opening = 0.0;
+  for (int i = 0; i < options.rest_frames; ++i) {
+    rest_opening += fingerOpening(grasper.step(options.period));
+    report.seconds += options.period;
+  }
+  rest_opening /= options.rest_frames;
+  detail::RecentMean recent_widening(options.contact_frames);
 
   // Lower until the surface pushes the object up between the rollers.
   grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, -options.lowering_speed),
@@ -68,8 +79,8 @@ SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, do
     const robot::SensorFrame& frame = grasper.step(options.period);
     report.seconds += options.period;
     report.lowered = start_height - frame.flange_pose.translation().z();
-    const double widening = fingerOpening(frame) - rest_opening;
-    if (widening >= options.contact_widening) {
+    const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
+    if (recent_widening.full() && widening >= options.contact_widening) {
       report.widening_at_contact = widening;
       break;
     }
@@ -83,33 +94,37 @@ SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, do
       throw std::runtime_error(message.str());
     }
   }
-  grasper.commandFlangeTwist(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
 
-  // Pitch both rollers while the object is held still on the surface.
+  // Pitch both rollers while the object is held on the surface, creeping down to keep the
+  // press (see the header).
   double pitch_time = 0.0;
   while (true) {
     const robot::SensorFrame& frame = grasper.latest();
-    report.max_widening = std::max(report.max_widening, fingerOpening(frame) - rest_opening);
+    const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
+    report.max_widening = std::max(report.max_widening, widening);
+    const double descent = widening < options.max_press_widening ? options.press_speed : 0.0;
+    grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, -descent), Eigen::Vector3d::Zero());
+    const double rate_cap = std::min(limits.pitch_rate_max, options.max_pitch_rate);
     robot::JointRates rates;
     bool settled = true;
     for (robot::Side side : robot::kBothSides) {
       const double error = target_pitch - frame.joints[robot::pitchJoint(side)];
       settled = settled && std::abs(error) < options.pitch_tolerance;
       // Do not overshoot within one period, and respect the rate limit.
-      const double rate =
-          std::clamp(options.pitch_gain * error, -limits.pitch_rate_max, limits.pitch_rate_max);
+      const double rate = std::clamp(options.pitch_gain * error, -rate_cap, rate_cap);
       rates.pitch[robot::index(side)] =
           std::abs(rate * options.period) > std::abs(error) ? error / options.period : rate;
-      rates.pitch[robot::index(side)] = std::clamp(rates.pitch[robot::index(side)],
-                                                   -limits.pitch_rate_max, limits.pitch_rate_max);
+      rates.pitch[robot::index(side)] =
+          std::clamp(rates.pitch[robot::index(side)], -rate_cap, rate_cap);
     }
     if (settled) break;
     if (pitch_time > options.max_pitch_time) {
+      const double reached = meanPitch(frame);
       stopAll(grasper);
-      lift(grasper, report.lowered, options, report);
+      lift(grasper, start_height - grasper.latest().flange_pose.translation().z(), options, report);
       std::ostringstream message;
       message << "surface press: pitch did not reach " << target_pitch << " rad within "
-              << options.max_pitch_time << " s (at " << meanPitch(frame) << " rad)";
+              << options.max_pitch_time << " s (at " << reached << " rad)";
       throw std::runtime_error(message.str());
     }
     grasper.commandJointRates(rates);
@@ -117,7 +132,7 @@ SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, do
     pitch_time += options.period;
     report.seconds += options.period;
   }
-  grasper.commandJointRates(robot::JointRates{});
+  stopAll(grasper);
   report.pitch_after = meanPitch(grasper.latest());
 
   // Lift back to where the press started.

@@ -265,13 +265,16 @@ SectionScores FitScorer::scoreSections(const SurfaceSamples& samples, int orient
   requireUsableSamples(samples, *m.grid);
   const Eigen::Matrix3d rotation = m.orientations.rotation(orientation);
   const int sample_count = samples.sampleCount();
-  std::vector<Eigen::Matrix3Xd> points(static_cast<std::size_t>(sample_count));
+  // Vertex i of sample s is radius(i, s) times the turned direction i: z from the same product.
+  const Eigen::Matrix3Xd turned = rotation * m.grid->directions();
   double z_low = std::numeric_limits<double>::infinity();
   double z_high = -z_low;
   for (int s = 0; s < sample_count; ++s) {
-    m.contourer.surfacePoints(rotation, samples.radius.col(s), points[s]);
-    z_low = std::min(z_low, points[s].row(2).minCoeff());
-    z_high = std::max(z_high, points[s].row(2).maxCoeff());
+    for (int i = 0; i < m.grid->size(); ++i) {
+      const double z = samples.radius(i, s) * turned(2, i);
+      z_low = std::min(z_low, z);
+      z_high = std::max(z_high, z);
+    }
   }
   const double width = m.options.slab_width;
   const int slabs = std::max(1, static_cast<int>(std::ceil((z_high - z_low) / width - 1e-12)));
@@ -282,11 +285,8 @@ SectionScores FitScorer::scoreSections(const SurfaceSamples& samples, int orient
   out.height =
       Eigen::VectorXd::LinSpaced(slabs, z_low + 0.5 * width, z_low + (slabs - 0.5) * width);
   out.per_sample.resize(slabs, sample_count);
-  Eigen::VectorXd scores;
-  for (int s = 0; s < sample_count; ++s) {
-    m.contourer.sectionScores(points[s], z_low, width, slabs, m.hole_radii, scores);
-    out.per_sample.col(s) = scores;
-  }
+  m.contourer.sectionScores(turned, samples.radius, z_low, width, slabs, m.hole_radii,
+                            out.per_sample);
   out.mean.resize(slabs);
   out.stddev.resize(slabs);
   for (int k = 0; k < slabs; ++k) {

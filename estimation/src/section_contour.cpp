@@ -151,9 +151,12 @@ void SectionContourer::outline(const Eigen::Matrix3Xd& points, Eigen::VectorXd& 
 // the slab's score (the vertices themselves are added to the contours).
 struct SectionContourer::ScorePruning {
   int bins = 0;
-  std::vector<double> hole_minimum;  // sparse table: level l holds min over 2^l bins from k
-  std::vector<double> best;          // per slab
-  std::vector<int> vertex_first_slab, vertex_last_slab;
+  std::vector<double> hole_minimum;   // sparse table: level l holds min over 2^l bins from k
+  std::vector<int> vertex_bin;        // the same for every sample (radii are positive)
+  std::vector<double> vertex_rho;     // |xy| of each rotated direction
+  std::vector<double> triangle_hole;  // per triangle: hole minimum over its bins
+  std::vector<double> vertex_radius;  // of the current sample
+  std::vector<double> best;           // per slab, of the current sample
 
   void build(const Eigen::VectorXd& hole_radii) {
     bins = static_cast<int>(hole_radii.size());
@@ -198,39 +201,76 @@ void SectionContourer::sections(const Eigen::Matrix3Xd& points, double z0, doubl
   clippedContours(points, z0, slab_width, slabs, contours, nullptr);
 }
 
-void SectionContourer::sectionScores(const Eigen::Matrix3Xd& points, double z0, double slab_width,
+void SectionContourer::sectionScores(const Eigen::Matrix3Xd& rotated_directions,
+                                     const Eigen::MatrixXd& radius, double z0, double slab_width,
                                      int slabs, const Eigen::VectorXd& hole_radii,
-                                     Eigen::VectorXd& scores) const {
-  if (hole_radii.size() != bins_) {
+                                     Eigen::MatrixXd& scores) const {
+  const Eigen::Index n = grid_->size();
+  if (hole_radii.size() != bins_ || rotated_directions.cols() != n || radius.rows() != n) {
     throw std::invalid_argument("SectionContourer: " + std::to_string(hole_radii.size()) +
-                                " hole radii, expected one per bin (" + std::to_string(bins_) +
-                                ")");
+                                " hole radii, " + std::to_string(rotated_directions.cols()) +
+                                " directions and " + std::to_string(radius.rows()) +
+                                " radii per sample, expected " + std::to_string(bins_) + ", " +
+                                std::to_string(n) + " and " + std::to_string(n));
   }
   ScorePruning pruning;
   pruning.build(hole_radii);
+  pruning.vertex_bin.resize(static_cast<std::size_t>(n));
+  pruning.vertex_rho.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    pruning.vertex_bin[i] = binOf(rotated_directions(0, i), rotated_directions(1, i));
+    pruning.vertex_rho[i] = rotated_directions.col(i).head<2>().norm();
+  }
+  // Which bins a triangle's edges sweep does not depend on the radii either.
+  const Eigen::Matrix3Xi& triangles = grid_->triangles();
+  pruning.triangle_hole.resize(static_cast<std::size_t>(triangles.cols()));
+  for (Eigen::Index f = 0; f < triangles.cols(); ++f) {
+    double hole_low = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+      const int a = triangles(k, f);
+      const int b = triangles((k + 1) % 3, f);
+      hole_low = std::min(hole_low,
+                          pruning.holeMinimumAlong(rotated_directions.col(a).head<2>(),
+                                                   rotated_directions.col(b).head<2>(),
+                                                   pruning.vertex_bin[a], pruning.vertex_bin[b]));
+    }
+    pruning.triangle_hole[f] = hole_low;
+  }
+  scores.resize(slabs, radius.cols());
+  Eigen::Matrix3Xd points(3, n);
   Eigen::MatrixXd contours;
-  clippedContours(points, z0, slab_width, slabs, contours, &pruning);
-  scores.resize(slabs);
-  for (int s = 0; s < slabs; ++s)
-    scores[s] = (hole_radii - contours.col(s)).minCoeff();
+  for (Eigen::Index j = 0; j < radius.cols(); ++j) {
+    for (Eigen::Index i = 0; i < n; ++i)
+      points.col(i) = radius(i, j) * rotated_directions.col(i);
+    clippedContours(points, z0, slab_width, slabs, contours, &pruning);
+    for (int s = 0; s < slabs; ++s)
+      scores(s, j) = (hole_radii - contours.col(s)).minCoeff();
+  }
 }
 
 void SectionContourer::clippedContours(const Eigen::Matrix3Xd& points, double z0, double slab_width,
                                        int slabs, Eigen::MatrixXd& contours,
-                                       const ScorePruning* pruning_in) const {
+                                       ScorePruning* pruning_in) const {
   if (!(slab_width > 0.0) || slabs < 1) {
     throw std::invalid_argument("SectionContourer: slab width " + std::to_string(slab_width) +
                                 " and " + std::to_string(slabs) + " slabs, expected > 0 and >= 1");
   }
   contours.setZero(bins_, slabs);
-  // Every mesh vertex's radius and bin once, not once per triangle and segment using it.
-  // (Local buffers keep this const member safe to call from several threads.)
+  // Every mesh vertex's radius and bin once, not once per triangle and segment using it
+  // (with pruning, the bins come from the rotation alone). Local buffers otherwise keep this
+  // const member safe to call from several threads.
   const Eigen::Index n = points.cols();
-  std::vector<double> vertex_radius(static_cast<std::size_t>(n));
-  std::vector<int> vertex_bin(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) {
+  std::vector<double> local_radius;
+  std::vector<int> local_bin;
+  std::vector<double>& vertex_radius = pruning_in ? pruning_in->vertex_radius : local_radius;
+  std::vector<int>& vertex_bin = pruning_in ? pruning_in->vertex_bin : local_bin;
+  vertex_radius.resize(static_cast<std::size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i)
     vertex_radius[static_cast<std::size_t>(i)] = points.col(i).head<2>().norm();
-    vertex_bin[static_cast<std::size_t>(i)] = binOf(points(0, i), points(1, i));
+  if (!pruning_in) {
+    vertex_bin.resize(static_cast<std::size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i)
+      vertex_bin[static_cast<std::size_t>(i)] = binOf(points(0, i), points(1, i));
   }
   // Closed slabs: s touches z range [low, high] when low <= top(s) and high >= bottom(s).
   const auto firstSlab = [&](double low) {
@@ -239,9 +279,9 @@ void SectionContourer::clippedContours(const Eigen::Matrix3Xd& points, double z0
   const auto lastSlab = [&](double high) {
     return std::min(slabs - 1, static_cast<int>(std::floor((high - z0) / slab_width)));
   };
-  std::vector<double> best;
   if (pruning_in) {
     // The vertices raise their slabs' contours directly and give each slab a score it reaches.
+    std::vector<double>& best = pruning_in->best;
     best.assign(static_cast<std::size_t>(slabs), std::numeric_limits<double>::infinity());
     const double* hole = pruning_in->hole_minimum.data();  // level 0: the radii themselves
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -271,21 +311,12 @@ void SectionContourer::clippedContours(const Eigen::Matrix3Xd& points, double z0
     const int first = firstSlab(low);
     const int last = lastSlab(high);
     // The least any piece of this triangle can score, in any slab.
-    double floor_score = -std::numeric_limits<double>::infinity();
-    if (pruning_in) {
-      double hole_low = std::numeric_limits<double>::infinity();
-      for (int i = 0; i < 3; ++i) {
-        const int j = (i + 1) % 3;
-        hole_low =
-            std::min(hole_low, pruning_in->holeMinimumAlong(triangle.corner[i].head<2>(),
-                                                            triangle.corner[j].head<2>(),
-                                                            triangle.bin[i], triangle.bin[j]));
-      }
-      floor_score =
-          hole_low - std::max({triangle.radius[0], triangle.radius[1], triangle.radius[2]});
-    }
+    const double floor_score =
+        pruning_in ? pruning_in->triangle_hole[static_cast<std::size_t>(f)] -
+                         std::max({triangle.radius[0], triangle.radius[1], triangle.radius[2]})
+                   : -std::numeric_limits<double>::infinity();
     for (int s = first; s <= last; ++s) {
-      if (pruning_in && floor_score >= best[static_cast<std::size_t>(s)]) continue;
+      if (pruning_in && floor_score >= pruning_in->best[static_cast<std::size_t>(s)]) continue;
       const double bottom = z0 + s * slab_width;
       const double top = bottom + slab_width;
       SmallPolygon piece = clipByPlane(clipByPlane(triangle, bottom, 1.0), top, -1.0);

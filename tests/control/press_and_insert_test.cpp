@@ -18,14 +18,17 @@ TEST(SurfacePress, ChangesPitchOnlyWhileTheObjectRestsOnTheSurface) {
   EXPECT_NEAR(grasper.latest().joints[robot::kRightPitch], 0.8, options.pitch_tolerance);
   EXPECT_EQ(grasper.pitch_moved_while_free, 0.0);
   EXPECT_NEAR(grasper.pitch_moved_while_pressed, 0.8, options.pitch_tolerance);
-  // Contact was found about where the object meets the surface, and the press was light:
-  // one lowering step past the threshold at most.
-  EXPECT_NEAR(report.lowered, 0.02,
-              options.contact_widening / grasper.finger_compliance +
-                  options.lowering_speed * options.period + 1e-9);
+  // Contact was found about where the object meets the surface: the threshold's push-up plus
+  // the lag of the moving mean over contact_frames readings.
+  EXPECT_NEAR(report.lowered, 0.02 + options.contact_widening / grasper.finger_compliance,
+              options.contact_frames * options.lowering_speed * options.period + 1e-9);
+  EXPECT_GE(report.widening_at_contact, options.contact_widening);
+  // While pitching the hand crept down to hold the press, but never past max_press_widening
+  // by more than one step's worth.
+  EXPECT_GT(report.max_widening, options.contact_widening);
   EXPECT_LT(report.max_widening,
-            options.contact_widening +
-                grasper.finger_compliance * options.lowering_speed * options.period + 1e-9);
+            options.max_press_widening +
+                grasper.finger_compliance * options.press_speed * options.period + 1e-9);
   // Lifted back: the object is free again at the starting height.
   EXPECT_NEAR(grasper.latest().flange_pose.translation().z(), start_height,
               options.lowering_speed * options.period + 1e-9);
@@ -64,10 +67,10 @@ TEST(Insertion, AnObjectAgainstThePlateJamsWithTheReason) {
   const InsertionOutcome outcome = insertAlongAxis(grasper, 0.05, options);
   EXPECT_EQ(outcome.result, InsertionResult::kJammed) << outcome.reason;
   EXPECT_NE(outcome.reason.find("jammed"), std::string::npos);
-  // It stops right after the fingers pass the threshold: contact at 1 cm plus the push-up
-  // the threshold stands for.
+  // It stops right after the mean widening of the last jam_frames readings passes the
+  // threshold: contact at 1 cm plus the push-up the threshold stands for, plus the mean's lag.
   EXPECT_NEAR(outcome.descended, 0.01 + options.jam_widening / grasper.finger_compliance,
-              options.speed * options.period + 1e-9);
+              options.jam_frames * options.speed * options.period + 1e-9);
 }
 
 TEST(Insertion, AStiffJamIsReportedAsNoProgress) {

@@ -151,19 +151,25 @@ TEST(FitScorerShift, PrunedSectionScoresEqualThoseOfTheFullContours) {
   FitScorer scorer(hole, grid(), OrientationGrid::tiltGrid(30.0, 10.0), options());
   const SectionContourer contourer(grid(), kBins);
   Eigen::Matrix3Xd points;
-  Eigen::MatrixXd contours;
-  Eigen::VectorXd pruned;
+  Eigen::MatrixXd contours, pruned;
   int slabs_compared = 0;
   for (int o = 0; o < scorer.orientations().size(); o += 11) {
+    const Eigen::Matrix3Xd turned = scorer.orientations().rotation(o) * grid()->directions();
+    double z0 = 1.0, z1 = -1.0;
     for (int s = 0; s < samples.sampleCount(); ++s) {
-      contourer.surfacePoints(scorer.orientations().rotation(o), samples.radius.col(s), points);
-      const double z0 = points.row(2).minCoeff();
-      const int slabs = static_cast<int>(std::ceil((points.row(2).maxCoeff() - z0) / 0.004));
+      z0 = std::min(z0, (turned.row(2).transpose().cwiseProduct(samples.radius.col(s))).minCoeff());
+      z1 = std::max(z1, (turned.row(2).transpose().cwiseProduct(samples.radius.col(s))).maxCoeff());
+    }
+    const int slabs = static_cast<int>(std::ceil((z1 - z0) / 0.004));
+    contourer.sectionScores(turned, samples.radius, z0, 0.004, slabs, scorer.holeRadii(), pruned);
+    ASSERT_EQ(pruned.rows(), slabs);
+    ASSERT_EQ(pruned.cols(), samples.sampleCount());
+    for (int s = 0; s < samples.sampleCount(); ++s) {
+      points = turned * samples.radius.col(s).asDiagonal();
       contourer.sections(points, z0, 0.004, slabs, contours);
-      contourer.sectionScores(points, z0, 0.004, slabs, scorer.holeRadii(), pruned);
-      ASSERT_EQ(pruned.size(), slabs);
       for (int k = 0; k < slabs; ++k) {
-        EXPECT_EQ(pruned[k], (scorer.holeRadii() - contours.col(k)).minCoeff())
+        // Bins from the directions instead of the scaled points may differ within rounding.
+        EXPECT_NEAR(pruned(k, s), (scorer.holeRadii() - contours.col(k)).minCoeff(), 1e-12)
             << "orientation " << o << " sample " << s << " slab " << k;
         ++slabs_compared;
       }

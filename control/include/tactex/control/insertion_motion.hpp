@@ -20,6 +20,10 @@ struct InsertionOptions {
   double min_progress = 0.5e-3;          // m per stall_window
   double period = 0.01;                  // s per grasper step
   double max_time = 30.0;                // s
+  // Readings averaged for the finger opening at rest, and readings whose mean widening is
+  // compared with jam_widening (encoder noise must not fake a jam).
+  int rest_frames = 10;
+  int jam_frames = 5;
 };
 
 enum class InsertionResult { kInserted, kJammed, kNoProgress, kTimedOut };

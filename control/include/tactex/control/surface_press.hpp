@@ -1,7 +1,16 @@
 // Pitch changes with a surface press (extrinsic dexterity): lower the hand until the object
 // rests lightly on the support surface, change the roller pitch while it is held there, lift.
 // Contact is detected from the finger compliance in the joint readings: when the surface
-// pushes the object up between the rollers the compliant fingers open a little.
+// pushes the object up between the rollers the compliant fingers open a little. That needs an
+// object whose grasped width grows below the contacts (a taper, a rounded end held above its
+// widest section); a prism gripped on parallel faces slides up without moving the fingers.
+//
+// Why the hand keeps descending slowly while the pitch changes: a press at rest does not stay
+// a press. The grasp's friction gives way as a slow creep (real gel, and the regularized
+// friction of the simulator), the push of the surface relaxes toward the object's weight and
+// the rollers' torsional friction is free again to drag the object along with the pitch. While
+// the object slips steadily up between the rollers, their friction points along that slip and
+// leaves little for twisting; the creep is what a force-controlled arm holding the press does.
 #pragma once
 
 #include "tactex/robot/roller_grasper.hpp"
@@ -16,6 +25,13 @@ struct SurfacePressOptions {
   double pitch_gain = 8.0;           // 1/s, proportional pitch servo, capped at the rate limit
   double max_pitch_time = 5.0;       // s
   double period = 0.01;              // s per grasper step
+  // Readings averaged for the finger opening at rest, and readings whose mean widening must
+  // pass contact_widening: encoder noise must not fake a contact.
+  int rest_frames = 10;
+  int contact_frames = 5;
+  double press_speed = 0.005;         // m/s the hand keeps descending while the pitch changes
+  double max_pitch_rate = 0.5;        // rad/s while pressed (slower twists slip less)
+  double max_press_widening = 0.002;  // m; above this the hand stops descending
 };
 
 struct SurfacePressReport {

@@ -38,12 +38,15 @@ class SectionContourer {
   void sections(const Eigen::Matrix3Xd& points, double z0, double slab_width, int slabs,
                 Eigen::MatrixXd& contours) const;
 
-  // The section scores these contours give against a hole, min_k (hole[k] - contour_s(k)) for
-  // every slab s (scores resized to slabs): the same values as from sections(), but pieces
-  // that cannot lower a slab's score below what its vertices already give are skipped.
-  // hole_radii has bins entries.
-  void sectionScores(const Eigen::Matrix3Xd& points, double z0, double slab_width, int slabs,
-                     const Eigen::VectorXd& hole_radii, Eigen::VectorXd& scores) const;
+  // The section scores the contours of sections() give against a hole,
+  // scores(s, j) = min_k (hole[k] - contour_s(k)) of sample j, for surfaces whose vertex i is
+  // radius(i, j) * rotated_directions.col(i) (the grid directions turned into the world):
+  // the same values as from sections(), but pieces that cannot lower a slab's score below
+  // what its vertices already give are skipped, and what only depends on the rotation is
+  // computed once for all samples. hole_radii has bins entries.
+  void sectionScores(const Eigen::Matrix3Xd& rotated_directions, const Eigen::MatrixXd& radius,
+                     double z0, double slab_width, int slabs, const Eigen::VectorXd& hole_radii,
+                     Eigen::MatrixXd& scores) const;
 
   // Raises row[k] to the largest radius segment p-q reaches in bin k (row has bins entries).
   void addSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double* row) const;
@@ -54,7 +57,7 @@ class SectionContourer {
   struct ScorePruning;
   // sections(), skipping the pieces `pruning` rules out (none when it is null).
   void clippedContours(const Eigen::Matrix3Xd& points, double z0, double slab_width, int slabs,
-                       Eigen::MatrixXd& contours, const ScorePruning* pruning) const;
+                       Eigen::MatrixXd& contours, ScorePruning* pruning) const;
   // addSegment with the endpoints' radii and bins already known.
   void addBinnedSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double rp, double rq,
                         int kp, int kq, double* row) const;
