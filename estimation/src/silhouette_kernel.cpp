@@ -93,7 +93,12 @@ TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& 
   }
   // An edge in one bin, touching the axis or on a line through the centre only has its
   // endpoints' two angles: no crossings.
-  for (std::size_t e = 0; e < geometry.edge_a.size(); ++e) {
+  const std::size_t edges = geometry.edge_a.size();
+  for (auto* v : {&out.span_a, &out.span_b, &out.span_first, &out.span_count, &out.span_range_first,
+                  &out.span_range_last})
+    v->reserve(edges);
+  out.span_inv_area.reserve(edges);
+  for (std::size_t e = 0; e < edges; ++e) {
     const int a = geometry.edge_a[e];
     const int b = geometry.edge_b[e];
     const int ka = out.bin[a];
