@@ -127,11 +127,24 @@ TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& 
     if (k >= 0) ++per_bin[k];
   }
   out.vertex_start = bucketStarts(per_bin);
-  std::fill(per_bin.begin(), per_bin.end(), 0);
+  // Crossings per boundary: each span adds one to a cyclic run of boundaries, counted as
+  // differences (+1 where the run starts, -1 after it ends) and summed up.
+  std::vector<int> change(static_cast<std::size_t>(bins) + 1, 0);
   for (std::size_t p = 0; p < out.span_first.size(); ++p) {
-    for (int c = 0, k = out.span_first[p]; c < out.span_count[p];
-         ++c, k = k + 1 == bins ? 0 : k + 1)
-      ++per_bin[k];
+    const int first = out.span_first[p];
+    const int end = first + out.span_count[p];
+    ++change[first];
+    if (end <= bins) {
+      --change[end];
+    } else {
+      --change[bins];
+      ++change[0];
+      --change[end - bins];
+    }
+  }
+  for (int k = 0, running = 0; k < bins; ++k) {
+    running += change[k];
+    per_bin[k] = running;
   }
   out.crossing_start = bucketStarts(per_bin);
   return out;
