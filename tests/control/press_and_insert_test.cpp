@@ -24,11 +24,12 @@ TEST(SurfacePress, ChangesPitchOnlyWhileTheObjectRestsOnTheSurface) {
               options.contact_frames * options.lowering_speed * options.period + 1e-9);
   EXPECT_GE(report.widening_at_contact, options.contact_widening);
   // While pitching the hand crept down to hold the press, but never past max_press_widening
-  // by more than one step's worth.
+  // by more than the mean's lag over contact_frames readings.
   EXPECT_GT(report.max_widening, options.contact_widening);
-  EXPECT_LT(report.max_widening,
-            options.max_press_widening +
-                grasper.finger_compliance * options.press_speed * options.period + 1e-9);
+  EXPECT_LT(report.max_widening, options.max_press_widening +
+                                     options.contact_frames * grasper.finger_compliance *
+                                         options.press_speed * options.period +
+                                     1e-9);
   // Lifted back: the object is free again at the starting height.
   EXPECT_NEAR(grasper.latest().flange_pose.translation().z(), start_height,
               options.lowering_speed * options.period + 1e-9);
