@@ -73,7 +73,8 @@ TEST(ClearanceVersusScorer, FclClearanceAndInterferenceMatchTheOrientationScore)
 
   HolePlate plate;
   plate.hole = robot::HoleContour::circle(kHoleRadius, kHoleSamples);
-  const ClearanceOptions options;
+  ClearanceOptions options;
+  options.depth_resolution = 1e-6;  // a micrometre, so the comparison is tight
   // The hole polygon's chords lie inside the circle by R (1 - cos(pi / n)) (0.1 um), and the
   // dilated holes of the bisection too; the bisection stops within depth_resolution; the
   // scorer keeps per-sample scores in float (about 1e-9 m here) and its hole radii come from
