@@ -333,9 +333,8 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
     if (k < 0) continue;
     terms.addVertexIf(scratch.reach_high[i] >= scratch.lower[k], k, i, tilt.inv_rho[i]);
   }
-  // Along a segment the radius never exceeds the farther endpoint's: spans whose endpoints
-  // stay below every bin they sweep are never outermost.
-  // (The range minimum is at least `lowest`, so that test is implied.)
+  // Along a segment the radius never exceeds the farther endpoint's: a span whose endpoints
+  // stay below the lower bound of every bin it sweeps is never outermost.
   const float* table = scratch.range_minimum.data();
   const int* range_first = tilt.span_range_first.data();
   const int* range_last = tilt.span_range_last.data();

@@ -1,4 +1,5 @@
-// The hot loops of the fit scorer, over blocks of kLanes samples at once (private header).
+// The hot loops of the fit scorer, over groups of up to kGroupLanes samples at once (private
+// header; GCC/Clang vector extensions).
 //
 // For a fixed tilt, where a grid direction projects does not depend on the sample: sample s
 // only scales vertex i along its ray by r_i. So a vertex lands in a fixed bin at radius
