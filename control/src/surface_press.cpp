@@ -95,8 +95,8 @@ SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, do
     }
   }
 
-  // Pitch both rollers while the object is held on the surface, creeping down to keep the
-  // press (see the header).
+  // Pitch both rollers while the object is held on the surface (creeping down at press_speed,
+  // zero by default: see the header).
   double pitch_time = 0.0;
   while (true) {
     const robot::SensorFrame& frame = grasper.latest();

@@ -23,17 +23,36 @@ TEST(SurfacePress, ChangesPitchOnlyWhileTheObjectRestsOnTheSurface) {
   EXPECT_NEAR(report.lowered, 0.02 + options.contact_widening / grasper.finger_compliance,
               options.contact_frames * options.lowering_speed * options.period + 1e-9);
   EXPECT_GE(report.widening_at_contact, options.contact_widening);
-  // While pitching the hand crept down to hold the press, but never past max_press_widening
-  // by more than the mean's lag over contact_frames readings.
-  EXPECT_GT(report.max_widening, options.contact_widening);
-  EXPECT_LT(report.max_widening, options.max_press_widening +
+  // The hand held still while pitching: the press stays what it was at contact, where the
+  // last readings ran ahead of their mean by at most the mean's lag.
+  EXPECT_LT(report.max_widening, options.contact_widening +
                                      options.contact_frames * grasper.finger_compliance *
-                                         options.press_speed * options.period +
+                                         options.lowering_speed * options.period +
                                      1e-9);
   // Lifted back: the object is free again at the starting height.
   EXPECT_NEAR(grasper.latest().flange_pose.translation().z(), start_height,
               options.lowering_speed * options.period + 1e-9);
   EXPECT_EQ(grasper.push(grasper.latest().flange_pose.translation().z()), 0.0);
+}
+
+TEST(SurfacePress, ACreepingPressStopsAtTheWideningCap) {
+  testing::FakeGrasper grasper;
+  grasper.surface_height = 0.05;
+  SurfacePressOptions options;
+  options.press_speed = 0.005;
+  const double start_height = grasper.latest().flange_pose.translation().z();
+  const SurfacePressReport report = changePitchWithSurfacePress(grasper, 0.8, options);
+  EXPECT_NEAR(report.pitch_after, 0.8, options.pitch_tolerance);
+  EXPECT_EQ(grasper.pitch_moved_while_free, 0.0);
+  // 0.8 rad at 0.5 rad/s is 1.6 s, 8 mm of creep: more than the cap's 2 mm / 0.3 = 6.7 mm of
+  // push-up, so the hand stopped there (plus the mean's lag over contact_frames readings).
+  EXPECT_GT(report.max_widening, options.max_press_widening);
+  EXPECT_LT(report.max_widening, options.max_press_widening +
+                                     options.contact_frames * grasper.finger_compliance *
+                                         options.press_speed * options.period +
+                                     1e-9);
+  EXPECT_NEAR(grasper.latest().flange_pose.translation().z(), start_height,
+              options.lowering_speed * options.period + 1e-9);
 }
 
 TEST(SurfacePress, NoSurfaceWithinReachIsAnErrorAndTheHandComesBack) {

@@ -94,8 +94,9 @@ TEST(SimbodySurfacePress, PressedPitchChangeTurnsTheObjectFarLessThanAFreeOne) {
             kGap + press_options.contact_widening / slope +
                 press_options.contact_frames * press_options.lowering_speed * press_options.period +
                 0.001);
-  // "Far less": under a third of the free turn.
-  EXPECT_LT(pressed_angle, free_angle / 3.0);
+  // "Far less": under a fifth of the free turn (the margin the Simbody world's own press test
+  // uses).
+  EXPECT_LT(pressed_angle, free_angle / 5.0);
 }
 
 }  // namespace

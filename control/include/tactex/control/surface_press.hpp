@@ -3,14 +3,16 @@
 // Contact is detected from the finger compliance in the joint readings: when the surface
 // pushes the object up between the rollers the compliant fingers open a little. That needs an
 // object whose grasped width grows below the contacts (a taper, a rounded end held above its
-// widest section); a prism gripped on parallel faces slides up without moving the fingers.
+// widest section); a prism gripped on parallel faces slides up without opening the fingers.
 //
-// Why the hand keeps descending slowly while the pitch changes: a press at rest does not stay
-// a press. The grasp's friction gives way as a slow creep (real gel, and the regularized
-// friction of the simulator), the push of the surface relaxes toward the object's weight and
-// the rollers' torsional friction is free again to drag the object along with the pitch. While
-// the object slips steadily up between the rollers, their friction points along that slip and
-// leaves little for twisting; the creep is what a force-controlled arm holding the press does.
+// While the pitch changes the hand holds still by default. The sloping sides that let the
+// fingers feel the surface also keep the press: the finger springs push the object down onto
+// the surface with N tan(slope) per side, a force that does not relax the way the grasp's
+// friction does (it creeps). Measured in the Simbody world with a tapered box pitched 28.6
+// degrees: held still it turned 1.3-1.5 degrees at any pitch rate from 0.25 to 1.57 rad/s;
+// creeping down at 2.5-20 mm/s while pitching turned it 3-24 degrees, the steady slip sharing
+// the rollers' friction between the press and the twist unpredictably. press_speed is kept for
+// a hand that must hold a press against a relaxing contact.
 #pragma once
 
 #include "tactex/robot/roller_grasper.hpp"
@@ -29,8 +31,8 @@ struct SurfacePressOptions {
   // pass contact_widening: encoder noise must not fake a contact.
   int rest_frames = 10;
   int contact_frames = 5;
-  double press_speed = 0.005;         // m/s the hand keeps descending while the pitch changes
-  double max_pitch_rate = 0.5;        // rad/s while pressed (slower twists slip less)
+  double press_speed = 0.0;           // m/s the hand keeps descending while the pitch changes
+  double max_pitch_rate = 0.5;        // rad/s while pressed: less shear on the gel
   double max_press_widening = 0.002;  // m; above this the hand stops descending
 };
 
