@@ -51,14 +51,15 @@ void BM_SimbodyRollCanonicalObject0(benchmark::State& state) {
 }
 BENCHMARK(BM_SimbodyRollCanonicalObject0)->Unit(benchmark::kMillisecond)->Iterations(200);
 
-// The same object at a looser integrator accuracy (the rolled angle moved by under 0.1 degree
-// per revolution between 1e-3 and 1e-2 on the box).
-void BM_SimbodyRollCanonicalObject0Accuracy1em2(benchmark::State& state) {
+// The same object with the stiffer friction law and integrator order used before (transition
+// velocity 5e-4 m/s, BDF order up to 5), for the ratio.
+void BM_SimbodyRollCanonicalObject0StifferFriction(benchmark::State& state) {
   tactex::sim::SimbodyWorldOptions options;
-  options.accuracy = 1e-2;
+  options.transition_velocity = 5e-4;
+  options.max_bdf_order = 5;
   rollObject(state, tactex::sim::canonicalTask(0).mesh, options);
 }
-BENCHMARK(BM_SimbodyRollCanonicalObject0Accuracy1em2)
+BENCHMARK(BM_SimbodyRollCanonicalObject0StifferFriction)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(200);
 

@@ -232,6 +232,7 @@ void SimbodyModel::Impl::initialState(const SimbodyModelSpec& spec) {
   integrator =
       std::make_unique<SimTK::CPodesIntegrator>(system, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
   integrator->setAccuracy(spec.options.accuracy);
+  integrator->setOrderLimit(spec.options.max_bdf_order);
   // Steps end exactly on the requested times so commands apply to the state they were
   // given in.
   integrator->setAllowInterpolation(false);

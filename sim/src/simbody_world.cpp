@@ -9,21 +9,29 @@
 //    milliseconds and ran at a tenth of real time.
 //  - Contact parameters: gel 3e6 Pa per unit strain over a 3 mm elastic-foundation layer. A
 //    3 N grip then indents the gel 0.2-0.3 mm: the rolling radius shrinks by about 1 % (a
-//    40 mm sphere turned 357.9 degrees per revolution where no-slip kinematics says 360.1;
+//    40 mm sphere turned 358.5 degrees per revolution where no-slip kinematics says 360.1;
 //    3e5 gave 352 and 1e6 355.5), yet the patch still spans several faces of a 1-3 mm
 //    tessellation (elastic foundation samples face centroids). Stiffer was also faster here
 //    (fewer faces in contact). Table and plate 3e6: at 3e7 the box jamming on the plate cost
 //    twice the steps. Friction 1.5 on the gel: at 1.0 a box jams at its corners and drops.
 //    The friction is regularized (no true stiction): a held object creeps at a rate
-//    proportional to the transition velocity, 0.15 mm/s at 1e-3 m/s and 0.08 mm/s at 5e-4
-//    (chosen; 1e-4 halved the speed while rolling). Hunt-Crossley dissipation 5 s/m.
+//    proportional to the transition velocity, 0.08 mm/s at 5e-4 m/s and 0.15-0.18 mm/s at
+//    1e-3 (chosen). The stiffer friction law at 5e-4 cost 40 % more time (rolling canonical
+//    object 0: 136 M instructions per 10 ms frame against 98 M) for the same rolled angles
+//    within 0.7 degree per revolution; 1e-2 lets the object creep out of a 10 s hold.
+//    Hunt-Crossley dissipation 5 s/m.
 //  - Fingers: a 600 N/m spring toward the commanded setpoint with 8 N s/m damping; the
 //    initial setpoint lies 5 mm inside first contact, a 3 N grip that holds a 100 g object
 //    with friction 1.5 and a wide margin.
-//  - Integrator: CPodes (BDF, Newton iteration) at accuracy 1e-3. The contact is stiff
-//    (indentation rates of kilohertz), where explicit Runge-Kutta-Merson took 20-100 times
-//    longer. Steps end exactly on each frame (no interpolation) so commands act on the state
-//    they were issued in; an unchanged command costs no integrator restart.
+//  - Integrator: CPodes (BDF, Newton iteration) at accuracy 1e-3, order at most 2. The
+//    contact is stiff (indentation rates of kilohertz), where explicit Runge-Kutta-Merson,
+//    Runge-Kutta 3 and semi-explicit Euler took 60-100 times longer. Three quarters of the
+//    time goes into CPodes' finite-difference Jacobians, refreshed whenever Newton stalls on a
+//    contact change; capping the order at 2 (the highest A-stable BDF) saved 4 %. Looser
+//    accuracies were faster but not robust: at 2e-2 the 40 mm sphere slipped out of the grasp
+//    while 1e-2 and 3e-2 held it. Steps end exactly on each frame (no interpolation) so
+//    commands act on the state they were issued in; an unchanged command costs no integrator
+//    restart.
 //  - The flange, wrist, pitch and roll joints have prescribed velocities (an ideal stiff
 //    servo); the fingers are the only compliant gripper joints. Rollers and fixtures share a
 //    contact clique: the model assumes the arm keeps the rollers off the table and plate and
@@ -92,6 +100,10 @@ void validateOptions(const SimbodyWorldOptions& o) {
   requirePositiveOption(o.transition_velocity, "transition_velocity");
   requirePositiveOption(o.finger_stiffness, "finger_stiffness");
   requirePositiveOption(o.accuracy, "accuracy");
+  if (o.max_bdf_order < 1 || o.max_bdf_order > 5) {
+    throw std::invalid_argument("SimbodyWorldOptions::max_bdf_order = " +
+                                std::to_string(o.max_bdf_order) + ", expected 1 to 5");
+  }
   if (!(o.dissipation >= 0.0) || !(o.finger_damping >= 0.0) || !(o.grip_squeeze >= 0.0) ||
       !(o.settle_time >= 0.0)) {
     throw std::invalid_argument(

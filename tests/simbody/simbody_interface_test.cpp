@@ -127,5 +127,18 @@ TEST(SimbodyConstruction, RejectsAnOpenMesh) {
                std::invalid_argument);
 }
 
+TEST(SimbodyConstruction, RejectsAnIntegratorOrderCPodesDoesNotHave) {
+  SimbodyWorldOptions options;
+  options.max_bdf_order = 6;
+  try {
+    SimbodyWorld world(WorldConfig{}, testing::makeBox({0.03, 0.03, 0.03}, 4),
+                       Eigen::Quaterniond::Identity(), robot::HoleContour::circle(0.02), options);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("max_bdf_order = 6"), std::string::npos)
+        << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace tactex::sim

@@ -34,13 +34,14 @@ struct SimbodyWorldOptions {
   double dissipation = 5.0;            // s/m, Hunt-Crossley
   double roller_friction = 1.5;        // static = dynamic, gel on the object
   double fixture_friction = 0.8;       // static = dynamic, table and plate on the object
-  double transition_velocity = 5e-4;   // m/s, Stribeck transition of the friction model
+  double transition_velocity = 1e-3;   // m/s, Stribeck transition of the friction model
 
   double finger_stiffness = 600.0;  // N/m, spring toward the commanded finger setpoint
   double finger_damping = 8.0;      // N s/m
   double grip_squeeze = 0.005;      // m the initial setpoint lies inside first contact
 
   double accuracy = 1e-3;     // CPodes relative accuracy
+  int max_bdf_order = 2;      // CPodes order limit, 1-5 (see simbody_world.cpp)
   double settle_time = 0.15;  // s simulated in the constructor so the grasp is at rest
 };
 

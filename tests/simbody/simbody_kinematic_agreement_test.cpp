@@ -1,0 +1,61 @@
+// The two fidelities agree: the same roll command on the same sphere leaves it, in the
+// Simbody world and in the kinematic world, in orientations within 5 degrees after a
+// revolution of the rollers. (A 40 mm box does not agree yet: 10.8 degrees, see issue 3.) The
+// kinematic world is configured with the gel indentation the Simbody contact settles at, so both
+// roll on the same effective radius.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "simbody/simbody_test_meshes.hpp"
+#include "tactex/sim/kinematic_world.hpp"
+#include "tactex/sim/simbody_world.hpp"
+
+namespace tactex::sim {
+namespace {
+
+constexpr double kPi = 3.141592653589793;
+constexpr double kDegPerRad = 180.0 / kPi;
+// The 3 N grip on the 3e6 Pa gel over its 3 mm layer indents it 0.2-0.3 mm (simbody_world.cpp).
+constexpr double kSimbodyGelIndentation = 0.00025;
+
+// Both rollers at pi rad/s for 2 s: one revolution.
+void rollOneRevolution(robot::RollerGrasper& grasper) {
+  robot::JointRates rates;
+  rates.roll = {kPi, kPi};
+  grasper.commandJointRates(rates);
+  for (int k = 0; k < 200; ++k)
+    (void)grasper.step(0.01);
+}
+
+double angleDeg(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to) {
+  return Eigen::AngleAxisd(to * from.transpose()).angle() * kDegPerRad;
+}
+
+// Degrees between the two worlds' final hand <- object rotations (read through the oracles).
+double disagreementDeg(const robot::TriangleMesh& mesh) {
+  const WorldConfig config;
+  const Eigen::Quaterniond start = Eigen::Quaterniond::Identity();
+  SimbodyWorld dynamic(config, mesh, start, robot::HoleContour::circle(0.02));
+  KinematicOptions options;
+  options.gel_indentation = kSimbodyGelIndentation;
+  KinematicWorld kinematic(config, options, mesh, start);
+  rollOneRevolution(dynamic.grasper());
+  rollOneRevolution(kinematic.grasper());
+  const Eigen::Matrix3d dynamic_r = dynamic.oracle().objectInHand().linear();
+  const Eigen::Matrix3d kinematic_r = kinematic.oracle().objectInHand().linear();
+  const double disagreement = angleDeg(kinematic_r, dynamic_r);
+  std::printf(
+      "Simbody turned the object %.2f deg, the kinematic world %.2f deg; they differ by "
+      "%.2f deg\n",
+      angleDeg(start.toRotationMatrix(), dynamic_r),
+      angleDeg(start.toRotationMatrix(), kinematic_r), disagreement);
+  return disagreement;
+}
+
+TEST(SimbodyVsKinematic, SphereOrientationsAgreeAfterARevolution) {
+  EXPECT_LT(disagreementDeg(testing::makeSphere(0.02, 4)), 5.0);
+}
+
+}  // namespace
+}  // namespace tactex::sim
