@@ -303,10 +303,20 @@ void ShapeBelief::predict(const Eigen::Matrix3Xd& directions, Eigen::VectorXd& m
 }
 
 robot::TriangleMesh ShapeBelief::meanMesh(const DirectionGrid& grid) const {
+  return surfaceMesh(grid, 0.0);
+}
+
+robot::TriangleMesh ShapeBelief::surfaceMesh(const DirectionGrid& grid, double std_multiple) const {
+  if (!std::isfinite(std_multiple)) {
+    throw std::invalid_argument("ShapeBelief::surfaceMesh: std_multiple must be finite, got " +
+                                std::to_string(std_multiple));
+  }
   Eigen::VectorXd mean, variance;
   predict(grid.directions(), mean, variance);
+  const Eigen::VectorXd radius =
+      (mean + std_multiple * variance.cwiseMax(0.0).cwiseSqrt()).cwiseMax(0.0);
   robot::TriangleMesh mesh;
-  mesh.vertices = (grid.directions().array().rowwise() * mean.transpose().array()).matrix();
+  mesh.vertices = (grid.directions().array().rowwise() * radius.transpose().array()).matrix();
   mesh.vertices.colwise() += centre_;
   mesh.faces = grid.triangles();
   return mesh;

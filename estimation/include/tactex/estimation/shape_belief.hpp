@@ -81,6 +81,11 @@ class ShapeBelief {
 
   // The mean surface on the grid's triangulation (centre + mean radius * direction).
   [[nodiscard]] robot::TriangleMesh meanMesh(const DirectionGrid& grid) const;
+  // The surface `std_multiple` posterior standard deviations outside the mean (inside for a
+  // negative multiple; radii stop at zero): the conservative shape to check collisions with
+  // while the belief is uncertain. Throws std::invalid_argument for a non-finite multiple.
+  [[nodiscard]] robot::TriangleMesh surfaceMesh(const DirectionGrid& grid,
+                                                double std_multiple) const;
 
  private:
   void requireFitted(const char* what) const;
