@@ -1,8 +1,8 @@
 // The two fidelities agree: the same roll command on the same sphere leaves it, in the
 // Simbody world and in the kinematic world, in orientations within 5 degrees after a
-// revolution of the rollers. (A 40 mm box does not agree yet: 10.8 degrees, see issue 3.) The
-// kinematic world is configured with the gel indentation the Simbody contact settles at, so both
-// roll on the same effective radius.
+// revolution of the rollers. The kinematic world is configured like the Simbody one: the gel
+// indentation the Simbody contact settles at and the object's centroid on the grasp centre.
+// (Boxes do not agree yet: 30 and 40 mm cubes end 7.0 and 8.8 degrees apart, see issue 3.)
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -39,6 +39,7 @@ double disagreementDeg(const robot::TriangleMesh& mesh) {
   SimbodyWorld dynamic(config, mesh, start, robot::HoleContour::circle(0.02));
   KinematicOptions options;
   options.gel_indentation = kSimbodyGelIndentation;
+  options.hang_below_axes = 0.0;  // SimbodyWorldOptions holds the centroid at the grasp centre
   KinematicWorld kinematic(config, options, mesh, start);
   rollOneRevolution(dynamic.grasper());
   rollOneRevolution(kinematic.grasper());
