@@ -14,21 +14,14 @@ namespace {
 
 using namespace tactex;
 
-struct Stacked {
-  Eigen::Matrix3Xd points{3, 0};
-  Eigen::Matrix3Xd normals{3, 0};
-};
+using test::StackedPatches;
 
-Stacked patchesOf(const robot::SensorFrame& frame, const robot::GripperModel& model) {
-  Stacked stacked;
+StackedPatches patchesOf(const robot::SensorFrame& frame, const robot::GripperModel& model) {
+  StackedPatches stacked;
   for (robot::Side side : robot::kBothSides) {
     estimation::TactilePatch patch;
     estimation::backProjectMap(model, side, frame.joints, frame.tactile[robot::index(side)], patch);
-    const Eigen::Index n = stacked.points.cols();
-    stacked.points.conservativeResize(3, n + patch.count);
-    stacked.normals.conservativeResize(3, n + patch.count);
-    stacked.points.rightCols(patch.count) = patch.pointView();
-    stacked.normals.rightCols(patch.count) = patch.normalView();
+    stacked.append(patch);
   }
   return stacked;
 }
@@ -40,8 +33,8 @@ void BM_IcpNeighbouringMaps(benchmark::State& state) {
   scan.roll_step = 0.055;  // one step ~ one keyframe (3 degrees)
   scan.depth_noise = 2e-5;
   const test::SyntheticScan frames = test::rollEllipsoid(model, test::Ellipsoid{}, scan, 1);
-  const Stacked target = patchesOf(frames.frames[0], model);
-  const Stacked source = patchesOf(frames.frames[1], model);
+  const StackedPatches target = patchesOf(frames.frames[0], model);
+  const StackedPatches source = patchesOf(frames.frames[1], model);
   const Eigen::Isometry3d truth = frames.object_in_hand[0] * frames.object_in_hand[1].inverse();
   const Eigen::Isometry3d seed =
       estimation::se3Exp(1.1 * estimation::se3Log(truth));  // odometry over-turns by slip

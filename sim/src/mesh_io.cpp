@@ -145,24 +145,30 @@ robot::TriangleMesh loadObjectMesh(const std::string& path, double unit_scale) {
   return mesh;
 }
 
-void writeStl(const std::string& path, const robot::TriangleMesh& mesh) {
+namespace {
+
+// VTK's STL and PLY writers share this interface; both files are written binary.
+template <typename VtkWriter>
+void writeBinary(const std::string& path, const robot::TriangleMesh& mesh, const char* format) {
   requireWritable(path);
   vtkSmartPointer<vtkPolyData> poly = toVtkPolyData(mesh);
-  vtkNew<vtkSTLWriter> writer;
+  vtkNew<VtkWriter> writer;
   writer->SetFileName(path.c_str());
   writer->SetInputData(poly);
   writer->SetFileTypeToBinary();
-  if (writer->Write() != 1) throw std::invalid_argument(path + ": could not write the STL file");
+  if (writer->Write() != 1) {
+    throw std::invalid_argument(path + ": could not write the " + format + " file");
+  }
+}
+
+}  // namespace
+
+void writeStl(const std::string& path, const robot::TriangleMesh& mesh) {
+  writeBinary<vtkSTLWriter>(path, mesh, "STL");
 }
 
 void writePly(const std::string& path, const robot::TriangleMesh& mesh) {
-  requireWritable(path);
-  vtkSmartPointer<vtkPolyData> poly = toVtkPolyData(mesh);
-  vtkNew<vtkPLYWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(poly);
-  writer->SetFileTypeToBinary();
-  if (writer->Write() != 1) throw std::invalid_argument(path + ": could not write the PLY file");
+  writeBinary<vtkPLYWriter>(path, mesh, "PLY");
 }
 
 }  // namespace tactex::sim

@@ -13,12 +13,9 @@ namespace {
 
 constexpr double kDegree = M_PI / 180.0;
 
-// Both rollers' patches of the ellipsoid at `hand_from_object`, stacked (hand frame).
-struct StackedPatches {
-  Eigen::Matrix3Xd points;
-  Eigen::Matrix3Xd normals;
-};
+using test::StackedPatches;
 
+// Both rollers' patches of the ellipsoid at `hand_from_object`, stacked (hand frame).
 StackedPatches scanAt(const robot::GripperModel& model, const test::Ellipsoid& object,
                       const Eigen::Isometry3d& hand_from_object, double noise, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -30,17 +27,13 @@ StackedPatches scanAt(const robot::GripperModel& model, const test::Ellipsoid& o
         object.support(outward) + robot::sign(side) * hand_from_object.translation().x();
     joints[robot::fingerJoint(side)] = extent + model.roller_radius - 0.0012 - model.finger_offset;
   }
-  StackedPatches stacked{Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0)};
+  StackedPatches stacked;
   for (robot::Side side : robot::kBothSides) {
     robot::TactileMap map;
     test::renderMap(model, side, joints, object, hand_from_object, noise, rng, map);
     TactilePatch patch;
     backProjectMap(model, side, joints, map, patch);
-    const Eigen::Index n = stacked.points.cols();
-    stacked.points.conservativeResize(3, n + patch.count);
-    stacked.normals.conservativeResize(3, n + patch.count);
-    stacked.points.rightCols(patch.count) = patch.pointView();
-    stacked.normals.rightCols(patch.count) = patch.normalView();
+    stacked.append(patch);
   }
   return stacked;
 }

@@ -83,12 +83,6 @@ TEST(TactileReconstructor, DISABLED_LoopClosureRemovesSlipDriftOnAnEllipsoid) {
   EXPECT_LT(result.cloud_rms, 3e-4);
 }
 
-}  // namespace
-}  // namespace tactex::estimation
-
-namespace tactex::estimation {
-namespace {
-
 TEST(TactileReconstructor, NanFrameIsRefusedAndLeavesTheStateIntact) {
   const robot::GripperModel model;
   test::ScanSettings scan;

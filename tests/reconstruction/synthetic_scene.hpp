@@ -10,10 +10,25 @@
 #include <random>
 #include <vector>
 
+#include "tactex/estimation/tactile_patch.hpp"
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/robot/sensor_frame.hpp"
 
 namespace tactex::test {
+
+// Both rollers' patches in one cloud (hand frame), the way registration takes them.
+struct StackedPatches {
+  Eigen::Matrix3Xd points{3, 0};
+  Eigen::Matrix3Xd normals{3, 0};
+
+  void append(const estimation::TactilePatch& patch) {
+    const Eigen::Index n = points.cols();
+    points.conservativeResize(3, n + patch.count);
+    normals.conservativeResize(3, n + patch.count);
+    points.rightCols(patch.count) = patch.pointView();
+    normals.rightCols(patch.count) = patch.normalView();
+  }
+};
 
 struct Ellipsoid {
   Eigen::Vector3d semi_axes{0.024, 0.018, 0.015};  // m, in the object frame
