@@ -12,3 +12,7 @@ foreach(source ${library_benches})
   target_link_libraries(tactex_${stem} PRIVATE tactex::control tactex::estimation tactex::sim
                         tactex::robot benchmark::benchmark)
 endforeach()
+
+# Evaluation programs (they read ground truth through tactex::evaluation).
+add_executable(tactex_lambda_sweep lambda_sweep.cpp)
+target_link_libraries(tactex_lambda_sweep PRIVATE tactex::evaluation)

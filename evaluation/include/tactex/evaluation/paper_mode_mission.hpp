@@ -1,0 +1,84 @@
+// EVALUATION code: this library reads the simulator's ground truth (the true mesh, the true
+// insertion error). Nothing on the robot side (estimation, control, nodes) may include it.
+//
+// The paper's own evaluation loop ("paper mode", DESIGN.md "Stopping"): the GP is fed the true
+// surface points of each explored slab (the oracle sensing mode) and a mission counts the
+// exploration steps until the true insertion error of the belief's best orientation is below
+// the success threshold. Each step: sense the slab -> update the belief -> draw joint samples
+// -> score every orientation -> check the truth of the best one -> acquire the next section.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "tactex/estimation/acquisition.hpp"
+#include "tactex/estimation/direction_grid.hpp"
+#include "tactex/estimation/fit_scorer.hpp"
+#include "tactex/sim/canonical_objects.hpp"
+
+namespace tactex::evaluation {
+
+struct PaperModeSettings {
+  estimation::AcquisitionSettings acquisition;
+  int budget = 10;               // exploration steps at most (the first grasp is step 1)
+  int points_per_section = 150;  // true surface points fed to the belief per explored slab
+  int samples = 64;              // joint surface samples per scoring pass
+  double success_error = 0.003;  // m; true insertion error that counts as inserted
+};
+
+// Where a step explores: an orientation (world <- object, insertion axis world z) and the
+// height of the section's centre above the belief's centre (m). The rollers then turn the
+// object about world z and sense the band their axial coverage spans around that height.
+struct ExploredSection {
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  double height = 0.0;
+};
+
+struct PaperModeStep {
+  ExploredSection explored;
+  int points = 0;                     // belief points after this step
+  int best_orientation = -1;          // the belief's best orientation after this step
+  double best_fit_probability = 0.0;  // what the belief says of it
+  double best_true_error = 0.0;       // what the truth says of it (m)
+  estimation::SectionChoice next;     // the acquisition's choice (unset on the last step)
+};
+
+struct PaperModeResult {
+  bool success = false;
+  int steps = 0;  // steps used: the step that succeeded, or the budget
+  std::vector<PaperModeStep> history;
+};
+
+// One insertion task with everything that does not change between its missions: the true
+// mesh, the scorer against its hole (building one takes ~0.15 s) and the sample grid.
+// Not thread-safe (the scorer reuses buffers): one per thread.
+class PaperModeTask {
+ public:
+  // Throws std::invalid_argument when the task's mesh is not a closed manifold.
+  explicit PaperModeTask(sim::InsertionTask task, estimation::OrientationGrid orientations =
+                                                      estimation::OrientationGrid::tiltGrid());
+  ~PaperModeTask();
+  PaperModeTask(PaperModeTask&&) noexcept;
+  PaperModeTask& operator=(PaperModeTask&&) noexcept;
+
+  // One mission from `first` with `settings`; every random draw (sensing, GP restarts,
+  // samples, the random policy) comes from `rng`. Throws std::invalid_argument for a budget
+  // below 1, fewer than 8 points per section, fewer than 2 samples, a bad success error or a
+  // UCB lambda that is not finite and >= 0, before anything runs.
+  [[nodiscard]] PaperModeResult run(const ExploredSection& first, const PaperModeSettings& settings,
+                                    std::mt19937_64& rng);
+
+  [[nodiscard]] const sim::InsertionTask& task() const;
+  [[nodiscard]] const estimation::FitScorer& scorer() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The paper's 72 initial grasps (12 azimuths x 6 polar angles), each through the centre.
+[[nodiscard]] std::vector<ExploredSection> initialGrasps();
+
+}  // namespace tactex::evaluation

@@ -1,0 +1,171 @@
+// EVALUATION code: reads ground truth (see the header).
+#include "tactex/evaluation/paper_mode_mission.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "tactex/estimation/shape_belief.hpp"
+#include "tactex/robot/gripper_model.hpp"
+#include "tactex/sim/insertion_error.hpp"
+#include "tactex/sim/oracle.hpp"
+#include "tactex/sim/oracle_slab_sensing.hpp"
+
+namespace tactex::evaluation {
+namespace {
+
+// Far from the touched sections a sample may dip below zero radius; there is no surface there,
+// so it is held at a tenth of a millimetre (material right at the centre), as `tactex score`
+// does.
+constexpr double kSmallestSampledRadius = 1e-4;
+
+// Paper mode senses the object in its own frame: the mesh is all the oracle needs to give.
+class ObjectFrameOracle final : public sim::Oracle {
+ public:
+  explicit ObjectFrameOracle(const robot::TriangleMesh& mesh) : mesh_(mesh) {}
+  [[nodiscard]] const robot::TriangleMesh& objectMesh() const override { return mesh_; }
+  [[nodiscard]] Eigen::Isometry3d objectPose() const override {
+    return Eigen::Isometry3d::Identity();
+  }
+  [[nodiscard]] Eigen::Isometry3d objectInHand() const override {
+    return Eigen::Isometry3d::Identity();
+  }
+
+ private:
+  const robot::TriangleMesh& mesh_;
+};
+
+void requireUsable(const PaperModeSettings& settings) {
+  const auto fail = [](const std::string& what) {
+    throw std::invalid_argument("PaperModeTask::run: " + what);
+  };
+  if (settings.budget < 1) fail("budget " + std::to_string(settings.budget) + ", expected >= 1");
+  if (settings.points_per_section < 8) {
+    fail("points_per_section " + std::to_string(settings.points_per_section) + ", expected >= 8");
+  }
+  if (settings.samples < 2) {
+    fail("samples " + std::to_string(settings.samples) + ", expected >= 2");
+  }
+  if (!(settings.success_error > 0.0) || !std::isfinite(settings.success_error)) {
+    fail("success_error " + std::to_string(settings.success_error) + " m, expected finite and > 0");
+  }
+  const double lambda = settings.acquisition.lambda;
+  if (settings.acquisition.policy == estimation::Policy::kUcb &&
+      (!std::isfinite(lambda) || lambda < 0.0)) {
+    fail("lambda " + std::to_string(lambda) + ", expected finite and >= 0");
+  }
+}
+
+// The band the rollers sense while turning the object about world z at `section`, in the
+// object frame; `centre` is the belief's centre (the object frame's origin before any belief).
+sim::OracleSlab slabOf(const ExploredSection& section, const Eigen::Vector3d& centre) {
+  sim::OracleSlab slab;
+  slab.normal = section.orientation.conjugate() * Eigen::Vector3d::UnitZ();
+  slab.centre = slab.normal.dot(centre) + section.height;
+  slab.half_width = 0.5 * robot::GripperModel{}.sensor.axial_length;
+  return slab;
+}
+
+// The robot puts the belief's centre on the hole axis, so the truth is judged for the mesh
+// seen from that centre.
+robot::TriangleMesh meshAbout(const robot::TriangleMesh& mesh, const Eigen::Vector3d& centre) {
+  robot::TriangleMesh shifted = mesh;
+  shifted.vertices.colwise() -= centre;
+  return shifted;
+}
+
+}  // namespace
+
+struct PaperModeTask::Impl {
+  Impl(sim::InsertionTask insertion_task, estimation::OrientationGrid orientations)
+      : task(std::move(insertion_task)),
+        oracle(task.mesh),
+        grid(std::make_shared<const estimation::DirectionGrid>(
+            estimation::DirectionGrid::latLong(64, 32))),
+        scorer(task.hole, grid, std::move(orientations)) {}
+
+  void update(estimation::ShapeBelief& belief, const Eigen::Matrix3Xd& points,
+              std::mt19937_64& rng) const {
+    if (belief.empty()) {
+      belief.fit(points, rng);
+      return;
+    }
+    (void)belief.addPoints(points);
+    belief.refitHyperparameters(rng);
+  }
+
+  sim::InsertionTask task;
+  ObjectFrameOracle oracle;
+  std::shared_ptr<const estimation::DirectionGrid> grid;
+  estimation::FitScorer scorer;
+  estimation::OrientationScores scores;
+};
+
+PaperModeTask::PaperModeTask(sim::InsertionTask task, estimation::OrientationGrid orientations)
+    : impl_(std::make_unique<Impl>(std::move(task), std::move(orientations))) {}
+PaperModeTask::~PaperModeTask() = default;
+PaperModeTask::PaperModeTask(PaperModeTask&&) noexcept = default;
+PaperModeTask& PaperModeTask::operator=(PaperModeTask&&) noexcept = default;
+
+const sim::InsertionTask& PaperModeTask::task() const {
+  return impl_->task;
+}
+const estimation::FitScorer& PaperModeTask::scorer() const {
+  return impl_->scorer;
+}
+
+PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperModeSettings& settings,
+                                   std::mt19937_64& rng) {
+  requireUsable(settings);
+  estimation::ShapeBelief belief;
+  std::unique_ptr<sim::InsertionErrorEvaluator> truth;
+  PaperModeResult result;
+  ExploredSection section = first;
+  for (int step = 1; step <= settings.budget; ++step) {
+    PaperModeStep record;
+    record.explored = section;
+    const Eigen::Vector3d centre = belief.empty() ? Eigen::Vector3d::Zero() : belief.centre();
+    impl_->update(belief,
+                  sim::oracleSlabSurfacePoints(impl_->oracle, slabOf(section, centre),
+                                               settings.points_per_section, rng),
+                  rng);
+    if (!truth) {
+      truth = std::make_unique<sim::InsertionErrorEvaluator>(
+          meshAbout(impl_->task.mesh, belief.centre()), impl_->task.hole);
+    }
+    record.points = belief.pointCount();
+
+    estimation::SurfaceSamples samples = belief.sample(impl_->grid, settings.samples, rng);
+    samples.radius = samples.radius.cwiseMax(kSmallestSampledRadius);
+    impl_->scorer.scoreOrientations(samples, impl_->scores);
+    record.best_orientation = estimation::bestOrientation(impl_->scores);
+    record.best_fit_probability = impl_->scores.fit_probability[record.best_orientation];
+    record.best_true_error =
+        truth->insertionError(impl_->scorer.orientations().rotation(record.best_orientation));
+    result.steps = step;
+    if (record.best_true_error < settings.success_error) {
+      result.success = true;
+      result.history.push_back(record);
+      break;
+    }
+    if (step < settings.budget) {
+      record.next =
+          estimation::acquire(impl_->scorer, impl_->scores, samples, settings.acquisition, rng);
+      section.orientation = record.next.orientation;
+      section.height = record.next.section_height;
+    }
+    result.history.push_back(record);
+  }
+  return result;
+}
+
+std::vector<ExploredSection> initialGrasps() {
+  std::vector<ExploredSection> grasps;
+  for (const estimation::InitialSection& initial : estimation::initialSections()) {
+    grasps.push_back({initial.orientation, initial.section_height});
+  }
+  return grasps;
+}
+
+}  // namespace tactex::evaluation

@@ -1,0 +1,81 @@
+// Paper-mode missions: the stopping rule, determinism, and the settings they refuse.
+#include "tactex/evaluation/paper_mode_mission.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tactex::evaluation {
+namespace {
+
+PaperModeTask& canonicalTaskZero() {
+  static PaperModeTask task(sim::canonicalTask(0));
+  return task;
+}
+
+PaperModeSettings shortMission() {
+  PaperModeSettings settings;
+  settings.budget = 4;
+  settings.points_per_section = 100;
+  settings.samples = 32;
+  return settings;
+}
+
+// A mission stops at the first step whose best orientation truly fits, and only there.
+TEST(PaperModeMission, StopsExactlyWhenTheBestOrientationTrulyFits) {
+  std::mt19937_64 rng(11);
+  const PaperModeSettings settings = shortMission();
+  const PaperModeResult result = canonicalTaskZero().run(initialGrasps().at(20), settings, rng);
+  ASSERT_EQ(static_cast<int>(result.history.size()), result.steps);
+  for (int k = 0; k + 1 < result.steps; ++k) {
+    EXPECT_GE(result.history[k].best_true_error, settings.success_error) << "step " << k + 1;
+    EXPECT_GE(result.history[k].next.orientation_index, 0) << "step " << k + 1;
+  }
+  const PaperModeStep& last = result.history.back();
+  EXPECT_EQ(result.success, last.best_true_error < settings.success_error);
+  if (!result.success) {
+    EXPECT_EQ(result.steps, settings.budget);
+  }
+  // Every step adds its section's points to the belief.
+  EXPECT_EQ(last.points, result.steps * settings.points_per_section);
+}
+
+TEST(PaperModeMission, IsDeterministicGivenTheSeed) {
+  const PaperModeSettings settings = shortMission();
+  std::mt19937_64 first_rng(5);
+  std::mt19937_64 second_rng(5);
+  const PaperModeResult first = canonicalTaskZero().run(initialGrasps().at(3), settings, first_rng);
+  const PaperModeResult second =
+      canonicalTaskZero().run(initialGrasps().at(3), settings, second_rng);
+  ASSERT_EQ(first.steps, second.steps);
+  for (int k = 0; k < first.steps; ++k) {
+    EXPECT_EQ(first.history[k].best_orientation, second.history[k].best_orientation);
+    EXPECT_EQ(first.history[k].best_true_error, second.history[k].best_true_error);
+  }
+}
+
+TEST(PaperModeMission, RefusesUnusableSettings) {
+  std::mt19937_64 rng(1);
+  PaperModeSettings settings;
+  settings.budget = 0;
+  EXPECT_THROW((void)canonicalTaskZero().run(initialGrasps().front(), settings, rng),
+               std::invalid_argument);
+  settings = PaperModeSettings{};
+  settings.points_per_section = 3;
+  EXPECT_THROW((void)canonicalTaskZero().run(initialGrasps().front(), settings, rng),
+               std::invalid_argument);
+  settings = PaperModeSettings{};
+  settings.acquisition.lambda = std::nan("");
+  EXPECT_THROW((void)canonicalTaskZero().run(initialGrasps().front(), settings, rng),
+               std::invalid_argument);
+}
+
+TEST(PaperModeMission, OffersThePapersSeventyTwoInitialGraspsThroughTheCentre) {
+  const std::vector<ExploredSection> grasps = initialGrasps();
+  ASSERT_EQ(grasps.size(), 72U);
+  for (const ExploredSection& grasp : grasps) {
+    EXPECT_EQ(grasp.height, 0.0);
+    EXPECT_NEAR(grasp.orientation.norm(), 1.0, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace tactex::evaluation
