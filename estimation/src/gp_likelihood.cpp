@@ -1,63 +1,16 @@
 #include "tactex/estimation/gp_likelihood.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "gp_lapack.hpp"
+
 namespace tactex::estimation {
 namespace {
 
-constexpr int kBlock = 64;
 constexpr double kLogTwoPi = 1.8378770664093454836;
-
-// Lower triangle of L^-1 in place (LAPACK's trtri order: trailing blocks first, so each panel
-// multiplies by an already inverted trailing block).
-void invertLowerTriangularInPlace(Eigen::Ref<Eigen::MatrixXd> m) {
-  const Eigen::Index n = m.rows();
-  const Eigen::Index last = ((n - 1) / kBlock) * kBlock;
-  Eigen::MatrixXd panel;
-  for (Eigen::Index j = last; j >= 0; j -= kBlock) {
-    const Eigen::Index width = std::min<Eigen::Index>(kBlock, n - j);
-    const Eigen::Index below = n - j - width;
-    auto diagonal = m.block(j, j, width, width);
-    if (below > 0) {
-      auto column_panel = m.block(j + width, j, below, width);
-      panel.noalias() =
-          m.bottomRightCorner(below, below).triangularView<Eigen::Lower>() * column_panel;
-      diagonal.triangularView<Eigen::Lower>().solveInPlace<Eigen::OnTheRight>(panel);
-      column_panel = -panel;
-    }
-    Eigen::MatrixXd small = Eigen::MatrixXd::Identity(width, width);
-    diagonal.triangularView<Eigen::Lower>().solveInPlace(small);
-    diagonal.triangularView<Eigen::Lower>() = small;
-  }
-}
-
-// Lower triangle of W^T W in place, W lower triangular (LAPACK's lauum order).
-void lowerTransposeTimesLowerInPlace(Eigen::Ref<Eigen::MatrixXd> m) {
-  const Eigen::Index n = m.rows();
-  Eigen::MatrixXd row_block;
-  for (Eigen::Index i = 0; i < n; i += kBlock) {
-    const Eigen::Index width = std::min<Eigen::Index>(kBlock, n - i);
-    const Eigen::Index below = n - i - width;
-    auto diagonal = m.block(i, i, width, width);
-    auto left = m.block(i, 0, width, i);
-    const Eigen::MatrixXd w_ii = diagonal.triangularView<Eigen::Lower>();
-    if (i > 0) {
-      row_block.noalias() = w_ii.transpose() * left;
-      left = row_block;
-    }
-    const Eigen::MatrixXd product = w_ii.transpose() * w_ii;
-    diagonal.triangularView<Eigen::Lower>() = product;
-    if (below > 0) {
-      auto panel = m.block(i + width, i, below, width);
-      if (i > 0) left.noalias() += panel.transpose() * m.block(i + width, 0, below, i);
-      diagonal.selfadjointView<Eigen::Lower>().rankUpdate(panel.transpose());
-    }
-  }
-}
 
 }  // namespace
 
@@ -76,8 +29,9 @@ void invertFromCholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> factor_then_inverse) 
   if (factor_then_inverse.rows() != factor_then_inverse.cols()) {
     throw std::invalid_argument("invertFromCholeskyInPlace: the factor must be square");
   }
-  invertLowerTriangularInPlace(factor_then_inverse);
-  lowerTransposeTimesLowerInPlace(factor_then_inverse);
+  if (!detail::inverseFromCholeskyLowerInPlace(factor_then_inverse)) {
+    throw std::invalid_argument("invertFromCholeskyInPlace: the factor is singular");
+  }
 }
 
 GpLikelihoodWorkspace::GpLikelihoodWorkspace(const Eigen::Matrix3Xd& directions,
@@ -101,8 +55,7 @@ bool GpLikelihoodWorkspace::factorize(const GpHyperparameters& h) {
         h.signal_variance * ((gram_.col(j).tail(n - j).array() - 1.0) * inverse_square).exp();
   }
   factor_.diagonal().array() += h.noise_variance;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(factor_);
-  return llt.info() == Eigen::Success;
+  return detail::choleskyLowerInPlace(factor_);
 }
 
 bool GpLikelihoodWorkspace::evaluate(const GpHyperparameters& h, bool with_gradient,
@@ -174,7 +127,7 @@ bool GpLikelihoodWorkspace::evaluateProfiled(double length_scale, double noise_r
 bool GpLikelihoodWorkspace::addGradient(const GpHyperparameters& h, GpLikelihood& out) {
   const Eigen::Index n = radii_.size();
   state_ = FactorState::kInverse;
-  invertFromCholeskyInPlace(factor_);
+  if (!detail::inverseFromCholeskyLowerInPlace(factor_)) return false;
   const double inverse_square = 1.0 / (h.length_scale * h.length_scale);
   // sum over i > j of (alpha_i alpha_j - Kinv_ij) k_ij (1 - u_i.u_j); the diagonal adds 0.
   double length_sum = 0.0;

@@ -55,15 +55,15 @@ class GpLikelihoodWorkspace {
   GpHyperparameters factored_at_;
   double value_ = 0.0;
   Eigen::MatrixXd gram_;     // u_i . u_j
-  Eigen::MatrixXd factor_;   // lower: Cholesky factor; strict upper: signal covariance
+  Eigen::MatrixXd factor_;   // lower: Cholesky factor of K, or K^-1 after a gradient
   Eigen::MatrixXd inverse_;  // lower triangle of K^-1
   Eigen::VectorXd alpha_;
   Eigen::VectorXd residual_;
 };
 
 // Overwrites the lower triangle of `factor_then_inverse` (a Cholesky factor L of K) with the
-// lower triangle of K^-1, blocked so that it costs about two thirds of a Cholesky
-// factorization beyond it. The strict upper triangle is left untouched.
+// lower triangle of K^-1 (LAPACK dpotri: about twice the flops of the factorization). The strict
+// upper triangle is left untouched. Throws std::invalid_argument for a singular factor.
 void invertFromCholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> factor_then_inverse);
 
 }  // namespace tactex::estimation

@@ -1,0 +1,85 @@
+#include "gp_lapack.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+// Reference Fortran interfaces (32-bit integers, as Debian's LAPACK, BLAS and OpenBLAS builds).
+extern "C" {
+void dpotrf_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void dpotri_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb);
+void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
+            const double* a, const int* lda, const double* beta, double* c, const int* ldc);
+}
+
+namespace tactex::estimation::detail {
+namespace {
+
+int toFortran(Eigen::Index value, const char* what) {
+  if (value > std::numeric_limits<int>::max()) {
+    throw std::invalid_argument(std::string(what) + ": matrix too large for 32-bit LAPACK");
+  }
+  return static_cast<int>(value);
+}
+
+// LAPACK wants a leading dimension of at least 1 even for empty matrices.
+int leading(Eigen::Index stride, const char* what) {
+  return std::max(1, toFortran(stride, what));
+}
+
+}  // namespace
+
+bool choleskyLowerInPlace(Eigen::Ref<Eigen::MatrixXd> m) {
+  if (m.rows() != m.cols()) throw std::invalid_argument("choleskyLowerInPlace: not square");
+  const int n = toFortran(m.rows(), "choleskyLowerInPlace");
+  if (n == 0) return true;
+  const int lda = leading(m.outerStride(), "choleskyLowerInPlace");
+  int info = 0;
+  dpotrf_("L", &n, m.data(), &lda, &info);
+  return info == 0;
+}
+
+bool inverseFromCholeskyLowerInPlace(Eigen::Ref<Eigen::MatrixXd> factor) {
+  if (factor.rows() != factor.cols()) {
+    throw std::invalid_argument("inverseFromCholeskyLowerInPlace: not square");
+  }
+  const int n = toFortran(factor.rows(), "inverseFromCholeskyLowerInPlace");
+  if (n == 0) return true;
+  const int lda = leading(factor.outerStride(), "inverseFromCholeskyLowerInPlace");
+  int info = 0;
+  dpotri_("L", &n, factor.data(), &lda, &info);
+  return info == 0;
+}
+
+void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
+                       Eigen::Ref<Eigen::MatrixXd> rhs) {
+  if (factor.rows() != factor.cols() || factor.rows() != rhs.rows()) {
+    throw std::invalid_argument("solveLowerInPlace: sizes do not match");
+  }
+  const int m = toFortran(rhs.rows(), "solveLowerInPlace");
+  const int n = toFortran(rhs.cols(), "solveLowerInPlace");
+  if (m == 0 || n == 0) return;
+  const int lda = leading(factor.outerStride(), "solveLowerInPlace");
+  const int ldb = leading(rhs.outerStride(), "solveLowerInPlace");
+  const double one = 1.0;
+  dtrsm_("L", "L", "N", "N", &m, &n, &one, factor.data(), &lda, rhs.data(), &ldb);
+}
+
+void subtractGramLower(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c) {
+  if (c.rows() != c.cols() || c.rows() != a.rows()) {
+    throw std::invalid_argument("subtractGramLower: sizes do not match");
+  }
+  const int n = toFortran(c.rows(), "subtractGramLower");
+  const int k = toFortran(a.cols(), "subtractGramLower");
+  if (n == 0 || k == 0) return;
+  const int lda = leading(a.outerStride(), "subtractGramLower");
+  const int ldc = leading(c.outerStride(), "subtractGramLower");
+  const double minus_one = -1.0, one = 1.0;
+  dsyrk_("L", "N", &n, &k, &minus_one, a.data(), &lda, &one, c.data(), &ldc);
+}
+
+}  // namespace tactex::estimation::detail
