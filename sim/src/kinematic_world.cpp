@@ -4,6 +4,7 @@
 #include "tactex/sim/kinematic_world.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -47,6 +48,12 @@ struct Grip {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // object centroid in the hand
   double finger = 0.0;                                 // both finger joints, m
   std::array<Eigen::Vector3d, 2> contacts;             // hand frame
+  // Cosine of each contact's angle on its roller circle, seen from the axis (1 on the grasp
+  // axis). The roller surface moves along its circle's tangent, so only this share of its
+  // speed is perpendicular to the grasp axis, the component the grasp turns into object
+  // rotation (the component along the axis is taken up by the finger, which follows the
+  // object).
+  std::array<double, 2> across_share{1.0, 1.0};
   [[nodiscard]] double halfSeparation() const { return 0.5 * (contacts[1].x() - contacts[0].x()); }
 };
 
@@ -143,6 +150,7 @@ Grip Simulation::grip(const Eigen::Quaterniond& rotation, Eigen::Vector3d positi
     }
     axis_x[robot::index(side)] = (hand_from_roller * Eigen::Vector3d(support.offset, 0, 0)).x();
     result.contacts[robot::index(side)] = hand_from_roller * support.contact;
+    result.across_share[robot::index(side)] = (support.contact.x() - support.offset) / radius;
   }
   const double shift = -0.5 * (axis_x[0] + axis_x[1]);
   position.x() += shift;
@@ -304,7 +312,13 @@ void Simulation::substep(double h) {
     joints_[robot::kRightFinger] = commands_.finger(Side::kRight);
     return;
   }
-  field.rolling.roll = effective.roll;
+  // No slip at both contacts, the fingers free along the grasp axis: the object's rotation is
+  // fixed by the roller surface speeds perpendicular to that axis (r w cos(phi) at each
+  // contact) over the contacts' separation along it.
+  for (Side side : robot::kBothSides) {
+    const int i = robot::index(side);
+    field.rolling.roll[i] = grip_.across_share[i] * effective.roll[i];
+  }
   field.pitching.pitch = effective.pitch;
   field.half_separation = grip_.halfSeparation();
   field.pitch_drags = press_ <= 0.0;

@@ -70,10 +70,16 @@ TEST(KinematicRollingTest, SphereTurnsByTheRollingPrediction) {
               grasp.axisDistance() - kModel.finger_offset, 1.5 * facet_gap);
 
   const Eigen::Quaterniond turn = rollOneRevolution(world).rotation;
-  // omega = -(r / 2d)(roll_L + roll_R) about the roller axis (hand y).
-  const double predicted = kModel.roller_radius * kRollRate * kRevolution / grasp.halfSeparation();
+  // Each contact lies on the line of centres, where the sphere's surface moves at omega R and
+  // the roller's at r w, both along the same tangent: no slip means omega = r w / R about the
+  // roller axis (hand y), whatever the hang (the contacts' offset d = R cos(alpha) along the
+  // grasp axis alone would overstate it by 1 / cos(alpha)).
+  const double predicted = kModel.roller_radius * kRollRate * kRevolution / radius;
   const Eigen::AngleAxisd expected(-predicted, Eigen::Vector3d::UnitY());
   const double tolerance = predicted * 1.5 * facet_gap / grasp.halfSeparation() + 1e-6;
+  EXPECT_GT(
+      std::abs(predicted - kModel.roller_radius * kRollRate * kRevolution / grasp.halfSeparation()),
+      3.0 * tolerance);  // the hang is large enough for the test to tell the two apart
   EXPECT_LT(turn.angularDistance(Eigen::Quaterniond(expected)), tolerance)
       << "predicted " << predicted << " rad";
 
@@ -88,13 +94,24 @@ TEST(KinematicRollingTest, SphereTurnsByTheRollingPrediction) {
   }
 }
 
+// The object's rate per unit roller surface speed (r w) for both rollers at the same rate: no
+// slip at both contacts with the fingers free along x gives omega (x_R - x_L) = r w (cos L +
+// cos R), where x is each contact's position along the grasp axis and cos the cosine of its
+// angle on the roller circle from that axis (only the roller surface velocity across the axis
+// turns the object; the finger takes up the rest).
+double rollingRatePerSurfaceSpeed(double left_x, double left_cos, double right_x,
+                                  double right_cos) {
+  return (left_cos + right_cos) / (right_x - left_x);
+}
+
 // Independent support of a rectangle (half extents a along x, c along z, centred `hang` below
 // the axes, turned by theta about -y) against the two roller circles, by dense sampling of
-// its outline: returns the half distance between the two contact points along x.
-double rectangleHalfSeparation(double a, double c, double theta) {
+// its outline: returns the rolling rate per unit roller surface speed at that pose.
+double rectangleRollingRate(double a, double c, double theta) {
   const double rho = kModel.roller_radius - kOptions.gel_indentation;
   const double h = kOptions.hang_below_axes;
   double best_left = INFINITY, best_right = -INFINITY, left_x = 0.0, right_x = 0.0;
+  double left_cos = 1.0, right_cos = 1.0;
   const int samples = 1500;
   auto visit = [&](double x0, double z0) {
     // Rotation by -theta about y: x' = cos x - sin z, z' = sin x + cos z.
@@ -102,8 +119,8 @@ double rectangleHalfSeparation(double a, double c, double theta) {
     const double z = std::sin(theta) * x0 + std::cos(theta) * z0 - h;
     if (std::abs(z) > rho) return;
     const double reach = std::sqrt(rho * rho - z * z);
-    if (x - reach < best_left) best_left = x - reach, left_x = x;
-    if (x + reach > best_right) best_right = x + reach, right_x = x;
+    if (x - reach < best_left) best_left = x - reach, left_x = x, left_cos = reach / rho;
+    if (x + reach > best_right) best_right = x + reach, right_x = x, right_cos = reach / rho;
   };
   for (int i = 0; i <= samples; ++i) {
     const double s = -1.0 + 2.0 * i / samples;
@@ -112,7 +129,7 @@ double rectangleHalfSeparation(double a, double c, double theta) {
     visit(-a, s * c);
     visit(a, s * c);
   }
-  return 0.5 * (right_x - left_x);
+  return rollingRatePerSurfaceSpeed(left_x, left_cos, right_x, right_cos);
 }
 
 TEST(KinematicRollingTest, BoxTurnsByTheIntegratedRollingPrediction) {
@@ -121,24 +138,24 @@ TEST(KinematicRollingTest, BoxTurnsByTheIntegratedRollingPrediction) {
                        Eigen::Quaterniond::Identity());
   const Eigen::Quaterniond turn = rollOneRevolution(world).rotation;
 
-  // d(theta) changes as corners pass the rollers: integrate dtheta/dt = r w / d(theta) (RK4).
+  // The contacts move as corners pass the rollers: integrate dtheta/dt = r w k(theta) (RK4).
   const int steps = 2000;
   const double dt = kRevolution / steps;
   const double rate = kModel.roller_radius * kRollRate;
   double theta = 0.0;
   for (int i = 0; i < steps; ++i) {
-    const double k1 = rate / rectangleHalfSeparation(a, c, theta);
-    const double k2 = rate / rectangleHalfSeparation(a, c, theta + 0.5 * dt * k1);
-    const double k3 = rate / rectangleHalfSeparation(a, c, theta + 0.5 * dt * k2);
-    const double k4 = rate / rectangleHalfSeparation(a, c, theta + dt * k3);
+    const double k1 = rate * rectangleRollingRate(a, c, theta);
+    const double k2 = rate * rectangleRollingRate(a, c, theta + 0.5 * dt * k1);
+    const double k3 = rate * rectangleRollingRate(a, c, theta + 0.5 * dt * k2);
+    const double k4 = rate * rectangleRollingRate(a, c, theta + dt * k3);
     theta += dt * (k1 + 2 * k2 + 2 * k3 + k4) / 6.0;
   }
   const Eigen::Quaterniond expected(Eigen::AngleAxisd(-theta, Eigen::Vector3d::UnitY()));
-  // The world holds d for one 10 ms frame (first order in the frame period); the issue asks
-  // for 5 degrees, the scheme stays well inside 1.
+  // The world holds the contacts for one 10 ms frame (first order in the frame period); the
+  // issue asks for 5 degrees, the scheme stays well inside 1.
   EXPECT_LT(turn.angularDistance(expected), 1.0 * M_PI / 180.0) << "predicted " << theta;
-  // A constant d would be off: the box's d varies between a and its corner reach.
-  EXPECT_GT(std::abs(theta - rate * kRevolution / rectangleHalfSeparation(a, c, 0.0)), 0.1);
+  // A constant rate would be off: the contacts move between the faces and the corner reach.
+  EXPECT_GT(std::abs(theta - rate * kRevolution * rectangleRollingRate(a, c, 0.0)), 0.1);
 }
 
 TEST(KinematicRollingTest, SlipFractionReducesTheTurn) {

@@ -10,8 +10,12 @@
 //  - Each roller sits where its gel is indented by `gel_indentation` at the object's support
 //    point (the finger springs' preload); the finger readings follow from that geometry.
 //  - The angular velocity is GripperModel::objectAngularVelocity with d from the two support
-//    points; its rolling part is scaled by the transmitted share 1 - slip.fraction + noise,
-//    drawn per step. The hand's own wrist rotation carries the object with the hand.
+//    points and each roll rate weighted by the cosine of its contact's angle on the roller
+//    circle (no slip at both contacts, fingers free along the grasp axis: only the roller
+//    surface velocity across that axis turns the object; this matters while a box's corner
+//    passes and the contact leaves the grasp axis); its rolling part is scaled by the
+//    transmitted share 1 - slip.fraction + noise, drawn per step. The hand's own wrist
+//    rotation carries the object with the hand.
 //  - Lowering the object onto the support surface pushes it up in the hand (toward the axes
 //    plane), which wedges the rollers apart: the finger readings widen. While pressed, pitch
 //    changes leave the object still. Pushing further than `max_press_travel` stops the arm.
