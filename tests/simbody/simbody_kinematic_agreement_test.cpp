@@ -1,8 +1,16 @@
-// The two fidelities agree: the same roll command on the same sphere leaves it, in the
-// Simbody world and in the kinematic world, in orientations within 5 degrees after a
-// revolution of the rollers. The kinematic world is configured like the Simbody one: the gel
-// indentation the Simbody contact settles at and the object's centroid on the grasp centre.
-// (Boxes do not agree yet: 30 and 40 mm cubes end 7.0 and 8.8 degrees apart, see issue 3.)
+// The two fidelities agree: the same roll command on the same object (a sphere, two cubes and
+// a box) leaves it, in the Simbody world and in the kinematic world, in orientations within
+// 5 degrees after a revolution of the rollers. The kinematic world is configured like the
+// Simbody one: the gel indentation the Simbody contact settles at and the object's centroid
+// on the grasp centre.
+//
+// Measured (degrees per revolution, Simbody / kinematic): sphere 20 mm 1.6 apart; 30 mm cube
+// 383.8 / 380.0; 40 mm cube 287.8 / 285.6; 25 x 40 x 35 mm box 386.8 / 383.1. Before the
+// kinematic world weighted each roll rate by the cosine of its contact's angle on the roller
+// (the contact leaves the grasp axis while a corner passes), the cubes ended 6.6 and 8.8
+// degrees apart. What remains is Simbody turning 1-2 % faster while a corner is in contact:
+// the corner sinks about 0.5 mm deeper into the compliant layer than a face does (the finger
+// readings show it), which the kinematic world's single gel indentation leaves out.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -56,6 +64,22 @@ double disagreementDeg(const robot::TriangleMesh& mesh) {
 
 TEST(SimbodyVsKinematic, SphereOrientationsAgreeAfterARevolution) {
   EXPECT_LT(disagreementDeg(testing::makeSphere(0.02, 4)), 5.0);
+}
+
+// A 30 mm cube turns more than a revolution (its faces are closer to its centre than the
+// roller radius), a 40 mm cube less; both pass four corners per turn of the object.
+TEST(SimbodyVsKinematic, ThirtyMillimetreCubeOrientationsAgreeAfterARevolution) {
+  EXPECT_LT(disagreementDeg(testing::makeBox({0.03, 0.03, 0.03}, 12)), 5.0);
+}
+
+TEST(SimbodyVsKinematic, FortyMillimetreCubeOrientationsAgreeAfterARevolution) {
+  EXPECT_LT(disagreementDeg(testing::makeBox({0.04, 0.04, 0.04}, 16)), 5.0);
+}
+
+// Unequal sides (25 mm across the grasp, 35 mm up, 40 mm along the rollers): the contacts
+// alternate between a near and a far face, so the rate swings more than a cube's.
+TEST(SimbodyVsKinematic, BoxOrientationsAgreeAfterARevolution) {
+  EXPECT_LT(disagreementDeg(testing::makeBox({0.025, 0.04, 0.035}, 12)), 5.0);
 }
 
 }  // namespace
