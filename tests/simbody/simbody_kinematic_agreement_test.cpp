@@ -4,13 +4,16 @@
 // Simbody one: the gel indentation the Simbody contact settles at and the object's centroid
 // on the grasp centre.
 //
-// Measured (degrees per revolution, Simbody / kinematic): sphere 20 mm 1.6 apart; 30 mm cube
-// 383.8 / 380.0; 40 mm cube 287.8 / 285.6; 25 x 40 x 35 mm box 386.8 / 383.1. Before the
-// kinematic world weighted each roll rate by the cosine of its contact's angle on the roller
-// (the contact leaves the grasp axis while a corner passes), the cubes ended 6.6 and 8.8
-// degrees apart. What remains is Simbody turning 1-2 % faster while a corner is in contact:
-// the corner sinks about 0.5 mm deeper into the compliant layer than a face does (the finger
-// readings show it), which the kinematic world's single gel indentation leaves out.
+// Measured (degrees per revolution, Simbody / kinematic, faces of about 1.25 mm): 30 mm cube
+// 381.7 / 380.0; 40 mm cube 286.5 / 285.6; 25 x 40 x 35 mm box 384.7 / 383.1; the 20 mm
+// sphere ends 1.6 apart. Before the kinematic world weighted each roll rate by the cosine of
+// its contact's angle on the roller (the contact leaves the grasp axis while a corner
+// passes), the cubes ended 6.6 and 8.8 degrees apart on 2.5 mm faces. What remains is
+// Simbody's: its elastic foundation samples the object at face centroids, half a face inside
+// a corner, so Simbody turns a box faster while a corner is in contact, in proportion to the
+// face size (30 mm cube: 3.8 / 1.7 / 0.9 degrees ahead at 2.5 / 1.25 / 0.83 mm faces; gel
+// stiffness, friction transition velocity and integrator accuracy each moved it under
+// 0.5 degree). Hence the fine meshes here.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -69,17 +72,17 @@ TEST(SimbodyVsKinematic, SphereOrientationsAgreeAfterARevolution) {
 // A 30 mm cube turns more than a revolution (its faces are closer to its centre than the
 // roller radius), a 40 mm cube less; both pass four corners per turn of the object.
 TEST(SimbodyVsKinematic, ThirtyMillimetreCubeOrientationsAgreeAfterARevolution) {
-  EXPECT_LT(disagreementDeg(testing::makeBox({0.03, 0.03, 0.03}, 12)), 5.0);
+  EXPECT_LT(disagreementDeg(testing::makeBox({0.03, 0.03, 0.03}, 24)), 5.0);
 }
 
 TEST(SimbodyVsKinematic, FortyMillimetreCubeOrientationsAgreeAfterARevolution) {
-  EXPECT_LT(disagreementDeg(testing::makeBox({0.04, 0.04, 0.04}, 16)), 5.0);
+  EXPECT_LT(disagreementDeg(testing::makeBox({0.04, 0.04, 0.04}, 32)), 5.0);
 }
 
 // Unequal sides (25 mm across the grasp, 35 mm up, 40 mm along the rollers): the contacts
 // alternate between a near and a far face, so the rate swings more than a cube's.
 TEST(SimbodyVsKinematic, BoxOrientationsAgreeAfterARevolution) {
-  EXPECT_LT(disagreementDeg(testing::makeBox({0.025, 0.04, 0.035}, 12)), 5.0);
+  EXPECT_LT(disagreementDeg(testing::makeBox({0.025, 0.04, 0.035}, 24)), 5.0);
 }
 
 }  // namespace
