@@ -5,13 +5,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "fourier_prior.hpp"
 #include "tactex/estimation/gp_likelihood.hpp"
 #include "tactex/estimation/shape_belief.hpp"
 
 namespace tactex::estimation {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586477;
 constexpr Eigen::Index kGridBatch = 1024;
 
 void requireSampleRequest(const std::shared_ptr<const DirectionGrid>& grid, int count,
@@ -35,30 +35,6 @@ Eigen::MatrixXd standardNormal(Eigen::Index rows, Eigen::Index cols, std::mt1993
   }
   return z;
 }
-
-// Random Fourier features of the squared-exponential kernel of R^3 (restricted to the unit
-// sphere it is our kernel): phi(x) = sqrt(2 s^2 / F) cos(w . x + b), w ~ N(0, I / l^2).
-struct FourierFeatures {
-  Eigen::Matrix3Xd frequencies;
-  Eigen::VectorXd phases;
-  double amplitude = 0.0;
-
-  FourierFeatures(int count, double length_scale, double signal_variance, std::mt19937_64& rng)
-      : frequencies(standardNormal(3, count, rng) / length_scale),
-        phases(count),
-        amplitude(std::sqrt(2.0 * signal_variance / count)) {
-    std::uniform_real_distribution<double> uniform(0.0, kTwoPi);
-    for (int f = 0; f < count; ++f)
-      phases(f) = uniform(rng);
-  }
-
-  // Rows: points, columns: features.
-  [[nodiscard]] Eigen::MatrixXd evaluate(const Eigen::Matrix3Xd& points) const {
-    Eigen::MatrixXd arguments = points.transpose() * frequencies;
-    arguments.rowwise() += phases.transpose();
-    return amplitude * arguments.array().cos().matrix();
-  }
-};
 
 }  // namespace
 
@@ -103,11 +79,13 @@ SurfaceSamples ShapeBelief::samplePathwise(std::shared_ptr<const DirectionGrid> 
                                            std::mt19937_64& rng) const {
   requireFitted("ShapeBelief::samplePathwise");
   requireSampleRequest(grid, count, "ShapeBelief::samplePathwise");
-  const FourierFeatures features(options_.fourier_features, hyper_.length_scale,
-                                 hyper_.signal_variance, rng);
-  const Eigen::MatrixXd weights = standardNormal(options_.fourier_features, count, rng);
+  const detail::FourierPrior prior(options_.fourier_features, hyper_.length_scale,
+                                   hyper_.signal_variance, rng);
+  const Eigen::MatrixXf weights = prior.drawWeights(count, rng);
   // Posterior draw = prior draw + K(., X) K^-1 (r - mean - prior(X) - noise).
-  Eigen::MatrixXd correction = -(features.evaluate(directions_) * weights);
+  Eigen::MatrixXd correction(count_, count);
+  prior.evaluate(directions_.leftCols(count_), weights, correction);
+  correction = -correction;
   correction -= std::sqrt(hyper_.noise_variance) * standardNormal(count_, count, rng);
   correction.colwise() += radii_.head(count_) - Eigen::VectorXd::Constant(count_, hyper_.mean);
   const auto lower = factor_.topLeftCorner(count_, count_).triangularView<Eigen::Lower>();
@@ -122,7 +100,7 @@ SurfaceSamples ShapeBelief::samplePathwise(std::shared_ptr<const DirectionGrid> 
     const Eigen::Index width = std::min(kGridBatch, g - start);
     const Eigen::Matrix3Xd batch = queries.middleCols(start, width);
     auto block = samples.radius.middleRows(start, width);
-    block.noalias() = features.evaluate(batch) * weights;
+    prior.evaluate(batch, weights, block);
     block.noalias() += crossCovariance(batch).transpose() * correction;
   }
   samples.radius.array() += hyper_.mean;

@@ -27,8 +27,12 @@ struct ShapeBeliefOptions {
   // together) in closed form: exact in those two directions and O(N^2), no refactorization.
   bool profile_mean_and_scale_on_update = true;
   int exact_sample_limit = 1500;  // grids up to this size are sampled through a Cholesky
-  int fourier_features = 4096;    // random Fourier features of pathwise samples
-  double sample_jitter = 1e-10;   // relative to the signal variance, added before sampling
+  // Random Fourier features of pathwise samples (sine-cosine pairs, so even). The kernel they
+  // imply errs by at most ~s^2 / sqrt(features) (3% of the signal variance at 1024), well
+  // inside the spread of the 64-sample covariance the scorer sees (~s^2 sqrt(2 / 64), 18%),
+  // and the cost grows with the count: 24 / 45 / 76 ms per 64 samples at 512 / 2048 / 4096.
+  int fourier_features = 1024;
+  double sample_jitter = 1e-10;  // relative to the signal variance, added before sampling
 };
 
 struct BeliefUpdateReport {

@@ -1,0 +1,68 @@
+// Joint posterior samples of the shape belief for the scorer: 64 samples on the default
+// 2,050-direction grid (latLong(64, 32)), from a belief of N points on three sections of an
+// ellipsoid (semi-axes 25, 18 and 12 mm) with 0.5 mm noise, with the hyperparameters a fit finds
+// on them. (A sphere is a poor stand-in: its radius carries no signal, and the fit then settles
+// on a degenerate length scale.)
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "tactex/estimation/shape_belief.hpp"
+
+namespace {
+
+using namespace tactex::estimation;
+
+Eigen::Matrix3Xd threeSections(int count, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), height(-0.003, 0.003);
+  std::normal_distribution<double> noise(0.0, 0.0005);
+  const Eigen::Vector3d semi_axes(0.025, 0.018, 0.012);
+  Eigen::Matrix3Xd points(3, count);
+  for (int i = 0; i < count; ++i) {
+    const int axis = i % 3;
+    const double theta = angle(rng);
+    const Eigen::Vector3d u = (std::cos(theta) * Eigen::Vector3d::Unit((axis + 1) % 3) +
+                               std::sin(theta) * Eigen::Vector3d::Unit((axis + 2) % 3) +
+                               height(rng) / 0.015 * Eigen::Vector3d::Unit(axis))
+                                  .normalized();
+    // The ellipsoid's radius along u, pushed out along u by the noise.
+    const double radius = 1.0 / u.cwiseQuotient(semi_axes).norm();
+    points.col(i) = (radius + noise(rng)) * u;
+  }
+  return points;
+}
+
+void BM_JointSamplesOnDefaultGrid(benchmark::State& state) {
+  std::mt19937_64 rng(3);
+  ShapeBeliefOptions options;
+  options.centre = Eigen::Vector3d::Zero();
+  if (state.range(1) > 0) options.fourier_features = static_cast<int>(state.range(1));
+  ShapeBelief belief(options);
+  belief.fit(threeSections(static_cast<int>(state.range(0)), rng), rng);
+  const auto grid = std::make_shared<const DirectionGrid>(DirectionGrid::latLong(64, 32));
+  for (auto _ : state) {
+    SurfaceSamples samples = belief.sample(grid, 64, rng);
+    benchmark::DoNotOptimize(samples.radius.data());
+  }
+  state.counters["points"] = static_cast<double>(belief.pointCount());
+  state.counters["directions"] = static_cast<double>(grid->size());
+  state.counters["length_scale"] = belief.hyperparameters().length_scale;
+  state.counters["features"] = belief.options().fourier_features;
+}
+// Points N with the default features (0), then the feature count F at N = 500.
+BENCHMARK(BM_JointSamplesOnDefaultGrid)
+    ->ArgNames({"points", "features"})
+    ->Args({150, 0})
+    ->Args({500, 0})
+    ->Args({1000, 0})
+    ->Args({2000, 0})
+    ->Args({500, 512})
+    ->Args({500, 2048})
+    ->Args({500, 4096})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
