@@ -24,9 +24,14 @@ using Ipopt::Number;
 // ~N / noise variance, orders of magnitude above that of the log coordinates.
 class NegativeLikelihood : public Ipopt::TNLP {
  public:
+  // `curvature` (optional, both entries positive): the diagonal of the negative likelihood's
+  // Hessian in these coordinates near the start; Ipopt then works in coordinates scaled by
+  // its square root, where the Hessian is close to the identity its limited-memory
+  // approximation starts from, so the first steps are nearly Newton steps.
   NegativeLikelihood(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
-                     const GpHyperparameters& start)
-      : workspace_(workspace), bounds_(bounds) {
+                     const GpHyperparameters& start,
+                     const std::optional<Eigen::Vector2d>& curvature = std::nullopt)
+      : workspace_(workspace), bounds_(bounds), curvature_(curvature) {
     const GpHyperparameters s = bounds.clamp(start);
     lower_ = {std::log(bounds.min_length_scale),
               std::log(bounds.min_noise_variance / bounds.max_signal_variance)};
@@ -60,6 +65,18 @@ class NegativeLikelihood : public Ipopt::TNLP {
     if (init_x) {
       for (Index i = 0; i < n; ++i)
         x[i] = start_(i);
+    }
+    return true;
+  }
+
+  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
+                              bool& use_g_scaling, Index /*m*/, Number* /*g_scaling*/) override {
+    obj_scaling = 1.0;
+    use_g_scaling = false;
+    use_x_scaling = curvature_.has_value();
+    if (use_x_scaling) {
+      for (Index i = 0; i < n; ++i)
+        x_scaling[i] = std::sqrt((*curvature_)(i));
     }
     return true;
   }
@@ -113,6 +130,7 @@ class NegativeLikelihood : public Ipopt::TNLP {
 
   GpLikelihoodWorkspace& workspace_;
   GpHyperparameterBounds bounds_;
+  std::optional<Eigen::Vector2d> curvature_;
   Eigen::Vector2d lower_, upper_, start_;
   GpHyperparameters best_;
   double best_value_ = -std::numeric_limits<double>::infinity();
@@ -127,16 +145,23 @@ struct RunResult {
 };
 
 RunResult runIpopt(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
-                   const GpHyperparameters& start, int max_iterations, double tolerance) {
-  Ipopt::SmartPtr<NegativeLikelihood> problem = new NegativeLikelihood(workspace, bounds, start);
+                   const GpHyperparameters& start, int max_iterations, double tolerance,
+                   const std::optional<Eigen::Vector2d>& curvature = std::nullopt) {
+  Ipopt::SmartPtr<NegativeLikelihood> problem =
+      new NegativeLikelihood(workspace, bounds, start, curvature);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   app->Options()->SetIntegerValue("max_iter", max_iterations);
   app->Options()->SetNumericValue("tol", tolerance);
   app->Options()->SetNumericValue("acceptable_tol", 10.0 * tolerance);
+  app->Options()->SetIntegerValue("print_level", 0);
+  if (curvature) {
+    app->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
+    app->Options()->SetStringValue("limited_memory_initialization", "constant");
+    app->Options()->SetNumericValue("limited_memory_init_val", 1.0);
+  }
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("fitGpHyperparameters: Ipopt failed to initialize");
   }
@@ -188,6 +213,36 @@ std::vector<Eigen::Index> randomSubset(Eigen::Index n, Eigen::Index count, std::
   return order;
 }
 
+// Diagonal of the negative profiled likelihood's Hessian at h in Ipopt's coordinates (log length
+// scale, log noise ratio), by forward differences of the analytic gradient on `workspace`,
+// multiplied by `growth` (the curvature of a likelihood of independent-ish points grows with
+// their count). Empty when a difference is not positive (at a bound, or not yet convex there).
+std::optional<Eigen::Vector2d> curvatureAt(GpLikelihoodWorkspace& workspace,
+                                           const GpHyperparameterBounds& bounds,
+                                           const GpHyperparameters& h, double growth) {
+  constexpr double kStep = 1e-2;
+  const double log_length = std::log(h.length_scale);
+  const double log_ratio = std::log(h.noise_variance / h.signal_variance);
+  GpHyperparameters ignored;
+  auto gradient = [&](double dl, double dr, Eigen::Vector2d& g) {
+    GpLikelihood out;
+    if (!workspace.evaluateProfiled(std::exp(log_length + dl), std::exp(log_ratio + dr), bounds,
+                                    true, out, ignored)) {
+      return false;
+    }
+    g = {-out.gradient(0), -out.gradient(2)};
+    return true;
+  };
+  Eigen::Vector2d at, length_step, ratio_step;
+  if (!gradient(0.0, 0.0, at) || !gradient(kStep, 0.0, length_step) ||
+      !gradient(0.0, kStep, ratio_step)) {
+    return std::nullopt;
+  }
+  const Eigen::Vector2d diagonal((length_step(0) - at(0)) / kStep, (ratio_step(1) - at(1)) / kStep);
+  if (!(diagonal.array() > 0.0).all() || !diagonal.allFinite()) return std::nullopt;
+  return growth * diagonal;
+}
+
 void requireInput(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii) {
   if (directions.cols() != radii.size()) {
     throw std::invalid_argument("fitGpHyperparameters: directions and radii differ in count");
@@ -203,6 +258,15 @@ void requireInput(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& rad
   }
 }
 
+GpFitResult finish(const RunResult& best_run, GpFitResult result) {
+  if (!best_run.found) {
+    throw std::runtime_error("fitGpHyperparameters: no start gave a positive-definite covariance");
+  }
+  result.hyperparameters = best_run.best;
+  result.log_marginal_likelihood = best_run.value;
+  return result;
+}
+
 }  // namespace
 
 GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
@@ -216,24 +280,34 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
     starts.push_back(randomStart(radii, bounds, rng));
 
   GpFitResult result;
-  GpLikelihoodWorkspace full(directions, radii);
   const Eigen::Index n = radii.size();
-  GpHyperparameters polish_start = starts.front();
-  const bool use_subset = starts.size() > 1 && n > options.subset_size;
-  if (use_subset) {
-    // Restarts only pick the basin: run them on a subset, polish the winner on all points.
-    const auto subset = randomSubset(n, options.subset_size, rng);
-    Eigen::Matrix3Xd sub_directions(3, options.subset_size);
-    Eigen::VectorXd sub_radii(options.subset_size);
-    for (int i = 0; i < options.subset_size; ++i) {
-      sub_directions.col(i) = directions.col(subset[static_cast<size_t>(i)]);
-      sub_radii(i) = radii(subset[static_cast<size_t>(i)]);
+  if (n <= options.subset_size) {
+    RunResult best_run;
+    GpLikelihoodWorkspace full(directions, radii);
+    for (const auto& start : starts) {
+      const RunResult run =
+          runIpopt(full, bounds, start, options.max_iterations, options.tolerance);
+      result.evaluations += run.evaluations;
+      if (run.found && run.value > best_run.value) best_run = run;
     }
-    GpLikelihoodWorkspace partial(sub_directions, sub_radii);
+    return finish(best_run, result);
+  }
+  // Many points: the subset picks the basin (restarts run there, loosely converged) and
+  // measures the curvature; one scaled Ipopt run on all points polishes the best start.
+  const auto subset = randomSubset(n, options.subset_size, rng);
+  Eigen::Matrix3Xd sub_directions(3, options.subset_size);
+  Eigen::VectorXd sub_radii(options.subset_size);
+  for (int i = 0; i < options.subset_size; ++i) {
+    sub_directions.col(i) = directions.col(subset[static_cast<size_t>(i)]);
+    sub_radii(i) = radii(subset[static_cast<size_t>(i)]);
+  }
+  GpLikelihoodWorkspace partial(sub_directions, sub_radii);
+  GpHyperparameters polish_start = starts.front();
+  if (starts.size() > 1) {
     double best = -std::numeric_limits<double>::infinity();
     for (const auto& start : starts) {
       const RunResult run =
-          runIpopt(partial, bounds, start, options.max_iterations, options.tolerance);
+          runIpopt(partial, bounds, start, options.max_iterations, options.subset_tolerance);
       result.subset_evaluations += run.evaluations;
       if (run.found && run.value > best) {
         best = run.value;
@@ -241,20 +315,14 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
       }
     }
   }
-  RunResult best_run;
-  const auto& full_starts = use_subset ? std::vector<GpHyperparameters>{polish_start} : starts;
-  for (const auto& start : full_starts) {
-    const int iterations = use_subset ? options.final_max_iterations : options.max_iterations;
-    const RunResult run = runIpopt(full, bounds, start, iterations, options.tolerance);
-    result.evaluations += run.evaluations;
-    if (run.found && run.value > best_run.value) best_run = run;
-  }
-  if (!best_run.found) {
-    throw std::runtime_error("fitGpHyperparameters: no start gave a positive-definite covariance");
-  }
-  result.hyperparameters = best_run.best;
-  result.log_marginal_likelihood = best_run.value;
-  return result;
+  const auto curvature =
+      curvatureAt(partial, bounds, polish_start, static_cast<double>(n) / options.subset_size);
+  result.subset_evaluations += 3;
+  GpLikelihoodWorkspace full(directions, radii);
+  const RunResult best_run = runIpopt(full, bounds, polish_start, options.final_max_iterations,
+                                      options.final_tolerance, curvature);
+  result.evaluations += best_run.evaluations;
+  return finish(best_run, result);
 }
 
 }  // namespace tactex::estimation

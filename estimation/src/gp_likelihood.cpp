@@ -12,6 +12,15 @@ namespace {
 
 constexpr double kLogTwoPi = 1.8378770664093454836;
 
+bool sameBounds(const GpHyperparameterBounds& a, const GpHyperparameterBounds& b) {
+  return a.min_length_scale == b.min_length_scale && a.max_length_scale == b.max_length_scale &&
+         a.min_signal_variance == b.min_signal_variance &&
+         a.max_signal_variance == b.max_signal_variance &&
+         a.min_noise_variance == b.min_noise_variance &&
+         a.max_noise_variance == b.max_noise_variance && a.min_mean == b.min_mean &&
+         a.max_mean == b.max_mean;
+}
+
 }  // namespace
 
 void squaredExponentialCovariance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
@@ -68,6 +77,7 @@ bool GpLikelihoodWorkspace::evaluate(const GpHyperparameters& h, bool with_gradi
       h.noise_variance == factored_at_.noise_variance && h.mean == factored_at_.mean;
   if (!same_point) {
     state_ = FactorState::kNone;
+    profiled_.reset();
     if (!factorize(h)) return false;
     const auto lower = factor_.triangularView<Eigen::Lower>();
     residual_ = radii_.array() - h.mean;
@@ -89,8 +99,25 @@ bool GpLikelihoodWorkspace::evaluateProfiled(double length_scale, double noise_r
                                              const GpHyperparameterBounds& bounds,
                                              bool with_gradient, GpLikelihood& out,
                                              GpHyperparameters& best) {
+  // An optimizer asks for the value and then the gradient at the same point: keep the factor.
+  const bool same_point =
+      state_ == FactorState::kFactor && profiled_ && profiled_->length_scale == length_scale &&
+      profiled_->noise_ratio == noise_ratio && sameBounds(profiled_->bounds, bounds);
+  if (!same_point && !profile(length_scale, noise_ratio, bounds)) return false;
+  best = factored_at_;
+  out.value = value_;
+  if (!with_gradient) return true;
+  const bool on_noise_bound = profiled_->on_noise_bound;
+  if (!addGradient(best, out)) return false;
+  if (on_noise_bound) out.gradient(2) -= out.gradient(1) + out.gradient(2);
+  return true;
+}
+
+bool GpLikelihoodWorkspace::profile(double length_scale, double noise_ratio,
+                                    const GpHyperparameterBounds& bounds) {
   const Eigen::Index n = radii_.size();
   state_ = FactorState::kNone;
+  profiled_.reset();
   if (!factorize({length_scale, 1.0, noise_ratio, 0.0})) return false;
   const auto lower = factor_.triangularView<Eigen::Lower>();
   // Whitened radii and ones: the mean and the scale follow from their inner products.
@@ -113,14 +140,10 @@ bool GpLikelihoodWorkspace::evaluateProfiled(double length_scale, double noise_r
            0.5 * static_cast<double>(n) * kLogTwoPi;
   factor_.transpose().triangularView<Eigen::Upper>().solveInPlace(alpha_);
   residual_ = radii_.array() - mean;
-  best = {length_scale, scale, scale * noise_ratio, mean};
   if (!std::isfinite(value_)) return false;
   state_ = FactorState::kFactor;
-  factored_at_ = best;
-  out.value = value_;
-  if (!with_gradient) return true;
-  if (!addGradient(best, out)) return false;
-  if (on_noise_bound) out.gradient(2) -= out.gradient(1) + out.gradient(2);
+  factored_at_ = {length_scale, scale, scale * noise_ratio, mean};
+  profiled_ = ProfiledPoint{length_scale, noise_ratio, bounds, on_noise_bound};
   return true;
 }
 

@@ -18,7 +18,12 @@ struct GpFitOptions {
   int subset_size = 300;          // restarts run on a random subset of this many points
   int max_iterations = 60;        // per Ipopt run
   int final_max_iterations = 40;  // the full-data polish
-  double tolerance = 1e-7;        // Ipopt's relative convergence tolerance
+  double tolerance = 1e-7;        // Ipopt's relative convergence tolerance (runs on all points)
+  // Restarts on the subset only choose the start of the polish: loosely converged.
+  double subset_tolerance = 1e-4;
+  // The polish runs in curvature-scaled coordinates, where Ipopt's scaled gradient g predicts
+  // the remaining gain as about |g|^2 / 2: 1e-3 leaves about 1e-6 of log likelihood.
+  double final_tolerance = 1e-3;
 };
 
 struct GpFitResult {
@@ -32,8 +37,10 @@ struct GpFitResult {
 // skips the restarts when `options.restarts` is 0), else from a data-driven guess; random
 // restarts are drawn log-uniformly within the bounds from `rng`. With more points than
 // options.subset_size the restarts run on a random subset and only the best start is polished
-// on all points. Throws std::invalid_argument for fewer than 4 points or bad input, and
-// std::runtime_error when no start yields a positive-definite covariance.
+// on all points, in coordinates scaled by the curvature measured on the subset (and the
+// subset only measures that curvature for a single warm start). Throws std::invalid_argument for
+// fewer than 4 points or bad input, and std::runtime_error when no start yields a positive-definite
+// covariance.
 GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
                                  const GpHyperparameterBounds& bounds,
                                  const std::optional<GpHyperparameters>& warm_start,

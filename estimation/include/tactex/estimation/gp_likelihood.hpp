@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "tactex/estimation/gp_hyperparameters.hpp"
 
@@ -41,18 +42,28 @@ class GpLikelihoodWorkspace {
   // `best` receives the maximizing hyperparameters; out.gradient(0) and out.gradient(2) are
   // the derivatives of the profiled likelihood by log length scale and log noise ratio (the
   // envelope theorem makes them the partial derivatives at `best`, plus the scale's own
-  // derivative when the scale sits on a noise bound that moves with the ratio).
+  // derivative when the scale sits on a noise bound that moves with the ratio). A gradient
+  // asked for right after the value at the same point reuses that factorization.
   bool evaluateProfiled(double length_scale, double noise_ratio,
                         const GpHyperparameterBounds& bounds, bool with_gradient, GpLikelihood& out,
                         GpHyperparameters& best);
 
  private:
   enum class FactorState { kNone, kFactor, kInverse };
+  // Where the current factor was profiled (evaluateProfiled's arguments).
+  struct ProfiledPoint {
+    double length_scale = 0.0;
+    double noise_ratio = 0.0;
+    GpHyperparameterBounds bounds;
+    bool on_noise_bound = false;
+  };
   bool factorize(const GpHyperparameters& h);
+  bool profile(double length_scale, double noise_ratio, const GpHyperparameterBounds& bounds);
   bool addGradient(const GpHyperparameters& h, GpLikelihood& out);
   Eigen::VectorXd radii_;
   FactorState state_ = FactorState::kNone;
   GpHyperparameters factored_at_;
+  std::optional<ProfiledPoint> profiled_;
   double value_ = 0.0;
   Eigen::MatrixXd gram_;     // u_i . u_j
   Eigen::MatrixXd factor_;   // lower: Cholesky factor of K, or K^-1 after a gradient
