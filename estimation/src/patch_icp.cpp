@@ -249,7 +249,12 @@ RegistrationResult PatchRegistration::align(const Eigen::Ref<const Eigen::Matrix
                                                      : RegistrationStatus::kPartiallyConstrained;
   // centred_final = exp(projected) centred_seed; back to the caller's coordinates.
   const Eigen::Isometry3d centred_final = se3Exp(projected) * centred_seed;
-  result.target_from_source = to_centre.inverse() * centred_final;
+  // Rotation back on SO(3): the seed's rounding must not pass into the result (callers invert
+  // it by transposition).
+  const Eigen::Isometry3d final_motion = to_centre.inverse() * centred_final;
+  result.target_from_source.linear() =
+      Eigen::Quaterniond(final_motion.linear()).normalized().toRotationMatrix();
+  result.target_from_source.translation() = final_motion.translation();
 
   // Information in the recentred frame (unconstrained directions zeroed), then moved to the
   // target frame: eta = Ad(T(c)) xi.

@@ -4,6 +4,7 @@
 #include "tactex/estimation/pose_graph.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <numeric>
@@ -139,6 +140,8 @@ PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) 
     const std::vector<Eigen::Isometry3d> previous = poses_;
     for (int node = 1; node < nodeCount(); ++node) {
       poses_[node] = poses_[node] * se3Exp(step.segment<6>(6 * (node - 1)));
+      poses_[node].linear() =  // keep the rotation on SO(3) over many updates
+          Eigen::Quaterniond(poses_[node].linear()).normalized().toRotationMatrix();
     }
     const double new_cost = cost();
     summary.iterations = iteration + 1;

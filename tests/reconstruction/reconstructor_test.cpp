@@ -59,10 +59,10 @@ RevolutionResult scanAndReconstruct(const test::Ellipsoid& object, const test::S
   return result;
 }
 
-// Unfinished: currently fails (sequential ICP is rejected on most keyframes past ~90 degrees
-// in the chain although the same registrations pass in isolation, see patch_icp_test; last
-// run: odometry 51 deg, ICP + loop closure 29 deg, no loop accepted). Disabled until fixed.
-TEST(TactileReconstructor, DISABLED_LoopClosureRemovesSlipDriftOnAnEllipsoid) {
+// A full revolution with 10% slip. This once failed past ~90 degrees because the chain's
+// rotations left SO(3) (rounding amplified threefold per keyframe through Isometry3d's
+// transposing inverse) and sheared the ICP seeds; the poses are re-orthonormalized now.
+TEST(TactileReconstructor, LoopClosureRemovesSlipDriftOnAnEllipsoid) {
   test::ScanSettings scan;
   scan.slip = 0.1;
   scan.depth_noise = 2e-5;
