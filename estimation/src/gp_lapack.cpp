@@ -70,16 +70,16 @@ void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
 }
 
 void subtractGramLower(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c) {
-  if (c.rows() != c.cols() || c.rows() != a.rows()) {
+  if (c.rows() != c.cols() || c.rows() != a.cols()) {
     throw std::invalid_argument("subtractGramLower: sizes do not match");
   }
   const int n = toFortran(c.rows(), "subtractGramLower");
-  const int k = toFortran(a.cols(), "subtractGramLower");
+  const int k = toFortran(a.rows(), "subtractGramLower");
   if (n == 0 || k == 0) return;
   const int lda = leading(a.outerStride(), "subtractGramLower");
   const int ldc = leading(c.outerStride(), "subtractGramLower");
   const double minus_one = -1.0, one = 1.0;
-  dsyrk_("L", "N", &n, &k, &minus_one, a.data(), &lda, &one, c.data(), &ldc);
+  dsyrk_("L", "T", &n, &k, &minus_one, a.data(), &lda, &one, c.data(), &ldc);
 }
 
 }  // namespace tactex::estimation::detail

@@ -21,7 +21,7 @@ bool inverseFromCholeskyLowerInPlace(Eigen::Ref<Eigen::MatrixXd> factor);
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
                        Eigen::Ref<Eigen::MatrixXd> rhs);
 
-// Lower triangle of c := c - a a^T (BLAS dsyrk).
+// Lower triangle of c := c - a^T a (BLAS dsyrk).
 void subtractGramLower(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c);
 
 }  // namespace tactex::estimation::detail

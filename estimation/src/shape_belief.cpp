@@ -1,6 +1,5 @@
 #include "tactex/estimation/shape_belief.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -9,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "gp_lapack.hpp"
 #include "tactex/estimation/gp_likelihood.hpp"
 
 namespace tactex::estimation {
@@ -85,6 +85,11 @@ Eigen::Matrix3Xd normalizedQueries(const Eigen::Matrix3Xd& directions) {
   return unit;
 }
 
+// Capacity of a factor buffer holding n points: half as much again, as a growing vector does.
+Eigen::Index grownCapacity(Eigen::Index n) {
+  return n + n / 2;
+}
+
 // Lower Cholesky factor of K for the given rays, in a square buffer of `capacity` columns.
 Eigen::MatrixXd factorCovariance(const Eigen::Matrix3Xd& directions, const GpHyperparameters& h,
                                  Eigen::Index capacity) {
@@ -93,8 +98,7 @@ Eigen::MatrixXd factorCovariance(const Eigen::Matrix3Xd& directions, const GpHyp
   auto block = buffer.topLeftCorner(n, n);
   squaredExponentialCovariance(directions, directions, h.length_scale, h.signal_variance, block);
   block.diagonal().array() += h.noise_variance;
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(block);
-  if (llt.info() != Eigen::Success) {
+  if (!detail::choleskyLowerInPlace(block)) {
     throw std::invalid_argument(
         "ShapeBelief: covariance is not positive definite at length scale " +
         std::to_string(h.length_scale) + ", noise variance " + std::to_string(h.noise_variance));
@@ -122,11 +126,14 @@ void ShapeBelief::adopt(const Eigen::Vector3d& centre, Eigen::Matrix3Xd directio
                         const GpHyperparameterBounds& bounds) {
   // Everything that can throw happens on locals; the members change only at the end.
   const Eigen::Index n = radii.size();
-  Eigen::MatrixXd factor = factorCovariance(directions, hyper, n);
+  // Room for later addPoints calls, so that they write into place instead of copying the
+  // factor (untouched pages of the spare room cost nothing until an update writes them).
+  Eigen::MatrixXd factor = factorCovariance(directions, hyper, grownCapacity(n));
+  const auto block = factor.topLeftCorner(n, n);
   Eigen::VectorXd whitened =
-      factor.triangularView<Eigen::Lower>().solve((radii.array() - hyper.mean).matrix());
-  const double log_likelihood = logLikelihoodFromFactor(factor, whitened);
-  Eigen::VectorXd alpha = factor.transpose().triangularView<Eigen::Upper>().solve(whitened);
+      block.triangularView<Eigen::Lower>().solve((radii.array() - hyper.mean).matrix());
+  const double log_likelihood = logLikelihoodFromFactor(block, whitened);
+  Eigen::VectorXd alpha = block.transpose().triangularView<Eigen::Upper>().solve(whitened);
   centre_ = centre;
   directions_.swap(directions);
   radii_.swap(radii);
@@ -203,14 +210,13 @@ BeliefUpdateReport ShapeBelief::addPoints(const Eigen::Matrix3Xd& points) {
   Eigen::MatrixXd cross(n, k);
   squaredExponentialCovariance(directions_, new_directions, hyper_.length_scale,
                                hyper_.signal_variance, cross);
-  factor_.topLeftCorner(n, n).triangularView<Eigen::Lower>().solveInPlace(cross);
+  detail::solveLowerInPlace(factor_.topLeftCorner(n, n), cross);
   Eigen::MatrixXd corner(k, k);
   squaredExponentialCovariance(new_directions, new_directions, hyper_.length_scale,
                                hyper_.signal_variance, corner);
   corner.diagonal().array() += hyper_.noise_variance;
-  corner.selfadjointView<Eigen::Lower>().rankUpdate(cross.transpose(), -1.0);
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> corner_llt(corner);
-  if (corner_llt.info() != Eigen::Success) {
+  detail::subtractGramLower(cross, corner);
+  if (!detail::choleskyLowerInPlace(corner)) {
     throw std::invalid_argument(
         "ShapeBelief::addPoints: extended covariance is not positive definite (duplicate points "
         "with a tiny noise variance?)");
@@ -221,7 +227,7 @@ BeliefUpdateReport ShapeBelief::addPoints(const Eigen::Matrix3Xd& points) {
   Eigen::MatrixXd grown;
   const bool grow = factor_.rows() < total;
   if (grow) {
-    const Eigen::Index capacity = std::max(total, n + n / 2);
+    const Eigen::Index capacity = std::max(total, grownCapacity(n));
     grown.resize(capacity, capacity);
     grown.topLeftCorner(n, n).triangularView<Eigen::Lower>() =
         factor_.topLeftCorner(n, n).triangularView<Eigen::Lower>();
@@ -238,12 +244,18 @@ BeliefUpdateReport ShapeBelief::addPoints(const Eigen::Matrix3Xd& points) {
 
   GpHyperparameters hyper = hyper_;
   double scale = 1.0;
-  Eigen::VectorXd whitened = lower.solve((radii.array() - hyper.mean).matrix());
-  if (options_.profile_mean_and_scale_on_update) {
+  Eigen::VectorXd whitened;
+  if (!options_.profile_mean_and_scale_on_update) {
+    whitened = lower.solve((radii.array() - hyper.mean).matrix());
+  } else {
     // Generalized-least-squares mean, then the variance scale s that maximizes the likelihood
     // of K' = s K: s = r^T K^-1 r / N. Both keep the factor up to a scalar.
-    const Eigen::VectorXd whitened_radii = lower.solve(radii);
-    const Eigen::VectorXd whitened_ones = lower.solve(Eigen::VectorXd::Ones(total));
+    // One pass over the factor for both right-hand sides.
+    Eigen::MatrixXd whitened_pair(total, 2);
+    whitened_pair << radii, Eigen::VectorXd::Ones(total);
+    detail::solveLowerInPlace(target.topLeftCorner(total, total), whitened_pair);
+    const auto whitened_radii = whitened_pair.col(0);
+    const auto whitened_ones = whitened_pair.col(1);
     hyper.mean = std::clamp(whitened_ones.dot(whitened_radii) / whitened_ones.squaredNorm(),
                             bounds_.min_mean, bounds_.max_mean);
     whitened = whitened_radii - hyper.mean * whitened_ones;
