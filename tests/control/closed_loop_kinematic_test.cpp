@@ -17,18 +17,27 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Contact half-separation from what the robot measures: each roller axis sits at
-// finger_offset + finger on the grasp axis, and the object surface is the gel's deepest
-// indentation inside the roller radius.
+// The lever the rolling kinematics divides by, from what the robot measures. Each roller axis
+// sits at finger_offset + finger on the grasp axis; the contact is the gel's deepest pixel, at
+// arc angle phi on the roller circle and roller_radius - depth from its axis. With no slip at
+// both contacts and the fingers free along the grasp axis, the object turns at
+// r (w_L cos phi_L + w_R cos phi_R) / (d_L + d_R), d the contacts' distances from the centre
+// along the grasp axis; for equal roll rates that is r w / (sum d / sum cos phi).
 double measuredHalfSeparation(const robot::GripperModel& model, const robot::SensorFrame& frame) {
-  double sum = 0.0;
+  double lever_sum = 0.0;
+  double cosine_sum = 0.0;
   for (robot::Side side : robot::kBothSides) {
     const auto& depth = frame.tactile[robot::index(side)].depth;
-    const double indentation = depth.size() > 0 ? static_cast<double>(depth.maxCoeff()) : 0.0;
-    sum += model.finger_offset + frame.joints[robot::fingerJoint(side)] - model.roller_radius +
-           indentation;
+    Eigen::Index row = 0;
+    Eigen::Index column = 0;
+    const double indentation =
+        depth.size() > 0 ? static_cast<double>(depth.maxCoeff(&row, &column)) : 0.0;
+    const double arc = depth.size() > 0 ? model.sensor.arcAngle(static_cast<int>(row)) : 0.0;
+    lever_sum += model.finger_offset + frame.joints[robot::fingerJoint(side)] -
+                 (model.roller_radius - indentation) * std::cos(arc);
+    cosine_sum += std::cos(arc);
   }
-  return 0.5 * sum;
+  return lever_sum / cosine_sum;
 }
 
 Eigen::Quaterniond trueObjectInFlange(const sim::KinematicWorld& world,
