@@ -6,6 +6,7 @@
 //
 //   tactex_lambda_sweep [--tasks N] [--first-seed S] [--grasps G] [--threads T]
 //                       [--policies ucb:0.5,ucb:1,exploit,explore,random] [--csv FILE]
+//                       [--trace]   (every step of every mission on stderr)
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -38,6 +39,7 @@ struct SweepOptions {
   int threads = 1;
   std::vector<AcquisitionSettings> policies;
   std::string csv;
+  bool trace = false;
 };
 
 std::string label(const AcquisitionSettings& policy) {
@@ -81,6 +83,10 @@ SweepOptions parseOptions(int argc, char** argv) {
   options.policies = parsePolicies("ucb:0.25,ucb:0.5,ucb:1,ucb:2,ucb:4,exploit,explore,random");
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
+    if (flag == "--trace") {
+      options.trace = true;
+      continue;
+    }
     if (i + 1 >= argc) throw std::invalid_argument(flag + " expects a value");
     const std::string value = argv[++i];
     if (flag == "--tasks") {
@@ -129,12 +135,30 @@ struct Outcome {
   int steps = 0;
 };
 
+void printSteps(const PaperModeResult& result) {
+  for (std::size_t k = 0; k < result.history.size(); ++k) {
+    const tactex::evaluation::PaperModeStep& step = result.history[k];
+    std::fprintf(stderr,
+                 "  step %zu: %d points, best orientation %d: fit probability %.2f, true error "
+                 "%.2f mm; next section %.1f mm (mean %.2f sd %.2f mm)\n",
+                 k + 1, step.points, step.best_orientation, step.best_fit_probability,
+                 1e3 * step.best_true_error, 1e3 * step.next.section_height,
+                 1e3 * step.next.section_mean, 1e3 * step.next.section_stddev);
+  }
+}
+
 // Runs every mission on `threads` workers; each worker builds its own scorer per task.
 std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::uint64_t>& seeds,
                             const std::vector<Mission>& missions) {
   std::vector<tactex::sim::InsertionTask> tasks;
-  for (const std::uint64_t seed : seeds)
+  for (const std::uint64_t seed : seeds) {
     tasks.push_back(tactex::sim::generateTask(seed));
+    if (options.trace) {
+      std::fprintf(stderr, "task %llu: best candidate orientation's true error %.2f mm\n",
+                   static_cast<unsigned long long>(seed),
+                   1e3 * PaperModeTask(tasks.back()).bestCandidateError());
+    }
+  }
   const std::vector<ExploredSection> grasps = tactex::evaluation::initialGrasps();
   std::vector<Outcome> outcomes(missions.size());
   std::atomic<std::size_t> next{0};
@@ -153,6 +177,7 @@ std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::
       const PaperModeResult result = it->second.run(grasps[mission.grasp], settings, rng);
       outcomes[m] = {result.success, result.steps};
       const std::lock_guard<std::mutex> lock(print_mutex);
+      if (options.trace) printSteps(result);
       std::fprintf(stderr, "task %llu grasp %2d %-10s %s in %d steps\n",
                    static_cast<unsigned long long>(seeds[mission.task]), mission.grasp,
                    label(settings.acquisition).c_str(), result.success ? "fits" : "fails",

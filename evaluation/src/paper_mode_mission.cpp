@@ -1,7 +1,9 @@
 // EVALUATION code: reads ground truth (see the header).
 #include "tactex/evaluation/paper_mode_mission.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -85,14 +87,14 @@ struct PaperModeTask::Impl {
             estimation::DirectionGrid::latLong(64, 32))),
         scorer(task.hole, grid, std::move(orientations)) {}
 
-  void update(estimation::ShapeBelief& belief, const Eigen::Matrix3Xd& points,
-              std::mt19937_64& rng) const {
+  static void update(estimation::ShapeBelief& belief, const Eigen::Matrix3Xd& points,
+                     const PaperModeSettings& settings, std::mt19937_64& rng) {
     if (belief.empty()) {
       belief.fit(points, rng);
       return;
     }
     (void)belief.addPoints(points);
-    belief.refitHyperparameters(rng);
+    if (belief.pointCount() <= settings.full_refit_max_points) belief.refitHyperparameters(rng);
   }
 
   sim::InsertionTask task;
@@ -108,6 +110,16 @@ PaperModeTask::~PaperModeTask() = default;
 PaperModeTask::PaperModeTask(PaperModeTask&&) noexcept = default;
 PaperModeTask& PaperModeTask::operator=(PaperModeTask&&) noexcept = default;
 
+double PaperModeTask::bestCandidateError() const {
+  sim::InsertionErrorEvaluator truth(impl_->task.mesh, impl_->task.hole);
+  const estimation::OrientationGrid& candidates = impl_->scorer.orientations();
+  double best = std::numeric_limits<double>::infinity();
+  for (int o = 0; o < candidates.size() && best > 0.0; ++o) {
+    best = std::min(best, truth.insertionError(candidates.rotation(o)));
+  }
+  return best;
+}
+
 const sim::InsertionTask& PaperModeTask::task() const {
   return impl_->task;
 }
@@ -118,7 +130,9 @@ const estimation::FitScorer& PaperModeTask::scorer() const {
 PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperModeSettings& settings,
                                    std::mt19937_64& rng) {
   requireUsable(settings);
-  estimation::ShapeBelief belief;
+  estimation::ShapeBeliefOptions belief_options;
+  if (settings.known_object_centre) belief_options.centre = Eigen::Vector3d::Zero();
+  estimation::ShapeBelief belief(belief_options);
   std::unique_ptr<sim::InsertionErrorEvaluator> truth;
   PaperModeResult result;
   ExploredSection section = first;
@@ -129,7 +143,7 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
     impl_->update(belief,
                   sim::oracleSlabSurfacePoints(impl_->oracle, slabOf(section, centre),
                                                settings.points_per_section, rng),
-                  rng);
+                  settings, rng);
     if (!truth) {
       truth = std::make_unique<sim::InsertionErrorEvaluator>(
           meshAbout(impl_->task.mesh, belief.centre()), impl_->task.hole);

@@ -38,6 +38,20 @@ TEST(PaperModeMission, StopsExactlyWhenTheBestOrientationTrulyFits) {
   EXPECT_EQ(last.points, result.steps * settings.points_per_section);
 }
 
+// With the object frame known, as in the paper, UCB finds a truly fitting orientation of the
+// first evaluation task within the paper's budget from grasps spread over the sphere.
+TEST(PaperModeMission, UcbInsertsTheFirstEvaluationTaskWithinTheBudget) {
+  PaperModeSettings settings;
+  settings.points_per_section = 100;
+  const std::vector<ExploredSection> grasps = initialGrasps();
+  for (const int grasp : {0, 30, 60}) {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(grasp));
+    const PaperModeResult result = canonicalTaskZero().run(grasps.at(grasp), settings, rng);
+    EXPECT_TRUE(result.success) << "grasp " << grasp;
+    EXPECT_LT(result.history.back().best_true_error, settings.success_error) << "grasp " << grasp;
+  }
+}
+
 TEST(PaperModeMission, IsDeterministicGivenTheSeed) {
   const PaperModeSettings settings = shortMission();
   std::mt19937_64 first_rng(5);

@@ -26,6 +26,17 @@ struct PaperModeSettings {
   int points_per_section = 150;  // true surface points fed to the belief per explored slab
   int samples = 64;              // joint surface samples per scoring pass
   double success_error = 0.003;  // m; true insertion error that counts as inserted
+  // Hyperparameters are refitted on all points after each step while the belief holds at most
+  // this many points; past it, new points extend the factor with the mean and scale
+  // re-profiled (ShapeBelief::addPoints), which is what keeps long missions affordable.
+  int full_refit_max_points = 600;
+  // true: the belief's radii are measured from the object frame's origin (its volume
+  // centroid), as in the paper, whose GP lived in the object frame. false: from the centroid
+  // of the first section's points, as a robot without that knowledge must; the hole then
+  // receives the object off its axis by the estimate's error, which the 1 mm clearance rarely
+  // absorbs (measured on 8 held-out tasks x 3 grasps, UCB lambda 1: 100% success in 2.75 steps
+  // with the known centre, 75% in 4.58 without).
+  bool known_object_centre = true;
 };
 
 // Where a step explores: an orientation (world <- object, insertion axis world z) and the
@@ -69,6 +80,11 @@ class PaperModeTask {
   // UCB lambda that is not finite and >= 0, before anything runs.
   [[nodiscard]] PaperModeResult run(const ExploredSection& first, const PaperModeSettings& settings,
                                     std::mt19937_64& rng);
+
+  // The smallest true insertion error over the scorer's candidate orientations, the object's
+  // true centroid on the hole axis: what a mission can reach at best, since it inserts in a
+  // candidate orientation (m).
+  [[nodiscard]] double bestCandidateError() const;
 
   [[nodiscard]] const sim::InsertionTask& task() const;
   [[nodiscard]] const estimation::FitScorer& scorer() const;
