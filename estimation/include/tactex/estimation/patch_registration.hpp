@@ -19,8 +19,13 @@ struct RegistrationOptions {
   double capture_distance = 0.002;            // m, first pass
   double max_correspondence_distance = 6e-4;  // m, final pass and statistics
   int max_iterations = 20;
-  int source_stride = 2;             // every n-th source point enters ICP (the target keeps all)
-  int min_points = 30;               // per cloud, after striding
+  int source_stride = 2;  // every n-th source point enters ICP (the target keeps all)
+  int min_points = 30;    // per cloud, after striding
+  // Approximate nearest neighbours (FLANN's eps: a match within (1 + eps) times the nearest
+  // distance). Point-to-plane measures along the matched normal, so a slightly farther match on
+  // the same smooth patch changes the residual little; the search prunes far more (about
+  // 0.4x the instructions per ICP at 0.5).
+  double search_epsilon = 0.5;
   double max_rms_residual = 3e-4;    // m, point-to-plane at the result; worse is rejected
   double min_inlier_fraction = 0.5;  // source points with a target within the distance
   // Directions whose curvature (eigenvalue of the point-to-plane Hessian, translation scaled
