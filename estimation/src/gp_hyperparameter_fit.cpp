@@ -1,5 +1,7 @@
 #include "tactex/estimation/gp_hyperparameter_fit.hpp"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
@@ -24,37 +26,46 @@ using Ipopt::Number;
 // ~N / noise variance, orders of magnitude above that of the log coordinates.
 class NegativeLikelihood : public Ipopt::TNLP {
  public:
-  // `curvature` (optional, both entries positive): the diagonal of the negative likelihood's
-  // Hessian in these coordinates near the start; Ipopt then works in coordinates scaled by
-  // its square root, where the Hessian is close to the identity its limited-memory
-  // approximation starts from, so the first steps are nearly Newton steps.
+  // `curvature` (optional, positive definite): the negative likelihood's Hessian in these
+  // coordinates near the start. Ipopt then searches y with x = start + T y, T = L^-T for
+  // H = L L^T, where the Hessian is close to the identity its limited-memory approximation
+  // starts from, so the first steps are nearly Newton steps even along the curved valley in
+  // which length scale and noise trade off. The box bounds on x become two linear constraints.
   NegativeLikelihood(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
                      const GpHyperparameters& start,
-                     const std::optional<Eigen::Vector2d>& curvature = std::nullopt)
-      : workspace_(workspace), bounds_(bounds), curvature_(curvature) {
+                     const std::optional<Eigen::Matrix2d>& curvature = std::nullopt)
+      : workspace_(workspace), bounds_(bounds) {
     const GpHyperparameters s = bounds.clamp(start);
     lower_ = {std::log(bounds.min_length_scale),
               std::log(bounds.min_noise_variance / bounds.max_signal_variance)};
     upper_ = {std::log(bounds.max_length_scale),
               std::log(bounds.max_noise_variance / bounds.min_signal_variance)};
     start_ = {std::log(s.length_scale), std::log(s.noise_variance / s.signal_variance)};
+    if (curvature) {
+      const Eigen::Matrix2d lower_factor = curvature->llt().matrixL();
+      transform_ = lower_factor.transpose().inverse();
+    }
   }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
     n = 2;
-    m = 0;
-    nnz_jac_g = 0;
+    m = transform_ ? 2 : 0;
+    nnz_jac_g = transform_ ? 4 : 0;
     nnz_h_lag = 0;
     index_style = C_STYLE;
     return true;
   }
 
-  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index /*m*/, Number* /*g_l*/,
-                       Number* /*g_u*/) override {
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
     for (Index i = 0; i < n; ++i) {
-      x_l[i] = lower_(i);
-      x_u[i] = upper_(i);
+      x_l[i] = transform_ ? -kNoBound : lower_(i);
+      x_u[i] = transform_ ? kNoBound : upper_(i);
+    }
+    for (Index i = 0; i < m; ++i) {
+      g_l[i] = lower_(i);
+      g_u[i] = upper_(i);
     }
     return true;
   }
@@ -64,19 +75,7 @@ class NegativeLikelihood : public Ipopt::TNLP {
                           Number* /*lambda*/) override {
     if (init_x) {
       for (Index i = 0; i < n; ++i)
-        x[i] = start_(i);
-    }
-    return true;
-  }
-
-  bool get_scaling_parameters(Number& obj_scaling, bool& use_x_scaling, Index n, Number* x_scaling,
-                              bool& use_g_scaling, Index /*m*/, Number* /*g_scaling*/) override {
-    obj_scaling = 1.0;
-    use_g_scaling = false;
-    use_x_scaling = curvature_.has_value();
-    if (use_x_scaling) {
-      for (Index i = 0; i < n; ++i)
-        x_scaling[i] = std::sqrt((*curvature_)(i));
+        x[i] = transform_ ? 0.0 : start_(i);
     }
     return true;
   }
@@ -92,13 +91,32 @@ class NegativeLikelihood : public Ipopt::TNLP {
     GpLikelihood result;
     if (!evaluate(x, true, result)) return false;
     // Profiled derivatives: by log length scale and by log noise-to-signal ratio.
-    grad_f[0] = -result.gradient(0);
-    grad_f[1] = -result.gradient(2);
+    Eigen::Vector2d gradient(-result.gradient(0), -result.gradient(2));
+    if (transform_) gradient = transform_->transpose() * gradient;
+    grad_f[0] = gradient(0);
+    grad_f[1] = gradient(1);
     return true;
   }
 
-  bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
-  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override {
+  bool eval_g(Index /*n*/, const Number* x, bool /*new_x*/, Index m, Number* g) override {
+    if (m == 0) return true;
+    const Eigen::Vector2d point = toSearch(x);
+    g[0] = point(0);
+    g[1] = point(1);
+    return true;
+  }
+
+  bool eval_jac_g(Index /*n*/, const Number* /*x*/, bool /*new_x*/, Index m, Index /*nele_jac*/,
+                  Index* rows, Index* cols, Number* values) override {
+    if (m == 0) return true;
+    for (Index k = 0; k < 4; ++k) {
+      if (values == nullptr) {
+        rows[k] = k / 2;
+        cols[k] = k % 2;
+      } else {
+        values[k] = (*transform_)(k / 2, k % 2);
+      }
+    }
     return true;
   }
 
@@ -114,11 +132,22 @@ class NegativeLikelihood : public Ipopt::TNLP {
   [[nodiscard]] int evaluations() const { return evaluations_; }
 
  private:
+  static constexpr double kNoBound = 1e20;  // beyond Ipopt's default infinity, 1e19
+
+  // (log length scale, log noise ratio) of Ipopt's variables.
+  [[nodiscard]] Eigen::Vector2d toSearch(const Number* x) const {
+    const Eigen::Vector2d variables(x[0], x[1]);
+    return transform_ ? Eigen::Vector2d(start_ + *transform_ * variables) : variables;
+  }
+
   bool evaluate(const Number* x, bool with_gradient, GpLikelihood& result) {
+    const Eigen::Vector2d point = toSearch(x);
+    // Ipopt keeps the linear constraints within their bounds only up to its tolerances.
+    const Eigen::Vector2d clamped = point.cwiseMax(lower_).cwiseMin(upper_);
     GpHyperparameters h;
     ++evaluations_;
-    if (!workspace_.evaluateProfiled(std::exp(x[0]), std::exp(x[1]), bounds_, with_gradient, result,
-                                     h)) {
+    if (!workspace_.evaluateProfiled(std::exp(clamped(0)), std::exp(clamped(1)), bounds_,
+                                     with_gradient, result, h)) {
       return false;
     }
     if (result.value > best_value_) {
@@ -130,7 +159,7 @@ class NegativeLikelihood : public Ipopt::TNLP {
 
   GpLikelihoodWorkspace& workspace_;
   GpHyperparameterBounds bounds_;
-  std::optional<Eigen::Vector2d> curvature_;
+  std::optional<Eigen::Matrix2d> transform_;
   Eigen::Vector2d lower_, upper_, start_;
   GpHyperparameters best_;
   double best_value_ = -std::numeric_limits<double>::infinity();
@@ -144,28 +173,37 @@ struct RunResult {
   int evaluations = 0;
 };
 
-RunResult runIpopt(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
-                   const GpHyperparameters& start, int max_iterations, double tolerance,
-                   const std::optional<Eigen::Vector2d>& curvature = std::nullopt) {
-  Ipopt::SmartPtr<NegativeLikelihood> problem =
-      new NegativeLikelihood(workspace, bounds, start, curvature);
+// One Ipopt application for all runs of a fit: creating and initializing one registers and
+// parses every Ipopt option, which costs more than a small subset run itself.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
-  app->Options()->SetIntegerValue("max_iter", max_iterations);
-  app->Options()->SetNumericValue("tol", tolerance);
-  app->Options()->SetNumericValue("acceptable_tol", 10.0 * tolerance);
-  app->Options()->SetIntegerValue("print_level", 0);
-  if (curvature) {
-    app->Options()->SetStringValue("nlp_scaling_method", "user-scaling");
-    app->Options()->SetStringValue("limited_memory_initialization", "constant");
-    app->Options()->SetNumericValue("limited_memory_init_val", 1.0);
-  }
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("fitGpHyperparameters: Ipopt failed to initialize");
   }
-  app->OptimizeTNLP(Ipopt::GetRawPtr(problem));
+  return app;
+}
+
+RunResult runIpopt(Ipopt::IpoptApplication& app, GpLikelihoodWorkspace& workspace,
+                   const GpHyperparameterBounds& bounds, const GpHyperparameters& start,
+                   int max_iterations, double tolerance,
+                   const std::optional<Eigen::Matrix2d>& curvature = std::nullopt) {
+  Ipopt::SmartPtr<NegativeLikelihood> problem =
+      new NegativeLikelihood(workspace, bounds, start, curvature);
+  app.Options()->SetIntegerValue("max_iter", max_iterations);
+  app.Options()->SetNumericValue("tol", tolerance);
+  app.Options()->SetNumericValue("acceptable_tol", 10.0 * tolerance);
+  // Whitened variables (curvature given) need no gradient scaling and start from a unit
+  // Hessian; otherwise Ipopt's defaults.
+  app.Options()->SetStringValue("nlp_scaling_method", curvature ? "none" : "gradient-based");
+  app.Options()->SetStringValue("limited_memory_initialization",
+                                curvature ? "constant" : "scalar1");
+  app.Options()->SetNumericValue("limited_memory_init_val", 1.0);
+  app.Options()->SetStringValue("jac_d_constant", curvature ? "yes" : "no");
+  app.OptimizeTNLP(Ipopt::GetRawPtr(problem));
   return {problem->found(), problem->best(), problem->bestValue(), problem->evaluations()};
 }
 
@@ -213,11 +251,11 @@ std::vector<Eigen::Index> randomSubset(Eigen::Index n, Eigen::Index count, std::
   return order;
 }
 
-// Diagonal of the negative profiled likelihood's Hessian at h in Ipopt's coordinates (log length
-// scale, log noise ratio), by forward differences of the analytic gradient on `workspace`,
-// multiplied by `growth` (the curvature of a likelihood of independent-ish points grows with
-// their count). Empty when a difference is not positive (at a bound, or not yet convex there).
-std::optional<Eigen::Vector2d> curvatureAt(GpLikelihoodWorkspace& workspace,
+// The negative profiled likelihood's Hessian at h in Ipopt's coordinates (log length scale, log
+// noise ratio), by forward differences of the analytic gradient on `workspace`, multiplied by
+// `growth` (a likelihood's curvature grows about with the number of points). Empty when it is
+// not positive definite there (at a bound, or outside the basin's convex part).
+std::optional<Eigen::Matrix2d> curvatureAt(GpLikelihoodWorkspace& workspace,
                                            const GpHyperparameterBounds& bounds,
                                            const GpHyperparameters& h, double growth) {
   constexpr double kStep = 1e-2;
@@ -238,9 +276,32 @@ std::optional<Eigen::Vector2d> curvatureAt(GpLikelihoodWorkspace& workspace,
       !gradient(0.0, kStep, ratio_step)) {
     return std::nullopt;
   }
-  const Eigen::Vector2d diagonal((length_step(0) - at(0)) / kStep, (ratio_step(1) - at(1)) / kStep);
-  if (!(diagonal.array() > 0.0).all() || !diagonal.allFinite()) return std::nullopt;
-  return growth * diagonal;
+  Eigen::Matrix2d hessian;
+  hessian << (length_step - at) / kStep, (ratio_step - at) / kStep;
+  hessian = growth * 0.5 * (hessian + hessian.transpose()).eval();
+  const bool positive = hessian(0, 0) > 0.0 && hessian.determinant() > 0.0;
+  if (!positive || !hessian.allFinite()) return std::nullopt;
+  return hessian;
+}
+
+// The curvature on all n points, extrapolated from the subset's and from that of its first half
+// (a random half too): curvature ~ count^p, with p from the two (clamped to [0, 1]: more points
+// never lower it, and their information grows at most linearly; close data points on a sphere
+// add less than independent ones, so p is often well below 1).
+std::optional<Eigen::Matrix2d> extrapolatedCurvature(GpLikelihoodWorkspace& subset,
+                                                     GpLikelihoodWorkspace& halved,
+                                                     const GpHyperparameterBounds& bounds,
+                                                     const GpHyperparameters& at, double n) {
+  const auto whole = curvatureAt(subset, bounds, at, 1.0);
+  const auto part = curvatureAt(halved, bounds, at, 1.0);
+  if (!whole) return std::nullopt;
+  double exponent = 1.0;
+  if (part) {
+    const double ratio = std::sqrt(whole->determinant() / part->determinant());
+    const double sizes = static_cast<double>(subset.size()) / static_cast<double>(halved.size());
+    exponent = std::clamp(std::log(ratio) / std::log(sizes), 0.0, 1.0);
+  }
+  return std::pow(n / static_cast<double>(subset.size()), exponent) * *whole;
 }
 
 void requireInput(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii) {
@@ -281,19 +342,21 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
 
   GpFitResult result;
   const Eigen::Index n = radii.size();
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = makeApplication();
   if (n <= options.subset_size) {
     RunResult best_run;
     GpLikelihoodWorkspace full(directions, radii);
     for (const auto& start : starts) {
       const RunResult run =
-          runIpopt(full, bounds, start, options.max_iterations, options.tolerance);
+          runIpopt(*app, full, bounds, start, options.max_iterations, options.tolerance);
       result.evaluations += run.evaluations;
       if (run.found && run.value > best_run.value) best_run = run;
     }
     return finish(best_run, result);
   }
-  // Many points: the subset picks the basin (restarts run there, loosely converged) and
-  // measures the curvature; one scaled Ipopt run on all points polishes the best start.
+  // Many points: restarts on half a random subset pick the basin (loosely converged), the
+  // subset refines the winner, both measure the curvature, and one Ipopt run on all points in
+  // whitened coordinates polishes it: typically 5 factorizations of the full covariance.
   const auto subset = randomSubset(n, options.subset_size, rng);
   Eigen::Matrix3Xd sub_directions(3, options.subset_size);
   Eigen::VectorXd sub_radii(options.subset_size);
@@ -302,25 +365,37 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
     sub_radii(i) = radii(subset[static_cast<size_t>(i)]);
   }
   GpLikelihoodWorkspace partial(sub_directions, sub_radii);
+  const Eigen::Index half = options.subset_size / 2;
+  GpLikelihoodWorkspace halved(sub_directions.leftCols(half), sub_radii.head(half));
   GpHyperparameters polish_start = starts.front();
   if (starts.size() > 1) {
+    // Restarts on half the subset pick the basin; the subset refines the winner.
     double best = -std::numeric_limits<double>::infinity();
     for (const auto& start : starts) {
       const RunResult run =
-          runIpopt(partial, bounds, start, options.max_iterations, options.subset_tolerance);
+          runIpopt(*app, halved, bounds, start, options.max_iterations, options.restart_tolerance);
       result.subset_evaluations += run.evaluations;
       if (run.found && run.value > best) {
         best = run.value;
         polish_start = run.best;
       }
     }
+    // Curvature grows sublinearly with the count (exponents of 0.3 to 0.5 measured on scanned
+    // spheres, see extrapolatedCurvature): sqrt(2) for twice the points.
+    const auto half_curvature = curvatureAt(halved, bounds, polish_start, std::sqrt(2.0));
+    result.subset_evaluations += 3;
+    const RunResult refined = runIpopt(*app, partial, bounds, polish_start, options.max_iterations,
+                                       options.subset_tolerance, half_curvature);
+    result.subset_evaluations += refined.evaluations;
+    if (refined.found) polish_start = refined.best;
   }
   const auto curvature =
-      curvatureAt(partial, bounds, polish_start, static_cast<double>(n) / options.subset_size);
-  result.subset_evaluations += 3;
+      extrapolatedCurvature(partial, halved, bounds, polish_start, static_cast<double>(n));
+  result.subset_evaluations += 6;
   GpLikelihoodWorkspace full(directions, radii);
-  const RunResult best_run = runIpopt(full, bounds, polish_start, options.final_max_iterations,
-                                      options.final_tolerance, curvature);
+  const RunResult best_run =
+      runIpopt(*app, full, bounds, polish_start, options.final_max_iterations,
+               options.final_tolerance, curvature);
   result.evaluations += best_run.evaluations;
   return finish(best_run, result);
 }

@@ -49,10 +49,23 @@ GpLikelihoodWorkspace::GpLikelihoodWorkspace(const Eigen::Matrix3Xd& directions,
   if (directions.cols() != radii.size()) {
     throw std::invalid_argument("GpLikelihoodWorkspace: directions and radii differ in count");
   }
-  gram_.noalias() = directions.transpose() * directions;
+  points_ = directions.transpose();
+  half_distance_.resize(radii.size());
   factor_.resize(radii.size(), radii.size());
   alpha_.resize(radii.size());
   residual_.resize(radii.size());
+}
+
+Eigen::ArrayXd::SegmentReturnType GpLikelihoodWorkspace::halfSquaredDistances(Eigen::Index j,
+                                                                              Eigen::Index count) {
+  // 1 - u_i . u_j for the last `count` points i, from the point coordinates: three contiguous
+  // multiply-adds per entry are cheaper than reading a stored N x N Gram matrix.
+  const Eigen::Index first = points_.rows() - count;
+  auto out = half_distance_.head(count);
+  out = 1.0 - (points_.col(0).segment(first, count).array() * points_(j, 0) +
+               points_.col(1).segment(first, count).array() * points_(j, 1) +
+               points_.col(2).segment(first, count).array() * points_(j, 2));
+  return out;
 }
 
 bool GpLikelihoodWorkspace::factorize(const GpHyperparameters& h) {
@@ -60,8 +73,8 @@ bool GpLikelihoodWorkspace::factorize(const GpHyperparameters& h) {
   const double inverse_square = 1.0 / (h.length_scale * h.length_scale);
   // Only the lower triangle: the Cholesky reads nothing else.
   for (Eigen::Index j = 0; j < n; ++j) {
-    factor_.col(j).tail(n - j) =
-        h.signal_variance * ((gram_.col(j).tail(n - j).array() - 1.0) * inverse_square).exp();
+    const auto distance = halfSquaredDistances(j, n - j);
+    factor_.col(j).tail(n - j) = h.signal_variance * (-distance * inverse_square).exp();
   }
   factor_.diagonal().array() += h.noise_variance;
   return detail::choleskyLowerInPlace(factor_);
@@ -156,7 +169,7 @@ bool GpLikelihoodWorkspace::addGradient(const GpHyperparameters& h, GpLikelihood
   double length_sum = 0.0;
   for (Eigen::Index j = 0; j + 1 < n; ++j) {
     const Eigen::Index m = n - j - 1;
-    const auto one_minus_gram = 1.0 - gram_.col(j).tail(m).array();
+    const auto one_minus_gram = halfSquaredDistances(j, m);
     const auto signal = h.signal_variance * (-one_minus_gram * inverse_square).exp();
     const auto outer = alpha_(j) * alpha_.tail(m).array() - factor_.col(j).tail(m).array();
     length_sum += (outer * signal * one_minus_gram).sum();

@@ -61,5 +61,27 @@ TEST(SklearnAgreement, FittedLikelihoodAtLeastSklearnOptimum) {
       << ours.noise_variance;
 }
 
+// 600 points: more than GpFitOptions::subset_size, so the fit searches a subset and polishes on
+// all points in whitened coordinates.
+TEST(SklearnAgreement, SubsetSearchAndPolishReachAtLeastSklearnOptimum) {
+  std::mt19937_64 rng(23);
+  ShapeBelief belief;
+  belief.fit(sphereCloud(200, rng), rng);
+  ASSERT_GT(belief.pointCount(), belief.options().fit.subset_size);
+  const GpHyperparameters& ours = belief.hyperparameters();
+  testing::SklearnReference sklearn;
+  GpHyperparameters start{0.5, 1e-6, 1e-6, ours.mean};
+  sklearn.writeData(belief.directions(), belief.radii(), start,
+                    GpHyperparameterBounds::forRadii(belief.radii()));
+  sklearn.run("fit");
+  const auto theirs = sklearn.result();
+  EXPECT_GE(belief.logMarginalLikelihood(), theirs.at("log_marginal_likelihood") - 1e-4)
+      << "sklearn optimum: length scale " << theirs.at("length_scale") << ", signal variance "
+      << theirs.at("signal_variance") << ", noise variance " << theirs.at("noise_variance")
+      << "; ours: " << ours.length_scale << ", " << ours.signal_variance << ", "
+      << ours.noise_variance << "; difference "
+      << belief.logMarginalLikelihood() - theirs.at("log_marginal_likelihood");
+}
+
 }  // namespace
 }  // namespace tactex::estimation

@@ -15,14 +15,16 @@ namespace tactex::estimation {
 
 struct GpFitOptions {
   int restarts = 2;               // random starts besides the warm/default start
-  int subset_size = 300;          // restarts run on a random subset of this many points
+  int subset_size = 300;          // more points than this: subset search, then a full polish
   int max_iterations = 60;        // per Ipopt run
   int final_max_iterations = 40;  // the full-data polish
   double tolerance = 1e-7;        // Ipopt's relative convergence tolerance (runs on all points)
-  // Restarts on the subset only choose the start of the polish: loosely converged.
+  // The restarts on half the subset only choose a basin, and the subset's optimum only starts
+  // the polish: both loosely converged.
+  double restart_tolerance = 1e-2;
   double subset_tolerance = 1e-4;
-  // The polish runs in curvature-scaled coordinates, where Ipopt's scaled gradient g predicts
-  // the remaining gain as about |g|^2 / 2: 1e-3 leaves about 1e-6 of log likelihood.
+  // The polish runs in coordinates whitened by the curvature measured on the subset, where
+  // Ipopt's gradient g predicts the remaining gain as about |g|^2 / 2: 1e-3 leaves ~1e-6.
   double final_tolerance = 1e-3;
 };
 
@@ -35,12 +37,13 @@ struct GpFitResult {
 
 // Maximizes the log marginal likelihood over `bounds`. Starts from `warm_start` when given (and
 // skips the restarts when `options.restarts` is 0), else from a data-driven guess; random
-// restarts are drawn log-uniformly within the bounds from `rng`. With more points than
-// options.subset_size the restarts run on a random subset and only the best start is polished
-// on all points, in coordinates scaled by the curvature measured on the subset (and the
-// subset only measures that curvature for a single warm start). Throws std::invalid_argument for
-// fewer than 4 points or bad input, and std::runtime_error when no start yields a positive-definite
-// covariance.
+// restarts are drawn log-uniformly within the bounds from `rng`. Up to options.subset_size
+// points every start runs on all of them. With more, a random subset of that size is drawn:
+// the restarts run on its first half, the best is refined on the whole subset, the curvature
+// on both extrapolates to all points, and one Ipopt run on all points in coordinates whitened
+// by that curvature polishes the result (a single warm start skips straight to the polish).
+// Throws std::invalid_argument for fewer than 4 points or bad input, and std::runtime_error
+// when no start yields a positive-definite covariance.
 GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
                                  const GpHyperparameterBounds& bounds,
                                  const std::optional<GpHyperparameters>& warm_start,

@@ -24,7 +24,7 @@ struct GpLikelihood {
 };
 
 // Buffers reused between evaluations on the same data, so an optimizer's many evaluations do
-// not allocate. The Gram matrix of the directions does not depend on the hyperparameters.
+// not allocate.
 class GpLikelihoodWorkspace {
  public:
   GpLikelihoodWorkspace(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii);
@@ -58,6 +58,7 @@ class GpLikelihoodWorkspace {
     bool on_noise_bound = false;
   };
   bool factorize(const GpHyperparameters& h);
+  Eigen::ArrayXd::SegmentReturnType halfSquaredDistances(Eigen::Index j, Eigen::Index count);
   bool profile(double length_scale, double noise_ratio, const GpHyperparameterBounds& bounds);
   bool addGradient(const GpHyperparameters& h, GpLikelihood& out);
   Eigen::VectorXd radii_;
@@ -65,9 +66,10 @@ class GpLikelihoodWorkspace {
   GpHyperparameters factored_at_;
   std::optional<ProfiledPoint> profiled_;
   double value_ = 0.0;
-  Eigen::MatrixXd gram_;     // u_i . u_j
-  Eigen::MatrixXd factor_;   // lower: Cholesky factor of K, or K^-1 after a gradient
-  Eigen::MatrixXd inverse_;  // lower triangle of K^-1
+  Eigen::MatrixX3d points_;       // the unit directions as rows
+  Eigen::ArrayXd half_distance_;  // scratch: 1 - u_i . u_j for one column
+  Eigen::MatrixXd factor_;        // lower: Cholesky factor of K, or K^-1 after a gradient
+  Eigen::MatrixXd inverse_;       // lower triangle of K^-1
   Eigen::VectorXd alpha_;
   Eigen::VectorXd residual_;
 };
