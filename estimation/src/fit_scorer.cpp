@@ -174,11 +174,14 @@ struct FitScorer::Impl {
 
   void storeShifts(int tilt, int first_sample, int lanes, int row,
                    Eigen::MatrixXf& per_sample) const {
-    for (int j = 0; j < orientations.axialCount(); ++j) {
-      const int o = orientations.index(tilt, j);
-      const float* score = shift_scores.data() + static_cast<std::size_t>(j) * row;
-      for (int l = 0; l < lanes; ++l)
-        per_sample(o, first_sample + l) = score[l];
+    // Sample by sample: the axial rotations of a tilt are consecutive rows, so each column is
+    // written contiguously (the per-sample matrix is column-major).
+    const int axial_count = orientations.axialCount();
+    const int first_row = orientations.index(tilt, 0);
+    for (int l = 0; l < lanes; ++l) {
+      float* column = per_sample.col(first_sample + l).data() + first_row;
+      for (int j = 0; j < axial_count; ++j)
+        column[j] = shift_scores[static_cast<std::size_t>(j) * row + l];
     }
   }
 
@@ -245,8 +248,8 @@ void FitScorer::scoreOrientations(const SurfaceSamples& samples, OrientationScor
       const int row = vectors * kLanes;
       const float* inv_radius =
           m.inv_radius.data() + static_cast<std::size_t>(first) * m.grid->size();
-      detail::evaluateTerms(m.terms, bins, vectors, inv_radius, m.inv_contour.data(),
-                            m.contour.data());
+      detail::evaluateTerms(m.geometry, m.projections[p], m.terms, vectors, inv_radius,
+                            m.inv_contour.data(), m.contour.data());
       detail::compareShifts(m.hole_table, m.contour.data(), vectors, m.shift_scratch,
                             m.shift_scores.data());
       m.storeShifts(tilt, first, lanes, row, out.per_sample);

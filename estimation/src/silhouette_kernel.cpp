@@ -127,26 +127,6 @@ TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& 
     if (k >= 0) ++per_bin[k];
   }
   out.vertex_start = bucketStarts(per_bin);
-  // Crossings per boundary: each span adds one to a cyclic run of boundaries, counted as
-  // differences (+1 where the run starts, -1 after it ends) and summed up.
-  std::vector<int> change(static_cast<std::size_t>(bins) + 1, 0);
-  for (std::size_t p = 0; p < out.span_first.size(); ++p) {
-    const int first = out.span_first[p];
-    const int end = first + out.span_count[p];
-    ++change[first];
-    if (end <= bins) {
-      --change[end];
-    } else {
-      --change[bins];
-      ++change[0];
-      --change[end - bins];
-    }
-  }
-  for (int k = 0, running = 0; k < bins; ++k) {
-    running += change[k];
-    per_bin[k] = running;
-  }
-  out.crossing_start = bucketStarts(per_bin);
   return out;
 }
 
@@ -159,12 +139,12 @@ OutlineGeometry makeOutlineGeometry(const Eigen::Matrix2Xi& edges, int bins) {
     g.edge_a[e] = edges(0, e);
     g.edge_b[e] = edges(1, e);
   }
-  g.boundary_cos.resize(bins);
-  g.boundary_sin.resize(bins);
+  g.boundary_cos.resize(2 * static_cast<std::size_t>(bins));
+  g.boundary_sin.resize(2 * static_cast<std::size_t>(bins));
   for (int k = 0; k < bins; ++k) {
     const double angle = (k + 0.5) * kTwoPi / bins;
-    g.boundary_cos[k] = static_cast<float>(std::cos(angle));
-    g.boundary_sin[k] = static_cast<float>(std::sin(angle));
+    g.boundary_cos[k] = g.boundary_cos[k + bins] = static_cast<float>(std::cos(angle));
+    g.boundary_sin[k] = g.boundary_sin[k + bins] = static_cast<float>(std::sin(angle));
   }
   return g;
 }
@@ -173,32 +153,43 @@ void OutlineTerms::reset(const TiltProjection& tilt) {
   const std::size_t bins = tilt.vertex_start.size() - 1;
   vertex_start = tilt.vertex_start.data();
   vertex_end.assign(tilt.vertex_start.begin(), tilt.vertex_start.end() - 1);
-  crossing_start = tilt.crossing_start.data();
-  crossing_end.assign(tilt.crossing_start.begin(), tilt.crossing_start.end() - 1);
   const std::size_t vertices = static_cast<std::size_t>(tilt.vertex_start[bins]);
   if (vertex.size() < vertices) {
     vertex.resize(vertices);
     vertex_weight.resize(vertices);
   }
-  const std::size_t crossings = static_cast<std::size_t>(tilt.crossing_start[bins]);
-  if (crossing_a.size() < crossings) {
-    crossing_a.resize(crossings);
-    crossing_b.resize(crossings);
-    alpha.resize(crossings);
-    beta.resize(crossings);
-  }
+  spans.resize(tilt.span_a.size());
+  span_count = 0;
 }
 
-std::size_t OutlineTerms::size() const {
+std::size_t OutlineTerms::size(const TiltProjection& tilt) const {
   std::size_t count = 0;
   for (std::size_t k = 0; k < vertex_end.size(); ++k)
     count += static_cast<std::size_t>(vertex_end[k] - vertex_start[k]);
-  for (std::size_t k = 0; k < crossing_end.size(); ++k)
-    count += static_cast<std::size_t>(crossing_end[k] - crossing_start[k]);
+  for (int i = 0; i < span_count; ++i)
+    count += static_cast<std::size_t>(tilt.span_count[spans[i]]);
   return count;
 }
 
 namespace {
+
+// A product the compiler cannot fuse into a multiply-add: the crossing weights round the same
+// in every clone (the vector clones could contract them into FMAs, the default one cannot).
+TACTEX_LANES_INLINE float unfused(float product) {
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+  asm("" : "+x"(product));
+#endif
+  return product;
+}
+
+// The weights of a crossing of boundary direction (ex, ey) by the edge from u_a to u_b (one
+// expression for collecting and evaluating, so both see the same rounding).
+TACTEX_LANES_INLINE float crossingAlpha(float ex, float ey, float bx, float by, float inv_area) {
+  return (unfused(ex * by) - unfused(ey * bx)) * inv_area;
+}
+TACTEX_LANES_INLINE float crossingBeta(float ex, float ey, float ax, float ay, float inv_area) {
+  return -(unfused(ex * ay) - unfused(ey * ax)) * inv_area;
+}
 
 // Walks the bin boundaries span p crosses: calls visit(bin, next, alpha, beta) with the
 // weights of 1 / rho = alpha / r_a + beta / r_b at each crossing.
@@ -215,7 +206,8 @@ void forEachCrossing(const OutlineGeometry& geometry, const TiltProjection& tilt
     const float ex = geometry.boundary_cos[bin];
     const float ey = geometry.boundary_sin[bin];
     const int next = bin + 1 == bins ? 0 : bin + 1;
-    visit(bin, next, (ex * by - ey * bx) * inv_area, -(ex * ay - ey * ax) * inv_area);
+    visit(bin, next, crossingAlpha(ex, ey, bx, by, inv_area),
+          crossingBeta(ex, ey, ax, ay, inv_area));
     bin = next;
   }
 }
@@ -238,12 +230,8 @@ void buildRangeMinimum(PruneScratch& s, int bins) {
   }
 }
 
-// Bounds over the samples of a crossing's inverse radius alpha / r_a + beta / r_b, from the
+// The largest inverse radius alpha / r_a + beta / r_b of a crossing over the samples, from the
 // per-direction bounds of 1 / r (either weight may be slightly negative from rounding).
-float smallestInverse(float alpha, float beta, const RadiusBounds& r, int a, int b) {
-  return alpha * (alpha >= 0.0F ? r.inv_min[a] : r.inv_max[a]) +
-         beta * (beta >= 0.0F ? r.inv_min[b] : r.inv_max[b]);
-}
 float largestInverse(float alpha, float beta, const RadiusBounds& r, int a, int b) {
   return alpha * (alpha >= 0.0F ? r.inv_max[a] : r.inv_min[a]) +
          beta * (beta >= 0.0F ? r.inv_max[b] : r.inv_min[b]);
@@ -342,19 +330,7 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
     keep[p] = std::max(reach_high[span_a[p]], reach_high[span_b[p]]) >=
               std::min(table[range_first[p]], table[range_last[p]]);
   }
-  listed = compact(keep, spans, scratch.edge_list.data());
-  for (int i = 0; i < listed; ++i) {
-    const int p = scratch.edge_list[i];
-    const int a = span_a[p];
-    const int b = span_b[p];
-    forEachCrossing(geometry, tilt, p, [&](int bin, int next, float alpha, float beta) {
-      // The crossing's own largest radius over the samples (tighter than the endpoints').
-      const float inv = smallestInverse(alpha, beta, r, a, b);
-      // Bitwise ors: the outcome is irregular, a branch on it would mispredict.
-      terms.addCrossingIf(!(inv > 0.0F) | (inv <= inv_lower[bin]) | (inv <= inv_lower[next]), bin,
-                          a, b, alpha, beta);
-    });
-  }
+  terms.span_count = compact(keep, spans, terms.spans.data());
 }
 
 namespace {
@@ -387,12 +363,15 @@ TACTEX_LANES_INLINE Wide<V> splatWide(float x) {
   return w;
 }
 
-// Each group's minimum stays in registers; a bin then takes the smallest of its vertices'
-// and its two boundaries' inverse radii.
+// A bin's vertex minimum stays in registers. A span's crossings go to consecutive boundaries,
+// each into its accumulator in memory, with both endpoints' inverse radii loaded once. A bin
+// then takes the smallest of its vertices' and its two boundaries' inverse radii.
 template <int V>
-TACTEX_LANES_INLINE void evaluateWide(const OutlineTerms& terms, int bins, const float* inv_radius,
+TACTEX_LANES_INLINE void evaluateWide(const OutlineGeometry& geometry, const TiltProjection& tilt,
+                                      const OutlineTerms& terms, const float* inv_radius,
                                       float* inv_contour, float* contour) {
   constexpr std::size_t kRow = static_cast<std::size_t>(V) * kLanes;
+  const int bins = geometry.bins;
   float* vertex_min = inv_contour;
   float* boundary_min = inv_contour + bins * kRow;
   for (int k = 0; k < bins; ++k) {
@@ -404,20 +383,29 @@ TACTEX_LANES_INLINE void evaluateWide(const OutlineTerms& terms, int bins, const
         best.v[q] = lanesMin(best.v[q], weight * load(inv_r + q * kLanes));
     }
     storeWide(vertex_min + k * kRow, best);
+    storeWide(boundary_min + k * kRow, splatWide<V>(kInfinity));
   }
-  for (int k = 0; k < bins; ++k) {
-    Wide<V> best = splatWide<V>(kInfinity);
-    for (int t = terms.crossing_start[k]; t < terms.crossing_end[k]; ++t) {
-      const float* inv_a = inv_radius + terms.crossing_a[t] * kRow;
-      const float* inv_b = inv_radius + terms.crossing_b[t] * kRow;
-      const float alpha = terms.alpha[t];
-      const float beta = terms.beta[t];
+  const float* cosines = geometry.boundary_cos.data();
+  const float* sines = geometry.boundary_sin.data();
+  for (int i = 0; i < terms.span_count; ++i) {
+    const int p = terms.spans[i];
+    const int a = tilt.span_a[p];
+    const int b = tilt.span_b[p];
+    const float ax = tilt.ux[a], ay = tilt.uy[a], bx = tilt.ux[b], by = tilt.uy[b];
+    const float inv_area = tilt.span_inv_area[p];
+    const Wide<V> inv_a = loadWide<V>(inv_radius + a * kRow);
+    const Wide<V> inv_b = loadWide<V>(inv_radius + b * kRow);
+    const int first = tilt.span_first[p];
+    const int end = first + tilt.span_count[p];
+    for (int at = first; at < end; ++at) {
+      const float alpha = crossingAlpha(cosines[at], sines[at], bx, by, inv_area);
+      const float beta = crossingBeta(cosines[at], sines[at], ax, ay, inv_area);
+      float* best = boundary_min + (at < bins ? at : at - bins) * kRow;
       for (int q = 0; q < V; ++q) {
-        best.v[q] =
-            lanesMin(best.v[q], alpha * load(inv_a + q * kLanes) + beta * load(inv_b + q * kLanes));
+        store(best + q * kLanes,
+              lanesMin(load(best + q * kLanes), alpha * inv_a.v[q] + beta * inv_b.v[q]));
       }
     }
-    storeWide(boundary_min + k * kRow, best);
   }
   const Lanes infinity = splat(kInfinity);
   const Lanes one = splat(1.0F);
@@ -437,17 +425,18 @@ TACTEX_LANES_INLINE void evaluateWide(const OutlineTerms& terms, int bins, const
 }  // namespace
 
 TACTEX_VECTOR_CLONES
-void evaluateTerms(const OutlineTerms& terms, int bins, int vectors, const float* inv_radius,
+void evaluateTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
+                   const OutlineTerms& terms, int vectors, const float* inv_radius,
                    float* inv_contour, float* contour) {
   switch (vectors) {
     case 1:
-      return evaluateWide<1>(terms, bins, inv_radius, inv_contour, contour);
+      return evaluateWide<1>(geometry, tilt, terms, inv_radius, inv_contour, contour);
     case 2:
-      return evaluateWide<2>(terms, bins, inv_radius, inv_contour, contour);
+      return evaluateWide<2>(geometry, tilt, terms, inv_radius, inv_contour, contour);
     case 3:
-      return evaluateWide<3>(terms, bins, inv_radius, inv_contour, contour);
+      return evaluateWide<3>(geometry, tilt, terms, inv_radius, inv_contour, contour);
     default:
-      return evaluateWide<4>(terms, bins, inv_radius, inv_contour, contour);
+      return evaluateWide<4>(geometry, tilt, terms, inv_radius, inv_contour, contour);
   }
 }
 

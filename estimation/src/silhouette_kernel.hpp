@@ -24,7 +24,8 @@ constexpr int kGroupLanes = kLanes * kGroupVectors;
 struct OutlineGeometry {
   int bins = 0;
   std::vector<int> edge_a, edge_b;
-  std::vector<float> boundary_cos, boundary_sin;  // at (k + 1/2) * 2 pi / bins
+  // At (k + 1/2) * 2 pi / bins, over two turns so that a walk from any boundary never wraps.
+  std::vector<float> boundary_cos, boundary_sin;
 };
 
 OutlineGeometry makeOutlineGeometry(const Eigen::Matrix2Xi& edges, int bins);
@@ -41,31 +42,31 @@ struct TiltProjection {
   std::vector<int> span_a, span_b, span_first, span_count;
   std::vector<float> span_inv_area;
   std::vector<int> span_range_first, span_range_last;
-  // Bucket layout for OutlineTerms: bins + 1 offsets, room for every vertex in its bin and
-  // every crossing at its boundary, plus one spare slot per bucket (a write that is not kept).
-  std::vector<int> vertex_start, crossing_start;
+  // Bucket layout for OutlineTerms: bins + 1 offsets, room for every vertex in its bin plus
+  // one spare slot per bucket (a write that is not kept).
+  std::vector<int> vertex_start;
 };
 
 TiltProjection projectTilt(const Eigen::Matrix3d& tilt, const Eigen::Matrix3Xd& directions,
                            const OutlineGeometry& geometry);
 
-// The outline as linear forms in the inverse radii, in buckets so that each bucket reduces
-// into one accumulator: vertex terms by bin (1 / rho = weight / r[vertex]) and edge crossings
-// by bin boundary (boundary k lies between bins k and k + 1, 1 / rho = alpha / r[a] +
-// beta / r[b]). A crossing point belongs to both bins it separates (bins are closed). Bucket
-// k holds entries [start[k], end[k]); the starts come from the tilt (room for every vertex and
-// crossing), so collecting writes each kept term straight into its bucket.
+// The outline as linear forms in the inverse radii. Vertex terms sit in buckets by bin
+// (1 / rho = weight / r[vertex]), so that each bucket reduces into one accumulator; bucket k
+// holds entries [start[k], end[k]), the starts come from the tilt (room for every vertex), so
+// collecting writes each kept term straight into its bucket. Edges are kept whole, as spans
+// of the tilt: their crossings (boundary k lies between bins k and k + 1, 1 / rho =
+// alpha / r[a] + beta / r[b]; a crossing point belongs to both bins it separates, bins are
+// closed) are walked while evaluating, where both endpoints' inverse radii are loaded once for
+// all of a span's crossings.
 struct OutlineTerms {
   const int* vertex_start = nullptr;
   std::vector<int> vertex_end;
   std::vector<int> vertex;
   std::vector<float> vertex_weight;
-  const int* crossing_start = nullptr;
-  std::vector<int> crossing_end;
-  std::vector<int> crossing_a, crossing_b;
-  std::vector<float> alpha, beta;
+  std::vector<int> spans;  // indices into the tilt's spans; the first span_count are kept
+  int span_count = 0;
 
-  // Empty buckets laid out as in the tilt.
+  // Empty buckets laid out as in the tilt, no spans.
   void reset(const TiltProjection& tilt);
   // Write the term at its bucket's end and keep it only if `keep` (no branch on it).
   void addVertexIf(bool keep, int bin, int direction, float weight) {
@@ -74,16 +75,8 @@ struct OutlineTerms {
     vertex_weight[at] = weight;
     vertex_end[bin] = at + (keep ? 1 : 0);
   }
-  void addCrossingIf(bool keep, int boundary, int first, int second, float first_weight,
-                     float second_weight) {
-    const int at = crossing_end[boundary];
-    crossing_a[at] = first;
-    crossing_b[at] = second;
-    alpha[at] = first_weight;
-    beta[at] = second_weight;
-    crossing_end[boundary] = at + (keep ? 1 : 0);
-  }
-  [[nodiscard]] std::size_t size() const;
+  // Vertex terms plus crossings of the kept spans.
+  [[nodiscard]] std::size_t size(const TiltProjection& tilt) const;
 };
 
 // Per-direction bounds of the radius over all samples of a pass, and of its inverse.
@@ -105,14 +98,17 @@ struct PruneScratch {
 
 // Collects the terms that can be the outermost in their bin for some radius within
 // [r_min_i, r_max_i] per direction: a term whose largest possible radius stays below a radius
-// every sample reaches in that bin (radius grows with r_a and r_b) is never the maximum.
+// every sample reaches in that bin (radius grows with r_a and r_b) is never the maximum. Terms
+// kept beyond those (a span's other crossings) never change the outline: the pruned ones are
+// never the maximum, and a minimum does not depend on the order it is taken in.
 void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
                   const RadiusBounds& bounds, PruneScratch& scratch, OutlineTerms& terms);
 
 // For a group of `vectors` (1..kGroupVectors) vectors of samples, rows of R = vectors * kLanes
 // lanes: contour[k * R + l] = outline radius in bin k for lane l. inv_radius holds
 // [direction][lane]; inv_contour is scratch of 2 * bins * R floats.
-void evaluateTerms(const OutlineTerms& terms, int bins, int vectors, const float* inv_radius,
+void evaluateTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
+                   const OutlineTerms& terms, int vectors, const float* inv_radius,
                    float* inv_contour, float* contour);
 
 // The outline of the upside-down twin: bin k takes bin -k.
