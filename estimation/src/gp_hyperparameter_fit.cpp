@@ -20,6 +20,9 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+// A search level extrapolates its curvature and optimum to at most this many times its points.
+constexpr int kMaxLevelRatio = 4;
+
 // Ipopt searches log length scale and log noise-to-signal ratio; the mean and the common scale
 // of the variances are maximized in closed form at every point (evaluateProfiled). Besides
 // halving the dimension this removes the worst conditioning: in metres the mean's curvature is
@@ -356,7 +359,8 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
   }
   // Many points: restarts on half a random subset pick the basin (loosely converged), the
   // subset refines the winner, both measure the curvature, and one Ipopt run on all points in
-  // whitened coordinates polishes it: typically 5 factorizations of the full covariance.
+  // whitened coordinates polishes it (with a middle level first for n > 4 x subset):
+  // typically 5 factorizations of the full covariance.
   const auto subset = randomSubset(n, options.subset_size, rng);
   Eigen::Matrix3Xd sub_directions(3, options.subset_size);
   Eigen::VectorXd sub_radii(options.subset_size);
@@ -389,9 +393,34 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
     result.subset_evaluations += refined.evaluations;
     if (refined.found) polish_start = refined.best;
   }
-  const auto curvature =
+  auto curvature =
       extrapolatedCurvature(partial, halved, bounds, polish_start, static_cast<double>(n));
   result.subset_evaluations += 6;
+  if (n > kMaxLevelRatio * options.subset_size) {
+    // Far more points than the subset: its optimum may lie far from theirs. A middle level of
+    // sqrt(subset x n) random points, polished the same way, brings the start closer for a
+    // small fraction of a full factorization per step.
+    const auto middle_size = static_cast<Eigen::Index>(
+        std::sqrt(static_cast<double>(options.subset_size) * static_cast<double>(n)));
+    const auto middle_subset = randomSubset(n, middle_size, rng);
+    Eigen::Matrix3Xd middle_directions(3, middle_size);
+    Eigen::VectorXd middle_radii(middle_size);
+    for (Eigen::Index i = 0; i < middle_size; ++i) {
+      middle_directions.col(i) = directions.col(middle_subset[static_cast<size_t>(i)]);
+      middle_radii(i) = radii(middle_subset[static_cast<size_t>(i)]);
+    }
+    GpLikelihoodWorkspace middle(middle_directions, middle_radii);
+    const auto middle_curvature = extrapolatedCurvature(partial, halved, bounds, polish_start,
+                                                        static_cast<double>(middle_size));
+    const RunResult run = runIpopt(*app, middle, bounds, polish_start, options.max_iterations,
+                                   options.subset_tolerance, middle_curvature);
+    result.subset_evaluations += run.evaluations + 6;
+    if (run.found) {
+      polish_start = run.best;
+      curvature =
+          extrapolatedCurvature(middle, partial, bounds, polish_start, static_cast<double>(n));
+    }
+  }
   GpLikelihoodWorkspace full(directions, radii);
   const RunResult best_run =
       runIpopt(*app, full, bounds, polish_start, options.final_max_iterations,

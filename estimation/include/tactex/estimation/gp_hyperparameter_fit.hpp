@@ -41,7 +41,8 @@ struct GpFitResult {
 // points every start runs on all of them. With more, a random subset of that size is drawn:
 // the restarts run on its first half, the best is refined on the whole subset, the curvature
 // on both extrapolates to all points, and one Ipopt run on all points in coordinates whitened
-// by that curvature polishes the result (a single warm start skips straight to the polish).
+// by that curvature polishes the result (a single warm start skips straight to the polish;
+// beyond 4 x subset_size points a middle level of sqrt(subset_size x N) points comes first).
 // Throws std::invalid_argument for fewer than 4 points or bad input, and std::runtime_error
 // when no start yields a positive-definite covariance.
 GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
