@@ -16,6 +16,7 @@
 #include <pcl/search/kdtree.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -206,7 +207,10 @@ RegistrationResult PatchRegistration::align(const Eigen::Ref<const Eigen::Matrix
   const Eigen::Isometry3d to_centre = translation(-impl.centre);
   const Eigen::Isometry3d centred_seed = to_centre * seed;
   impl.source->clear();
-  for (Eigen::Index i = 0; i < points.cols(); i += options_.source_stride) {
+  // Small patches (a firm, curved contact) keep enough points to pass min_points.
+  const Eigen::Index stride = std::clamp<Eigen::Index>(
+      points.cols() / std::max(1, options_.min_points), 1, options_.source_stride);
+  for (Eigen::Index i = 0; i < points.cols(); i += stride) {
     impl.source->push_back(makePoint(points.col(i), normals.col(i)));
   }
   if (static_cast<int>(impl.source->size()) < options_.min_points ||

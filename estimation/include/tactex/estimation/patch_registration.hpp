@@ -19,8 +19,12 @@ struct RegistrationOptions {
   double capture_distance = 0.002;            // m, first pass
   double max_correspondence_distance = 6e-4;  // m, final pass and statistics
   int max_iterations = 20;
-  int source_stride = 2;  // every n-th source point enters ICP (the target keeps all)
-  int min_points = 30;    // per cloud, after striding
+  // Every n-th source point enters ICP (the target keeps all), fewer when the source would
+  // drop below min_points.
+  int source_stride = 2;
+  // Per cloud, after striding. The kinematic world's contacts (0.8 mm gel indentation) are
+  // often 15-60 pixels; at 30 most of them went unregistered.
+  int min_points = 15;
   // Approximate nearest neighbours (FLANN's eps: a match within (1 + eps) times the nearest
   // distance). Point-to-plane measures along the matched normal, so a slightly farther match on
   // the same smooth patch changes the residual little; the search prunes far more (about
