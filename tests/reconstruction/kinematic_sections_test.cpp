@@ -208,13 +208,18 @@ class KinematicSections : public testing::TestWithParam<int> {};
 // case 8-20 s). Last run, per section (cumulative since the first frame), odometry / ICP +
 // loop closure, degrees: object 0: 64/18, 127/50, 177/85 (Chamfer 6.7 mm); object 1: 76/64,
 // 146/122, 147/157, no loops in sections 1-2 (Chamfer 8.4 mm); object 2: 15/40, 66/33,
-// 140/65 (Chamfer 2.0 mm). Measured causes: the kinematic world's contacts are small
-// (15-60 pixels per patch at 0.8 mm gel indentation against ~500 on the synthetic
-// ellipsoid at 1.2 mm), so sequential ICP is ill-posed on most keyframes (corrections of
-// 0.1-0.45 rad rejected as implausible, or too few points) and the chain falls back to
-// odometry; and the odometry itself is off by 15-18% of the turn on objects 0 and 1 with 10%
-// slip, so another error source than slip (contact midpoint vs the centroid the world turns
-// about, hang below the axes) is in it. Disabled until fixed.
+// 140/65 (Chamfer 2.0 mm). Measured causes:
+//  - The contacts are small: 15-60 pixels per patch at the world's 0.8 mm gel indentation
+//    (the synthetic ellipsoid at 1.2 mm gives ~500), and one roller is often under the 20
+//    pixels that count as touching. Sequential ICP is ill-posed on most keyframes
+//    (corrections of 0.1-0.45 rad rejected as implausible) and the chain falls back to
+//    odometry.
+//  - Odometry: the true turn per frame is 0.82-0.86 of the odometric one on objects 0 and 1
+//    where 10% slip alone gives 0.90 (the half-separation from small or missing patches).
+//  - Object 2 stops turning in the kinematic world after ~0.4 s of rolling (true step 0 while
+//    the rollers turn), so its "revolutions" are not revolutions (seen with the sim sources
+//    of this session, which another helper was changing).
+// Disabled until fixed.
 TEST_P(KinematicSections, DISABLED_LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
   const ObjectResult result = scanObject(GetParam());
   for (std::size_t s = 0; s < result.sections.size(); ++s) {
