@@ -302,13 +302,13 @@ void ShapeBelief::predict(const Eigen::Matrix3Xd& directions, Eigen::VectorXd& m
   const Eigen::Index m = unit.cols();
   mean.resize(m);
   variance.resize(m);
-  const auto lower = factor_.topLeftCorner(count_, count_).triangularView<Eigen::Lower>();
+  const auto lower = factor_.topLeftCorner(count_, count_);
   Eigen::MatrixXd cross;
   for (Eigen::Index start = 0; start < m; start += kPredictBatch) {
     const Eigen::Index width = std::min(kPredictBatch, m - start);
     cross = crossCovariance(unit.middleCols(start, width));
     mean.segment(start, width) = (cross.transpose() * alpha_).array() + hyper_.mean;
-    lower.solveInPlace(cross);
+    detail::solveLowerInPlace(lower, cross);
     variance.segment(start, width) =
         (hyper_.signal_variance - cross.colwise().squaredNorm().array()).max(0.0).transpose();
   }
