@@ -1,5 +1,7 @@
 // Rolling odometry. Slip makes it drift (the object turns less than the rollers command); the
 // registration and the loop closures downstream are there to remove that drift.
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -46,8 +48,21 @@ Eigen::Isometry3d rollingIncrement(const robot::GripperModel& model,
     increments.pitch[s] = after[robot::pitchJoint(side)] - before[robot::pitchJoint(side)];
     increments.roll[s] = after[robot::rollJoint(side)] - before[robot::rollJoint(side)];
   }
+  // The roller surface moves along its circle's tangent; at a contact an angle phi off the
+  // grasp axis (an object hanging below the axes, a corner passing) only r w cos(phi) of its
+  // speed is across the grasp axis, the component that turns the object (the finger takes up
+  // the rest). The contact's angle is seen in the tactile patch, so scale each roll by it.
+  robot::JointRates turning = increments;
+  for (robot::Side side : robot::kBothSides) {
+    const int s = robot::index(side);
+    const Eigen::Isometry3d roller = model.rollerFrame(side, middle);
+    const Eigen::Vector3d local =
+        roller.linear().transpose() * (contacts.point[s] - roller.translation());
+    const double in_plane = std::hypot(local.x(), local.z());
+    if (in_plane > 0.0) turning.roll[s] *= std::max(0.0, local.x()) / in_plane;
+  }
   const Eigen::Vector3d rotation =
-      model.objectAngularVelocity(middle, increments, contacts.half_separation, pitch_drags_object);
+      model.objectAngularVelocity(middle, turning, contacts.half_separation, pitch_drags_object);
 
   Eigen::Vector3d midpoint_shift = Eigen::Vector3d::Zero();
   for (robot::Side side : robot::kBothSides) {

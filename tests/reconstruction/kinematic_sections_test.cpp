@@ -206,19 +206,19 @@ class KinematicSections : public testing::TestWithParam<int> {};
 
 // Unfinished: fails on canonical objects 0-2 (run with --gtest_also_run_disabled_tests; each
 // case 8-20 s). Last run, per section (cumulative since the first frame), odometry / ICP +
-// loop closure, degrees: object 0: 64/18, 127/50, 177/85 (Chamfer 6.7 mm); object 1: 76/64,
-// 146/122, 147/157, no loops in sections 1-2 (Chamfer 8.4 mm); object 2: 15/40, 66/33,
-// 140/65 (Chamfer 2.0 mm). Measured causes:
+// loop closure, degrees: object 0: 53/33, 104/34, 146/68 (Chamfer 8.9 mm); object 1: 62/52,
+// 117/104, 165/84 (Chamfer 7.2 mm); object 2: 15/33, 67/39, 141/48 (Chamfer 2.0 mm).
+// Measured causes:
 //  - The contacts are small: 15-60 pixels per patch at the world's 0.8 mm gel indentation
 //    (the synthetic ellipsoid at 1.2 mm gives ~500), and one roller is often under the 20
 //    pixels that count as touching. Sequential ICP is ill-posed on most keyframes
 //    (corrections of 0.1-0.45 rad rejected as implausible) and the chain falls back to
 //    odometry.
-//  - Odometry: the true turn per frame is 0.82-0.86 of the odometric one on objects 0 and 1
-//    where 10% slip alone gives 0.90 (the half-separation from small or missing patches).
+//  - Odometry: the true turn is 0.88 (object 0) and 0.86 (object 1) of the odometric one where
+//    10% slip alone gives 0.90 (0.85 and 0.82 before odometry took the contact angle on the
+//    roller into account); the rest is the contact estimate from small or missing patches.
 //  - Object 2 stops turning in the kinematic world after ~0.4 s of rolling (true step 0 while
-//    the rollers turn), so its "revolutions" are not revolutions (seen with the sim sources
-//    of this session, which another helper was changing).
+//    the rollers turn), so its "revolutions" are not revolutions.
 // Disabled until fixed.
 TEST_P(KinematicSections, DISABLED_LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
   const ObjectResult result = scanObject(GetParam());
