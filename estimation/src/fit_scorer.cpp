@@ -137,7 +137,7 @@ struct FitScorer::Impl {
           detail::projectTilt(orientations.tilt(t), grid->directions(), geometry));
     }
     const std::size_t bins = static_cast<std::size_t>(options.theta_bins);
-    inv_contour.resize(2 * bins * kGroupLanes);
+    inv_contour.resize(bins * kGroupLanes);
     contour.resize(bins * kGroupLanes);
     mirrored.resize(bins * kGroupLanes);
     shift_scratch.resize(orientations.axialCount());

@@ -363,28 +363,18 @@ TACTEX_LANES_INLINE Wide<V> splatWide(float x) {
   return w;
 }
 
-// A bin's vertex minimum stays in registers. A span's crossings go to consecutive boundaries,
-// each into its accumulator in memory, with both endpoints' inverse radii loaded once. A bin
-// then takes the smallest of its vertices' and its two boundaries' inverse radii.
+// A span's crossings go to consecutive boundaries, each into its accumulator in memory, with
+// both endpoints' inverse radii loaded once. Then bin by bin, the vertex minimum is taken in
+// registers and combined with the bin's two boundaries.
 template <int V>
 TACTEX_LANES_INLINE void evaluateWide(const OutlineGeometry& geometry, const TiltProjection& tilt,
                                       const OutlineTerms& terms, const float* inv_radius,
                                       float* inv_contour, float* contour) {
   constexpr std::size_t kRow = static_cast<std::size_t>(V) * kLanes;
   const int bins = geometry.bins;
-  float* vertex_min = inv_contour;
-  float* boundary_min = inv_contour + bins * kRow;
-  for (int k = 0; k < bins; ++k) {
-    Wide<V> best = splatWide<V>(kInfinity);
-    for (int t = terms.vertex_start[k]; t < terms.vertex_end[k]; ++t) {
-      const float* inv_r = inv_radius + terms.vertex[t] * kRow;
-      const float weight = terms.vertex_weight[t];
-      for (int q = 0; q < V; ++q)
-        best.v[q] = lanesMin(best.v[q], weight * load(inv_r + q * kLanes));
-    }
-    storeWide(vertex_min + k * kRow, best);
+  float* boundary_min = inv_contour;
+  for (int k = 0; k < bins; ++k)
     storeWide(boundary_min + k * kRow, splatWide<V>(kInfinity));
-  }
   const float* cosines = geometry.boundary_cos.data();
   const float* sines = geometry.boundary_sin.data();
   for (int i = 0; i < terms.span_count; ++i) {
@@ -410,12 +400,18 @@ TACTEX_LANES_INLINE void evaluateWide(const OutlineGeometry& geometry, const Til
   const Lanes infinity = splat(kInfinity);
   const Lanes one = splat(1.0F);
   for (int k = 0; k < bins; ++k) {
+    Wide<V> best = splatWide<V>(kInfinity);
+    for (int t = terms.vertex_start[k]; t < terms.vertex_end[k]; ++t) {
+      const float* inv_r = inv_radius + terms.vertex[t] * kRow;
+      const float weight = terms.vertex_weight[t];
+      for (int q = 0; q < V; ++q)
+        best.v[q] = lanesMin(best.v[q], weight * load(inv_r + q * kLanes));
+    }
     const std::size_t below = (k == 0 ? bins - 1 : k - 1) * kRow;
     for (int q = 0; q < V; ++q) {
       const std::size_t at = k * kRow + q * kLanes;
-      const Lanes inv =
-          lanesMin(load(vertex_min + at),
-                   lanesMin(load(boundary_min + at), load(boundary_min + below + q * kLanes)));
+      const Lanes inv = lanesMin(
+          best.v[q], lanesMin(load(boundary_min + at), load(boundary_min + below + q * kLanes)));
       // An empty bin (no surface point) has contour 0.
       store(contour + at, inv == infinity ? Lanes{} : one / inv);
     }

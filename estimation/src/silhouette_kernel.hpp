@@ -106,7 +106,7 @@ void collectTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
 
 // For a group of `vectors` (1..kGroupVectors) vectors of samples, rows of R = vectors * kLanes
 // lanes: contour[k * R + l] = outline radius in bin k for lane l. inv_radius holds
-// [direction][lane]; inv_contour is scratch of 2 * bins * R floats.
+// [direction][lane]; inv_contour is scratch of bins * R floats.
 void evaluateTerms(const OutlineGeometry& geometry, const TiltProjection& tilt,
                    const OutlineTerms& terms, int vectors, const float* inv_radius,
                    float* inv_contour, float* contour);
