@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gp_lapack.hpp"
+
 namespace tactex::estimation::detail {
 namespace {
 
@@ -52,7 +54,8 @@ void FourierPrior::evaluate(const Eigen::Matrix3Xd& points, const Eigen::MatrixX
     features.resize(rows, 2 * pairs);
     features.leftCols(pairs) = arguments.array().cos();
     features.rightCols(pairs) = arguments.array().sin();
-    block_draws.noalias() = features * weights;
+    block_draws.resize(rows, weights.cols());
+    multiply(features, weights, block_draws);
     out.middleRows(start, rows) = (amplitude_ * block_draws).cast<double>();
   }
 }

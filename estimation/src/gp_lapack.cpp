@@ -12,6 +12,12 @@ void dpotri_(const char* uplo, const int* n, double* a, const int* lda, int* inf
 void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
             const int* n, const double* alpha, const double* a, const int* lda, double* b,
             const int* ldb);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc);
+void sgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const float* alpha, const float* a, const int* lda, const float* b, const int* ldb,
+            const float* beta, float* c, const int* ldc);
 void dsyrk_(const char* uplo, const char* trans, const int* n, const int* k, const double* alpha,
             const double* a, const int* lda, const double* beta, double* c, const int* ldc);
 }
@@ -67,6 +73,58 @@ void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
   const int ldb = leading(rhs.outerStride(), "solveLowerInPlace");
   const double one = 1.0;
   dtrsm_("L", "L", "N", "N", &m, &n, &one, factor.data(), &lda, rhs.data(), &ldb);
+}
+
+void solveLowerTransposedInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
+                                 Eigen::Ref<Eigen::MatrixXd> rhs) {
+  if (factor.rows() != factor.cols() || factor.rows() != rhs.rows()) {
+    throw std::invalid_argument("solveLowerTransposedInPlace: sizes do not match");
+  }
+  const int m = toFortran(rhs.rows(), "solveLowerTransposedInPlace");
+  const int n = toFortran(rhs.cols(), "solveLowerTransposedInPlace");
+  if (m == 0 || n == 0) return;
+  const int lda = leading(factor.outerStride(), "solveLowerTransposedInPlace");
+  const int ldb = leading(rhs.outerStride(), "solveLowerTransposedInPlace");
+  const double one = 1.0;
+  dtrsm_("L", "L", "T", "N", &m, &n, &one, factor.data(), &lda, rhs.data(), &ldb);
+}
+
+void addTransposedProduct(const Eigen::Ref<const Eigen::MatrixXd>& a,
+                          const Eigen::Ref<const Eigen::MatrixXd>& b,
+                          Eigen::Ref<Eigen::MatrixXd> c) {
+  if (a.rows() != b.rows() || c.rows() != a.cols() || c.cols() != b.cols()) {
+    throw std::invalid_argument("addTransposedProduct: sizes do not match");
+  }
+  const int m = toFortran(c.rows(), "addTransposedProduct");
+  const int n = toFortran(c.cols(), "addTransposedProduct");
+  const int k = toFortran(a.rows(), "addTransposedProduct");
+  if (m == 0 || n == 0 || k == 0) return;
+  const int lda = leading(a.outerStride(), "addTransposedProduct");
+  const int ldb = leading(b.outerStride(), "addTransposedProduct");
+  const int ldc = leading(c.outerStride(), "addTransposedProduct");
+  const double one = 1.0;
+  dgemm_("T", "N", &m, &n, &k, &one, a.data(), &lda, b.data(), &ldb, &one, c.data(), &ldc);
+}
+
+void multiply(const Eigen::Ref<const Eigen::MatrixXf>& a,
+              const Eigen::Ref<const Eigen::MatrixXf>& b, Eigen::Ref<Eigen::MatrixXf> c) {
+  if (a.cols() != b.rows() || c.rows() != a.rows() || c.cols() != b.cols()) {
+    throw std::invalid_argument("multiply: sizes do not match");
+  }
+  const int m = toFortran(c.rows(), "multiply");
+  const int n = toFortran(c.cols(), "multiply");
+  const int k = toFortran(a.cols(), "multiply");
+  if (m == 0 || n == 0) return;
+  if (k == 0) {
+    c.setZero();
+    return;
+  }
+  const int lda = leading(a.outerStride(), "multiply");
+  const int ldb = leading(b.outerStride(), "multiply");
+  const int ldc = leading(c.outerStride(), "multiply");
+  const float one = 1.0F;
+  const float zero = 0.0F;
+  sgemm_("N", "N", &m, &n, &k, &one, a.data(), &lda, b.data(), &ldb, &zero, c.data(), &ldc);
 }
 
 void subtractGramLower(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c) {

@@ -21,6 +21,19 @@ bool inverseFromCholeskyLowerInPlace(Eigen::Ref<Eigen::MatrixXd> factor);
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
                        Eigen::Ref<Eigen::MatrixXd> rhs);
 
+// rhs := L^-T rhs for the lower triangular `factor` L (BLAS dtrsm).
+void solveLowerTransposedInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
+                                 Eigen::Ref<Eigen::MatrixXd> rhs);
+
+// c += a^T b (BLAS dgemm).
+void addTransposedProduct(const Eigen::Ref<const Eigen::MatrixXd>& a,
+                          const Eigen::Ref<const Eigen::MatrixXd>& b,
+                          Eigen::Ref<Eigen::MatrixXd> c);
+
+// c := a b in single precision (BLAS sgemm).
+void multiply(const Eigen::Ref<const Eigen::MatrixXf>& a,
+              const Eigen::Ref<const Eigen::MatrixXf>& b, Eigen::Ref<Eigen::MatrixXf> c);
+
 // Lower triangle of c := c - a^T a (BLAS dsyrk).
 void subtractGramLower(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Ref<Eigen::MatrixXd> c);
 

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "fourier_prior.hpp"
+#include "gp_lapack.hpp"
 #include "tactex/estimation/gp_likelihood.hpp"
 #include "tactex/estimation/shape_belief.hpp"
 
@@ -88,9 +89,9 @@ SurfaceSamples ShapeBelief::samplePathwise(std::shared_ptr<const DirectionGrid> 
   correction = -correction;
   correction -= std::sqrt(hyper_.noise_variance) * standardNormal(count_, count, rng);
   correction.colwise() += radii_.head(count_) - Eigen::VectorXd::Constant(count_, hyper_.mean);
-  const auto lower = factor_.topLeftCorner(count_, count_).triangularView<Eigen::Lower>();
-  lower.solveInPlace(correction);
-  lower.transpose().solveInPlace(correction);
+  const auto factor = factor_.topLeftCorner(count_, count_);
+  detail::solveLowerInPlace(factor, correction);
+  detail::solveLowerTransposedInPlace(factor, correction);
 
   const Eigen::Matrix3Xd& queries = grid->directions();
   const Eigen::Index g = queries.cols();
@@ -101,7 +102,7 @@ SurfaceSamples ShapeBelief::samplePathwise(std::shared_ptr<const DirectionGrid> 
     const Eigen::Matrix3Xd batch = queries.middleCols(start, width);
     auto block = samples.radius.middleRows(start, width);
     prior.evaluate(batch, weights, block);
-    block.noalias() += crossCovariance(batch).transpose() * correction;
+    detail::addTransposedProduct(crossCovariance(batch), correction, block);
   }
   samples.radius.array() += hyper_.mean;
   samples.grid = std::move(grid);
