@@ -3,7 +3,8 @@
 //   orientation* = argmax_o  mu(S_ori)(o) + lambda sigma(S_ori)(o)              (eq. 5)
 //   section*     = argmax_l -mu(S_section)(o*, l) + lambda sigma(S_section)(o*, l) (eq. 6)
 // Scores are in metres, so lambda is dimensionless here (the paper's 500 was in its own
-// units; tune it on held-out objects with a sweep over `lambda`).
+// units). The default 1 needed the fewest steps of lambda 0.25-4 on 24 held-out tasks in
+// paper mode (bench/lambda_sweep.cpp; README "Tuning and comparing exploration policies").
 // Baselines: exploit-only is lambda = 0 (ties broken by sigma: the lambda -> 0+ limit);
 // explore-only takes the largest sigma (ties broken by the UCB term: the lambda -> infinity
 // limit), so with zero variance it agrees with the others; random draws uniformly from the
@@ -30,7 +31,7 @@ enum class Policy { kUcb, kExploitOnly, kExploreOnly, kRandom };
 
 struct AcquisitionSettings {
   Policy policy = Policy::kUcb;
-  double lambda = 1.0;  // only used by kUcb; finite and >= 0
+  double lambda = 1.0;  // only used by kUcb; finite and >= 0 (1: tuned, see above)
 };
 
 // What the acquisition chose and why: a plain value (no references into the scorer), so a
