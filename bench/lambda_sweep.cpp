@@ -185,6 +185,7 @@ std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::
     }
   };
   std::vector<std::thread> pool;
+  pool.reserve(static_cast<std::size_t>(options.threads));
   for (int t = 0; t < options.threads; ++t)
     pool.emplace_back(worker);
   for (std::thread& thread : pool)
