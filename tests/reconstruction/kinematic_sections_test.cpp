@@ -24,6 +24,7 @@ namespace {
 constexpr double kDegree = M_PI / 180.0;
 constexpr double kPeriod = 0.01;     // s per frame
 constexpr double kRollRate = M_PI;   // rad/s of both rollers
+constexpr double kSqueeze = 0.005;   // m each finger setpoint lies inside its reading
 constexpr double kPitchRate = 0.5;   // rad/s of both pitch joints while changing section
 constexpr double kPitchStep = 0.55;  // rad between sections (~32 degrees)
 
@@ -133,10 +134,18 @@ class SectionScan {
 
   template <typename Done>
   void run(const robot::JointRates& rates, Done done) {
-    world_.grasper().commandJointRates(rates);
-    while (!done())
-      reconstructor_.addFrame(world_.grasper().step(kPeriod));
-    world_.grasper().commandJointRates(robot::JointRates{});
+    robot::RollerGrasper& grasper = world_.grasper();
+    grasper.commandJointRates(rates);
+    while (!done()) {
+      // Keep squeezing: each finger's setpoint stays kSqueeze inside its reading, so a lumpy
+      // object that narrows as it turns stays gripped (placement setpoints let it go).
+      for (robot::Side side : robot::kBothSides) {
+        grasper.commandFingerSetpoint(side,
+                                      grasper.latest().joints[robot::fingerJoint(side)] - kSqueeze);
+      }
+      reconstructor_.addFrame(grasper.step(kPeriod));
+    }
+    grasper.commandJointRates(robot::JointRates{});
   }
 
   sim::KinematicWorld world_;
@@ -205,20 +214,22 @@ ObjectResult scanObject(int index) {
 class KinematicSections : public testing::TestWithParam<int> {};
 
 // Unfinished: fails on canonical objects 0-2 (run with --gtest_also_run_disabled_tests; each
-// case 8-20 s). Last run, per section (cumulative since the first frame), odometry / ICP +
+// case 5-8 s). Last run, per section (cumulative since the first frame), odometry / ICP +
 // loop closure, degrees: object 0: 53/33, 104/34, 146/68 (Chamfer 8.9 mm); object 1: 62/52,
-// 117/104, 165/84 (Chamfer 7.2 mm); object 2: 15/33, 67/39, 141/48 (Chamfer 2.0 mm).
+// 117/104, 165/84 (Chamfer 7.2 mm); object 2: 52/19, 103/39, 154/40 (Chamfer 1.9 mm).
 // Measured causes:
 //  - The contacts are small: 15-60 pixels per patch at the world's 0.8 mm gel indentation
 //    (the synthetic ellipsoid at 1.2 mm gives ~500), and one roller is often under the 20
 //    pixels that count as touching. Sequential ICP is ill-posed on most keyframes
 //    (corrections of 0.1-0.45 rad rejected as implausible) and the chain falls back to
-//    odometry.
+//    odometry; registering against a submap of several keyframes is the next step.
 //  - Odometry: the true turn is 0.88 (object 0) and 0.86 (object 1) of the odometric one where
 //    10% slip alone gives 0.90 (0.85 and 0.82 before odometry took the contact angle on the
 //    roller into account); the rest is the contact estimate from small or missing patches.
-//  - Object 2 stops turning in the kinematic world after ~0.4 s of rolling (true step 0 while
-//    the rollers turn), so its "revolutions" are not revolutions.
+//  - Objects 2-4 narrow past the placement squeeze as they turn and leave the grasp (the sim's
+//    KinematicCanonicalRoll test), so the scan servoes each finger kSqueeze inside its reading;
+//    with the placement setpoints object 2 stopped turning after ~0.4 s (odometry / ICP 15/33,
+//    67/39, 141/48, Chamfer 2.0 mm).
 // Disabled until fixed.
 TEST_P(KinematicSections, DISABLED_LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
   const ObjectResult result = scanObject(GetParam());
