@@ -14,6 +14,7 @@
 #include <random>
 #include <string>
 
+#include "band_cloud.hpp"
 #include "tactex/estimation/gp_hyperparameter_fit.hpp"
 #include "tactex/estimation/gp_likelihood.hpp"
 #include "tactex/estimation/shape_belief.hpp"
@@ -27,19 +28,8 @@ const Eigen::Vector3d kCentre(0.003, -0.002, 0.001);
 
 Eigen::Matrix3Xd sphereBands(int count, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), height(-0.003, 0.003);
-  std::normal_distribution<double> noise(0.0, 0.001);
-  Eigen::Matrix3Xd points(3, count);
-  for (int i = 0; i < count; ++i) {
-    const int band = i % 3;
-    const double theta = angle(rng);
-    const Eigen::Vector3d u = (std::cos(theta) * Eigen::Vector3d::Unit((band + 1) % 3) +
-                               std::sin(theta) * Eigen::Vector3d::Unit((band + 2) % 3) +
-                               height(rng) / kRadius * Eigen::Vector3d::Unit(band))
-                                  .normalized();
-    points.col(i) = kCentre + (kRadius + noise(rng)) * u;
-  }
-  return points;
+  return tactex::bench::bandCloud(
+      count, 0.003 / kRadius, 0.001, kCentre, [](const Eigen::Vector3d&) { return kRadius; }, rng);
 }
 
 struct Rays {

@@ -156,7 +156,7 @@ std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::
     if (options.trace) {
       std::fprintf(stderr, "task %llu: best candidate orientation's true error %.2f mm\n",
                    static_cast<unsigned long long>(seed),
-                   1e3 * PaperModeTask(tasks.back()).bestCandidateError());
+                   1e3 * tactex::evaluation::bestCandidateError(tasks.back()));
     }
   }
   const std::vector<ExploredSection> grasps = tactex::evaluation::initialGrasps();

@@ -9,29 +9,19 @@
 #include <memory>
 #include <random>
 
+#include "band_cloud.hpp"
 #include "tactex/estimation/shape_belief.hpp"
 
 namespace {
 
 using namespace tactex::estimation;
 
+// Three sections of an ellipsoid (semi-axes 25, 18 and 12 mm), 0.5 mm noise.
 Eigen::Matrix3Xd threeSections(int count, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), height(-0.003, 0.003);
-  std::normal_distribution<double> noise(0.0, 0.0005);
   const Eigen::Vector3d semi_axes(0.025, 0.018, 0.012);
-  Eigen::Matrix3Xd points(3, count);
-  for (int i = 0; i < count; ++i) {
-    const int axis = i % 3;
-    const double theta = angle(rng);
-    const Eigen::Vector3d u = (std::cos(theta) * Eigen::Vector3d::Unit((axis + 1) % 3) +
-                               std::sin(theta) * Eigen::Vector3d::Unit((axis + 2) % 3) +
-                               height(rng) / 0.015 * Eigen::Vector3d::Unit(axis))
-                                  .normalized();
-    // The ellipsoid's radius along u, pushed out along u by the noise.
-    const double radius = 1.0 / u.cwiseQuotient(semi_axes).norm();
-    points.col(i) = (radius + noise(rng)) * u;
-  }
-  return points;
+  return tactex::bench::bandCloud(
+      count, 0.2, 0.0005, Eigen::Vector3d::Zero(),
+      [&](const Eigen::Vector3d& u) { return 1.0 / u.cwiseQuotient(semi_axes).norm(); }, rng);
 }
 
 void BM_JointSamplesOnDefaultGrid(benchmark::State& state) {

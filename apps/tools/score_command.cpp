@@ -142,9 +142,7 @@ int runScore(const std::vector<std::string>& args) {
       std::make_shared<const estimation::DirectionGrid>(estimation::DirectionGrid::latLong(64, 32));
   std::mt19937_64 rng(parsed.count("--seed", 1));
   estimation::SurfaceSamples surface = belief.sample(grid, samples, rng);
-  // Far from the touched sections a sample may dip below zero radius; there is no surface
-  // there, so it is held at a tenth of a millimetre (material right at the centre).
-  surface.radius = surface.radius.cwiseMax(1e-4);
+  surface.holdRadiiAtLeast();
   estimation::FitScorer scorer(
       hole, grid,
       estimation::OrientationGrid::tiltGrid(parseDegrees(parsed, "--tilt-step", 9.0),

@@ -42,8 +42,8 @@ Eigen::MatrixXf FourierPrior::drawWeights(int draws, std::mt19937_64& rng) const
   return weights;
 }
 
-void FourierPrior::evaluate(const Eigen::Matrix3Xd& points, const Eigen::MatrixXf& weights,
-                            Eigen::Ref<Eigen::MatrixXd> out) const {
+void FourierPrior::evaluate(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
+                            const Eigen::MatrixXf& weights, Eigen::Ref<Eigen::MatrixXd> out) const {
   const Eigen::Index pairs = frequencies_.cols();
   Eigen::MatrixXf arguments;
   Eigen::MatrixXf features;

@@ -26,7 +26,7 @@ class FourierPrior {
 
   // out (points x draws) = the prior draws with `weights` at the columns of `points`; `out`
   // must already have that size (a block of a larger matrix is fine).
-  void evaluate(const Eigen::Matrix3Xd& points, const Eigen::MatrixXf& weights,
+  void evaluate(const Eigen::Ref<const Eigen::Matrix3Xd>& points, const Eigen::MatrixXf& weights,
                 Eigen::Ref<Eigen::MatrixXd> out) const;
 
  private:

@@ -17,11 +17,6 @@
 namespace tactex::evaluation {
 namespace {
 
-// Far from the touched sections a sample may dip below zero radius; there is no surface there,
-// so it is held at a tenth of a millimetre (material right at the centre), as `tactex score`
-// does.
-constexpr double kSmallestSampledRadius = 1e-4;
-
 // Paper mode senses the object in its own frame: the mesh is all the oracle needs to give.
 class ObjectFrameOracle final : public sim::Oracle {
  public:
@@ -110,16 +105,6 @@ PaperModeTask::~PaperModeTask() = default;
 PaperModeTask::PaperModeTask(PaperModeTask&&) noexcept = default;
 PaperModeTask& PaperModeTask::operator=(PaperModeTask&&) noexcept = default;
 
-double PaperModeTask::bestCandidateError() const {
-  sim::InsertionErrorEvaluator truth(impl_->task.mesh, impl_->task.hole);
-  const estimation::OrientationGrid& candidates = impl_->scorer.orientations();
-  double best = std::numeric_limits<double>::infinity();
-  for (int o = 0; o < candidates.size() && best > 0.0; ++o) {
-    best = std::min(best, truth.insertionError(candidates.rotation(o)));
-  }
-  return best;
-}
-
 const sim::InsertionTask& PaperModeTask::task() const {
   return impl_->task;
 }
@@ -151,7 +136,7 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
     record.points = belief.pointCount();
 
     estimation::SurfaceSamples samples = belief.sample(impl_->grid, settings.samples, rng);
-    samples.radius = samples.radius.cwiseMax(kSmallestSampledRadius);
+    samples.holdRadiiAtLeast();
     impl_->scorer.scoreOrientations(samples, impl_->scores);
     record.best_orientation = estimation::bestOrientation(impl_->scores);
     record.best_fit_probability = impl_->scores.fit_probability[record.best_orientation];
@@ -172,6 +157,16 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
     result.history.push_back(record);
   }
   return result;
+}
+
+double bestCandidateError(const sim::InsertionTask& task,
+                          const estimation::OrientationGrid& candidates) {
+  sim::InsertionErrorEvaluator truth(task.mesh, task.hole);
+  double best = std::numeric_limits<double>::infinity();
+  for (int o = 0; o < candidates.size() && best > 0.0; ++o) {
+    best = std::min(best, truth.insertionError(candidates.rotation(o)));
+  }
+  return best;
 }
 
 std::vector<ExploredSection> initialGrasps() {

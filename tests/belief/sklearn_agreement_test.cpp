@@ -1,7 +1,9 @@
 // Agreement with scikit-learn's GaussianProcessRegressor, an independent implementation.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
+#include <string>
 
 #include "belief/belief_test_support.hpp"
 #include "tactex/estimation/shape_belief.hpp"
@@ -40,6 +42,18 @@ TEST(SklearnAgreement, PosteriorAndLikelihoodAtFixedHyperparameters) {
   EXPECT_NEAR(belief.logMarginalLikelihood(), their_lml, 1e-8 * std::abs(their_lml));
 }
 
+// Our fitted log marginal likelihood is at least scikit-learn's optimum minus 1e-4.
+void expectAtLeastSklearnOptimum(const ShapeBelief& belief,
+                                 const std::map<std::string, double>& theirs) {
+  const GpHyperparameters& ours = belief.hyperparameters();
+  EXPECT_GE(belief.logMarginalLikelihood(), theirs.at("log_marginal_likelihood") - 1e-4)
+      << "sklearn optimum: length scale " << theirs.at("length_scale") << ", signal variance "
+      << theirs.at("signal_variance") << ", noise variance " << theirs.at("noise_variance")
+      << "; ours: " << ours.length_scale << ", " << ours.signal_variance << ", "
+      << ours.noise_variance << "; difference "
+      << belief.logMarginalLikelihood() - theirs.at("log_marginal_likelihood");
+}
+
 TEST(SklearnAgreement, FittedLikelihoodAtLeastSklearnOptimum) {
   std::mt19937_64 rng(22);
   ShapeBelief belief;
@@ -53,12 +67,7 @@ TEST(SklearnAgreement, FittedLikelihoodAtLeastSklearnOptimum) {
   sklearn.writeData(belief.directions(), belief.radii(), start,
                     GpHyperparameterBounds::forRadii(belief.radii()), {{"restarts", 1}});
   sklearn.run("fit");
-  const auto theirs = sklearn.result();
-  EXPECT_GE(belief.logMarginalLikelihood(), theirs.at("log_marginal_likelihood") - 1e-4)
-      << "sklearn optimum: length scale " << theirs.at("length_scale") << ", signal variance "
-      << theirs.at("signal_variance") << ", noise variance " << theirs.at("noise_variance")
-      << "; ours: " << ours.length_scale << ", " << ours.signal_variance << ", "
-      << ours.noise_variance;
+  expectAtLeastSklearnOptimum(belief, sklearn.result());
 }
 
 // 600 points: more than GpFitOptions::subset_size, so the fit searches a subset and polishes on
@@ -74,13 +83,7 @@ TEST(SklearnAgreement, SubsetSearchAndPolishReachAtLeastSklearnOptimum) {
   sklearn.writeData(belief.directions(), belief.radii(), start,
                     GpHyperparameterBounds::forRadii(belief.radii()));
   sklearn.run("fit");
-  const auto theirs = sklearn.result();
-  EXPECT_GE(belief.logMarginalLikelihood(), theirs.at("log_marginal_likelihood") - 1e-4)
-      << "sklearn optimum: length scale " << theirs.at("length_scale") << ", signal variance "
-      << theirs.at("signal_variance") << ", noise variance " << theirs.at("noise_variance")
-      << "; ours: " << ours.length_scale << ", " << ours.signal_variance << ", "
-      << ours.noise_variance << "; difference "
-      << belief.logMarginalLikelihood() - theirs.at("log_marginal_likelihood");
+  expectAtLeastSklearnOptimum(belief, sklearn.result());
 }
 
 }  // namespace

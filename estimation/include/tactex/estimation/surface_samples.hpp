@@ -15,6 +15,11 @@ struct SurfaceSamples {
   Eigen::MatrixXd radius;
 
   [[nodiscard]] int sampleCount() const { return static_cast<int>(radius.cols()); }
+
+  // Far from the touched sections a Gaussian sample may dip below zero radius; there is no
+  // surface there, so radii are held at `smallest` (material right at the centre), which also
+  // makes them acceptable to the scorer.
+  void holdRadiiAtLeast(double smallest = 1e-4) { radius = radius.cwiseMax(smallest); }
 };
 
 }  // namespace tactex::estimation

@@ -81,11 +81,6 @@ class PaperModeTask {
   [[nodiscard]] PaperModeResult run(const ExploredSection& first, const PaperModeSettings& settings,
                                     std::mt19937_64& rng);
 
-  // The smallest true insertion error over the scorer's candidate orientations, the object's
-  // true centroid on the hole axis: what a mission can reach at best, since it inserts in a
-  // candidate orientation (m).
-  [[nodiscard]] double bestCandidateError() const;
-
   [[nodiscard]] const sim::InsertionTask& task() const;
   [[nodiscard]] const estimation::FitScorer& scorer() const;
 
@@ -93,6 +88,13 @@ class PaperModeTask {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The smallest true insertion error of `task` over the candidate orientations, the object's
+// true centroid on the hole axis: what a mission can reach at best, since it inserts in a
+// candidate orientation (m).
+[[nodiscard]] double bestCandidateError(
+    const sim::InsertionTask& task,
+    const estimation::OrientationGrid& candidates = estimation::OrientationGrid::tiltGrid());
 
 // The paper's 72 initial grasps (12 azimuths x 6 polar angles), each through the centre.
 [[nodiscard]] std::vector<ExploredSection> initialGrasps();
