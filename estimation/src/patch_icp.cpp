@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "tactex/estimation/patch_registration.hpp"
+#include "tactex/estimation/se3.hpp"
 
 namespace tactex::estimation {
 namespace {
@@ -293,10 +294,7 @@ RegistrationResult PatchRegistration::align(const Eigen::Ref<const Eigen::Matrix
   const Eigen::Isometry3d centred_final = se3Exp(projected) * centred_seed;
   // Rotation back on SO(3): the seed's rounding must not pass into the result (callers invert
   // it by transposition).
-  const Eigen::Isometry3d final_motion = to_centre.inverse() * centred_final;
-  result.target_from_source.linear() =
-      Eigen::Quaterniond(final_motion.linear()).normalized().toRotationMatrix();
-  result.target_from_source.translation() = final_motion.translation();
+  result.target_from_source = nearestRigid(to_centre.inverse() * centred_final);
 
   // Information in the recentred frame (unconstrained directions zeroed), then moved to the
   // target frame: eta = Ad(T(c)) xi.

@@ -139,9 +139,8 @@ PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) 
     const Eigen::VectorXd step = -solver.solve(gradient);
     const std::vector<Eigen::Isometry3d> previous = poses_;
     for (int node = 1; node < nodeCount(); ++node) {
-      poses_[node] = poses_[node] * se3Exp(step.segment<6>(6 * (node - 1)));
-      poses_[node].linear() =  // keep the rotation on SO(3) over many updates
-          Eigen::Quaterniond(poses_[node].linear()).normalized().toRotationMatrix();
+      // Kept on SO(3) over many updates.
+      poses_[node] = nearestRigid(poses_[node] * se3Exp(step.segment<6>(6 * (node - 1))));
     }
     const double new_cost = cost();
     summary.iterations = iteration + 1;

@@ -65,6 +65,13 @@ Matrix6d adjoint(const Eigen::Isometry3d& motion) {
   return ad;
 }
 
+Eigen::Isometry3d nearestRigid(const Eigen::Isometry3d& motion) {
+  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
+  result.linear() = Eigen::Quaterniond(motion.linear()).normalized().toRotationMatrix();
+  result.translation() = motion.translation();
+  return result;
+}
+
 double rotationAngle(const Eigen::Isometry3d& motion) {
   return Eigen::AngleAxisd(motion.linear()).angle();
 }

@@ -11,6 +11,7 @@
 #include "tactex/estimation/cloud_merge.hpp"
 #include "tactex/estimation/pose_graph.hpp"
 #include "tactex/estimation/rolling_odometry.hpp"
+#include "tactex/estimation/se3.hpp"
 #include "tactex/estimation/tactile_patch.hpp"
 
 namespace tactex::estimation {
@@ -23,18 +24,6 @@ struct Keyframe {
   std::array<bool, 2> touching{false, false};
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // hand <- object
 };
-
-// Nearest rigid motion (rotation re-orthonormalized through a unit quaternion). The chain
-// composes every frame's step and every keyframe's registration, and Isometry3d::inverse()
-// transposes the rotation: a rotation that is off SO(3) by e comes back from
-// pose -> seed -> registration -> pose off by about 3e, so rounding grew threefold per
-// keyframe and, ~30 keyframes in, seeds were sheared by percent and ICP failed.
-Eigen::Isometry3d rigid(const Eigen::Isometry3d& motion) {
-  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
-  result.linear() = Eigen::Quaterniond(motion.linear()).normalized().toRotationMatrix();
-  result.translation() = motion.translation();
-  return result;
-}
 
 Eigen::Isometry3d translationOf(const Eigen::Vector3d& offset) {
   Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
@@ -233,8 +222,8 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
     const ContactEstimate mean = stepContacts(state.last_contacts, contacts);
     const Eigen::Isometry3d step = rollingIncrement(model_, state.last_joints, frame.joints, mean,
                                                     options_.pitch_drags_object);
-    tracked = rigid(step * state.tracked);
-    odometry = rigid(step * state.odometry);
+    tracked = nearestRigid(step * state.tracked);
+    odometry = nearestRigid(step * state.odometry);
     turned += rotationAngle(step);
     record.use = FrameUse::kOdometry;
 
@@ -261,7 +250,7 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
       record.icp_inliers = result.inlier_fraction;
       record.icp_reason = result.reason;
       if (result.status != RegistrationStatus::kRejected) {
-        tracked = rigid(result.target_from_source.inverse() * previous.pose);
+        tracked = nearestRigid(result.target_from_source.inverse() * previous.pose);
         new_edges.push_back(registrationEdge(from, from + 1, previous.pose, result));
       }
     }
@@ -367,7 +356,7 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
   const Eigen::Isometry3d since_last = state.tracked * state.keyframes.back().pose.inverse();
   for (int k = 0; k < count; ++k)
     state.keyframes[k].pose = poses[k];
-  state.tracked = rigid(since_last * poses.back());
+  state.tracked = nearestRigid(since_last * poses.back());
   state.loops.insert(state.loops.end(), loops.begin(), loops.end());
   return summary;
 }

@@ -20,6 +20,13 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 // Ad_T with T exp(xi) T^-1 = exp(Ad_T xi).
 [[nodiscard]] Matrix6d adjoint(const Eigen::Isometry3d& motion);
 
+// The nearest rigid motion: the rotation re-orthonormalized through a unit quaternion, the
+// translation kept. Chains that compose many steps and registrations use it at every link:
+// Isometry3d::inverse() transposes the rotation, so a rotation off SO(3) by e returned from
+// pose -> seed -> registration -> pose off by about 3e, and ~30 keyframes in the seeds of
+// the reconstruction were sheared by percent and ICP failed.
+[[nodiscard]] Eigen::Isometry3d nearestRigid(const Eigen::Isometry3d& motion);
+
 // Rotation angle of a motion in [0, pi] (rad).
 [[nodiscard]] double rotationAngle(const Eigen::Isometry3d& motion);
 
