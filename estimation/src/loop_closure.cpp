@@ -2,6 +2,8 @@
 // be compared; the expensive check (ICP against the earlier keyframes) runs only on the winners.
 #include "tactex/estimation/loop_closure.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace tactex::estimation {
@@ -21,7 +23,61 @@ double footprintDistance(const KeyframeFootprint& a, const KeyframeFootprint& b,
   return best;
 }
 
+// RMS contact displacement over the sides touching in both keyframes; infinite without one.
+double signatureDistance(const ContactSignature& a, const ContactSignature& b) {
+  double sum = 0.0;
+  int sides = 0;
+  for (int s = 0; s < 2; ++s) {
+    if (!a.touching[s] || !b.touching[s]) continue;
+    sum += (a.contact[s] - b.contact[s]).squaredNorm();
+    ++sides;
+  }
+  return sides > 0 ? std::sqrt(sum / sides) : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
+
+std::vector<LoopCandidate> findRevolutionCandidates(const std::vector<ContactSignature>& signatures,
+                                                    int first,
+                                                    const RevolutionClosureOptions& options) {
+  std::vector<LoopCandidate> candidates;
+  const int count = static_cast<int>(signatures.size());
+  if (first < 0 || first >= count) return candidates;
+  const double revolution = 2.0 * M_PI;
+  const double longest = revolution / std::max(options.min_transmission, 1e-3);
+  const int stride = std::max(1, options.stride);
+  int eligible = 0;
+  for (int later = first; later < count; ++later) {
+    const double turned = signatures[later].turned;
+    if (turned - signatures[first].turned < revolution) continue;
+    if (eligible++ % stride != 0) continue;
+    LoopCandidate best;
+    best.later = later;
+    best.distance = std::numeric_limits<double>::infinity();
+    for (int earlier = first; earlier < later; ++earlier) {
+      const double apart = turned - signatures[earlier].turned;
+      if (apart < revolution || apart > longest) continue;
+      const double distance = signatureDistance(signatures[later], signatures[earlier]);
+      if (distance < best.distance) {
+        best.distance = distance;
+        best.earlier = earlier;
+      }
+    }
+    if (!(best.distance <= options.max_distance)) continue;
+    double runner_up = std::numeric_limits<double>::infinity();
+    for (int earlier = first; earlier < later; ++earlier) {
+      const double apart = turned - signatures[earlier].turned;
+      if (apart < revolution || apart > longest) continue;
+      if (std::abs(signatures[earlier].turned - signatures[best.earlier].turned) <
+          options.exclusion) {
+        continue;
+      }
+      runner_up = std::min(runner_up, signatureDistance(signatures[later], signatures[earlier]));
+    }
+    if (runner_up >= options.min_contrast * best.distance) candidates.push_back(best);
+  }
+  return candidates;
+}
 
 std::vector<LoopCandidate> findLoopCandidates(const std::vector<KeyframeFootprint>& footprints,
                                               const LoopClosureOptions& options) {

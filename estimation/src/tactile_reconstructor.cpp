@@ -22,6 +22,7 @@ struct Keyframe {
   double turned = 0.0;
   std::array<TactilePatch, 2> patches;  // hand frame at this keyframe, compacted
   std::array<bool, 2> touching{false, false};
+  ContactEstimate contacts;                                // hand frame, at this keyframe
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // hand <- object
 };
 
@@ -115,6 +116,21 @@ ContactEstimate stepContacts(const ContactEstimate& before, const ContactEstimat
   return mean;
 }
 
+// Information of a full-turn closure's hypothesis (the object back in the same pose in the hand)
+// as a left twist in the earlier keyframe's hand frame: a rotation about the contact midpoint
+// `pivot` and a translation, each as uncertain as the signature match resolves.
+Matrix6d revolutionInformation(const Eigen::Vector3d& pivot, const ReconstructorOptions& options) {
+  Eigen::Matrix<double, 6, 3> lever;
+  lever.topRows<3>().setIdentity();
+  lever.bottomRows<3>() = skew(pivot);
+  const double rotation2 = options.revolution_rotation_sigma * options.revolution_rotation_sigma;
+  Matrix6d covariance = rotation2 * lever * lever.transpose();
+  covariance.bottomRightCorner<3, 3>() += options.revolution_translation_sigma *
+                                          options.revolution_translation_sigma *
+                                          Eigen::Matrix3d::Identity();
+  return covariance.inverse();
+}
+
 FrameUse useOf(const RegistrationResult& result) {
   switch (result.status) {
     case RegistrationStatus::kConstrained:
@@ -152,6 +168,7 @@ struct TactileReconstructor::State {
       : sequential(options.sequential), loop(options.loop) {}
 
   bool started = false;
+  int revolution_first = 0;  // first keyframe after the previous closeRevolution()
   std::vector<Keyframe> keyframes;
   std::vector<PoseGraphEdge> chain_edges;  // odometry + sequential ICP, kept across revolutions
   std::vector<LoopClosureRecord> loops;
@@ -256,8 +273,11 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
     }
   }
 
+  const ContactEstimate completed =
+      state.started ? completeContacts(contacts, state.last_contacts) : contacts;
   const bool is_keyframe = record.use != FrameUse::kOdometry;
   if (is_keyframe) {
+    keyframe.contacts = completed;
     for (int s = 0; s < 2; ++s)
       keyframe.patches[s] = state.scratch[s].compacted();
     keyframe.pose = tracked;
@@ -272,8 +292,6 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
     state.keyframes.push_back(std::move(keyframe));
     state.chain_edges.insert(state.chain_edges.end(), new_edges.begin(), new_edges.end());
   }
-  const ContactEstimate completed =
-      state.started ? completeContacts(contacts, state.last_contacts) : contacts;
   state.started = true;
   state.tracked = tracked;
   state.odometry = odometry;
@@ -293,6 +311,16 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
   std::vector<Eigen::Isometry3d> poses(count);
   for (int k = 0; k < count; ++k)
     poses[k] = state.keyframes[k].pose;
+  // Full-turn closures from the hand-frame contacts: independent of the chain's drift, so found
+  // once; the footprint search below needs the poses and is redone after each optimization.
+  std::vector<ContactSignature> signatures(count);
+  for (int k = 0; k < count; ++k) {
+    signatures[k].turned = state.keyframes[k].turned;
+    signatures[k].touching = state.keyframes[k].touching;
+    signatures[k].contact = state.keyframes[k].contacts.point;
+  }
+  const std::vector<LoopCandidate> revolutions =
+      findRevolutionCandidates(signatures, state.revolution_first, options_.revolution_search);
   std::vector<LoopClosureRecord> loops;
   for (int pass = 0; pass < std::max(1, options_.loop_passes); ++pass) {
     std::vector<KeyframeFootprint> footprints(count);
@@ -308,8 +336,9 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
             (poses[k].linear().transpose() * patch.normalView().rowwise().sum()).normalized();
       }
     }
-    const std::vector<LoopCandidate> candidates =
-        findLoopCandidates(footprints, options_.loop_search);
+    std::vector<LoopCandidate> candidates = findLoopCandidates(footprints, options_.loop_search);
+    const std::size_t by_footprint = candidates.size();
+    candidates.insert(candidates.end(), revolutions.begin(), revolutions.end());
     summary.loop_candidates = static_cast<int>(candidates.size());
 
     PoseGraph graph;
@@ -318,7 +347,9 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
     for (const PoseGraphEdge& edge : state.chain_edges)
       graph.addEdge(edge);
     loops.clear();
-    for (const LoopCandidate& candidate : candidates) {
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const LoopCandidate& candidate = candidates[c];
+      const bool full_turn = c >= by_footprint;
       const int e = candidate.earlier;
       const int l = candidate.later;
       Eigen::Matrix3Xd target(3, 0), target_normals(3, 0);
@@ -332,13 +363,18 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
       stackPatches(state.keyframes[l].patches, state.keyframes[l].touching,
                    Eigen::Isometry3d::Identity(), source, source_normals);
       state.loop.setTarget(target, target_normals);
-      const Eigen::Isometry3d seed = poses[e] * poses[l].inverse();
-      const RegistrationResult result = state.loop.align(source, source_normals, seed);
+      const Eigen::Isometry3d seed = full_turn ? Eigen::Isometry3d::Identity()
+                                               : Eigen::Isometry3d(poses[e] * poses[l].inverse());
+      RegistrationResult result = state.loop.align(source, source_normals, seed);
       LoopClosureRecord loop_record{e, l, result.status,
                                     rotationAngle(result.target_from_source * seed.inverse()),
                                     result.rms_residual};
       loops.push_back(loop_record);
       if (result.status == RegistrationStatus::kRejected) continue;
+      if (full_turn) {
+        result.information +=
+            revolutionInformation(state.keyframes[e].contacts.midpoint(), options_);
+      }
       graph.addEdge(registrationEdge(e, l, poses[e], result));
     }
     const PoseGraphSummary optimized = graph.optimize();
@@ -357,6 +393,7 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
   for (int k = 0; k < count; ++k)
     state.keyframes[k].pose = poses[k];
   state.tracked = nearestRigid(since_last * poses.back());
+  state.revolution_first = count;
   state.loops.insert(state.loops.end(), loops.begin(), loops.end());
   return summary;
 }

@@ -35,4 +35,35 @@ struct LoopCandidate {
 [[nodiscard]] std::vector<LoopCandidate> findLoopCandidates(
     const std::vector<KeyframeFootprint>& footprints, const LoopClosureOptions& options);
 
+// Where a keyframe's contacts lie in the hand frame. The object's centroid stays centred in the
+// grasp, so after one full turn about the roll axis the object is back in the same pose in the
+// hand and the contacts repeat, whatever the pose estimate has drifted to: the signature finds
+// the revolution closure without trusting the drifting chain (footprints need the chain to be
+// within a few millimetres).
+struct ContactSignature {
+  double turned = 0.0;  // rad, odometric, since the first keyframe
+  std::array<bool, 2> touching{false, false};
+  std::array<Eigen::Vector3d, 2> contact;  // hand frame, m
+};
+
+struct RevolutionClosureOptions {
+  // Slip only loses turn: the object turns between this share and all of the odometric angle,
+  // so a full turn lies between 2 pi and 2 pi / min_transmission of odometric rotation.
+  double min_transmission = 0.7;
+  double max_distance = 6e-4;  // m, RMS over the touching sides of the contact displacement
+  // The best match must stand out: every match more than `exclusion` rad (odometric) from it is
+  // at least `min_contrast` times as far, else the contacts do not pin the turn down (a shape
+  // nearly round about the roll axis).
+  double exclusion = 0.15;
+  double min_contrast = 2.0;
+  int stride = 3;  // consider every n-th eligible later keyframe
+};
+
+// For every `stride`-th keyframe from `first` on that has turned a full revolution past some
+// keyframe at or after `first` (one revolution of one section: same roll axis in the object),
+// the earlier keyframe whose contact signature matches it, when the match is close and unique.
+[[nodiscard]] std::vector<LoopCandidate> findRevolutionCandidates(
+    const std::vector<ContactSignature>& signatures, int first,
+    const RevolutionClosureOptions& options);
+
 }  // namespace tactex::estimation

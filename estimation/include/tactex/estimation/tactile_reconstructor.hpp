@@ -48,6 +48,13 @@ struct ReconstructorOptions {
     return options;
   }();
   LoopClosureOptions loop_search;
+  // Full-turn closures found from the contacts in the hand (see ContactSignature). ICP pins
+  // down what the patches' shape constrains; along the directions it cannot see (sliding along
+  // the track) the closure keeps its hypothesis "same pose in the hand as one turn before",
+  // as uncertain as the keyframe spacing the match resolves.
+  RevolutionClosureOptions revolution_search;
+  double revolution_rotation_sigma = 0.03;      // rad, about the contact midpoint
+  double revolution_translation_sigma = 0.001;  // m
   int loop_submap_half_width = 2;  // earlier keyframes on each side merged into the target
   int loop_passes = 2;             // re-register loops after each optimization (better seeds)
   double voxel_leaf = 0.001;       // m, merged cloud
