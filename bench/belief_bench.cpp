@@ -76,8 +76,11 @@ void BM_FactorizeLikelihoodGradient(benchmark::State& state) {
   const Rays data = rays(static_cast<int>(state.range(0)));
   GpLikelihoodWorkspace workspace(data.directions, data.radii);
   GpLikelihood out;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(workspace.evaluate(kFixed, true, out));
+  GpHyperparameters h = kFixed;
+  for (auto _ : state) {
+    h.length_scale = h.length_scale == 0.8 ? 0.8000001 : 0.8;  // defeat the factor cache
+    benchmark::DoNotOptimize(workspace.evaluate(h, true, out));
+  }
 }
 BENCHMARK(BM_FactorizeLikelihoodGradient)
     ->Arg(500)

@@ -184,7 +184,12 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  // MUMPS by default reserves ten times its workspace estimate and touches it at every
+  // factorization; for these 2 x 2 (whitened: 4 x 4) KKT systems that costs more than the
+  // solve. Ipopt enlarges the workspace and refactors if it runs short.
+  app->Options()->SetIntegerValue("mumps_mem_percent", 5);
+  // No options file: an ipopt.opt in the working directory must not change the fit.
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("fitGpHyperparameters: Ipopt failed to initialize");
   }
   return app;

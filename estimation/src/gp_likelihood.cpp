@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "gp_lapack.hpp"
+#include "scaled_exponential.hpp"
 
 namespace tactex::estimation {
 namespace {
@@ -31,7 +32,10 @@ void squaredExponentialCovariance(const Eigen::Matrix3Xd& a, const Eigen::Matrix
   }
   const double inverse_square = 1.0 / (length_scale * length_scale);
   out.noalias() = a.transpose() * b;
-  out = signal_variance * ((out.array() - 1.0) * inverse_square).exp();
+  for (Eigen::Index j = 0; j < out.cols(); ++j) {
+    detail::scaledExponential(out.col(j).data(), out.col(j).data(), out.rows(), signal_variance,
+                              inverse_square, -1.0);
+  }
 }
 
 void invertFromCholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> factor_then_inverse) {
@@ -51,6 +55,7 @@ GpLikelihoodWorkspace::GpLikelihoodWorkspace(const Eigen::Matrix3Xd& directions,
   }
   points_ = directions.transpose();
   half_distance_.resize(radii.size());
+  signal_.resize(radii.size());
   factor_.resize(radii.size(), radii.size());
   alpha_.resize(radii.size());
   residual_.resize(radii.size());
@@ -74,7 +79,8 @@ bool GpLikelihoodWorkspace::factorize(const GpHyperparameters& h) {
   // Only the lower triangle: the Cholesky reads nothing else.
   for (Eigen::Index j = 0; j < n; ++j) {
     const auto distance = halfSquaredDistances(j, n - j);
-    factor_.col(j).tail(n - j) = h.signal_variance * (-distance * inverse_square).exp();
+    detail::scaledExponential(distance.data(), factor_.col(j).tail(n - j).data(), n - j,
+                              h.signal_variance, -inverse_square);
   }
   factor_.diagonal().array() += h.noise_variance;
   return detail::choleskyLowerInPlace(factor_);
@@ -85,7 +91,7 @@ bool GpLikelihoodWorkspace::evaluate(const GpHyperparameters& h, bool with_gradi
   const Eigen::Index n = radii_.size();
   // An optimizer asks for the value and then the gradient at the same point: keep the factor.
   const bool same_point =
-      state_ == FactorState::kFactor && h.length_scale == factored_at_.length_scale &&
+      state_ != FactorState::kNone && h.length_scale == factored_at_.length_scale &&
       h.signal_variance == factored_at_.signal_variance &&
       h.noise_variance == factored_at_.noise_variance && h.mean == factored_at_.mean;
   if (!same_point) {
@@ -105,7 +111,7 @@ bool GpLikelihoodWorkspace::evaluate(const GpHyperparameters& h, bool with_gradi
   }
   out.value = value_;
   if (!with_gradient) return true;
-  return addGradient(h, out);
+  return gradientAtFactor(h, out);
 }
 
 bool GpLikelihoodWorkspace::evaluateProfiled(double length_scale, double noise_ratio,
@@ -114,14 +120,14 @@ bool GpLikelihoodWorkspace::evaluateProfiled(double length_scale, double noise_r
                                              GpHyperparameters& best) {
   // An optimizer asks for the value and then the gradient at the same point: keep the factor.
   const bool same_point =
-      state_ == FactorState::kFactor && profiled_ && profiled_->length_scale == length_scale &&
+      state_ != FactorState::kNone && profiled_ && profiled_->length_scale == length_scale &&
       profiled_->noise_ratio == noise_ratio && sameBounds(profiled_->bounds, bounds);
   if (!same_point && !profile(length_scale, noise_ratio, bounds)) return false;
   best = factored_at_;
   out.value = value_;
   if (!with_gradient) return true;
   const bool on_noise_bound = profiled_->on_noise_bound;
-  if (!addGradient(best, out)) return false;
+  if (!gradientAtFactor(best, out)) return false;
   if (on_noise_bound) out.gradient(2) -= out.gradient(1) + out.gradient(2);
   return true;
 }
@@ -160,6 +166,18 @@ bool GpLikelihoodWorkspace::profile(double length_scale, double noise_ratio,
   return true;
 }
 
+bool GpLikelihoodWorkspace::gradientAtFactor(const GpHyperparameters& h, GpLikelihood& out) {
+  // Ipopt may ask for the value after the gradient at the same point (it does at its start):
+  // the inverse has replaced the factor by then, but value and gradient are kept.
+  if (state_ == FactorState::kInverse) {
+    out.gradient = gradient_;
+    return true;
+  }
+  if (!addGradient(h, out)) return false;
+  gradient_ = out.gradient;
+  return true;
+}
+
 bool GpLikelihoodWorkspace::addGradient(const GpHyperparameters& h, GpLikelihood& out) {
   const Eigen::Index n = radii_.size();
   state_ = FactorState::kInverse;
@@ -170,7 +188,9 @@ bool GpLikelihoodWorkspace::addGradient(const GpHyperparameters& h, GpLikelihood
   for (Eigen::Index j = 0; j + 1 < n; ++j) {
     const Eigen::Index m = n - j - 1;
     const auto one_minus_gram = halfSquaredDistances(j, m);
-    const auto signal = h.signal_variance * (-one_minus_gram * inverse_square).exp();
+    auto signal = signal_.head(m);
+    detail::scaledExponential(one_minus_gram.data(), signal.data(), m, h.signal_variance,
+                              -inverse_square);
     const auto outer = alpha_(j) * alpha_.tail(m).array() - factor_.col(j).tail(m).array();
     length_sum += (outer * signal * one_minus_gram).sum();
   }

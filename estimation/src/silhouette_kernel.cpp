@@ -4,13 +4,7 @@
 #include <cmath>
 #include <limits>
 
-// The lane loops are written for the auto-vectorizer; the clones let one binary use the
-// widest vector unit the machine has.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define TACTEX_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define TACTEX_VECTOR_CLONES
-#endif
+#include "vector_clones.hpp"
 
 #pragma GCC diagnostic ignored "-Wpsabi"
 

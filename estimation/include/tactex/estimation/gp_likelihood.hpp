@@ -60,16 +60,18 @@ class GpLikelihoodWorkspace {
   bool factorize(const GpHyperparameters& h);
   Eigen::ArrayXd::SegmentReturnType halfSquaredDistances(Eigen::Index j, Eigen::Index count);
   bool profile(double length_scale, double noise_ratio, const GpHyperparameterBounds& bounds);
+  bool gradientAtFactor(const GpHyperparameters& h, GpLikelihood& out);
   bool addGradient(const GpHyperparameters& h, GpLikelihood& out);
   Eigen::VectorXd radii_;
   FactorState state_ = FactorState::kNone;
   GpHyperparameters factored_at_;
   std::optional<ProfiledPoint> profiled_;
   double value_ = 0.0;
-  Eigen::MatrixX3d points_;       // the unit directions as rows
-  Eigen::ArrayXd half_distance_;  // scratch: 1 - u_i . u_j for one column
-  Eigen::MatrixXd factor_;        // lower: Cholesky factor of K, or K^-1 after a gradient
-  Eigen::MatrixXd inverse_;       // lower triangle of K^-1
+  GpGradient gradient_ = GpGradient::Zero();  // at the factored point, once computed
+  Eigen::MatrixX3d points_;                   // the unit directions as rows
+  Eigen::ArrayXd half_distance_;              // scratch: 1 - u_i . u_j for one column
+  Eigen::ArrayXd signal_;                     // scratch: the signal covariance of one column
+  Eigen::MatrixXd factor_;  // lower: Cholesky factor of K, or K^-1 after a gradient
   Eigen::VectorXd alpha_;
   Eigen::VectorXd residual_;
 };
