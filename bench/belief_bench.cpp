@@ -184,12 +184,15 @@ void BM_FitFromScratch(benchmark::State& state) {
   state.counters["full_evaluations"] = result.evaluations;
   state.counters["subset_evaluations"] = result.subset_evaluations;
 }
+// Three fits averaged: a belief refits again and again, and only the first fit of a process
+// also pays the page faults of a freshly mapped N x N matrix (about 25 ms at N = 1000 on the
+// VM this was measured on), which the allocator then keeps.
 BENCHMARK(BM_FitFromScratch)
     ->Arg(500)
     ->Arg(1000)
     ->Arg(2000)
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+    ->Iterations(3);
 
 // Records each run's CPU time per iteration (ms) for the ratio table: on a shared machine CPU
 // time is steadier than wall time, and both sides run single-threaded BLAS-free or reference

@@ -381,8 +381,8 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
     // Restarts on half the subset pick the basin; the subset refines the winner.
     double best = -std::numeric_limits<double>::infinity();
     for (const auto& start : starts) {
-      const RunResult run =
-          runIpopt(*app, halved, bounds, start, options.max_iterations, options.restart_tolerance);
+      const RunResult run = runIpopt(*app, halved, bounds, start, options.restart_max_iterations,
+                                     options.restart_tolerance);
       result.subset_evaluations += run.evaluations;
       if (run.found && run.value > best) {
         best = run.value;

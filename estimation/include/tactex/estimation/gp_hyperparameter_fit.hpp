@@ -22,6 +22,9 @@ struct GpFitOptions {
   // The restarts on half the subset only choose a basin, and the subset's optimum only starts
   // the polish: both loosely converged.
   double restart_tolerance = 1e-2;
+  // Each Ipopt iteration costs about 1.5 ms of its own here (MUMPS and timing calls), ten
+  // times a likelihood evaluation on half the subset; a few iterations tell the basins apart.
+  int restart_max_iterations = 6;
   double subset_tolerance = 1e-4;
   // The polish runs in coordinates whitened by the curvature measured on the subset, where
   // Ipopt's gradient g predicts the remaining gain as about |g|^2 / 2: 1e-3 leaves ~1e-6.
