@@ -168,6 +168,7 @@ void BM_PerStepUpdateTo2000(benchmark::State& state) {
 BENCHMARK(BM_PerStepUpdateTo2000)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 std::map<int, double> our_fit_lml;
+constexpr int kFitsPerMeasurement = 3;
 
 void BM_FitFromScratch(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
@@ -192,7 +193,7 @@ BENCHMARK(BM_FitFromScratch)
     ->Arg(1000)
     ->Arg(2000)
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(3);
+    ->Iterations(kFitsPerMeasurement);
 
 // Records each run's CPU time per iteration (ms) for the ratio table: on a shared machine CPU
 // time is steadier than wall time, and both sides run single-threaded BLAS-free or reference
@@ -252,7 +253,7 @@ void printRatios(const std::map<std::string, double>& ours) {
   std::printf("\nscikit-learn %s on the same data (ratio = sklearn time / tactex time)\n",
               "1.2 via /usr/bin/python3, CPU time");
   std::printf("%6s %-34s %12s %12s %8s\n", "N", "measure", "tactex ms", "sklearn ms", "ratio");
-  for (int n : {500, 1000}) {
+  for (int n : {500, 1000, 2000}) {
     const auto sk = runSklearn(n);
     if (sk.empty()) continue;
     auto row = [&](const char* what, const std::string& name, double sklearn_ms) {
@@ -266,7 +267,8 @@ void printRatios(const std::map<std::string, double>& ours) {
         1e3 * sk.at("lml_gradient_seconds"));
     row("fit fixed + predict 10k", "BM_FitFixedAndPredict10k" + arg,
         1e3 * sk.at("fit_predict_seconds"));
-    row("hyperparameter fit from scratch", "BM_FitFromScratch" + arg + "/iterations:1",
+    row("hyperparameter fit from scratch",
+        "BM_FitFromScratch" + arg + "/iterations:" + std::to_string(kFitsPerMeasurement),
         1e3 * sk.at("fit_seconds"));
     if (our_fit_lml.count(n)) {
       std::printf("%6d   optimum LML: tactex %.6f, sklearn %.6f (difference %+.2e)\n", n,
