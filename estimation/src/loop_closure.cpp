@@ -37,44 +37,64 @@ double signatureDistance(const ContactSignature& a, const ContactSignature& b) {
 
 }  // namespace
 
+bool matchFullTurn(const std::vector<ContactSignature>& signatures, int first, int later,
+                   const RevolutionClosureOptions& options, LoopCandidate& match) {
+  const int count = static_cast<int>(signatures.size());
+  if (first < 0 || later >= count || later <= first) return false;
+  const double revolution = 2.0 * M_PI;
+  const double longest = revolution / std::max(options.min_transmission, 1e-3);
+  const double turned = signatures[later].turned;
+  if (turned - signatures[first].turned < revolution) return false;
+  const auto in_window = [&](int earlier) {
+    const double apart = turned - signatures[earlier].turned;
+    for (int s = 0; s < 2; ++s) {
+      if (std::abs(signatures[earlier].pitch[s] - signatures[later].pitch[s]) >
+          options.max_pitch_change) {
+        return false;
+      }
+    }
+    return apart >= revolution && apart <= longest;
+  };
+  LoopCandidate best;
+  best.later = later;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (int earlier = first; earlier < later; ++earlier) {
+    if (!in_window(earlier)) continue;
+    const double distance = signatureDistance(signatures[later], signatures[earlier]);
+    if (distance < best.distance) {
+      best.distance = distance;
+      best.earlier = earlier;
+    }
+  }
+  if (!(best.distance <= options.max_distance)) return false;
+  for (int earlier = first; earlier < later; ++earlier) {
+    if (!in_window(earlier)) continue;
+    if (std::abs(signatures[earlier].turned - signatures[best.earlier].turned) <
+        options.exclusion) {
+      continue;
+    }
+    if (signatureDistance(signatures[later], signatures[earlier]) <
+        options.min_contrast * best.distance) {
+      return false;
+    }
+  }
+  match = best;
+  return true;
+}
+
 std::vector<LoopCandidate> findRevolutionCandidates(const std::vector<ContactSignature>& signatures,
                                                     int first,
                                                     const RevolutionClosureOptions& options) {
   std::vector<LoopCandidate> candidates;
   const int count = static_cast<int>(signatures.size());
   if (first < 0 || first >= count) return candidates;
-  const double revolution = 2.0 * M_PI;
-  const double longest = revolution / std::max(options.min_transmission, 1e-3);
   const int stride = std::max(1, options.stride);
   int eligible = 0;
   for (int later = first; later < count; ++later) {
-    const double turned = signatures[later].turned;
-    if (turned - signatures[first].turned < revolution) continue;
+    if (signatures[later].turned - signatures[first].turned < 2.0 * M_PI) continue;
     if (eligible++ % stride != 0) continue;
-    LoopCandidate best;
-    best.later = later;
-    best.distance = std::numeric_limits<double>::infinity();
-    for (int earlier = first; earlier < later; ++earlier) {
-      const double apart = turned - signatures[earlier].turned;
-      if (apart < revolution || apart > longest) continue;
-      const double distance = signatureDistance(signatures[later], signatures[earlier]);
-      if (distance < best.distance) {
-        best.distance = distance;
-        best.earlier = earlier;
-      }
-    }
-    if (!(best.distance <= options.max_distance)) continue;
-    double runner_up = std::numeric_limits<double>::infinity();
-    for (int earlier = first; earlier < later; ++earlier) {
-      const double apart = turned - signatures[earlier].turned;
-      if (apart < revolution || apart > longest) continue;
-      if (std::abs(signatures[earlier].turned - signatures[best.earlier].turned) <
-          options.exclusion) {
-        continue;
-      }
-      runner_up = std::min(runner_up, signatureDistance(signatures[later], signatures[earlier]));
-    }
-    if (runner_up >= options.min_contrast * best.distance) candidates.push_back(best);
+    LoopCandidate match;
+    if (matchFullTurn(signatures, first, later, options, match)) candidates.push_back(match);
   }
   return candidates;
 }

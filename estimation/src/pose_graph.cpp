@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -23,6 +24,9 @@ Matrix6d inverseRightJacobian(const Vector6d& e) {
   ad.bottomLeftCorner<3, 3>() = skew(e.tail<3>());
   return Matrix6d::Identity() + 0.5 * ad;
 }
+
+constexpr double kMinDamping = 1e-6;  // share of the Hessian's diagonal
+constexpr int kMaxDampingAttempts = 12;
 
 int findRoot(std::vector<int>& parent, int node) {
   while (parent[node] != node)
@@ -98,6 +102,8 @@ PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) 
   triplets.reserve(edges_.size() * 4 * 36);
   Eigen::VectorXd gradient(size);
   Eigen::SparseMatrix<double> hessian(size, size);
+  Eigen::SparseMatrix<double> damped(size, size);
+  double damping = kMinDamping;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   bool pattern_known = false;
 
@@ -130,27 +136,41 @@ PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) 
       solver.analyzePattern(hessian);
       pattern_known = true;
     }
-    solver.factorize(hessian);
-    if (solver.info() != Eigen::Success) {
-      throw std::runtime_error(
-          "PoseGraph::optimize: normal equations are singular (an "
-          "unconstrained direction without odometry?)");
-    }
-    const Eigen::VectorXd step = -solver.solve(gradient);
+    const Eigen::VectorXd diagonal = hessian.diagonal();
     const std::vector<Eigen::Isometry3d> previous = poses_;
-    for (int node = 1; node < nodeCount(); ++node) {
-      // Kept on SO(3) over many updates.
-      poses_[node] = nearestRigid(poses_[node] * se3Exp(step.segment<6>(6 * (node - 1))));
+    bool accepted = false;
+    double step_norm = 0.0;
+    // Levenberg-Marquardt: a loop closing tens of degrees of drift leaves the linearization
+    // far from the solution, where the plain Gauss-Newton step can raise the cost; damping
+    // shortens it toward the gradient until it falls.
+    for (int attempt = 0; attempt < kMaxDampingAttempts && !accepted; ++attempt) {
+      damped = hessian;
+      for (int i = 0; i < size; ++i)
+        damped.coeffRef(i, i) += damping * (diagonal[i] + 1e-12);
+      solver.factorize(damped);
+      if (solver.info() != Eigen::Success) {
+        throw std::runtime_error(
+            "PoseGraph::optimize: normal equations are singular (an "
+            "unconstrained direction without odometry?)");
+      }
+      const Eigen::VectorXd step = -solver.solve(gradient);
+      for (int node = 1; node < nodeCount(); ++node) {
+        // Kept on SO(3) over many updates.
+        poses_[node] = nearestRigid(previous[node] * se3Exp(step.segment<6>(6 * (node - 1))));
+      }
+      const double new_cost = cost();
+      if (new_cost <= summary.final_cost * (1.0 + 1e-12) + 1e-300) {
+        accepted = true;
+        summary.final_cost = new_cost;
+        step_norm = step.lpNorm<Eigen::Infinity>();
+        damping = std::max(kMinDamping, 0.1 * damping);
+      } else {
+        poses_ = previous;
+        damping *= 10.0;
+      }
     }
-    const double new_cost = cost();
     summary.iterations = iteration + 1;
-    if (new_cost > summary.final_cost * (1.0 + 1e-12) + 1e-300) {
-      poses_ = previous;  // Gauss-Newton overshot: keep the better estimate
-      summary.converged = true;
-      break;
-    }
-    summary.final_cost = new_cost;
-    if (step.lpNorm<Eigen::Infinity>() < step_tolerance) {
+    if (!accepted || step_norm < step_tolerance) {
       summary.converged = true;
       break;
     }

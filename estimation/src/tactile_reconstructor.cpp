@@ -165,12 +165,15 @@ const char* toString(FrameUse use) {
 
 struct TactileReconstructor::State {
   explicit State(const ReconstructorOptions& options)
-      : sequential(options.sequential), loop(options.loop) {}
+      : sequential(options.sequential), loop(options.loop), revisit(options.revisit) {}
 
   bool started = false;
   int revolution_first = 0;  // first keyframe after the previous closeRevolution()
+  bool full_turn_detected = false;
   std::vector<Keyframe> keyframes;
-  std::vector<PoseGraphEdge> chain_edges;  // odometry + sequential ICP, kept across revolutions
+  std::vector<ContactSignature> signatures;  // one per keyframe
+  std::vector<LoopCandidate> revolutions;    // full-turn closures of the closed revolutions
+  std::vector<PoseGraphEdge> chain_edges;    // odometry + sequential ICP, kept across revolutions
   std::vector<LoopClosureRecord> loops;
   std::vector<FrameRecord> records;
   Eigen::Isometry3d tracked = Eigen::Isometry3d::Identity();
@@ -181,7 +184,8 @@ struct TactileReconstructor::State {
   ContactEstimate last_contacts;
   std::array<TactilePatch, 2> scratch;
   PatchRegistration sequential;  // target: the newest keyframe
-  PatchRegistration loop;
+  PatchRegistration loop;        // full-turn closures
+  PatchRegistration revisit;     // footprint closures
 };
 
 TactileReconstructor::TactileReconstructor(const robot::GripperModel& model,
@@ -289,6 +293,18 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
     // Commit: nothing below throws except allocation.
     state.sequential = std::move(next_target);
     record.keyframe = static_cast<int>(state.keyframes.size());
+    ContactSignature signature;
+    signature.turned = turned;
+    signature.touching = touching;
+    signature.contact = completed.point;
+    for (robot::Side side : robot::kBothSides) {
+      signature.pitch[robot::index(side)] = frame.joints[robot::pitchJoint(side)];
+    }
+    state.signatures.push_back(signature);
+    LoopCandidate match;
+    state.full_turn_detected = state.full_turn_detected ||
+                               matchFullTurn(state.signatures, state.revolution_first,
+                                             record.keyframe, options_.revolution_search, match);
     state.keyframes.push_back(std::move(keyframe));
     state.chain_edges.insert(state.chain_edges.end(), new_edges.begin(), new_edges.end());
   }
@@ -313,14 +329,12 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
     poses[k] = state.keyframes[k].pose;
   // Full-turn closures from the hand-frame contacts: independent of the chain's drift, so found
   // once; the footprint search below needs the poses and is redone after each optimization.
-  std::vector<ContactSignature> signatures(count);
-  for (int k = 0; k < count; ++k) {
-    signatures[k].turned = state.keyframes[k].turned;
-    signatures[k].touching = state.keyframes[k].touching;
-    signatures[k].contact = state.keyframes[k].contacts.point;
-  }
-  const std::vector<LoopCandidate> revolutions =
-      findRevolutionCandidates(signatures, state.revolution_first, options_.revolution_search);
+  // Earlier revolutions' closures stay in the graph (their hypothesis does not depend on the
+  // poses); without them this revolution's loop would be free to bend the earlier sections.
+  std::vector<LoopCandidate> revolutions = state.revolutions;
+  const std::vector<LoopCandidate> new_revolutions = findRevolutionCandidates(
+      state.signatures, state.revolution_first, options_.revolution_search);
+  revolutions.insert(revolutions.end(), new_revolutions.begin(), new_revolutions.end());
   std::vector<LoopClosureRecord> loops;
   for (int pass = 0; pass < std::max(1, options_.loop_passes); ++pass) {
     std::vector<KeyframeFootprint> footprints(count);
@@ -336,7 +350,10 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
             (poses[k].linear().transpose() * patch.normalView().rowwise().sum()).normalized();
       }
     }
-    std::vector<LoopCandidate> candidates = findLoopCandidates(footprints, options_.loop_search);
+    // The first pass closes the full turns alone: before that the poses can be tens of degrees
+    // off, and patches that only seem to overlap under them register to false minima.
+    std::vector<LoopCandidate> candidates;
+    if (pass > 0) candidates = findLoopCandidates(footprints, options_.loop_search);
     const std::size_t by_footprint = candidates.size();
     candidates.insert(candidates.end(), revolutions.begin(), revolutions.end());
     summary.loop_candidates = static_cast<int>(candidates.size());
@@ -362,15 +379,22 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
       Eigen::Matrix3Xd source(3, 0), source_normals(3, 0);
       stackPatches(state.keyframes[l].patches, state.keyframes[l].touching,
                    Eigen::Isometry3d::Identity(), source, source_normals);
-      state.loop.setTarget(target, target_normals);
+      PatchRegistration& registration = full_turn ? state.loop : state.revisit;
+      registration.setTarget(target, target_normals);
       const Eigen::Isometry3d seed = full_turn ? Eigen::Isometry3d::Identity()
                                                : Eigen::Isometry3d(poses[e] * poses[l].inverse());
-      RegistrationResult result = state.loop.align(source, source_normals, seed);
-      LoopClosureRecord loop_record{e, l, result.status,
+      RegistrationResult result = registration.align(source, source_normals, seed);
+      LoopClosureRecord loop_record{e,
+                                    l,
+                                    result.status,
                                     rotationAngle(result.target_from_source * seed.inverse()),
-                                    result.rms_residual};
+                                    result.rms_residual,
+                                    full_turn};
       loops.push_back(loop_record);
-      if (result.status == RegistrationStatus::kRejected) continue;
+      // A full turn is detected by its contacts; ICP only refines it. Small patches often fail
+      // ICP's checks, and the hypothesis then stands alone (result holds the seed, no
+      // information).
+      if (result.status == RegistrationStatus::kRejected && !full_turn) continue;
       if (full_turn) {
         result.information +=
             revolutionInformation(state.keyframes[e].contacts.midpoint(), options_);
@@ -386,7 +410,7 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
   }
   summary.loop_closures = 0;
   for (const LoopClosureRecord& loop : loops)
-    if (loop.status != RegistrationStatus::kRejected) ++summary.loop_closures;
+    if (loop.status != RegistrationStatus::kRejected || loop.full_turn) ++summary.loop_closures;
 
   // Commit: the tracker keeps its motion since the newest keyframe, now on the optimized pose.
   const Eigen::Isometry3d since_last = state.tracked * state.keyframes.back().pose.inverse();
@@ -394,6 +418,8 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
     state.keyframes[k].pose = poses[k];
   state.tracked = nearestRigid(since_last * poses.back());
   state.revolution_first = count;
+  state.revolutions = std::move(revolutions);
+  state.full_turn_detected = false;
   state.loops.insert(state.loops.end(), loops.begin(), loops.end());
   return summary;
 }
@@ -417,6 +443,9 @@ Eigen::Isometry3d TactileReconstructor::odometryPose() const {
 }
 double TactileReconstructor::turnedAngle() const {
   return state_->turned;
+}
+bool TactileReconstructor::fullTurnDetected() const {
+  return state_->full_turn_detected;
 }
 
 std::vector<Eigen::Isometry3d> TactileReconstructor::keyframePoses() const {

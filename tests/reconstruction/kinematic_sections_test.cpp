@@ -67,6 +67,7 @@ struct SectionDrift {
   double odometry = 0.0;  // rad, since the first frame
   double tracked = 0.0;   // rad, ICP + loop closure
   int loops = 0;
+  bool closed = false;  // the reconstructor recognised the full turn while rolling
 };
 
 struct ObjectResult {
@@ -89,12 +90,21 @@ class SectionScan {
     true_start_ = world_.oracle().objectInHand();
   }
 
-  // Rolls until odometry says the object turned `odometric_turn` more.
-  void roll(double odometric_turn) {
+  // The paper's protocol (Sec. III): roll until the loop closes, then change section. Here: until
+  // the reconstructor recognises the full turn, then `overrun` rad more by odometry so that a
+  // few keyframes close the loop; at most `limit` rad. Returns whether the turn was recognised.
+  bool rollUntilClosed(double overrun, double limit) {
     robot::JointRates rates;
     rates.roll = {kRollRate, kRollRate};
-    const double until = reconstructor_.turnedAngle() + odometric_turn;
-    run(rates, [&] { return reconstructor_.turnedAngle() >= until; });
+    const double start = reconstructor_.turnedAngle();
+    double until = start + limit;
+    run(rates, [&] {
+      if (reconstructor_.fullTurnDetected()) {
+        until = std::min(until, reconstructor_.turnedAngle() + overrun);
+      }
+      return reconstructor_.turnedAngle() >= until;
+    });
+    return reconstructor_.fullTurnDetected();
   }
 
   void pitch(double angle) {
@@ -158,12 +168,13 @@ ObjectResult scanObject(int index) {
   const sim::InsertionTask task = sim::canonicalTask(index);
   SectionScan scan(task, Eigen::Quaterniond::Identity());
   ObjectResult result;
-  // A revolution and a fifth by odometry: with 10% slip the object still completes a turn.
-  const double turn = 1.2 * 2.0 * M_PI;
+  // Roll until the turn is recognised and a tenth of a revolution on; stop at 1.6 revolutions by
+  // odometry (slip beyond 35% would be needed to not close by then).
   for (int section = 0; section < 3; ++section) {
     if (section > 0) scan.pitch(kPitchStep);
-    scan.roll(turn);
+    const bool closed = scan.rollUntilClosed(0.1 * 2.0 * M_PI, 1.6 * 2.0 * M_PI);
     result.sections.push_back(scan.close());
+    result.sections.back().closed = closed;
   }
   for (const FrameRecord& record : scan.reconstructor().frameRecords()) {
     if (record.keyframe >= 0) ++result.keyframes;
@@ -256,6 +267,7 @@ TEST_P(KinematicSections, DISABLED_LoopClosureBeatsOdometryAndTheMeanLiesOnTheMe
   for (const SectionDrift& drift : result.sections) {
     EXPECT_LT(drift.tracked, 0.25 * drift.odometry);
     EXPECT_GT(drift.loops, 0);
+    EXPECT_TRUE(drift.closed);
   }
   EXPECT_LT(last.tracked, 5.0 * kDegree);
   EXPECT_LT(result.chamfer, 0.002);

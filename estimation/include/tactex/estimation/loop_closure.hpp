@@ -44,6 +44,9 @@ struct ContactSignature {
   double turned = 0.0;  // rad, odometric, since the first keyframe
   std::array<bool, 2> touching{false, false};
   std::array<Eigen::Vector3d, 2> contact;  // hand frame, m
+  // Pitch joints: a full turn brings the object back only about an unchanged roll axis, so
+  // keyframes taken while the rollers pitched (the section change) match nothing.
+  std::array<double, 2> pitch{0.0, 0.0};
 };
 
 struct RevolutionClosureOptions {
@@ -56,8 +59,15 @@ struct RevolutionClosureOptions {
   // nearly round about the roll axis).
   double exclusion = 0.15;
   double min_contrast = 2.0;
-  int stride = 3;  // consider every n-th eligible later keyframe
+  double max_pitch_change = 0.005;  // rad per pitch joint between the two keyframes
+  int stride = 3;                   // consider every n-th eligible later keyframe
 };
+
+// The earlier keyframe (at or after `first`) one full turn before `later` whose contact signature
+// matches `later`'s, when the match is close and unique; false otherwise.
+[[nodiscard]] bool matchFullTurn(const std::vector<ContactSignature>& signatures, int first,
+                                 int later, const RevolutionClosureOptions& options,
+                                 LoopCandidate& match);
 
 // For every `stride`-th keyframe from `first` on that has turned a full revolution past some
 // keyframe at or after `first` (one revolution of one section: same roll axis in the object),

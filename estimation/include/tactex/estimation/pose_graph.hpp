@@ -46,8 +46,9 @@ class PoseGraph {
   [[nodiscard]] Vector6d residual(const PoseGraphEdge& edge) const;
   [[nodiscard]] double cost() const;
 
-  // Gauss-Newton with right perturbations X <- X exp(delta); stops when the step is below
-  // `step_tolerance` (twist norm) or the cost stops falling. Throws std::runtime_error when a
+  // Gauss-Newton with right perturbations X <- X exp(delta), damped Levenberg-Marquardt style
+  // when a step would raise the cost; stops when the step is below `step_tolerance` (twist
+  // norm) or no damped step lowers the cost. Throws std::runtime_error when a
   // node is not connected to node 0 (the system is singular there).
   PoseGraphSummary optimize(int max_iterations = 20, double step_tolerance = 1e-9);
 

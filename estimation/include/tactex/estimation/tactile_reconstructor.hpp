@@ -47,6 +47,16 @@ struct ReconstructorOptions {
     options.max_correction_translation = 0.008;
     return options;
   }();
+  // Footprint revisits are registered after the full turns have been closed, when the poses are
+  // within a few degrees: a larger correction is a false minimum of the small patches.
+  RegistrationOptions revisit = [] {
+    RegistrationOptions options;
+    options.capture_distance = 0.003;
+    options.max_iterations = 40;
+    options.max_correction_angle = 0.1;
+    options.max_correction_translation = 0.003;
+    return options;
+  }();
   LoopClosureOptions loop_search;
   // Full-turn closures found from the contacts in the hand (see ContactSignature). ICP pins
   // down what the patches' shape constrains; along the directions it cannot see (sliding along
@@ -56,8 +66,10 @@ struct ReconstructorOptions {
   double revolution_rotation_sigma = 0.03;      // rad, about the contact midpoint
   double revolution_translation_sigma = 0.001;  // m
   int loop_submap_half_width = 2;  // earlier keyframes on each side merged into the target
-  int loop_passes = 2;             // re-register loops after each optimization (better seeds)
-  double voxel_leaf = 0.001;       // m, merged cloud
+  // Pass 0 closes the full turns; later passes add footprint revisits and re-register all loops
+  // from the optimized poses (better seeds).
+  int loop_passes = 3;
+  double voxel_leaf = 0.001;  // m, merged cloud
 };
 
 // How a frame was used.
@@ -87,11 +99,13 @@ struct LoopClosureRecord {
   RegistrationStatus status = RegistrationStatus::kRejected;
   double correction_angle = 0.0;  // rad the ICP moved the later keyframe from the estimate
   double rms = 0.0;
+  // Found by the contact signature (ContactSignature): in the graph even when ICP rejected it.
+  bool full_turn = false;
 };
 
 struct RevolutionSummary {
   int loop_candidates = 0;
-  int loop_closures = 0;  // accepted
+  int loop_closures = 0;  // in the graph: accepted by ICP, or full turns
   int graph_iterations = 0;
   double graph_initial_cost = 0.0;
   double graph_final_cost = 0.0;
@@ -131,6 +145,10 @@ class TactileReconstructor {
   [[nodiscard]] const std::vector<LoopClosureRecord>& loopClosures() const;
   // Rotation the object has turned since tracking started (sum of step angles), rad.
   [[nodiscard]] double turnedAngle() const;
+  // Whether the current revolution (keyframes since the last closeRevolution()) has closed:
+  // a keyframe's contacts repeat those of one full turn before (see ContactSignature). The
+  // paper's scan rolls until this happens, then moves to the next section.
+  [[nodiscard]] bool fullTurnDetected() const;
 
  private:
   struct State;
