@@ -24,45 +24,64 @@ double footprintDistance(const KeyframeFootprint& a, const KeyframeFootprint& b,
 }
 
 // RMS contact displacement over the sides touching in both keyframes; infinite without one.
-double signatureDistance(const ContactSignature& a, const ContactSignature& b) {
+double fullTurnDistance(const ContactSignature& later, const ContactSignature& earlier) {
   double sum = 0.0;
   int sides = 0;
   for (int s = 0; s < 2; ++s) {
-    if (!a.touching[s] || !b.touching[s]) continue;
-    sum += (a.contact[s] - b.contact[s]).squaredNorm();
+    if (!later.touching[s] || !earlier.touching[s]) continue;
+    sum += (later.contact[s] - earlier.contact[s]).squaredNorm();
     ++sides;
   }
   return sides > 0 ? std::sqrt(sum / sides) : std::numeric_limits<double>::infinity();
 }
 
-}  // namespace
+// Half a turn about the roll axis a swaps the rollers: each contact is where the other was,
+// turned by pi about a through the (unknown) centre of rotation. The separation between the
+// contacts does not depend on that centre: it keeps its components across a and reverses the
+// one along a. Both sides must touch in both keyframes.
+double halfTurnDistance(const ContactSignature& later, const ContactSignature& earlier) {
+  if (!later.touching[0] || !later.touching[1] || !earlier.touching[0] || !earlier.touching[1]) {
+    return std::numeric_limits<double>::infinity();
+  }
+  const Eigen::Vector3d& axis = earlier.roll_axis;
+  const Eigen::Vector3d before = earlier.contact[1] - earlier.contact[0];
+  const Eigen::Vector3d expected = before - 2.0 * axis.dot(before) * axis;
+  return (later.contact[1] - later.contact[0] - expected).norm() / std::sqrt(2.0);
+}
 
-bool matchFullTurn(const std::vector<ContactSignature>& signatures, int first, int later,
-                   const RevolutionClosureOptions& options, LoopCandidate& match) {
+// The earlier keyframe `turns` revolutions (1 or 1/2) before `later` whose contacts match, when
+// the match is close and unique.
+bool matchTurn(const std::vector<ContactSignature>& signatures, int first, int later, double turns,
+               const RevolutionClosureOptions& options, LoopCandidate& match) {
   const int count = static_cast<int>(signatures.size());
   if (first < 0 || later >= count || later <= first) return false;
-  const double revolution = 2.0 * M_PI;
-  const double longest = revolution / std::max(options.min_transmission, 1e-3);
+  const double shortest = turns * 2.0 * M_PI;
+  const double longest = shortest / std::max(options.min_transmission, 1e-3);
   const double turned = signatures[later].turned;
-  if (turned - signatures[first].turned < revolution) return false;
+  if (turned - signatures[first].turned < shortest) return false;
   const auto in_window = [&](int earlier) {
-    const double apart = turned - signatures[earlier].turned;
     for (int s = 0; s < 2; ++s) {
       if (std::abs(signatures[earlier].pitch[s] - signatures[later].pitch[s]) >
           options.max_pitch_change) {
         return false;
       }
     }
-    return apart >= revolution && apart <= longest;
+    const double apart = turned - signatures[earlier].turned;
+    return apart >= shortest && apart <= longest;
+  };
+  const auto distance = [&](int earlier) {
+    return turns < 0.75 ? halfTurnDistance(signatures[later], signatures[earlier])
+                        : fullTurnDistance(signatures[later], signatures[earlier]);
   };
   LoopCandidate best;
   best.later = later;
+  best.half_turn = turns < 0.75;
   best.distance = std::numeric_limits<double>::infinity();
   for (int earlier = first; earlier < later; ++earlier) {
     if (!in_window(earlier)) continue;
-    const double distance = signatureDistance(signatures[later], signatures[earlier]);
-    if (distance < best.distance) {
-      best.distance = distance;
+    const double d = distance(earlier);
+    if (d < best.distance) {
+      best.distance = d;
       best.earlier = earlier;
     }
   }
@@ -73,13 +92,17 @@ bool matchFullTurn(const std::vector<ContactSignature>& signatures, int first, i
         options.exclusion) {
       continue;
     }
-    if (signatureDistance(signatures[later], signatures[earlier]) <
-        options.min_contrast * best.distance) {
-      return false;
-    }
+    if (distance(earlier) < options.min_contrast * best.distance) return false;
   }
   match = best;
   return true;
+}
+
+}  // namespace
+
+bool matchFullTurn(const std::vector<ContactSignature>& signatures, int first, int later,
+                   const RevolutionClosureOptions& options, LoopCandidate& match) {
+  return matchTurn(signatures, first, later, 1.0, options, match);
 }
 
 std::vector<LoopCandidate> findRevolutionCandidates(const std::vector<ContactSignature>& signatures,
@@ -91,10 +114,13 @@ std::vector<LoopCandidate> findRevolutionCandidates(const std::vector<ContactSig
   const int stride = std::max(1, options.stride);
   int eligible = 0;
   for (int later = first; later < count; ++later) {
-    if (signatures[later].turned - signatures[first].turned < 2.0 * M_PI) continue;
+    if (signatures[later].turned - signatures[first].turned < M_PI) continue;
     if (eligible++ % stride != 0) continue;
     LoopCandidate match;
-    if (matchFullTurn(signatures, first, later, options, match)) candidates.push_back(match);
+    if (matchTurn(signatures, first, later, 1.0, options, match)) candidates.push_back(match);
+    if (options.half_turns && matchTurn(signatures, first, later, 0.5, options, match)) {
+      candidates.push_back(match);
+    }
   }
   return candidates;
 }

@@ -131,6 +131,21 @@ Matrix6d revolutionInformation(const Eigen::Vector3d& pivot, const Reconstructor
   return covariance.inverse();
 }
 
+// The centre of a half turn: each contact went to where the other roller's was, turned by pi
+// about the roll axis through this point, so it is midway between the swapped contacts.
+Eigen::Vector3d halfTurnPivot(const ContactEstimate& earlier, const ContactEstimate& later) {
+  return 0.25 * (earlier.point[0] + earlier.point[1] + later.point[0] + later.point[1]);
+}
+
+// The hand-frame motion from the later keyframe back to the earlier one: half a turn about the
+// roll axis through the pivot (its own inverse).
+Eigen::Isometry3d halfTurnAbout(const Eigen::Vector3d& axis, const Eigen::Vector3d& pivot) {
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  motion.linear() = Eigen::AngleAxisd(M_PI, axis.normalized()).toRotationMatrix();
+  motion.translation() = pivot - motion.linear() * pivot;
+  return motion;
+}
+
 FrameUse useOf(const RegistrationResult& result) {
   switch (result.status) {
     case RegistrationStatus::kConstrained:
@@ -255,9 +270,14 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
                               (since * pivot - pivot).norm() >= options_.keyframe_translation;
     if (moved_enough && (touching[0] || touching[1])) {
       Eigen::Matrix3Xd points(3, 0), normals(3, 0);
-      stackPatches(state.scratch, touching, Eigen::Isometry3d::Identity(), points, normals);
-      const RegistrationResult result =
-          state.sequential.align(points, normals, previous.pose * tracked.inverse());
+      if (options_.sequential_icp) {
+        stackPatches(state.scratch, touching, Eigen::Isometry3d::Identity(), points, normals);
+      }
+      RegistrationResult result;
+      result.reason = "sequential ICP off";
+      if (options_.sequential_icp) {
+        result = state.sequential.align(points, normals, previous.pose * tracked.inverse());
+      }
       const int from = static_cast<int>(state.keyframes.size()) - 1;
       PoseGraphEdge odometry_edge;
       odometry_edge.from = from;
@@ -286,20 +306,32 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
       keyframe.patches[s] = state.scratch[s].compacted();
     keyframe.pose = tracked;
     keyframe.turned = turned;
-    Eigen::Matrix3Xd points(3, 0), normals(3, 0);
-    stackPatches(keyframe.patches, touching, Eigen::Isometry3d::Identity(), points, normals);
-    PatchRegistration next_target(options_.sequential);
-    next_target.setTarget(points, normals);
-    // Commit: nothing below throws except allocation.
-    state.sequential = std::move(next_target);
+    if (options_.sequential_icp) {
+      Eigen::Matrix3Xd points(3, 0), normals(3, 0);
+      stackPatches(keyframe.patches, touching, Eigen::Isometry3d::Identity(), points, normals);
+      PatchRegistration next_target(options_.sequential);
+      next_target.setTarget(points, normals);
+      // Commit: nothing below throws except allocation.
+      state.sequential = std::move(next_target);
+    }
     record.keyframe = static_cast<int>(state.keyframes.size());
     ContactSignature signature;
     signature.turned = turned;
-    signature.touching = touching;
     signature.contact = completed.point;
+    // A contact too small to steer the odometry still locates itself well (the depth-weighted
+    // centre of a few pixels), and the signature needs both sides as often as possible.
+    for (int s = 0; s < 2; ++s) {
+      signature.touching[s] = state.scratch[s].count >= options_.signature_min_pixels;
+      if (signature.touching[s]) signature.contact[s] = state.scratch[s].contactPoint();
+    }
     for (robot::Side side : robot::kBothSides) {
       signature.pitch[robot::index(side)] = frame.joints[robot::pitchJoint(side)];
     }
+    robot::JointRates rolling;
+    rolling.roll = {1.0, 1.0};
+    signature.roll_axis =
+        model_.objectAngularVelocity(frame.joints, rolling, completed.half_separation, false)
+            .normalized();
     state.signatures.push_back(signature);
     LoopCandidate match;
     state.full_turn_detected = state.full_turn_detected ||
@@ -381,8 +413,14 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
                    Eigen::Isometry3d::Identity(), source, source_normals);
       PatchRegistration& registration = full_turn ? state.loop : state.revisit;
       registration.setTarget(target, target_normals);
-      const Eigen::Isometry3d seed = full_turn ? Eigen::Isometry3d::Identity()
-                                               : Eigen::Isometry3d(poses[e] * poses[l].inverse());
+      const Eigen::Vector3d pivot = candidate.half_turn ? halfTurnPivot(state.keyframes[e].contacts,
+                                                                        state.keyframes[l].contacts)
+                                                        : state.keyframes[e].contacts.midpoint();
+      Eigen::Isometry3d seed = Eigen::Isometry3d(poses[e] * poses[l].inverse());
+      if (full_turn) {
+        seed = candidate.half_turn ? halfTurnAbout(state.signatures[e].roll_axis, pivot)
+                                   : Eigen::Isometry3d::Identity();
+      }
       RegistrationResult result = registration.align(source, source_normals, seed);
       LoopClosureRecord loop_record{e,
                                     l,
@@ -396,8 +434,7 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
       // information).
       if (result.status == RegistrationStatus::kRejected && !full_turn) continue;
       if (full_turn) {
-        result.information +=
-            revolutionInformation(state.keyframes[e].contacts.midpoint(), options_);
+        result.information += revolutionInformation(pivot, options_);
       }
       graph.addEdge(registrationEdge(e, l, poses[e], result));
     }

@@ -28,7 +28,11 @@ RevolutionResult scanAndReconstruct(const test::Ellipsoid& object, const test::S
                                     std::uint64_t seed) {
   const robot::GripperModel model;
   const test::SyntheticScan frames = test::rollEllipsoid(model, object, scan, seed);
-  TactileReconstructor reconstructor(model);
+  // The synthetic ellipsoid's contacts (~500 pixels at 1.2 mm) are large enough for ICP between
+  // neighbouring keyframes, which is off by default (see ReconstructorOptions::sequential_icp).
+  ReconstructorOptions options;
+  options.sequential_icp = true;
+  TactileReconstructor reconstructor(model, options);
   for (const robot::SensorFrame& frame : frames.frames)
     reconstructor.addFrame(frame);
   RevolutionResult result;

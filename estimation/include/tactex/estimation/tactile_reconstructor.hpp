@@ -31,6 +31,16 @@ struct ReconstructorOptions {
   double odometry_rotation_sigma = 0.003;    // rad, floor and off-axis components
   double odometry_translation_sigma = 5e-4;  // m
 
+  // ICP between neighbouring keyframes, seeded by odometry. Off by default: on the kinematic
+  // world's contacts (15-60 pixels at 0.8 mm gel indentation) it measures the slide along the
+  // track with a bias that the chain accumulates while its information claims a fraction of a
+  // degree per keyframe; the pose graph then trusts the biased chain against the loop
+  // closures. Measured on canonical objects 0-2 over three sections (final rotation drift
+  // after loop closure): 10/7/22 deg with it, 4.6/2.7/3.5 deg without; accepting only fully
+  // constrained results, 10/4/13 deg. The full-turn and half-turn closures (contact
+  // signatures) are what removes the slip drift. Large patches (the synthetic ellipsoid at
+  // 1.2 mm, ~500 pixels) register well; turn it on for such sensors.
+  bool sequential_icp = false;
   // Neighbouring keyframes: odometry is off by the slip share of a few degrees at most, so a
   // larger correction is a false minimum.
   RegistrationOptions sequential = [] {
@@ -63,6 +73,7 @@ struct ReconstructorOptions {
   // the track) the closure keeps its hypothesis "same pose in the hand as one turn before",
   // as uncertain as the keyframe spacing the match resolves.
   RevolutionClosureOptions revolution_search;
+  int signature_min_pixels = 5;  // a side's contact enters the signature from this many pixels
   double revolution_rotation_sigma = 0.03;      // rad, about the contact midpoint
   double revolution_translation_sigma = 0.001;  // m
   int loop_submap_half_width = 2;  // earlier keyframes on each side merged into the target
