@@ -173,7 +173,10 @@ bool GpLikelihoodWorkspace::gradientAtFactor(const GpHyperparameters& h, GpLikel
     out.gradient = gradient_;
     return true;
   }
-  if (!addGradient(h, out)) return false;
+  if (!addGradient(h, out)) {
+    state_ = FactorState::kNone;  // the factor is gone and no gradient is kept
+    return false;
+  }
   gradient_ = out.gradient;
   return true;
 }

@@ -62,18 +62,36 @@ TEST(GpLikelihood, GradientMatchesCentralDifferences) {
   }
 }
 
-TEST(GpLikelihood, ValueAndGradientPathsAgreeAtTheSamePoint) {
+// An optimizer asks for the value and the gradient at the same point in either order; the
+// workspace serves the second from what the first computed, and must give what a fresh
+// evaluation gives, and nothing cached at a point it has since left.
+TEST(GpLikelihood, CachedValueAndGradientEqualAFreshEvaluation) {
   std::mt19937_64 rng(5);
   const Eigen::Matrix3Xd d = testing::randomDirections(90, rng);
   const Eigen::VectorXd r = (Eigen::VectorXd::Random(90).array() * 0.002 + 0.02).matrix();
-  GpLikelihoodWorkspace workspace(d, r);
+  GpLikelihoodWorkspace cached(d, r);
   const GpHyperparameters h{0.6, 1e-6, 1e-6, 0.02};
-  GpLikelihood value_only, with_gradient, fresh;
-  ASSERT_TRUE(workspace.evaluate(h, false, value_only));
-  ASSERT_TRUE(workspace.evaluate(h, true, with_gradient));  // reuses the factor
-  ASSERT_TRUE(workspace.evaluate(h, true, fresh));          // refactors
-  EXPECT_EQ(value_only.value, with_gradient.value);
-  EXPECT_NEAR((with_gradient.gradient - fresh.gradient).norm(), 0.0, 1e-12 * fresh.gradient.norm());
+  const GpHyperparameters other{0.7, 2e-6, 1e-6, 0.021};
+  auto fresh = [&](const GpHyperparameters& at) {
+    GpLikelihoodWorkspace workspace(d, r);
+    GpLikelihood out;
+    EXPECT_TRUE(workspace.evaluate(at, true, out));
+    return out;
+  };
+  const GpLikelihood reference = fresh(h);
+  GpLikelihood value_first, gradient_second, value_third;
+  ASSERT_TRUE(cached.evaluate(h, false, value_first));
+  ASSERT_TRUE(cached.evaluate(h, true, gradient_second));  // reuses the factor
+  ASSERT_TRUE(cached.evaluate(h, false, value_third));     // after the inverse replaced it
+  EXPECT_EQ(value_first.value, reference.value);
+  EXPECT_EQ(value_third.value, reference.value);
+  EXPECT_EQ(gradient_second.gradient, reference.gradient);
+  GpLikelihood elsewhere;
+  ASSERT_TRUE(cached.evaluate(other, true, elsewhere));
+  const GpLikelihood other_reference = fresh(other);
+  EXPECT_EQ(elsewhere.value, other_reference.value);
+  EXPECT_EQ(elsewhere.gradient, other_reference.gradient);
+  EXPECT_NE(elsewhere.gradient, reference.gradient);
 }
 
 }  // namespace

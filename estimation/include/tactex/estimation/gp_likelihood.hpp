@@ -32,8 +32,9 @@ class GpLikelihoodWorkspace {
   [[nodiscard]] const Eigen::VectorXd& radii() const { return radii_; }
 
   // Log marginal likelihood at h; with_gradient adds the analytic gradient (three Cholesky
-  // costs instead of one). Returns false when the covariance is not numerically positive
-  // definite.
+  // costs instead of one). Value and gradient at the point last evaluated are kept, so asking
+  // for the other one there costs the missing part only. Returns false when the covariance is
+  // not numerically positive definite.
   bool evaluate(const GpHyperparameters& h, bool with_gradient, GpLikelihood& out);
 
   // The likelihood maximized in closed form over the mean (generalized least squares) and the
@@ -43,7 +44,7 @@ class GpLikelihoodWorkspace {
   // the derivatives of the profiled likelihood by log length scale and log noise ratio (the
   // envelope theorem makes them the partial derivatives at `best`, plus the scale's own
   // derivative when the scale sits on a noise bound that moves with the ratio). A gradient
-  // asked for right after the value at the same point reuses that factorization.
+  // or value asked for again at the same point reuses what was computed there.
   bool evaluateProfiled(double length_scale, double noise_ratio,
                         const GpHyperparameterBounds& bounds, bool with_gradient, GpLikelihood& out,
                         GpHyperparameters& best);
