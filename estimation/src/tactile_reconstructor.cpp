@@ -11,6 +11,7 @@
 #include "tactex/estimation/cloud_merge.hpp"
 #include "tactex/estimation/pose_graph.hpp"
 #include "tactex/estimation/rolling_odometry.hpp"
+#include "tactex/estimation/rotation_centre.hpp"
 #include "tactex/estimation/se3.hpp"
 #include "tactex/estimation/tactile_patch.hpp"
 
@@ -367,6 +368,18 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
   const std::vector<LoopCandidate> new_revolutions = findRevolutionCandidates(
       state.signatures, state.revolution_first, options_.revolution_search);
   revolutions.insert(revolutions.end(), new_revolutions.begin(), new_revolutions.end());
+  // Each keyframe's touching patches in its hand frame, and the mean contact midpoint: the
+  // rotation-centre search starts there and moves along the hand's z (the fingers centre the
+  // object along x; its height below the roller axes is what is unknown).
+  std::vector<Eigen::Matrix3Xd> hand_points(count);
+  Eigen::Vector3d centre_guess = Eigen::Vector3d::Zero();
+  for (int k = 0; k < count; ++k) {
+    Eigen::Matrix3Xd normals(3, 0);
+    hand_points[k].resize(3, 0);
+    stackPatches(state.keyframes[k].patches, state.keyframes[k].touching,
+                 Eigen::Isometry3d::Identity(), hand_points[k], normals);
+    centre_guess += state.keyframes[k].contacts.midpoint() / count;
+  }
   std::vector<LoopClosureRecord> loops;
   for (int pass = 0; pass < std::max(1, options_.loop_passes); ++pass) {
     std::vector<KeyframeFootprint> footprints(count);
@@ -444,6 +457,11 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
     summary.graph_iterations += optimized.iterations;
     for (int k = 0; k < count; ++k)
       poses[k] = graph.pose(k);
+    if (options_.fixed_rotation_centre) {
+      summary.rotation_centre = estimateRotationCentre(
+          poses, hand_points, centre_guess, Eigen::Vector3d::UnitZ(), options_.rotation_centre);
+      poses = aboutFixedCentre(poses, summary.rotation_centre);
+    }
   }
   summary.loop_closures = 0;
   for (const LoopClosureRecord& loop : loops)

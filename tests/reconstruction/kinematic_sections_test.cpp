@@ -72,9 +72,10 @@ struct SectionDrift {
 
 struct ObjectResult {
   std::vector<SectionDrift> sections;
-  double chamfer = 0.0;       // m, symmetric mean over the scanned region
-  double mean_to_mesh = 0.0;  // m, GP mean at the data directions -> true mesh
-  double mesh_to_mean = 0.0;  // m, touched mesh vertices -> GP mean (radially)
+  double chamfer = 0.0;        // m, symmetric mean over the scanned region
+  double mean_to_mesh = 0.0;   // m, GP mean at the data directions -> true mesh
+  double mesh_to_mean = 0.0;   // m, touched mesh vertices -> GP mean (radially)
+  double cloud_to_mesh = 0.0;  // m, mean over the GP's points: how consistent the poses are
   int cloud_points = 0;
   int icp_keyframes = 0;
   int keyframes = 0;
@@ -201,6 +202,11 @@ ObjectResult scanObject(int index) {
     sum += meshDistance(mesh, true_from_estimated * surface);
   }
   result.mean_to_mesh = sum / directions.cols();
+  double cloud_sum = 0.0;
+  for (Eigen::Index i = 0; i < cloud.cols(); ++i) {
+    cloud_sum += meshDistance(mesh, true_from_estimated * Eigen::Vector3d(cloud.col(i)));
+  }
+  result.cloud_to_mesh = cloud_sum / cloud.cols();
 
   // Mesh vertices in the scanned region (within 2 mm of the cloud) to the mean surface, along
   // their own ray from the belief's centre (radial distance: an upper bound of the distance).
@@ -255,10 +261,11 @@ TEST_P(KinematicSections, DISABLED_LoopClosureBeatsOdometryAndTheMeanLiesOnTheMe
                    std::to_string(drift.tracked / kDegree));
   }
   std::printf(
-      "object %d: %d/%d ICP keyframes, %d GP points, Chamfer %.3f mm (mean->mesh %.3f, "
-      "mesh->mean %.3f)\n",
-      GetParam(), result.icp_keyframes, result.keyframes, result.cloud_points, result.chamfer * 1e3,
-      result.mean_to_mesh * 1e3, result.mesh_to_mean * 1e3);
+      "object %d: %d/%d ICP keyframes, %d GP points (%.3f mm from the mesh), Chamfer %.3f mm "
+      "(mean->mesh %.3f, mesh->mean %.3f)\n",
+      GetParam(), result.icp_keyframes, result.keyframes, result.cloud_points,
+      result.cloud_to_mesh * 1e3, result.chamfer * 1e3, result.mean_to_mesh * 1e3,
+      result.mesh_to_mean * 1e3);
   RecordProperty("chamfer_mm", std::to_string(result.chamfer * 1e3));
   // Each section rolls 1.2 revolutions by odometry; slip costs odometry about 10% of that
   // (and the drift adds up across sections).

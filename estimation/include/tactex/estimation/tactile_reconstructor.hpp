@@ -13,6 +13,7 @@
 
 #include "tactex/estimation/loop_closure.hpp"
 #include "tactex/estimation/patch_registration.hpp"
+#include "tactex/estimation/rotation_centre.hpp"
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/robot/sensor_frame.hpp"
 
@@ -80,6 +81,12 @@ struct ReconstructorOptions {
   // Pass 0 closes the full turns; later passes add footprint revisits and re-register all loops
   // from the optimized poses (better seeds).
   int loop_passes = 3;
+  // The fingers keep the object centred, so it turns about a point fixed in the hand; after each
+  // optimization the poses keep their rotations and take their translations from that point,
+  // whose height is found by cloud compactness (rotation_centre.hpp). The odometry's own
+  // centre, the contact midpoint, wanders with the shape.
+  bool fixed_rotation_centre = true;
+  RotationCentreOptions rotation_centre;
   double voxel_leaf = 0.001;  // m, merged cloud
 };
 
@@ -120,6 +127,7 @@ struct RevolutionSummary {
   int graph_iterations = 0;
   double graph_initial_cost = 0.0;
   double graph_final_cost = 0.0;
+  Eigen::Vector3d rotation_centre = Eigen::Vector3d::Zero();  // hand frame, when estimated
 };
 
 class TactileReconstructor {

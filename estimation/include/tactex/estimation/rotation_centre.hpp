@@ -1,0 +1,36 @@
+// The point the object turns about in the hand. The fingers keep the object centred between the
+// rollers, so it turns about a point fixed in the hand; the rolling odometry turns it about the
+// contact midpoint instead, which wanders with the shape (a lumpy object's contacts sit up to a
+// centimetre above or below its centre), and the poses drift in translation by up to ~20 mm
+// over a turn while their rotation is right to a few degrees. The height of that point is not
+// known to the robot: it is the one that makes the tactile cloud most compact (the two rollers'
+// tracks, and each track one turn later, land on the same surface).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace tactex::estimation {
+
+struct RotationCentreOptions {
+  double half_range = 0.02;  // m searched on each side of the guess
+  double step = 5e-4;        // m between candidates
+  double voxel_leaf = 1e-3;  // m, cells counted for compactness
+};
+
+// Poses whose hand-frame motion from the first pose is a pure rotation about `centre`: each
+// keeps its rotation, its translation follows. poses[0] is unchanged.
+[[nodiscard]] std::vector<Eigen::Isometry3d> aboutFixedCentre(
+    const std::vector<Eigen::Isometry3d>& poses, const Eigen::Vector3d& centre);
+
+// The centre on the line guess + s * direction (|s| <= half_range) whose aboutFixedCentre poses
+// put the keyframes' hand-frame points (hand_points[k] at poses[k]) into the fewest occupied
+// voxels of the object frame. Throws std::invalid_argument when the counts differ or the
+// options are not positive.
+[[nodiscard]] Eigen::Vector3d estimateRotationCentre(
+    const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
+    const Eigen::Vector3d& guess, const Eigen::Vector3d& direction,
+    const RotationCentreOptions& options = {});
+
+}  // namespace tactex::estimation
