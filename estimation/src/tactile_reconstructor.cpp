@@ -132,12 +132,6 @@ Matrix6d revolutionInformation(const Eigen::Vector3d& pivot, const Reconstructor
   return covariance.inverse();
 }
 
-// The centre of a half turn: each contact went to where the other roller's was, turned by pi
-// about the roll axis through this point, so it is midway between the swapped contacts.
-Eigen::Vector3d halfTurnPivot(const ContactEstimate& earlier, const ContactEstimate& later) {
-  return 0.25 * (earlier.point[0] + earlier.point[1] + later.point[0] + later.point[1]);
-}
-
 // The hand-frame motion from the later keyframe back to the earlier one: half a turn about the
 // roll axis through the pivot (its own inverse).
 Eigen::Isometry3d halfTurnAbout(const Eigen::Vector3d& axis, const Eigen::Vector3d& pivot) {
@@ -186,6 +180,8 @@ struct TactileReconstructor::State {
   bool started = false;
   int revolution_first = 0;  // first keyframe after the previous closeRevolution()
   bool full_turn_detected = false;
+  bool centre_known = false;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // hand frame, see rotation_centre.hpp
   std::vector<Keyframe> keyframes;
   std::vector<ContactSignature> signatures;  // one per keyframe
   std::vector<LoopCandidate> revolutions;    // full-turn closures of the closed revolutions
@@ -259,7 +255,13 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
     const ContactEstimate mean = stepContacts(state.last_contacts, contacts);
     const Eigen::Isometry3d step = rollingIncrement(model_, state.last_joints, frame.joints, mean,
                                                     options_.pitch_drags_object);
-    tracked = nearestRigid(step * state.tracked);
+    // Once a revolution has located the hand-frame rotation centre, the tracker turns about it
+    // (the odometry alone, kept for comparison, stays on the contact midpoint).
+    Eigen::Isometry3d tracked_step = step;
+    if (state.centre_known) {
+      tracked_step.translation() = state.centre - step.linear() * state.centre;
+    }
+    tracked = nearestRigid(tracked_step * state.tracked);
     odometry = nearestRigid(step * state.odometry);
     turned += rotationAngle(step);
     record.use = FrameUse::kOdometry;
@@ -380,6 +382,9 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
                  Eigen::Isometry3d::Identity(), hand_points[k], normals);
     centre_guess += state.keyframes[k].contacts.midpoint() / count;
   }
+  // Half turns swap the rollers about the rotation centre: they wait until it is known.
+  bool centre_known = state.centre_known;
+  Eigen::Vector3d centre = state.centre;
   std::vector<LoopClosureRecord> loops;
   for (int pass = 0; pass < std::max(1, options_.loop_passes); ++pass) {
     std::vector<KeyframeFootprint> footprints(count);
@@ -426,9 +431,9 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
                    Eigen::Isometry3d::Identity(), source, source_normals);
       PatchRegistration& registration = full_turn ? state.loop : state.revisit;
       registration.setTarget(target, target_normals);
-      const Eigen::Vector3d pivot = candidate.half_turn ? halfTurnPivot(state.keyframes[e].contacts,
-                                                                        state.keyframes[l].contacts)
-                                                        : state.keyframes[e].contacts.midpoint();
+      if (candidate.half_turn && !centre_known) continue;
+      const Eigen::Vector3d pivot =
+          candidate.half_turn ? centre : state.keyframes[e].contacts.midpoint();
       Eigen::Isometry3d seed = Eigen::Isometry3d(poses[e] * poses[l].inverse());
       if (full_turn) {
         seed = candidate.half_turn ? halfTurnAbout(state.signatures[e].roll_axis, pivot)
@@ -461,6 +466,8 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
       summary.rotation_centre = estimateRotationCentre(
           poses, hand_points, centre_guess, Eigen::Vector3d::UnitZ(), options_.rotation_centre);
       poses = aboutFixedCentre(poses, summary.rotation_centre);
+      centre = summary.rotation_centre;
+      centre_known = true;
     }
   }
   summary.loop_closures = 0;
@@ -473,6 +480,8 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
     state.keyframes[k].pose = poses[k];
   state.tracked = nearestRigid(since_last * poses.back());
   state.revolution_first = count;
+  state.centre_known = centre_known;
+  state.centre = centre;
   state.revolutions = std::move(revolutions);
   state.full_turn_detected = false;
   state.loops.insert(state.loops.end(), loops.begin(), loops.end());
