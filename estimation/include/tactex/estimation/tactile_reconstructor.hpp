@@ -50,12 +50,15 @@ struct ReconstructorOptions {
     options.max_correction_translation = 0.001;
     return options;
   }();
+  // Full-turn closures start from their hypothesis (the same pose in the hand), right to about
+  // the keyframe spacing (~3 degrees): a larger correction is a false minimum of the small
+  // patches (seen: 10-27 degrees where the truth was 0.3-0.9).
   RegistrationOptions loop = [] {
-    RegistrationOptions options;  // revisits start further off: wider capture, looser bounds
-    options.capture_distance = 0.005;
+    RegistrationOptions options;
+    options.capture_distance = 0.003;
     options.max_iterations = 40;
-    options.max_correction_angle = 0.6;
-    options.max_correction_translation = 0.008;
+    options.max_correction_angle = 0.08;
+    options.max_correction_translation = 0.002;
     return options;
   }();
   // Footprint revisits are registered after the full turns have been closed, when the poses are
