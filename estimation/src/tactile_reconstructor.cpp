@@ -5,6 +5,7 @@
 // whole graph. Everything that can throw runs before the state is touched.
 #include "tactex/estimation/tactile_reconstructor.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -182,6 +183,8 @@ struct TactileReconstructor::State {
   bool full_turn_detected = false;
   bool centre_known = false;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // hand frame, see rotation_centre.hpp
+  // Object turn per odometric turn while rolling, from the full-turn closures (1: not known).
+  double transmission = 1.0;
   std::vector<Keyframe> keyframes;
   std::vector<ContactSignature> signatures;  // one per keyframe
   std::vector<LoopCandidate> revolutions;    // full-turn closures of the closed revolutions
@@ -255,11 +258,22 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
     const ContactEstimate mean = stepContacts(state.last_contacts, contacts);
     const Eigen::Isometry3d step = rollingIncrement(model_, state.last_joints, frame.joints, mean,
                                                     options_.pitch_drags_object);
-    // Once a revolution has located the hand-frame rotation centre, the tracker turns about it
-    // (the odometry alone, kept for comparison, stays on the contact midpoint).
+    // The tracker uses what the closed revolutions taught: the share of the roll that reaches
+    // the object (slip), and the hand-frame rotation centre. The odometry alone, kept for
+    // comparison, uses neither.
     Eigen::Isometry3d tracked_step = step;
+    if (state.transmission != 1.0) {
+      robot::JointVector slipped = frame.joints;
+      for (robot::Side side : robot::kBothSides) {
+        const int roll = robot::rollJoint(side);
+        slipped[roll] = state.last_joints[roll] +
+                        state.transmission * (frame.joints[roll] - state.last_joints[roll]);
+      }
+      tracked_step =
+          rollingIncrement(model_, state.last_joints, slipped, mean, options_.pitch_drags_object);
+    }
     if (state.centre_known) {
-      tracked_step.translation() = state.centre - step.linear() * state.centre;
+      tracked_step.translation() = state.centre - tracked_step.linear() * state.centre;
     }
     tracked = nearestRigid(tracked_step * state.tracked);
     odometry = nearestRigid(step * state.odometry);
@@ -480,6 +494,18 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
     state.keyframes[k].pose = poses[k];
   state.tracked = nearestRigid(since_last * poses.back());
   state.revolution_first = count;
+  if (!new_revolutions.empty()) {
+    // A full turn is 2 pi of object rotation over the odometric angle between its keyframes.
+    std::vector<double> shares;
+    for (const LoopCandidate& closure : new_revolutions) {
+      shares.push_back(
+          2.0 * M_PI /
+          (state.signatures[closure.later].turned - state.signatures[closure.earlier].turned));
+    }
+    std::nth_element(shares.begin(), shares.begin() + shares.size() / 2, shares.end());
+    state.transmission = shares[shares.size() / 2];
+    summary.transmission = state.transmission;
+  }
   state.centre_known = centre_known;
   state.centre = centre;
   state.revolutions = std::move(revolutions);

@@ -131,6 +131,9 @@ struct RevolutionSummary {
   double graph_initial_cost = 0.0;
   double graph_final_cost = 0.0;
   Eigen::Vector3d rotation_centre = Eigen::Vector3d::Zero();  // hand frame, when estimated
+  // Object turn per odometric turn while rolling (median over this revolution's full turns);
+  // the tracker scales the roll by it from now on. 1 when no full turn closed.
+  double transmission = 1.0;
 };
 
 class TactileReconstructor {
