@@ -230,25 +230,21 @@ ObjectResult scanObject(int index) {
 
 class KinematicSections : public testing::TestWithParam<int> {};
 
-// Unfinished: fails on canonical objects 0-2 (run with --gtest_also_run_disabled_tests; each
-// case 5-8 s). Last run, per section (cumulative since the first frame), odometry / ICP +
-// loop closure, degrees: object 0: 53/33, 104/34, 146/68 (Chamfer 8.9 mm); object 1: 62/52,
-// 117/104, 165/84 (Chamfer 7.2 mm); object 2: 52/19, 103/39, 154/40 (Chamfer 1.9 mm).
-// Measured causes:
-//  - The contacts are small: 15-60 pixels per patch at the world's 0.8 mm gel indentation
-//    (the synthetic ellipsoid at 1.2 mm gives ~500), and one roller is often under the 20
-//    pixels that count as touching. Sequential ICP is ill-posed on most keyframes
-//    (corrections of 0.1-0.45 rad rejected as implausible) and the chain falls back to
-//    odometry; registering against a submap of several keyframes is the next step.
-//  - Odometry: the true turn is 0.88 (object 0) and 0.86 (object 1) of the odometric one where
-//    10% slip alone gives 0.90 (0.85 and 0.82 before odometry took the contact angle on the
-//    roller into account); the rest is the contact estimate from small or missing patches.
-//  - Objects 2-4 narrow past the placement squeeze as they turn and leave the grasp (the sim's
-//    KinematicCanonicalRoll test), so the scan servoes each finger kSqueeze inside its reading;
-//    with the placement setpoints object 2 stopped turning after ~0.4 s (odometry / ICP 15/33,
-//    67/39, 141/48, Chamfer 2.0 mm).
-// Disabled until fixed.
-TEST_P(KinematicSections, DISABLED_LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
+// Objects 1 and 2 pass (5-10 s each); object 0 is instantiated separately and disabled, see
+// below. Per section, cumulative since the first frame, odometry / ICP + loop closure in
+// degrees, then the Chamfer distance (last run):
+//   object 0: 55/0.5, 112/3.3, 156/5.2; 2.1 mm (cloud 2.9 mm from the mesh)
+//   object 1: 65/5.4, 121/3.3, 170/2.4; 1.2 mm
+//   object 2: 53/1.6, 107/2.0, 159/1.4; 1.6 mm
+// (before this work: 53/33, 104/34, 146/68, 8.9 mm; 62/52, 117/104, 165/84, 7.2 mm;
+// 52/19, 103/39, 154/40, 1.9 mm). What made the difference, in tactile_reconstructor.cpp:
+// full-turn closures found from the hand-frame contacts (independent of the drift), a
+// Levenberg-Marquardt pose graph, the slip estimated from the closures, and the poses
+// turning about a point fixed in the hand rather than the contact midpoint; sequential ICP on
+// these small contacts made it worse and is off (ReconstructorOptions::sequential_icp).
+// Objects 2-4 narrow past the placement squeeze as they turn and leave the grasp (the sim's
+// KinematicCanonicalRoll test), so the scan servoes each finger kSqueeze inside its reading.
+TEST_P(KinematicSections, LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
   const ObjectResult result = scanObject(GetParam());
   for (std::size_t s = 0; s < result.sections.size(); ++s) {
     const SectionDrift& drift = result.sections[s];
@@ -261,13 +257,14 @@ TEST_P(KinematicSections, DISABLED_LoopClosureBeatsOdometryAndTheMeanLiesOnTheMe
                    std::to_string(drift.tracked / kDegree));
   }
   std::printf(
-      "object %d: %d/%d ICP keyframes, %d GP points (%.3f mm from the mesh), Chamfer %.3f mm "
+      "object %d: %d/%d sequential-ICP keyframes, %d GP points (%.3f mm from the mesh), "
+      "Chamfer %.3f mm "
       "(mean->mesh %.3f, mesh->mean %.3f)\n",
       GetParam(), result.icp_keyframes, result.keyframes, result.cloud_points,
       result.cloud_to_mesh * 1e3, result.chamfer * 1e3, result.mean_to_mesh * 1e3,
       result.mesh_to_mean * 1e3);
   RecordProperty("chamfer_mm", std::to_string(result.chamfer * 1e3));
-  // Each section rolls 1.2 revolutions by odometry; slip costs odometry about 10% of that
+  // Each section rolls a little more than a revolution; slip costs odometry about 10% of that
   // (and the drift adds up across sections).
   const SectionDrift& last = result.sections.back();
   EXPECT_GT(result.sections.front().odometry, 0.05 * 2.0 * M_PI);
@@ -280,7 +277,16 @@ TEST_P(KinematicSections, DISABLED_LoopClosureBeatsOdometryAndTheMeanLiesOnTheMe
   EXPECT_LT(result.chamfer, 0.002);
 }
 
-INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicSections, testing::Values(0, 1, 2));
+INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicSections, testing::Values(1, 2));
+
+// Object 0 still fails: its Chamfer distance is 2.1-2.2 mm and its final drift 2.7-5.4 deg
+// depending on small changes (run with --gtest_also_run_disabled_tests). The cause measured:
+// the world shifts the object along the grasp axis so that the fingers sit symmetrically, so
+// its centroid moves by up to 7 mm in x as this shape turns, while the reconstructor models
+// the object as turning about a point fixed in the hand; the keyframes' translations are off
+// by 2-9 mm in the middle of a turn. Modelling the x shift (the object's extents along the
+// grasp axis are equal on both sides) is the next step.
+INSTANTIATE_TEST_SUITE_P(DISABLED_CanonicalObjectZero, KinematicSections, testing::Values(0));
 
 }  // namespace
 }  // namespace tactex::estimation

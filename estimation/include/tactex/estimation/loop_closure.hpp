@@ -65,7 +65,10 @@ struct RevolutionClosureOptions {
   double min_contrast = 2.0;
   double max_pitch_change = 0.005;  // rad per pitch joint between the two keyframes
   int stride = 1;                   // consider every n-th eligible later keyframe
-  bool half_turns = false;          // also half turns (see halfTurnDistance in the source)
+  // Also half turns (see halfTurnDistance in the source). Off: the contact separation alone is
+  // too ambiguous; on the kinematic section test it added wrong closures (object 2's final
+  // drift 1.4 -> 55 degrees).
+  bool half_turns = false;
 };
 
 // The earlier keyframe (at or after `first`) one full turn before `later` whose contact signature

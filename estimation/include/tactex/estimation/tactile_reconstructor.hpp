@@ -37,10 +37,11 @@ struct ReconstructorOptions {
   // track with a bias that the chain accumulates while its information claims a fraction of a
   // degree per keyframe; the pose graph then trusts the biased chain against the loop
   // closures. Measured on canonical objects 0-2 over three sections (final rotation drift
-  // after loop closure): 10/7/22 deg with it, 4.6/2.7/3.5 deg without; accepting only fully
-  // constrained results, 10/4/13 deg. The full-turn and half-turn closures (contact
-  // signatures) are what removes the slip drift. Large patches (the synthetic ellipsoid at
-  // 1.2 mm, ~500 pixels) register well; turn it on for such sensors.
+  // after loop closure, before the slip and rotation-centre estimates): 10/7/22 deg with it,
+  // 4.6/2.7/3.5 deg without; accepting only fully constrained results, 10/4/13 deg. The
+  // full-turn closures (contact signatures) are what removes the slip drift. Large patches
+  // (the synthetic ellipsoid at 1.2 mm, ~500 pixels) register well; turn it on for such
+  // sensors.
   bool sequential_icp = false;
   // Neighbouring keyframes: odometry is off by the slip share of a few degrees at most, so a
   // larger correction is a false minimum.
