@@ -284,8 +284,10 @@ INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicSections, testing::Values(1,
 // the world shifts the object along the grasp axis so that the fingers sit symmetrically, so
 // its centroid moves by up to 7 mm in x as this shape turns, while the reconstructor models
 // the object as turning about a point fixed in the hand; the keyframes' translations are off
-// by 2-9 mm in the middle of a turn. Modelling the x shift (the object's extents along the
-// grasp axis are equal on both sides) is the next step.
+// by 2-9 mm in the middle of a turn (rotations within a few degrees). Tried and not kept: a
+// per-keyframe shift along the grasp axis by 1-D point-to-plane registration against the other
+// passes (objects 1 and 2 gained 0.1-0.2 mm, object 0 stayed at 2.2 mm), so the x shift is not
+// the whole story; half-turn closures and a centre searched in x as well were no better.
 INSTANTIATE_TEST_SUITE_P(DISABLED_CanonicalObjectZero, KinematicSections, testing::Values(0));
 
 }  // namespace
