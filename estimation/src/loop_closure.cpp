@@ -86,14 +86,19 @@ bool matchTurn(const std::vector<ContactSignature>& signatures, int first, int l
     }
   }
   if (!(best.distance <= options.max_distance)) return false;
+  // Unique: some keyframe of the window away from the best must be compared, and all of them
+  // must be clearly worse (a shape round about the roll axis matches everywhere).
+  int compared = 0;
   for (int earlier = first; earlier < later; ++earlier) {
     if (!in_window(earlier)) continue;
     if (std::abs(signatures[earlier].turned - signatures[best.earlier].turned) <
         options.exclusion) {
       continue;
     }
-    if (distance(earlier) < options.min_contrast * best.distance) return false;
+    if (distance(earlier) <= options.min_contrast * best.distance) return false;
+    ++compared;
   }
+  if (compared == 0) return false;
   match = best;
   return true;
 }

@@ -1,0 +1,146 @@
+// Full-turn closures from contact signatures and the hand-frame rotation centre, on synthetic
+// data written out here (independent of the simulator).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "tactex/estimation/loop_closure.hpp"
+#include "tactex/estimation/rotation_centre.hpp"
+
+namespace tactex::estimation {
+namespace {
+
+constexpr double kTransmission = 0.88;  // object turn per odometric turn (12% slip)
+constexpr double kStep = 0.05;          // rad of odometric turn between keyframes
+
+// Contacts of a lumpy object turned by phi: periodic in phi with period 2 pi, and not periodic
+// with any shorter period.
+ContactSignature signatureAt(double turned, double pitch = 0.0) {
+  const double phi = kTransmission * turned;
+  ContactSignature signature;
+  signature.turned = turned;
+  signature.touching = {true, true};
+  signature.pitch = {pitch, pitch};
+  signature.contact[0] = 1e-3 * Eigen::Vector3d(-20.0 - 3.0 * std::cos(phi), 0.0,
+                                                4.0 * std::sin(phi) + 1.5 * std::cos(2.0 * phi));
+  signature.contact[1] =
+      1e-3 * Eigen::Vector3d(20.0 + 2.0 * std::sin(phi), 0.0, -3.0 * std::cos(phi + 0.4));
+  return signature;
+}
+
+std::vector<ContactSignature> scan(double odometric_turn) {
+  std::vector<ContactSignature> signatures;
+  for (double turned = 0.0; turned <= odometric_turn; turned += kStep)
+    signatures.push_back(signatureAt(turned));
+  return signatures;
+}
+
+TEST(FullTurnClosure, MatchesTheKeyframeOneTrueTurnBefore) {
+  const std::vector<ContactSignature> signatures = scan(1.3 * 2.0 * M_PI);
+  const std::vector<LoopCandidate> candidates =
+      findRevolutionCandidates(signatures, 0, RevolutionClosureOptions{});
+  ASSERT_FALSE(candidates.empty());
+  for (const LoopCandidate& candidate : candidates) {
+    const double apart =
+        kTransmission * (signatures[candidate.later].turned - signatures[candidate.earlier].turned);
+    if (candidate.earlier > 0) {
+      // The nearest keyframe to one true turn before: within half a keyframe step.
+      EXPECT_NEAR(apart, 2.0 * M_PI, 0.5 * kTransmission * kStep + 1e-9);
+    } else {
+      // Just short of a full turn the scan's first keyframe is the closest one available (the
+      // partner would lie before the scan began): accepted while the contacts are within
+      // max_distance, i.e. here within 0.1 rad of a turn. A stricter rule (the best keyframe
+      // must have a worse one before it) removed these and made object 1 of the kinematic
+      // section test worse (final drift 2.4 -> 9.1 deg), for reasons not found.
+      EXPECT_NEAR(apart, 2.0 * M_PI, 0.1);
+    }
+  }
+}
+
+TEST(FullTurnClosure, NoMatchAcrossAPitchChangeOrOnARoundObject) {
+  std::vector<ContactSignature> signatures = scan(1.3 * 2.0 * M_PI);
+  std::vector<ContactSignature> pitched = signatures;
+  for (ContactSignature& signature : pitched)
+    if (signature.turned > M_PI) signature.pitch = {0.3, 0.3};
+  EXPECT_TRUE(findRevolutionCandidates(pitched, 0, RevolutionClosureOptions{}).empty());
+
+  // Round about the roll axis: the contacts do not move, so no turn can be told apart.
+  for (ContactSignature& signature : signatures)
+    signature.contact = signatureAt(0.0).contact;
+  EXPECT_TRUE(findRevolutionCandidates(signatures, 0, RevolutionClosureOptions{}).empty());
+}
+
+// Hand-frame patches of an ellipsoid turned about the hand's y axis through `centre`, at its
+// extremes along x (where the rollers touch it), and poses that turn it about the origin.
+struct TurnedScan {
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<Eigen::Matrix3Xd> hand_points;
+};
+
+TurnedScan turnAbout(const Eigen::Vector3d& centre) {
+  TurnedScan scan;
+  const Eigen::Vector3d semi_axes(0.024, 0.018, 0.015);
+  for (int k = 0; k < 120; ++k) {
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(2.0 * M_PI * k / 120.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+    truth.linear() = turn;
+    truth.translation() = centre;
+    std::vector<Eigen::Vector3d> points;
+    for (int i = 0; i < 40; ++i) {
+      for (int j = 0; j < 80; ++j) {
+        const double theta = M_PI * (i + 0.5) / 40.0, phi = 2.0 * M_PI * j / 80.0;
+        const Eigen::Vector3d surface(semi_axes.x() * std::sin(theta) * std::cos(phi),
+                                      semi_axes.y() * std::cos(theta),
+                                      semi_axes.z() * std::sin(theta) * std::sin(phi));
+        points.push_back(truth * surface);
+      }
+    }
+    double lowest = INFINITY, highest = -INFINITY;
+    for (const Eigen::Vector3d& p : points) {
+      lowest = std::min(lowest, p.x());
+      highest = std::max(highest, p.x());
+    }
+    std::vector<Eigen::Vector3d> patch;
+    for (const Eigen::Vector3d& p : points)
+      if (p.x() < lowest + 0.001 || p.x() > highest - 0.001) patch.push_back(p);
+    Eigen::Matrix3Xd hand(3, static_cast<Eigen::Index>(patch.size()));
+    for (std::size_t i = 0; i < patch.size(); ++i)
+      hand.col(static_cast<Eigen::Index>(i)) = patch[i];
+    scan.hand_points.push_back(hand);
+    Eigen::Isometry3d about_origin = Eigen::Isometry3d::Identity();
+    about_origin.linear() = turn;
+    about_origin.translation() = centre;  // right at k = 0 only
+    about_origin.translation() = turn * centre;
+    scan.poses.push_back(about_origin);
+  }
+  return scan;
+}
+
+TEST(RotationCentre, CompactnessFindsTheHeightOfTheCentre) {
+  const Eigen::Vector3d centre(0.0, 0.0, -0.005);
+  TurnedScan scan = turnAbout(centre);
+  const Eigen::Vector3d found = estimateRotationCentre(
+      scan.poses, scan.hand_points, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  // Within two search steps (0.5 mm each).
+  EXPECT_NEAR(found.z(), centre.z(), 1e-3);
+  const std::vector<Eigen::Isometry3d> moved = aboutFixedCentre(scan.poses, found);
+  for (std::size_t k = 1; k < moved.size(); ++k) {
+    // Every hand-frame motion from the first pose leaves the centre where it is.
+    const Eigen::Isometry3d motion = moved[k] * moved[0].inverse();
+    EXPECT_LT((motion * found - found).norm(), 1e-12);
+    EXPECT_TRUE(moved[k].linear().isApprox(scan.poses[k].linear(), 1e-12));
+  }
+}
+
+TEST(RotationCentre, RejectsMismatchedInput) {
+  std::vector<Eigen::Isometry3d> poses(3, Eigen::Isometry3d::Identity());
+  std::vector<Eigen::Matrix3Xd> points(2, Eigen::Matrix3Xd(3, 0));
+  EXPECT_THROW(static_cast<void>(estimateRotationCentre(poses, points, Eigen::Vector3d::Zero(),
+                                                        Eigen::Vector3d::UnitZ())),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tactex::estimation
