@@ -13,7 +13,6 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_symmetric_point_to_plane_lls.h>
-#include <pcl/search/kdtree.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -22,6 +21,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "flann_point_search.hpp"
 #include "tactex/estimation/patch_registration.hpp"
 #include "tactex/estimation/se3.hpp"
 
@@ -83,7 +83,7 @@ struct PatchRegistration::Impl {
   Cloud::Ptr target{new Cloud};
   Cloud::Ptr source{new Cloud};
   Cloud aligned;
-  pcl::search::KdTree<pcl::PointNormal>::Ptr tree{new pcl::search::KdTree<pcl::PointNormal>};
+  detail::FlannPointSearch::Ptr tree{new detail::FlannPointSearch};
   RecordingIcp icp;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 0.0;  // RMS distance of target points from the centre
