@@ -288,6 +288,13 @@ INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicSections, testing::Values(1,
 // per-keyframe shift along the grasp axis by 1-D point-to-plane registration against the other
 // passes (objects 1 and 2 gained 0.1-0.2 mm, object 0 stayed at 2.2 mm), so the x shift is not
 // the whole story; half-turn closures and a centre searched in x as well were no better.
+// Also tried: each pose moved along x until the whole cloud's extent there is centred on its
+// contacts. Applied after each closure it lowered the Chamfer distance of objects 0/1/2 to
+// 1.8/1.0/1.4 mm, but the chain edges (fixed-centre odometry) then contradict the shifted
+// translations and the final drift grew to 9.8/4.6/3.0 deg; with an axial sigma of 1-3 mm on
+// the chain edges object 0 went to 5.2-6.0 deg and 1.8-1.9 mm; applied to the cloud alone it
+// made object 0 worse (2.8-3.0 mm). The final drift moved between 1.4 and 6 deg with such
+// changes, so a pass here would need a model of the axial shift, not another setting.
 INSTANTIATE_TEST_SUITE_P(DISABLED_CanonicalObjectZero, KinematicSections, testing::Values(0));
 
 }  // namespace
