@@ -1,4 +1,5 @@
-// Compactness search for the hand-frame rotation centre (see rotation_centre.hpp).
+// Compactness search for the hand-frame rotation centre, and the centring between the contacts
+// along the grasp axis (see rotation_centre.hpp).
 #include "tactex/estimation/rotation_centre.hpp"
 
 #include <cmath>
@@ -11,8 +12,9 @@
 namespace tactex::estimation {
 namespace {
 
-Eigen::Index occupiedVoxels(const std::vector<Eigen::Isometry3d>& poses,
-                            const std::vector<Eigen::Matrix3Xd>& hand_points, double leaf) {
+// Every keyframe's hand-frame points, taken into the object frame by its pose.
+Eigen::Matrix3Xd objectCloud(const std::vector<Eigen::Isometry3d>& poses,
+                             const std::vector<Eigen::Matrix3Xd>& hand_points) {
   Eigen::Index total = 0;
   for (const Eigen::Matrix3Xd& points : hand_points)
     total += points.cols();
@@ -23,10 +25,40 @@ Eigen::Index occupiedVoxels(const std::vector<Eigen::Isometry3d>& poses,
     object.middleCols(column, n) = poses[k].inverse() * hand_points[k];
     column += n;
   }
-  return voxelDownsample(object, leaf).cols();
+  return object;
+}
+
+Eigen::Index occupiedVoxels(const std::vector<Eigen::Isometry3d>& poses,
+                            const std::vector<Eigen::Matrix3Xd>& hand_points, double leaf) {
+  return voxelDownsample(objectCloud(poses, hand_points), leaf).cols();
 }
 
 }  // namespace
+
+std::vector<Eigen::Isometry3d> centredBetweenContacts(
+    const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
+    const std::vector<double>& contact_midpoint_x, int iterations, double voxel_leaf) {
+  if (poses.size() != hand_points.size() || poses.size() != contact_midpoint_x.size() ||
+      !(voxel_leaf > 0.0)) {
+    std::ostringstream message;
+    message << "centredBetweenContacts: " << poses.size() << " poses, " << hand_points.size()
+            << " point sets and " << contact_midpoint_x.size()
+            << " contact midpoints (expected equal counts), voxel_leaf " << voxel_leaf
+            << " (expected > 0)";
+    throw std::invalid_argument(message.str());
+  }
+  std::vector<Eigen::Isometry3d> centred = poses;
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    const Eigen::Matrix3Xd cloud = voxelDownsample(objectCloud(centred, hand_points), voxel_leaf);
+    if (cloud.cols() == 0) break;
+    for (std::size_t k = 0; k < centred.size(); ++k) {
+      const Eigen::RowVectorXd along = centred[k].linear().row(0) * cloud;
+      centred[k].translation().x() =
+          contact_midpoint_x[k] - 0.5 * (along.maxCoeff() + along.minCoeff());
+    }
+  }
+  return centred;
+}
 
 std::vector<Eigen::Isometry3d> aboutFixedCentre(const std::vector<Eigen::Isometry3d>& poses,
                                                 const Eigen::Vector3d& centre) {

@@ -189,6 +189,7 @@ struct TactileReconstructor::State {
   std::vector<ContactSignature> signatures;  // one per keyframe
   std::vector<LoopCandidate> revolutions;    // full-turn closures of the closed revolutions
   std::vector<PoseGraphEdge> chain_edges;    // odometry + sequential ICP, kept across revolutions
+  std::vector<bool> chain_from_odometry;     // per chain edge: odometry (not a registration)
   std::vector<LoopClosureRecord> loops;
   std::vector<FrameRecord> records;
   Eigen::Isometry3d tracked = Eigen::Isometry3d::Identity();
@@ -242,6 +243,7 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
   keyframe.time = frame.time;
   keyframe.touching = touching;
   std::vector<PoseGraphEdge> new_edges;
+  std::vector<bool> new_from_odometry;
   Eigen::Isometry3d tracked;
   Eigen::Isometry3d odometry;
   double turned = state.turned;
@@ -303,6 +305,7 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
       odometry_edge.information =
           odometryInformation(odometry_edge.measured, tracked.inverse() * pivot, options_);
       new_edges.push_back(odometry_edge);
+      new_from_odometry.push_back(true);
       record.use = useOf(result);
       record.icp_rms = result.rms_residual;
       record.icp_inliers = result.inlier_fraction;
@@ -310,6 +313,7 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
       if (result.status != RegistrationStatus::kRejected) {
         tracked = nearestRigid(result.target_from_source.inverse() * previous.pose);
         new_edges.push_back(registrationEdge(from, from + 1, previous.pose, result));
+        new_from_odometry.push_back(false);
       }
     }
   }
@@ -356,6 +360,8 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
                                              record.keyframe, options_.revolution_search, match);
     state.keyframes.push_back(std::move(keyframe));
     state.chain_edges.insert(state.chain_edges.end(), new_edges.begin(), new_edges.end());
+    state.chain_from_odometry.insert(state.chain_from_odometry.end(), new_from_odometry.begin(),
+                                     new_from_odometry.end());
   }
   state.started = true;
   state.tracked = tracked;
@@ -366,6 +372,32 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
   state.last_contacts = completed;
   state.records.push_back(record);
 }
+
+namespace {
+
+// The fingers close on the object's two extremes along the grasp axis, which a lumpy object
+// does not have symmetric about the point it turns about: the hand shifts it along that axis
+// as it turns (up to ~7 mm on canonical object 0). Each pose moves along hand x to where the
+// cloud's extent is centred on its keyframe's contacts. The odometry edges of the chain were
+// derived under the fixed-centre model, which has no such shift; their translations are
+// re-derived from the centred poses, or the next optimization pulls the shift back out
+// through the rotations (final drift of objects 0/1/2 grew to 9.8/4.6/3.0 degrees that way).
+void centreBetweenContacts(const std::vector<double>& contact_midpoint_x,
+                           const std::vector<Eigen::Matrix3Xd>& hand_points,
+                           const std::vector<bool>& from_odometry,
+                           const ReconstructorOptions& options,
+                           std::vector<PoseGraphEdge>& chain_edges,
+                           std::vector<Eigen::Isometry3d>& poses) {
+  poses = centredBetweenContacts(poses, hand_points, contact_midpoint_x,
+                                 options.contact_centring_iterations, options.voxel_leaf);
+  for (std::size_t e = 0; e < chain_edges.size(); ++e) {
+    if (!from_odometry[e]) continue;
+    PoseGraphEdge& edge = chain_edges[e];
+    edge.measured.translation() = (poses[edge.from].inverse() * poses[edge.to]).translation();
+  }
+}
+
+}  // namespace
 
 RevolutionSummary TactileReconstructor::closeRevolution() {
   State& state = *state_;
@@ -398,6 +430,8 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
   }
   // Half turns swap the rollers about the rotation centre: they wait until it is known.
   bool centre_known = state.centre_known;
+  // The centring re-derives the odometry edges; like the poses they are committed at the end.
+  std::vector<PoseGraphEdge> chain_edges = state.chain_edges;
   Eigen::Vector3d centre = state.centre;
   std::vector<LoopClosureRecord> loops;
   for (int pass = 0; pass < std::max(1, options_.loop_passes); ++pass) {
@@ -425,7 +459,7 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
     PoseGraph graph;
     for (const Eigen::Isometry3d& pose : poses)
       graph.addNode(pose);
-    for (const PoseGraphEdge& edge : state.chain_edges)
+    for (const PoseGraphEdge& edge : chain_edges)
       graph.addEdge(edge);
     loops.clear();
     for (std::size_t c = 0; c < candidates.size(); ++c) {
@@ -480,6 +514,14 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
       summary.rotation_centre = estimateRotationCentre(
           poses, hand_points, centre_guess, Eigen::Vector3d::UnitZ(), options_.rotation_centre);
       poses = aboutFixedCentre(poses, summary.rotation_centre);
+      const bool last_pass = pass == std::max(1, options_.loop_passes) - 1;
+      if (last_pass && options_.contact_centring_iterations > 0) {
+        std::vector<double> midpoints(count);
+        for (int k = 0; k < count; ++k)
+          midpoints[k] = state.keyframes[k].contacts.midpoint().x();
+        centreBetweenContacts(midpoints, hand_points, state.chain_from_odometry, options_,
+                              chain_edges, poses);
+      }
       centre = summary.rotation_centre;
       centre_known = true;
     }
@@ -492,6 +534,7 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
   const Eigen::Isometry3d since_last = state.tracked * state.keyframes.back().pose.inverse();
   for (int k = 0; k < count; ++k)
     state.keyframes[k].pose = poses[k];
+  state.chain_edges = std::move(chain_edges);
   state.tracked = nearestRigid(since_last * poses.back());
   state.revolution_first = count;
   if (!new_revolutions.empty()) {

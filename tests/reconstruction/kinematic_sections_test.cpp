@@ -230,18 +230,20 @@ ObjectResult scanObject(int index) {
 
 class KinematicSections : public testing::TestWithParam<int> {};
 
-// Objects 1 and 2 pass (5-10 s each); object 0 is instantiated separately and disabled, see
-// below. Per section, cumulative since the first frame, odometry / ICP + loop closure in
-// degrees, then the Chamfer distance (last run):
-//   object 0: 55/0.5, 112/3.3, 156/5.2; 2.1 mm (cloud 2.9 mm from the mesh)
-//   object 1: 65/5.4, 121/3.3, 170/2.4; 1.2 mm
-//   object 2: 53/1.6, 107/2.0, 159/1.4; 1.6 mm
+// Per section, cumulative since the first frame, odometry / ICP + loop closure in degrees,
+// then the Chamfer distance (last run, 2-3 s per object):
+//   object 0: 55/0.5, 112/6.0, 156/3.0; 1.76 mm
+//   object 1: 65/5.4, 121/4.0, 170/3.4; 1.09 mm
+//   object 2: 53/1.6, 107/2.9, 159/3.0; 1.30 mm
 // (before this work: 53/33, 104/34, 146/68, 8.9 mm; 62/52, 117/104, 165/84, 7.2 mm;
 // 52/19, 103/39, 154/40, 1.9 mm). What made the difference, in tactile_reconstructor.cpp:
 // full-turn closures found from the hand-frame contacts (independent of the drift), a
-// Levenberg-Marquardt pose graph, the slip estimated from the closures, and the poses
-// turning about a point fixed in the hand rather than the contact midpoint; sequential ICP on
-// these small contacts made it worse and is off (ReconstructorOptions::sequential_icp).
+// Levenberg-Marquardt pose graph, the slip estimated from the closures, the poses turning
+// about a point fixed in the hand rather than the contact midpoint, and then shifted along the
+// grasp axis to centre the cloud between each keyframe's contacts, with the odometry edges
+// re-derived to agree (without that last step object 0 failed: 5.2 deg, 2.13 mm, because the
+// hand shifts it by up to 7 mm along the axis as it turns). Sequential ICP on these small
+// contacts made the drift worse and is off (ReconstructorOptions::sequential_icp).
 // Objects 2-4 narrow past the placement squeeze as they turn and leave the grasp (the sim's
 // KinematicCanonicalRoll test), so the scan servoes each finger kSqueeze inside its reading.
 TEST_P(KinematicSections, LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
@@ -277,25 +279,7 @@ TEST_P(KinematicSections, LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
   EXPECT_LT(result.chamfer, 0.002);
 }
 
-INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicSections, testing::Values(1, 2));
-
-// Object 0 still fails: its Chamfer distance is 2.1-2.2 mm and its final drift 2.7-5.4 deg
-// depending on small changes (run with --gtest_also_run_disabled_tests). The cause measured:
-// the world shifts the object along the grasp axis so that the fingers sit symmetrically, so
-// its centroid moves by up to 7 mm in x as this shape turns, while the reconstructor models
-// the object as turning about a point fixed in the hand; the keyframes' translations are off
-// by 2-9 mm in the middle of a turn (rotations within a few degrees). Tried and not kept: a
-// per-keyframe shift along the grasp axis by 1-D point-to-plane registration against the other
-// passes (objects 1 and 2 gained 0.1-0.2 mm, object 0 stayed at 2.2 mm), so the x shift is not
-// the whole story; half-turn closures and a centre searched in x as well were no better.
-// Also tried: each pose moved along x until the whole cloud's extent there is centred on its
-// contacts. Applied after each closure it lowered the Chamfer distance of objects 0/1/2 to
-// 1.8/1.0/1.4 mm, but the chain edges (fixed-centre odometry) then contradict the shifted
-// translations and the final drift grew to 9.8/4.6/3.0 deg; with an axial sigma of 1-3 mm on
-// the chain edges object 0 went to 5.2-6.0 deg and 1.8-1.9 mm; applied to the cloud alone it
-// made object 0 worse (2.8-3.0 mm). The final drift moved between 1.4 and 6 deg with such
-// changes, so a pass here would need a model of the axial shift, not another setting.
-INSTANTIATE_TEST_SUITE_P(DISABLED_CanonicalObjectZero, KinematicSections, testing::Values(0));
+INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicSections, testing::Values(0, 1, 2));
 
 }  // namespace
 }  // namespace tactex::estimation

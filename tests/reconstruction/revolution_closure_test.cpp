@@ -134,6 +134,74 @@ TEST(RotationCentre, CompactnessFindsTheHeightOfTheCentre) {
   }
 }
 
+// A lumpy section turned about the hand's y axis and held between two fingers that close on
+// its extremes along x: the hand shifts it along x by minus the middle of its extent. Each
+// keyframe sees the points near its two extremes. Starting from the fixed-centre poses (no
+// shift), each round of the centring brings the poses closer to the true shifts.
+TEST(RotationCentre, CentringBetweenTheContactsConvergesToTheAxialShift) {
+  constexpr int kSamples = 720;
+  Eigen::Matrix3Xd outline(3, kSamples);
+  for (int i = 0; i < kSamples; ++i) {
+    const double a = 2.0 * M_PI * i / kSamples;
+    const double r = 0.02 + 0.004 * std::cos(3.0 * a) + 0.003 * std::sin(a);
+    outline.col(i) = Eigen::Vector3d(r * std::cos(a), 0.0, r * std::sin(a));
+  }
+  std::vector<Eigen::Isometry3d> truth, fixed_centre;
+  std::vector<Eigen::Matrix3Xd> hand_points;
+  std::vector<double> midpoints;
+  double largest_shift = 0.0;
+  for (int k = 0; k < 90; ++k) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(k * 4.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()).matrix();
+    const Eigen::RowVectorXd along = pose.linear().row(0) * outline;
+    pose.translation().x() = -0.5 * (along.maxCoeff() + along.minCoeff());
+    largest_shift = std::max(largest_shift, std::abs(pose.translation().x()));
+    truth.push_back(pose);
+    Eigen::Isometry3d unshifted = pose;
+    unshifted.translation().setZero();
+    fixed_centre.push_back(unshifted);
+    // The contact patches: outline points within 0.3 mm of either extreme.
+    const Eigen::Matrix3Xd in_hand = pose * outline;
+    const double low = in_hand.row(0).minCoeff(), high = in_hand.row(0).maxCoeff();
+    std::vector<int> near;
+    for (int i = 0; i < kSamples; ++i) {
+      if (in_hand(0, i) < low + 3e-4 || in_hand(0, i) > high - 3e-4) near.push_back(i);
+    }
+    Eigen::Matrix3Xd patch(3, static_cast<Eigen::Index>(near.size()));
+    for (std::size_t j = 0; j < near.size(); ++j)
+      patch.col(static_cast<Eigen::Index>(j)) = in_hand.col(near[j]);
+    hand_points.push_back(patch);
+    midpoints.push_back(0.5 * (low + high));
+  }
+  ASSERT_GT(largest_shift, 0.002);  // the shape is lumpy enough to matter
+  auto worstError = [&](const std::vector<Eigen::Isometry3d>& start, int iterations) {
+    const std::vector<Eigen::Isometry3d> centred =
+        centredBetweenContacts(start, hand_points, midpoints, iterations, 2.5e-4);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < truth.size(); ++k) {
+      worst = std::max(worst, std::abs(centred[k].translation().x() - truth[k].translation().x()));
+      EXPECT_TRUE(centred[k].linear().isApprox(truth[k].linear(), 1e-12));
+    }
+    return worst;
+  };
+  // The true poses stay where they are: no other keyframe's points stick out past a contact
+  // (to the patches' 0.3 mm width and the voxel size).
+  EXPECT_LT(worstError(truth, 3), 5e-4);
+  // From the fixed centre, every round pushes each pose by half of what the others' points
+  // stick out past its contacts: the error falls with every round, to half by three.
+  double previous = largest_shift;
+  for (int iterations : {1, 3, 10, 30}) {
+    const double error = worstError(fixed_centre, iterations);
+    EXPECT_LT(error, previous) << iterations << " rounds";
+    previous = error;
+    if (iterations == 3) {
+      EXPECT_LT(error, 0.5 * largest_shift);
+    }
+  }
+  EXPECT_THROW(static_cast<void>(centredBetweenContacts(fixed_centre, hand_points, {0.0}, 3, 1e-3)),
+               std::invalid_argument);
+}
+
 TEST(RotationCentre, RejectsMismatchedInput) {
   std::vector<Eigen::Isometry3d> poses(3, Eigen::Isometry3d::Identity());
   std::vector<Eigen::Matrix3Xd> points(2, Eigen::Matrix3Xd(3, 0));

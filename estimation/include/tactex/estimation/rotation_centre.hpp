@@ -33,4 +33,15 @@ struct RotationCentreOptions {
     const Eigen::Vector3d& guess, const Eigen::Vector3d& direction,
     const RotationCentreOptions& options = {});
 
+// The fingers close on the object's extremes along the grasp axis (hand x), and a lumpy
+// object's extremes are not symmetric about the point it turns about, so the hand shifts it
+// along that axis as it turns. Each returned pose keeps its rotation and y, z translation and
+// moves along hand x so that the whole cloud (hand_points[k] at poses[k], voxelized at
+// voxel_leaf), turned by that pose, spans an interval centred on contact_midpoint_x[k], the
+// midpoint of the keyframe's two contacts. Repeated `iterations` times, as the cloud follows
+// the poses. Throws std::invalid_argument when the counts differ or voxel_leaf <= 0.
+[[nodiscard]] std::vector<Eigen::Isometry3d> centredBetweenContacts(
+    const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
+    const std::vector<double>& contact_midpoint_x, int iterations, double voxel_leaf);
+
 }  // namespace tactex::estimation

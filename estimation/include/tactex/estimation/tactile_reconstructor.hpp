@@ -91,6 +91,10 @@ struct ReconstructorOptions {
   // centre, the contact midpoint, wanders with the shape.
   bool fixed_rotation_centre = true;
   RotationCentreOptions rotation_centre;
+  // After the last pass, each pose also moves along the grasp axis until the cloud's extent is
+  // centred on its keyframe's contacts (centredBetweenContacts, this many rounds; 0: off), and
+  // the chain's odometry edges take their translations from the centred poses.
+  int contact_centring_iterations = 3;
   double voxel_leaf = 0.001;  // m, merged cloud
 };
 
