@@ -61,32 +61,34 @@ bool inverseFromCholeskyLowerInPlace(Eigen::Ref<Eigen::MatrixXd> factor) {
   return info == 0;
 }
 
+namespace {
+
+// factor^-1 rhs ("N") or factor^-T rhs ("T") for a lower-triangular factor, by dtrsm.
+void solveWithLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
+                           Eigen::Ref<Eigen::MatrixXd> rhs, const char* transpose,
+                           const char* caller) {
+  if (factor.rows() != factor.cols() || factor.rows() != rhs.rows()) {
+    throw std::invalid_argument(std::string(caller) + ": sizes do not match");
+  }
+  const int m = toFortran(rhs.rows(), caller);
+  const int n = toFortran(rhs.cols(), caller);
+  if (m == 0 || n == 0) return;
+  const int lda = leading(factor.outerStride(), caller);
+  const int ldb = leading(rhs.outerStride(), caller);
+  const double one = 1.0;
+  dtrsm_("L", "L", transpose, "N", &m, &n, &one, factor.data(), &lda, rhs.data(), &ldb);
+}
+
+}  // namespace
+
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
                        Eigen::Ref<Eigen::MatrixXd> rhs) {
-  if (factor.rows() != factor.cols() || factor.rows() != rhs.rows()) {
-    throw std::invalid_argument("solveLowerInPlace: sizes do not match");
-  }
-  const int m = toFortran(rhs.rows(), "solveLowerInPlace");
-  const int n = toFortran(rhs.cols(), "solveLowerInPlace");
-  if (m == 0 || n == 0) return;
-  const int lda = leading(factor.outerStride(), "solveLowerInPlace");
-  const int ldb = leading(rhs.outerStride(), "solveLowerInPlace");
-  const double one = 1.0;
-  dtrsm_("L", "L", "N", "N", &m, &n, &one, factor.data(), &lda, rhs.data(), &ldb);
+  solveWithLowerInPlace(factor, rhs, "N", "solveLowerInPlace");
 }
 
 void solveLowerTransposedInPlace(const Eigen::Ref<const Eigen::MatrixXd>& factor,
                                  Eigen::Ref<Eigen::MatrixXd> rhs) {
-  if (factor.rows() != factor.cols() || factor.rows() != rhs.rows()) {
-    throw std::invalid_argument("solveLowerTransposedInPlace: sizes do not match");
-  }
-  const int m = toFortran(rhs.rows(), "solveLowerTransposedInPlace");
-  const int n = toFortran(rhs.cols(), "solveLowerTransposedInPlace");
-  if (m == 0 || n == 0) return;
-  const int lda = leading(factor.outerStride(), "solveLowerTransposedInPlace");
-  const int ldb = leading(rhs.outerStride(), "solveLowerTransposedInPlace");
-  const double one = 1.0;
-  dtrsm_("L", "L", "T", "N", &m, &n, &one, factor.data(), &lda, rhs.data(), &ldb);
+  solveWithLowerInPlace(factor, rhs, "T", "solveLowerTransposedInPlace");
 }
 
 void addTransposedProduct(const Eigen::Ref<const Eigen::MatrixXd>& a,

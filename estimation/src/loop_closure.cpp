@@ -35,27 +35,13 @@ double fullTurnDistance(const ContactSignature& later, const ContactSignature& e
   return sides > 0 ? std::sqrt(sum / sides) : std::numeric_limits<double>::infinity();
 }
 
-// Half a turn about the roll axis a swaps the rollers: each contact is where the other was,
-// turned by pi about a through the (unknown) centre of rotation. The separation between the
-// contacts does not depend on that centre: it keeps its components across a and reverses the
-// one along a. Both sides must touch in both keyframes.
-double halfTurnDistance(const ContactSignature& later, const ContactSignature& earlier) {
-  if (!later.touching[0] || !later.touching[1] || !earlier.touching[0] || !earlier.touching[1]) {
-    return std::numeric_limits<double>::infinity();
-  }
-  const Eigen::Vector3d& axis = earlier.roll_axis;
-  const Eigen::Vector3d before = earlier.contact[1] - earlier.contact[0];
-  const Eigen::Vector3d expected = before - 2.0 * axis.dot(before) * axis;
-  return (later.contact[1] - later.contact[0] - expected).norm() / std::sqrt(2.0);
-}
+}  // namespace
 
-// The earlier keyframe `turns` revolutions (1 or 1/2) before `later` whose contacts match, when
-// the match is close and unique.
-bool matchTurn(const std::vector<ContactSignature>& signatures, int first, int later, double turns,
-               const RevolutionClosureOptions& options, LoopCandidate& match) {
+bool matchFullTurn(const std::vector<ContactSignature>& signatures, int first, int later,
+                   const RevolutionClosureOptions& options, LoopCandidate& match) {
   const int count = static_cast<int>(signatures.size());
   if (first < 0 || later >= count || later <= first) return false;
-  const double shortest = turns * 2.0 * M_PI;
+  const double shortest = 2.0 * M_PI;
   const double longest = shortest / std::max(options.min_transmission, 1e-3);
   const double turned = signatures[later].turned;
   if (turned - signatures[first].turned < shortest) return false;
@@ -70,12 +56,10 @@ bool matchTurn(const std::vector<ContactSignature>& signatures, int first, int l
     return apart >= shortest && apart <= longest;
   };
   const auto distance = [&](int earlier) {
-    return turns < 0.75 ? halfTurnDistance(signatures[later], signatures[earlier])
-                        : fullTurnDistance(signatures[later], signatures[earlier]);
+    return fullTurnDistance(signatures[later], signatures[earlier]);
   };
   LoopCandidate best;
   best.later = later;
-  best.half_turn = turns < 0.75;
   best.distance = std::numeric_limits<double>::infinity();
   for (int earlier = first; earlier < later; ++earlier) {
     if (!in_window(earlier)) continue;
@@ -103,13 +87,6 @@ bool matchTurn(const std::vector<ContactSignature>& signatures, int first, int l
   return true;
 }
 
-}  // namespace
-
-bool matchFullTurn(const std::vector<ContactSignature>& signatures, int first, int later,
-                   const RevolutionClosureOptions& options, LoopCandidate& match) {
-  return matchTurn(signatures, first, later, 1.0, options, match);
-}
-
 std::vector<LoopCandidate> findRevolutionCandidates(const std::vector<ContactSignature>& signatures,
                                                     int first,
                                                     const RevolutionClosureOptions& options) {
@@ -119,13 +96,10 @@ std::vector<LoopCandidate> findRevolutionCandidates(const std::vector<ContactSig
   const int stride = std::max(1, options.stride);
   int eligible = 0;
   for (int later = first; later < count; ++later) {
-    if (signatures[later].turned - signatures[first].turned < M_PI) continue;
+    if (signatures[later].turned - signatures[first].turned < 2.0 * M_PI) continue;
     if (eligible++ % stride != 0) continue;
     LoopCandidate match;
-    if (matchTurn(signatures, first, later, 1.0, options, match)) candidates.push_back(match);
-    if (options.half_turns && matchTurn(signatures, first, later, 0.5, options, match)) {
-      candidates.push_back(match);
-    }
+    if (matchFullTurn(signatures, first, later, options, match)) candidates.push_back(match);
   }
   return candidates;
 }

@@ -133,15 +133,6 @@ Matrix6d revolutionInformation(const Eigen::Vector3d& pivot, const Reconstructor
   return covariance.inverse();
 }
 
-// The hand-frame motion from the later keyframe back to the earlier one: half a turn about the
-// roll axis through the pivot (its own inverse).
-Eigen::Isometry3d halfTurnAbout(const Eigen::Vector3d& axis, const Eigen::Vector3d& pivot) {
-  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-  motion.linear() = Eigen::AngleAxisd(M_PI, axis.normalized()).toRotationMatrix();
-  motion.translation() = pivot - motion.linear() * pivot;
-  return motion;
-}
-
 FrameUse useOf(const RegistrationResult& result) {
   switch (result.status) {
     case RegistrationStatus::kConstrained:
@@ -348,11 +339,6 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
     for (robot::Side side : robot::kBothSides) {
       signature.pitch[robot::index(side)] = frame.joints[robot::pitchJoint(side)];
     }
-    robot::JointRates rolling;
-    rolling.roll = {1.0, 1.0};
-    signature.roll_axis =
-        model_.objectAngularVelocity(frame.joints, rolling, completed.half_separation, false)
-            .normalized();
     state.signatures.push_back(signature);
     LoopCandidate match;
     state.full_turn_detected = state.full_turn_detected ||
@@ -428,7 +414,6 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
                  Eigen::Isometry3d::Identity(), hand_points[k], normals);
     centre_guess += state.keyframes[k].contacts.midpoint() / count;
   }
-  // Half turns swap the rollers about the rotation centre: they wait until it is known.
   bool centre_known = state.centre_known;
   // The centring re-derives the odometry edges; like the poses they are committed at the end.
   std::vector<PoseGraphEdge> chain_edges = state.chain_edges;
@@ -479,14 +464,10 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
                    Eigen::Isometry3d::Identity(), source, source_normals);
       PatchRegistration& registration = full_turn ? state.loop : state.revisit;
       registration.setTarget(target, target_normals);
-      if (candidate.half_turn && !centre_known) continue;
-      const Eigen::Vector3d pivot =
-          candidate.half_turn ? centre : state.keyframes[e].contacts.midpoint();
-      Eigen::Isometry3d seed = Eigen::Isometry3d(poses[e] * poses[l].inverse());
-      if (full_turn) {
-        seed = candidate.half_turn ? halfTurnAbout(state.signatures[e].roll_axis, pivot)
-                                   : Eigen::Isometry3d::Identity();
-      }
+      const Eigen::Vector3d pivot = state.keyframes[e].contacts.midpoint();
+      // A full turn brings the object back to the same pose in the hand.
+      const Eigen::Isometry3d seed = full_turn ? Eigen::Isometry3d::Identity()
+                                               : Eigen::Isometry3d(poses[e] * poses[l].inverse());
       RegistrationResult result = registration.align(source, source_normals, seed);
       LoopClosureRecord loop_record{e,
                                     l,

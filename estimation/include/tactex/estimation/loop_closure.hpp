@@ -28,9 +28,6 @@ struct LoopCandidate {
   int earlier = 0;
   int later = 0;
   double distance = 0.0;  // m, closest matching pair of patch centres
-  // Revolution candidates only: the later keyframe is half a turn on (the rollers swapped
-  // places over the track), not a full one.
-  bool half_turn = false;
 };
 
 // For every `stride`-th keyframe that has turned at least min_turn past some earlier one, the
@@ -50,7 +47,6 @@ struct ContactSignature {
   // Pitch joints: a full turn brings the object back only about an unchanged roll axis, so
   // keyframes taken while the rollers pitched (the section change) match nothing.
   std::array<double, 2> pitch{0.0, 0.0};
-  Eigen::Vector3d roll_axis = Eigen::Vector3d::UnitY();  // unit, hand frame
 };
 
 struct RevolutionClosureOptions {
@@ -65,10 +61,6 @@ struct RevolutionClosureOptions {
   double min_contrast = 2.0;
   double max_pitch_change = 0.005;  // rad per pitch joint between the two keyframes
   int stride = 1;                   // consider every n-th eligible later keyframe
-  // Also half turns (see halfTurnDistance in the source). Off: the contact separation alone is
-  // too ambiguous; on the kinematic section test it added wrong closures (object 2's final
-  // drift 1.4 -> 55 degrees).
-  bool half_turns = false;
 };
 
 // The earlier keyframe (at or after `first`) one full turn before `later` whose contact signature
@@ -77,7 +69,7 @@ struct RevolutionClosureOptions {
                                  int later, const RevolutionClosureOptions& options,
                                  LoopCandidate& match);
 
-// For every `stride`-th keyframe from `first` on that has turned a full (or half) revolution past
+// For every `stride`-th keyframe from `first` on that has turned a full revolution past
 // some keyframe at or after `first` (one revolution of one section: same roll axis in the object),
 // the earlier keyframe whose contact signature matches it, when the match is close and unique.
 [[nodiscard]] std::vector<LoopCandidate> findRevolutionCandidates(
