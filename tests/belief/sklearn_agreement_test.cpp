@@ -1,6 +1,7 @@
 // Agreement with scikit-learn's GaussianProcessRegressor, an independent implementation.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 #include <random>
 #include <string>
@@ -37,8 +38,13 @@ TEST(SklearnAgreement, PosteriorAndLikelihoodAtFixedHyperparameters) {
   const double their_lml = sklearn.result().at("log_marginal_likelihood");
   // scikit-learn's predictive variance includes the WhiteKernel's noise.
   const Eigen::VectorXd noisy_variance = variance.array() + fixed.noise_variance;
-  EXPECT_LT(relativeError(mean, sklearn.readVector("predicted_mean.txt")), 1e-8);
-  EXPECT_LT(relativeError(noisy_variance, sklearn.readVector("predicted_variance.txt")), 1e-8);
+  const double mean_error = relativeError(mean, sklearn.readVector("predicted_mean.txt"));
+  const double variance_error =
+      relativeError(noisy_variance, sklearn.readVector("predicted_variance.txt"));
+  std::printf("relative to scikit-learn: mean %.2e, variance %.2e, LML %.2e\n", mean_error,
+              variance_error, std::abs(belief.logMarginalLikelihood() - their_lml) / their_lml);
+  EXPECT_LT(mean_error, 1e-8);
+  EXPECT_LT(variance_error, 1e-8);
   EXPECT_NEAR(belief.logMarginalLikelihood(), their_lml, 1e-8 * std::abs(their_lml));
 }
 
@@ -46,6 +52,8 @@ TEST(SklearnAgreement, PosteriorAndLikelihoodAtFixedHyperparameters) {
 void expectAtLeastSklearnOptimum(const ShapeBelief& belief,
                                  const std::map<std::string, double>& theirs) {
   const GpHyperparameters& ours = belief.hyperparameters();
+  std::printf("fitted LML minus scikit-learn's optimum: %+.2e\n",
+              belief.logMarginalLikelihood() - theirs.at("log_marginal_likelihood"));
   EXPECT_GE(belief.logMarginalLikelihood(), theirs.at("log_marginal_likelihood") - 1e-4)
       << "sklearn optimum: length scale " << theirs.at("length_scale") << ", signal variance "
       << theirs.at("signal_variance") << ", noise variance " << theirs.at("noise_variance")

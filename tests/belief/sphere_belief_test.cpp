@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "belief/belief_test_support.hpp"
@@ -50,6 +51,10 @@ TEST(SphereBelief, MeanWithinHalfMillimetreWhereTouchedAndStdLargerAway) {
   Eigen::VectorXd far_mean, far_variance;
   belief.predict(far, far_mean, far_variance);
   const double std_far = far_variance.cwiseSqrt().minCoeff();
+  std::printf(
+      "mean surface error on the bands at most %.3f mm; std on the bands at most %.3f "
+      "mm, away from them at least %.3f mm\n",
+      1e3 * worst, 1e3 * std_touched, 1e3 * std_far);
   EXPECT_GT(std_far, std_touched) << "largest std on the bands " << std_touched
                                   << " m, smallest away from them " << std_far << " m";
 }
