@@ -76,7 +76,7 @@ endif()
 # A robot-side library: every src/*.cpp of the calling folder, its include/ as the public
 # headers, target tactex_<name> with alias tactex::<name>.
 function(tactex_add_folder_library name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
   add_library(tactex_${name} ${sources})
   add_library(tactex::${name} ALIAS tactex_${name})
   target_include_directories(tactex_${name} PUBLIC
@@ -85,6 +85,7 @@ endfunction()
 
 add_subdirectory(executive)
 if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_subdirectory(geometry)
   add_subdirectory(robot)
   add_subdirectory(sim)
   add_subdirectory(estimation)

@@ -11,6 +11,7 @@ foreach(source ${library_benches})
   add_executable(tactex_${stem} ${source})
   target_link_libraries(tactex_${stem} PRIVATE tactex::control tactex::estimation tactex::sim
                         tactex::robot benchmark::benchmark)
+  target_compile_definitions(tactex_${stem} PRIVATE TACTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
 # Evaluation programs (they read ground truth through tactex::evaluation).

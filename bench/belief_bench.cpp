@@ -15,9 +15,9 @@
 #include <string>
 
 #include "band_cloud.hpp"
-#include "tactex/estimation/gp_hyperparameter_fit.hpp"
-#include "tactex/estimation/gp_likelihood.hpp"
-#include "tactex/estimation/shape_belief.hpp"
+#include "tactex/estimation/belief/gp_hyperparameter_fit.hpp"
+#include "tactex/estimation/belief/gp_likelihood.hpp"
+#include "tactex/estimation/belief/shape_belief.hpp"
 
 namespace {
 
@@ -232,8 +232,7 @@ std::map<std::string, double> runSklearn(int n) {
          << "\nrestarts 0\nrepeats 3\n";
   params.close();
   const std::string script =
-      (std::filesystem::path(__FILE__).parent_path() / "../tests/belief/sklearn_reference.py")
-          .string();
+      (std::filesystem::path(TACTEX_SOURCE_DIR) / "tests/belief/sklearn_reference.py").string();
   const std::string command = "/usr/bin/python3 " + script + " time " + dir.string();
   std::map<std::string, double> values;
   if (std::system(command.c_str()) != 0) {

@@ -6,9 +6,10 @@
 #include <random>
 
 #include "../tests/reconstruction/synthetic_scene.hpp"
-#include "tactex/estimation/patch_registration.hpp"
-#include "tactex/estimation/pose_graph.hpp"
-#include "tactex/estimation/tactile_patch.hpp"
+#include "tactex/estimation/reconstruction/patch_registration.hpp"
+#include "tactex/estimation/reconstruction/pose_graph.hpp"
+#include "tactex/estimation/reconstruction/tactile_patch.hpp"
+#include "tactex/geometry/se3.hpp"
 
 namespace {
 
@@ -37,7 +38,7 @@ void BM_IcpNeighbouringMaps(benchmark::State& state) {
   const StackedPatches source = patchesOf(frames.frames[1], model);
   const Eigen::Isometry3d truth = frames.object_in_hand[0] * frames.object_in_hand[1].inverse();
   const Eigen::Isometry3d seed =
-      estimation::se3Exp(1.1 * estimation::se3Log(truth));  // odometry over-turns by slip
+      geometry::se3Exp(1.1 * geometry::se3Log(truth));  // odometry over-turns by slip
   estimation::PatchRegistration registration;
   registration.setTarget(target.points, target.normals);
   for (auto _ : state) {
@@ -53,28 +54,28 @@ void BM_PoseGraphOneRevolution(benchmark::State& state) {
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::vector<Eigen::Isometry3d> truth;
   for (int k = 0; k < count; ++k) {
-    estimation::Vector6d twist = estimation::Vector6d::Zero();
+    geometry::Vector6d twist = geometry::Vector6d::Zero();
     twist[1] = 2.0 * M_PI * k / count;
-    truth.push_back(estimation::se3Exp(twist));
+    truth.push_back(geometry::se3Exp(twist));
   }
   estimation::PoseGraph initial;
   Eigen::Isometry3d integrated = truth[0];
   initial.addNode(integrated);
   for (int k = 1; k < count; ++k) {
-    estimation::Vector6d slip = estimation::Vector6d::Zero();
+    geometry::Vector6d slip = geometry::Vector6d::Zero();
     slip[1] = 0.1 * 2.0 * M_PI / count;
     for (int i = 0; i < 6; ++i)
       slip[i] += 1e-3 * gauss(rng);
-    const Eigen::Isometry3d measured = truth[k - 1].inverse() * truth[k] * estimation::se3Exp(slip);
+    const Eigen::Isometry3d measured = truth[k - 1].inverse() * truth[k] * geometry::se3Exp(slip);
     integrated = integrated * measured;
     initial.addNode(integrated);
-    initial.addEdge({k - 1, k, measured, estimation::Matrix6d::Identity() * 1e4});
+    initial.addEdge({k - 1, k, measured, geometry::Matrix6d::Identity() * 1e4});
     initial.addEdge(
-        {k - 1, k, truth[k - 1].inverse() * truth[k], estimation::Matrix6d::Identity() * 1e5});
+        {k - 1, k, truth[k - 1].inverse() * truth[k], geometry::Matrix6d::Identity() * 1e5});
   }
   for (int k = count / 2; k < count; k += 3) {
     initial.addEdge({k - count / 2, k, truth[k - count / 2].inverse() * truth[k],
-                     estimation::Matrix6d::Identity() * 1e5});
+                     geometry::Matrix6d::Identity() * 1e5});
   }
   for (auto _ : state) {
     estimation::PoseGraph graph = initial;

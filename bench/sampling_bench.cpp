@@ -10,7 +10,7 @@
 #include <random>
 
 #include "band_cloud.hpp"
-#include "tactex/estimation/shape_belief.hpp"
+#include "tactex/estimation/belief/shape_belief.hpp"
 
 namespace {
 

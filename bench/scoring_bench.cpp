@@ -11,8 +11,8 @@
 #include <memory>
 #include <random>
 
-#include "tactex/estimation/acquisition.hpp"
-#include "tactex/estimation/fit_scorer.hpp"
+#include "tactex/estimation/scoring/acquisition.hpp"
+#include "tactex/estimation/scoring/fit_scorer.hpp"
 
 namespace {
 

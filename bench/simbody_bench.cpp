@@ -16,8 +16,8 @@
 
 namespace {
 
+using tactex::geometry::TriangleMesh;
 using tactex::robot::HoleContour;
-using tactex::robot::TriangleMesh;
 
 void rollObject(benchmark::State& state, const TriangleMesh& mesh,
                 const tactex::sim::SimbodyWorldOptions& options = {}) {

@@ -15,7 +15,7 @@ namespace {
 using namespace tactex;
 
 // 6 faces x 13 x 13 squares x 2 = 2028 triangles, edges of about 1.4-2.3 mm.
-robot::TriangleMesh benchObject() {
+geometry::TriangleMesh benchObject() {
   return sim::test::makeBox({0.012, 0.015, 0.009}, 13);
 }
 
@@ -52,7 +52,7 @@ BENCHMARK(BM_KinematicWorldStep)->Arg(0)->Arg(1)->ArgName("pitching");
 
 // Both rollers' maps for poses recorded from a rolling world, cycled.
 void BM_TactileRenderBothRollers(benchmark::State& state) {
-  const robot::TriangleMesh mesh = benchObject();
+  const geometry::TriangleMesh mesh = benchObject();
   sim::WorldConfig config;
   sim::KinematicWorld world(config, mesh, Eigen::Quaterniond::Identity());
   robot::JointRates rates;

@@ -9,5 +9,5 @@ target_link_libraries(tactex_estimation
   PRIVATE ${PCL_LIBRARIES} PkgConfig::IPOPT LAPACK::LAPACK BLAS::BLAS)
 target_include_directories(tactex_estimation SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(tactex_estimation PRIVATE ${PCL_DEFINITIONS})
-# Vector exponentials for the kernel (see src/scaled_exponential.cpp); this file only.
-set_source_files_properties(src/scaled_exponential.cpp PROPERTIES COMPILE_OPTIONS -ffast-math)
+# Vector exponentials for the kernel (see src/belief/scaled_exponential.cpp); this file only.
+set_source_files_properties(src/belief/scaled_exponential.cpp PROPERTIES COMPILE_OPTIONS -ffast-math)

@@ -3,7 +3,9 @@ function(tactex_add_test_suite name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${name} PRIVATE TACTEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  # Absolute paths: __FILE__ may be relative (compiler caches rewrite paths below their base).
+  target_compile_definitions(${name} PRIVATE TACTEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             TACTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -38,6 +40,7 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
       target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     endif()
   endfunction()
+  tactex_add_folder_suite(tactex_geometry_tests geometry geometry tactex::geometry)
   tactex_add_folder_suite(tactex_robot_tests robot robot tactex::robot)
   tactex_add_folder_suite(tactex_sim_tests sim sim tactex::sim)
   tactex_add_folder_suite(tactex_simbody_tests simbody sim tactex::sim)

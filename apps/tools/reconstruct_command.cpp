@@ -7,9 +7,9 @@
 
 #include "cli_args.hpp"
 #include "point_ply.hpp"
-#include "tactex/estimation/belief_io.hpp"
-#include "tactex/estimation/point_cloud_io.hpp"
-#include "tactex/estimation/tactile_reconstructor.hpp"
+#include "tactex/estimation/belief/belief_io.hpp"
+#include "tactex/estimation/belief/point_cloud_io.hpp"
+#include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
 #include "tactex/executive/json.hpp"
 #include "tactex/robot/frame_log.hpp"
 #include "tool_commands.hpp"

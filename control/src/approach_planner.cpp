@@ -81,7 +81,7 @@ void seedOmplFrom(std::mt19937_64& rng) {
 }
 
 // The largest distance of a vertex from the hand frame's origin.
-double maximumReach(const robot::TriangleMesh& moving) {
+double maximumReach(const geometry::TriangleMesh& moving) {
   return moving.vertices.colwise().norm().maxCoeff();
 }
 
@@ -135,12 +135,12 @@ double ApproachPath::translationLength() const {
   return length;
 }
 
-robot::TriangleMesh handCollisionMesh(const robot::GripperModel& model,
-                                      const robot::JointVector& joints) {
+geometry::TriangleMesh handCollisionMesh(const robot::GripperModel& model,
+                                         const robot::JointVector& joints) {
   // Rollers as boxes 2r across and one roller length long around each roller frame, and a
   // palm spanning both fingers above the rollers (toward +z, the wrist).
-  robot::TriangleMesh hand;
-  auto append = [&hand](const robot::TriangleMesh& part) {
+  geometry::TriangleMesh hand;
+  auto append = [&hand](const geometry::TriangleMesh& part) {
     const int offset = hand.vertexCount();
     hand.vertices.conservativeResize(3, offset + part.vertexCount());
     hand.vertices.rightCols(part.vertexCount()) = part.vertices;
@@ -159,7 +159,8 @@ robot::TriangleMesh handCollisionMesh(const robot::GripperModel& model,
   return hand;
 }
 
-ApproachPlanner::ApproachPlanner(std::vector<std::pair<std::string, robot::TriangleMesh>> fixtures)
+ApproachPlanner::ApproachPlanner(
+    std::vector<std::pair<std::string, geometry::TriangleMesh>> fixtures)
     : impl_(new Impl) {
   try {
     for (auto& [name, mesh] : fixtures) {
@@ -177,12 +178,12 @@ ApproachPlanner::~ApproachPlanner() {
   delete impl_;
 }
 
-std::string ApproachPlanner::collidingFixture(const robot::TriangleMesh& moving,
+std::string ApproachPlanner::collidingFixture(const geometry::TriangleMesh& moving,
                                               const Eigen::Isometry3d& pose) const {
   return impl_->firstHit(detail::toFclMesh(moving, "hand and object"), pose);
 }
 
-ApproachPath ApproachPlanner::plan(const robot::TriangleMesh& moving,
+ApproachPath ApproachPlanner::plan(const geometry::TriangleMesh& moving,
                                    const Eigen::Isometry3d& start, const Eigen::Isometry3d& goal,
                                    const ApproachOptions& options, std::mt19937_64& rng) const {
   seedOmplFrom(rng);

@@ -6,7 +6,7 @@
 
 namespace tactex::control::detail {
 
-std::shared_ptr<FclMesh> toFclMesh(const robot::TriangleMesh& mesh, const char* what) {
+std::shared_ptr<FclMesh> toFclMesh(const geometry::TriangleMesh& mesh, const char* what) {
   if (mesh.vertexCount() == 0 || mesh.faceCount() == 0) {
     std::ostringstream message;
     message << what << ": the mesh has no triangles";

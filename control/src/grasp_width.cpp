@@ -5,7 +5,7 @@
 
 namespace tactex::control {
 
-double predictedHalfSeparation(const robot::TriangleMesh& object_mesh,
+double predictedHalfSeparation(const geometry::TriangleMesh& object_mesh,
                                const Eigen::Isometry3d& hand_from_object) {
   if (object_mesh.vertexCount() == 0) {
     throw std::invalid_argument("predictedHalfSeparation: the object mesh has no vertices");

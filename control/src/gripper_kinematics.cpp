@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "tactex/control/so3.hpp"
+#include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 namespace {
@@ -137,7 +137,7 @@ void OrientationOdometry::reset(const Eigen::Quaterniond& object_in_flange,
   }
   joints_ = joints;
   time_ = time;
-  const Eigen::Matrix3d hand_from_flange = rotationAboutZ(-joints[robot::kWrist]);
+  const Eigen::Matrix3d hand_from_flange = geometry::rotationAboutZ(-joints[robot::kWrist]);
   object_in_hand_ = Eigen::Quaterniond(hand_from_flange * object_in_flange.normalized());
 }
 
@@ -163,7 +163,7 @@ void OrientationOdometry::update(const robot::JointVector& joints, double time,
   const robot::JointVector midpoint = 0.5 * (joints + joints_);
   const Eigen::Vector3d velocity =
       model_.objectAngularVelocity(midpoint, rates, half_separation, pitch_drags_object);
-  const Eigen::Matrix3d increment = expMap<double>(velocity * dt);
+  const Eigen::Matrix3d increment = geometry::expMap<double>(velocity * dt);
   object_in_hand_ = Eigen::Quaterniond(increment * object_in_hand_.toRotationMatrix());
   object_in_hand_.normalize();
   joints_ = joints;
@@ -171,7 +171,7 @@ void OrientationOdometry::update(const robot::JointVector& joints, double time,
 }
 
 Eigen::Quaterniond OrientationOdometry::objectInFlange() const {
-  return Eigen::Quaterniond(rotationAboutZ(joints_[robot::kWrist]) *
+  return Eigen::Quaterniond(geometry::rotationAboutZ(joints_[robot::kWrist]) *
                             object_in_hand_.toRotationMatrix());
 }
 

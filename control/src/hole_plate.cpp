@@ -38,7 +38,7 @@ void HolePlate::validate() const {
   }
 }
 
-robot::TriangleMesh holePlateMesh(const HolePlate& plate, double dilation) {
+geometry::TriangleMesh holePlateMesh(const HolePlate& plate, double dilation) {
   plate.validate();
   const int n = plate.hole.size();
   const Eigen::Vector2d half = 0.5 * plate.size;
@@ -51,7 +51,7 @@ robot::TriangleMesh holePlateMesh(const HolePlate& plate, double dilation) {
     angles.push_back(plate.hole.theta()[i]);
     radii.push_back(plate.hole.radius()[i] + dilation);
   }
-  robot::TriangleMesh mesh;
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, 4 * n);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d inner =

@@ -21,7 +21,7 @@ struct SweepResult {
 // collided last time is the likeliest to collide again.
 SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
                   const Eigen::Quaterniond& rotation, const Eigen::AlignedBox3d& rotated_bounds,
-                  const robot::TriangleMesh& plate_mesh, double thickness,
+                  const geometry::TriangleMesh& plate_mesh, double thickness,
                   const ClearanceOptions& options, bool measure_distance,
                   double first_height = std::numeric_limits<double>::quiet_NaN()) {
   const auto plate_model = detail::toFclMesh(plate_mesh, "hole plate");
@@ -62,7 +62,7 @@ SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
 
 }  // namespace
 
-ClearanceReport checkInsertionClearance(const robot::TriangleMesh& object,
+ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
                                         const Eigen::Quaterniond& object_in_plate,
                                         const HolePlate& plate, const ClearanceOptions& options) {
   if (!(options.sweep_step > 0.0) || !(options.depth_resolution > 0.0) ||
@@ -82,7 +82,7 @@ ClearanceReport checkInsertionClearance(const robot::TriangleMesh& object,
   const Eigen::AlignedBox3d bounds = object.transformed(rotate).bounds();
 
   ClearanceReport report;
-  const robot::TriangleMesh plate_mesh = holePlateMesh(plate);
+  const geometry::TriangleMesh plate_mesh = holePlateMesh(plate);
   // Collision checks are far cheaper than distances: find out first whether it passes at all.
   const SweepResult through =
       sweep(object_model, rotation, bounds, plate_mesh, plate.thickness, options, false);

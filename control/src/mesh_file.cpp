@@ -27,7 +27,7 @@ std::string lowerExtension(const std::string& path) {
 
 }  // namespace
 
-robot::TriangleMesh readMeshFile(const std::string& path) {
+geometry::TriangleMesh readMeshFile(const std::string& path) {
   if (!std::ifstream(path).good()) {
     throw std::invalid_argument("mesh file " + path + ": cannot be opened");
   }
@@ -54,7 +54,7 @@ robot::TriangleMesh readMeshFile(const std::string& path) {
   if (triangles == nullptr || triangles->GetNumberOfPolys() == 0) {
     throw std::invalid_argument("mesh file " + path + ": no triangles could be read");
   }
-  robot::TriangleMesh mesh;
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, triangles->GetNumberOfPoints());
   for (vtkIdType i = 0; i < triangles->GetNumberOfPoints(); ++i) {
     double point[3];

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "tactex/control/so3.hpp"
+#include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 
@@ -38,7 +38,7 @@ TrackingCommand PlanTracker::update(const Eigen::Quaterniond& estimate,
   TrackingCommand command;
   if (plan_.intervalCount() == 0) throw std::logic_error("PlanTracker::update before start");
   const Eigen::Matrix3d planned = plan_.orientationAt(elapsed_).toRotationMatrix();
-  const Eigen::Vector3d error = logMap<double>(
+  const Eigen::Vector3d error = geometry::logMap<double>(
       Eigen::Matrix3d(planned * estimate.normalized().toRotationMatrix().transpose()));
   command.tracking_error = error.norm();
   command.replan = command.tracking_error > options_.replan_threshold;
@@ -56,7 +56,7 @@ TrackingCommand PlanTracker::update(const Eigen::Quaterniond& estimate,
   command.rates = plan_.rates(k);
   // Feedback through rolling and the wrist (pitch would need a press to leave the object be).
   const Eigen::Vector3d correction_in_hand =
-      rotationAboutZ(-joints[robot::kWrist]) * (options_.feedback_gain * error);
+      geometry::rotationAboutZ(-joints[robot::kWrist]) * (options_.feedback_gain * error);
   const robot::JointRates correction =
       kinematics_.inverse(correction_in_hand, joints, plan_.half_separation, false).rates;
   command.rates.wrist += correction.wrist;

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "tactex/control/so3.hpp"
+#include "tactex/geometry/so3.hpp"
 #include "tactex/robot/gripper_model.hpp"
 
 namespace tactex::control::detail {
@@ -46,18 +46,19 @@ void rollingDefect(const ShootingProblem& problem, int k, const Scalar* local, V
   // when Scalar is an automatic-differentiation type.
   const Eigen::Matrix3d& reference_k = problem.reference[k];
   const Eigen::Matrix3d& reference_next = problem.reference[k + 1];
-  const Matrix3<Scalar> before = expMap<Scalar>(phi_k) * reference_k;
-  const Matrix3<Scalar> after = expMap<Scalar>(phi_next) * reference_next;
-  const Matrix3<Scalar> e = after.transpose() * expMap<Scalar>(u) * before;
-  d = logMap<Scalar>(e);
+  const Matrix3<Scalar> before = geometry::expMap<Scalar>(phi_k) * reference_k;
+  const Matrix3<Scalar> after = geometry::expMap<Scalar>(phi_next) * reference_next;
+  const Matrix3<Scalar> e = after.transpose() * geometry::expMap<Scalar>(u) * before;
+  d = geometry::logMap<Scalar>(e);
   if (jacobian == nullptr) return;
-  const Matrix3<Scalar> log_inverse = rightJacobianInverse<Scalar>(d);
+  const Matrix3<Scalar> log_inverse = geometry::rightJacobianInverse<Scalar>(d);
   jacobian->template block<3, 3>(0, 0) =
-      (log_inverse * reference_k.transpose()) * rightJacobian<Scalar>(phi_k);
+      (log_inverse * reference_k.transpose()) * geometry::rightJacobian<Scalar>(phi_k);
   jacobian->template block<3, 3>(0, 3) =
       -((log_inverse * e.transpose()) * reference_next.transpose()) *
-      rightJacobian<Scalar>(phi_next);
-  const Matrix3<Scalar> d_u = (log_inverse * before.transpose()) * rightJacobian<Scalar>(u);
+      geometry::rightJacobian<Scalar>(phi_next);
+  const Matrix3<Scalar> d_u =
+      (log_inverse * before.transpose()) * geometry::rightJacobian<Scalar>(u);
   const Vector3<Scalar> axis_slope(Scalar(0), -sin(pitch), cos(pitch));
   jacobian->col(6) = d_u * (turn * axis_slope);
   jacobian->col(7) = d_u * ((h * gain) * axis);
@@ -104,8 +105,9 @@ void rollingDefectCurvature(const ShootingProblem& problem, int k, const double*
   const Eigen::Vector3d axis_slope(0.0, -std::sin(pitch), std::cos(pitch));
   const double turn = gain * h * roll_sum;
   const Eigen::Vector3d u = turn * axis;
-  const Eigen::Matrix3d e = (expMap<double>(phi_next) * reference_next).transpose() *
-                            expMap<double>(u) * expMap<double>(phi_k) * reference_k;
+  const Eigen::Matrix3d e = (geometry::expMap<double>(phi_next) * reference_next).transpose() *
+                            geometry::expMap<double>(u) * geometry::expMap<double>(phi_k) *
+                            reference_k;
 
   Eigen::Matrix<double, 3, 9> select_k = Eigen::Matrix<double, 3, 9>::Zero();
   select_k.leftCols<3>().setIdentity();
@@ -116,27 +118,27 @@ void rollingDefectCurvature(const ShootingProblem& problem, int k, const double*
   du_dx.col(7) = (gain * h) * axis;
   du_dx.col(8) = (gain * roll_sum) * axis;
 
-  const Matrix3<Defect9> log_inverse =
-      liftToLocal(d, jacobian, [](const Vector3<Small3>& v) { return rightJacobianInverse(v); });
-  const Matrix3<Defect9> jr_k =
-      liftToLocal(phi_k, select_k, [](const Vector3<Small3>& v) { return rightJacobian(v); });
-  const Matrix3<Defect9> jr_next =
-      liftToLocal(phi_next, select_next, [](const Vector3<Small3>& v) { return rightJacobian(v); });
+  const Matrix3<Defect9> log_inverse = liftToLocal(
+      d, jacobian, [](const Vector3<Small3>& v) { return geometry::rightJacobianInverse(v); });
+  const Matrix3<Defect9> jr_k = liftToLocal(
+      phi_k, select_k, [](const Vector3<Small3>& v) { return geometry::rightJacobian(v); });
+  const Matrix3<Defect9> jr_next = liftToLocal(
+      phi_next, select_next, [](const Vector3<Small3>& v) { return geometry::rightJacobian(v); });
   const Matrix3<Defect9> jr_u =
-      liftToLocal(u, du_dx, [](const Vector3<Small3>& v) { return rightJacobian(v); });
+      liftToLocal(u, du_dx, [](const Vector3<Small3>& v) { return geometry::rightJacobian(v); });
   const Matrix3<Defect9> before_transposed =
       liftToLocal(phi_k, select_k, [&reference_k](const Vector3<Small3>& v) {
-        return Matrix3<Small3>((expMap(v) * reference_k).transpose());
+        return Matrix3<Small3>((geometry::expMap(v) * reference_k).transpose());
       });
   // E * Exp(delta): delta = Jr(D) * J * dx, so dE/dx_j = E * hat(delta_j).
-  const Eigen::Matrix<double, 3, 9> delta = rightJacobian<double>(d) * jacobian;
+  const Eigen::Matrix<double, 3, 9> delta = geometry::rightJacobian<double>(d) * jacobian;
   Matrix3<Defect9> e_transposed;
   for (int c = 0; c < 3; ++c) {
     for (int r = 0; r < 3; ++r)
       e_transposed(r, c) = Defect9(e(c, r), Eigen::Matrix<double, 9, 1>::Zero());
   }
   for (int j = 0; j < 9; ++j) {
-    const Eigen::Matrix3d slope = e * skew<double>(delta.col(j));
+    const Eigen::Matrix3d slope = e * geometry::skew<double>(delta.col(j));
     for (int c = 0; c < 3; ++c) {
       for (int r = 0; r < 3; ++r)
         e_transposed(r, c).derivatives()[j] = slope(c, r);
@@ -177,12 +179,12 @@ void terminalError(const ShootingProblem& problem, const Scalar* local, Vector3<
   wrist(1, 0) = sin(wrist_angle);
   wrist(1, 1) = cos(wrist_angle);
   const Eigen::Matrix3d& reference = problem.reference[problem.intervals];
-  const Matrix3<Scalar> in_hand = expMap<Scalar>(phi) * reference;
-  t = logMap<Scalar>(Matrix3<Scalar>((problem.target.transpose() * wrist) * in_hand));
+  const Matrix3<Scalar> in_hand = geometry::expMap<Scalar>(phi) * reference;
+  t = geometry::logMap<Scalar>(Matrix3<Scalar>((problem.target.transpose() * wrist) * in_hand));
   if (jacobian == nullptr) return;
-  const Matrix3<Scalar> log_inverse = rightJacobianInverse<Scalar>(t);
+  const Matrix3<Scalar> log_inverse = geometry::rightJacobianInverse<Scalar>(t);
   jacobian->template block<3, 3>(0, 0) =
-      (log_inverse * reference.transpose()) * rightJacobian<Scalar>(phi);
+      (log_inverse * reference.transpose()) * geometry::rightJacobian<Scalar>(phi);
   jacobian->col(3) = (log_inverse * in_hand.transpose()).col(2);
 }
 
@@ -223,7 +225,7 @@ std::vector<Eigen::Matrix3d> integrateHandOrientations(const ShootingProblem& pr
     const Eigen::Vector3d axis = robot::GripperModel::rollerAxis(controls.pitch[k]);
     const Eigen::Vector3d turn =
         controls.interval * controls.roll_sum[k] * problem.rolling_gain * axis;
-    knots.push_back(expMap<double>(turn) * knots.back());
+    knots.push_back(geometry::expMap<double>(turn) * knots.back());
   }
   return knots;
 }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tactex/control/so3.hpp"
+#include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 
@@ -39,12 +39,12 @@ Eigen::Quaterniond ReorientationPlan::orientationAt(double elapsed) const {
   // Flange <- object = Rz(wrist) * hand <- object; rolling acts on the hand-relative part.
   const double wrist_at_knot = wristAt(k * interval);
   const Eigen::Matrix3d hand_from_object =
-      rotationAboutZ(-wrist_at_knot) * object_in_flange[k].toRotationMatrix();
+      geometry::rotationAboutZ(-wrist_at_knot) * object_in_flange[k].toRotationMatrix();
   const Eigen::Matrix3d rolled =
-      expMap<double>(into *
-                     rollingVelocity(pitch[k], roll_sum_rate[k], roller_radius, half_separation)) *
+      geometry::expMap<double>(
+          into * rollingVelocity(pitch[k], roll_sum_rate[k], roller_radius, half_separation)) *
       hand_from_object;
-  return Eigen::Quaterniond(rotationAboutZ(wristAt(clamped)) * rolled);
+  return Eigen::Quaterniond(geometry::rotationAboutZ(wristAt(clamped)) * rolled);
 }
 
 double ReorientationPlan::wristAt(double elapsed) const {

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "reorientation_nlp.hpp"
-#include "tactex/control/so3.hpp"
+#include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 namespace {
@@ -104,7 +104,8 @@ detail::ShootingControls analyticSeed(const detail::ShootingProblem& problem,
                                       const Eigen::Matrix3d& start_in_flange,
                                       const TrajectoryOptions& options) {
   const double wrist0 = problem.initial_wrist;
-  const Eigen::Matrix3d m = problem.target * start_in_flange.transpose() * rotationAboutZ(wrist0);
+  const Eigen::Matrix3d m =
+      problem.target * start_in_flange.transpose() * geometry::rotationAboutZ(wrist0);
   const double a = m(1, 2);
   const double b = -m(0, 2);
   const double c = m(2, 1);
@@ -125,8 +126,8 @@ detail::ShootingControls analyticSeed(const detail::ShootingProblem& problem,
   const double roll_speed = std::abs(problem.rolling_gain) * problem.roll_sum_max;
   for (double candidate : wrist_candidates) {
     const double wrist_turn = wrapAngle(candidate - wrist0);
-    const Eigen::Vector3d rotation =
-        logMap<double>(Eigen::Matrix3d(rotationAboutZ(-(wrist0 + wrist_turn)) * m));
+    const Eigen::Vector3d rotation = geometry::logMap<double>(
+        Eigen::Matrix3d(geometry::rotationAboutZ(-(wrist0 + wrist_turn)) * m));
     double turn = rotation.norm();
     double pitch = std::clamp(problem.initial_pitch, problem.pitch_min, problem.pitch_max);
     if (turn > 1e-9) {
@@ -292,7 +293,7 @@ ReorientationPlan ReorientationPlanner::plan(const ReorientationRequest& request
   const detail::ShootingControls seed = warm_start != nullptr
                                             ? warmSeed(problem, *warm_start)
                                             : analyticSeed(problem, start, options_);
-  const Eigen::Matrix3d start_in_hand = rotationAboutZ(-problem.initial_wrist) * start;
+  const Eigen::Matrix3d start_in_hand = geometry::rotationAboutZ(-problem.initial_wrist) * start;
   problem.reference = detail::integrateHandOrientations(problem, start_in_hand, seed);
 
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -329,12 +330,13 @@ ReorientationPlan ReorientationPlanner::plan(const ReorientationRequest& request
       solved.pitch.empty() ? std::vector<Eigen::Matrix3d>{}
                            : detail::integrateHandOrientations(problem, start_in_hand, solved);
   for (std::size_t k = 0; k < in_hand.size(); ++k) {
-    plan.object_in_flange.emplace_back(rotationAboutZ(wrist) * in_hand[k]);
+    plan.object_in_flange.emplace_back(geometry::rotationAboutZ(wrist) * in_hand[k]);
     if (k < solved.wrist_rate.size()) wrist += solved.interval * solved.wrist_rate[k];
   }
   plan.terminal_error =
-      in_hand.empty() ? std::numeric_limits<double>::infinity()
-                      : angularDistance(plan.object_in_flange.back().toRotationMatrix(), target);
+      in_hand.empty()
+          ? std::numeric_limits<double>::infinity()
+          : geometry::angularDistance(plan.object_in_flange.back().toRotationMatrix(), target);
 
   const bool converged =
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "tactex/control/so3.hpp"
+#include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 namespace {
@@ -35,9 +35,9 @@ VelocityCommand VelocityController::update(const Eigen::Quaterniond& estimate,
     throw std::invalid_argument("VelocityController::update: orientation is not finite");
   }
   // Spatial error in the flange frame: target = Exp(error) * estimate.
-  const Eigen::Vector3d error =
-      logMap<double>(Eigen::Matrix3d(target.normalized().toRotationMatrix() *
-                                     estimate.normalized().toRotationMatrix().transpose()));
+  const Eigen::Vector3d error = geometry::logMap<double>(
+      Eigen::Matrix3d(target.normalized().toRotationMatrix() *
+                      estimate.normalized().toRotationMatrix().transpose()));
   VelocityCommand command;
   command.error = error.norm();
   if (command.error < options_.tolerance) {
@@ -45,7 +45,7 @@ VelocityCommand VelocityController::update(const Eigen::Quaterniond& estimate,
     return command;
   }
   const Eigen::Vector3d wanted_in_hand =
-      rotationAboutZ(-joints[robot::kWrist]) * (options_.gain * error);
+      geometry::rotationAboutZ(-joints[robot::kWrist]) * (options_.gain * error);
   command.rates = kinematics_.inverse(wanted_in_hand, joints, half_separation, true).rates;
 
   // A roller at its pitch limit cannot twist further; drop that part rather than command a

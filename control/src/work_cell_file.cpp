@@ -115,7 +115,7 @@ void parseRecord(LineReader& reader, const std::string& keyword, const std::stri
       scale = reader.positive("mesh scale");
       reader.requireEnd();
     }
-    robot::TriangleMesh loaded;
+    geometry::TriangleMesh loaded;
     try {
       loaded = readMeshFile(mesh.path);
     } catch (const std::invalid_argument& error) {
@@ -151,8 +151,8 @@ void parseRecord(LineReader& reader, const std::string& keyword, const std::stri
 
 }  // namespace
 
-robot::TriangleMesh boxMesh(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose) {
-  robot::TriangleMesh mesh;
+geometry::TriangleMesh boxMesh(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose) {
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, 8);
   for (int i = 0; i < 8; ++i) {
     mesh.vertices.col(i) << (i & 1 ? 0.5 : -0.5) * size.x(), (i & 2 ? 0.5 : -0.5) * size.y(),
@@ -166,8 +166,8 @@ robot::TriangleMesh boxMesh(const Eigen::Vector3d& size, const Eigen::Isometry3d
   return mesh.transformed(pose);
 }
 
-std::vector<std::pair<std::string, robot::TriangleMesh>> WorkCell::obstacles() const {
-  std::vector<std::pair<std::string, robot::TriangleMesh>> result;
+std::vector<std::pair<std::string, geometry::TriangleMesh>> WorkCell::obstacles() const {
+  std::vector<std::pair<std::string, geometry::TriangleMesh>> result;
   if (support) {
     constexpr double kSlab = 0.02;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "tactex/estimation/shape_belief.hpp"
+#include "tactex/estimation/belief/shape_belief.hpp"
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/sim/insertion_error.hpp"
 #include "tactex/sim/oracle.hpp"
@@ -20,8 +20,8 @@ namespace {
 // Paper mode senses the object in its own frame: the mesh is all the oracle needs to give.
 class ObjectFrameOracle final : public sim::Oracle {
  public:
-  explicit ObjectFrameOracle(const robot::TriangleMesh& mesh) : mesh_(mesh) {}
-  [[nodiscard]] const robot::TriangleMesh& objectMesh() const override { return mesh_; }
+  explicit ObjectFrameOracle(const geometry::TriangleMesh& mesh) : mesh_(mesh) {}
+  [[nodiscard]] const geometry::TriangleMesh& objectMesh() const override { return mesh_; }
   [[nodiscard]] Eigen::Isometry3d objectPose() const override {
     return Eigen::Isometry3d::Identity();
   }
@@ -30,7 +30,7 @@ class ObjectFrameOracle final : public sim::Oracle {
   }
 
  private:
-  const robot::TriangleMesh& mesh_;
+  const geometry::TriangleMesh& mesh_;
 };
 
 void requireUsable(const PaperModeSettings& settings) {
@@ -66,8 +66,9 @@ sim::OracleSlab slabOf(const ExploredSection& section, const Eigen::Vector3d& ce
 
 // The robot puts the belief's centre on the hole axis, so the truth is judged for the mesh
 // seen from that centre.
-robot::TriangleMesh meshAbout(const robot::TriangleMesh& mesh, const Eigen::Vector3d& centre) {
-  robot::TriangleMesh shifted = mesh;
+geometry::TriangleMesh meshAbout(const geometry::TriangleMesh& mesh,
+                                 const Eigen::Vector3d& centre) {
+  geometry::TriangleMesh shifted = mesh;
   shifted.vertices.colwise() -= centre;
   return shifted;
 }

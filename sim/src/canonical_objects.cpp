@@ -11,7 +11,7 @@ namespace {
 
 // Directions of the surface's principal axes, longest first (area-weighted spread of the
 // triangle centroids about the origin, which is the volume centroid).
-Eigen::Matrix3d principalAxes(const robot::TriangleMesh& mesh) {
+Eigen::Matrix3d principalAxes(const geometry::TriangleMesh& mesh) {
   Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
   for (int f = 0; f < mesh.faceCount(); ++f) {
     const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f));

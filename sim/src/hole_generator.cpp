@@ -51,7 +51,7 @@ Eigen::Matrix3d orientationFromAxis(const Eigen::Vector3d& up, double spin) {
   return Eigen::AngleAxisd(spin, Eigen::Vector3d::UnitZ()).toRotationMatrix() * align;
 }
 
-robot::HoleContour makeHole(const robot::TriangleMesh& mesh,
+robot::HoleContour makeHole(const geometry::TriangleMesh& mesh,
                             const Eigen::Matrix3d& target_world_from_object,
                             const HoleOptions& options) {
   if (!(options.clearance > 0.0) || !std::isfinite(options.clearance)) {
@@ -83,7 +83,7 @@ robot::HoleContour makeHole(const robot::TriangleMesh& mesh,
   return robot::HoleContour::fromUniformRadii(radius, options.clearance);
 }
 
-FitFamilyReport checkFitFamily(const robot::TriangleMesh& mesh, const robot::HoleContour& hole,
+FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::HoleContour& hole,
                                const Eigen::Matrix3d& target_world_from_object,
                                const FitFamilyOptions& options) {
   InsertionErrorOptions measure;

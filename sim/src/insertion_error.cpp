@@ -70,14 +70,14 @@ void requireOptions(const InsertionErrorOptions& options) {
 
 }  // namespace
 
-PolarProjector::PolarProjector(const robot::TriangleMesh& mesh, int angle_bins)
+PolarProjector::PolarProjector(const geometry::TriangleMesh& mesh, int angle_bins)
     : bins_(angle_bins), bin_width_(kTwoPi / angle_bins) {
   if (angle_bins < 16) {
     throw std::invalid_argument("polar projector: " + std::to_string(angle_bins) +
                                 " angle bins, expected at least 16");
   }
   // The silhouette shortcut needs a closed, consistently oriented surface.
-  robot::requireClosedManifold(mesh, "polar projector");
+  geometry::requireClosedManifold(mesh, "polar projector");
   vertices_ = mesh.vertices;
   faces_ = mesh.faces;
   uniqueEdges(faces_, edges_, edge_faces_);
@@ -288,7 +288,7 @@ double shiftedContourScore(const Eigen::VectorXd& hole, const Eigen::VectorXd& c
   return score;
 }
 
-InsertionErrorEvaluator::InsertionErrorEvaluator(const robot::TriangleMesh& mesh,
+InsertionErrorEvaluator::InsertionErrorEvaluator(const geometry::TriangleMesh& mesh,
                                                  const robot::HoleContour& hole,
                                                  InsertionErrorOptions options)
     : options_((requireOptions(options), options)),

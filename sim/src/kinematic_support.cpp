@@ -120,7 +120,7 @@ struct SupportFinder::Impl {
   }
 };
 
-SupportFinder::SupportFinder(const robot::TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
+SupportFinder::SupportFinder(const geometry::TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
   std::vector<SimTK::Vec3> vertices(mesh.vertexCount());
   for (int i = 0; i < mesh.vertexCount(); ++i) {
     vertices[i] = SimTK::Vec3(mesh.vertices(0, i), mesh.vertices(1, i), mesh.vertices(2, i));

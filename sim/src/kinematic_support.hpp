@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::sim::kinematic {
 
@@ -20,7 +20,7 @@ struct CylinderSupport {
 
 class SupportFinder {
  public:
-  explicit SupportFinder(const robot::TriangleMesh& mesh);
+  explicit SupportFinder(const geometry::TriangleMesh& mesh);
   ~SupportFinder();
   SupportFinder(SupportFinder&&) noexcept;
   SupportFinder& operator=(SupportFinder&&) noexcept;

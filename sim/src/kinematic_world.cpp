@@ -59,15 +59,15 @@ struct Grip {
 
 class Simulation {
  public:
-  Simulation(const WorldConfig& config, const KinematicOptions& options, robot::TriangleMesh mesh,
-             const Eigen::Quaterniond& object_in_hand);
+  Simulation(const WorldConfig& config, const KinematicOptions& options,
+             geometry::TriangleMesh mesh, const Eigen::Quaterniond& object_in_hand);
 
   void place(const Eigen::Quaterniond& object_in_hand);
   const robot::SensorFrame& step(double dt);
 
   const WorldConfig& config() const { return config_; }
   const robot::SensorFrame& latest() const { return latest_; }
-  const robot::TriangleMesh& mesh() const { return mesh_; }
+  const geometry::TriangleMesh& mesh() const { return mesh_; }
   Eigen::Isometry3d handFromObject() const;
   Eigen::Isometry3d worldFromObject() const;
 
@@ -90,7 +90,7 @@ class Simulation {
 
   WorldConfig config_;
   KinematicOptions options_;
-  robot::TriangleMesh mesh_;
+  geometry::TriangleMesh mesh_;
   TactileRenderer renderer_;
   kinematic::SupportFinder support_;
   kinematic::AttitudeIntegrator attitude_;
@@ -109,15 +109,15 @@ class Simulation {
   robot::SensorFrame latest_;
 };
 
-robot::TriangleMesh centredOnCentroid(robot::TriangleMesh mesh) {
-  robot::requireClosedManifold(mesh, "KinematicWorld object mesh");
+geometry::TriangleMesh centredOnCentroid(geometry::TriangleMesh mesh) {
+  geometry::requireClosedManifold(mesh, "KinematicWorld object mesh");
   const Eigen::Vector3d centroid = mesh.volumeCentroid();
   mesh.vertices.colwise() -= centroid;
   return mesh;
 }
 
 Simulation::Simulation(const WorldConfig& config, const KinematicOptions& options,
-                       robot::TriangleMesh mesh, const Eigen::Quaterniond& object_in_hand)
+                       geometry::TriangleMesh mesh, const Eigen::Quaterniond& object_in_hand)
     : config_(kinematic::validated(config)),
       options_(kinematic::validated(options, config)),
       mesh_(centredOnCentroid(std::move(mesh))),
@@ -388,7 +388,7 @@ class GrasperView final : public robot::RollerGrasper {
 class OracleView final : public Oracle {
  public:
   explicit OracleView(const Simulation& simulation) : simulation_(simulation) {}
-  [[nodiscard]] const robot::TriangleMesh& objectMesh() const override {
+  [[nodiscard]] const geometry::TriangleMesh& objectMesh() const override {
     return simulation_.mesh();
   }
   [[nodiscard]] Eigen::Isometry3d objectPose() const override {
@@ -408,17 +408,17 @@ struct KinematicWorld::Impl {
   Simulation simulation;
   GrasperView grasper{simulation};
   OracleView oracle{simulation};
-  Impl(const WorldConfig& config, const KinematicOptions& options, robot::TriangleMesh mesh,
+  Impl(const WorldConfig& config, const KinematicOptions& options, geometry::TriangleMesh mesh,
        const Eigen::Quaterniond& object_in_hand)
       : simulation(config, options, std::move(mesh), object_in_hand) {}
 };
 
-KinematicWorld::KinematicWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
+KinematicWorld::KinematicWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
                                const Eigen::Quaterniond& object_in_hand)
     : KinematicWorld(config, KinematicOptions{}, std::move(object_mesh), object_in_hand) {}
 
 KinematicWorld::KinematicWorld(const WorldConfig& config, const KinematicOptions& options,
-                               robot::TriangleMesh object_mesh,
+                               geometry::TriangleMesh object_mesh,
                                const Eigen::Quaterniond& object_in_hand)
     : impl_(std::make_unique<Impl>(config, options, std::move(object_mesh), object_in_hand)) {}
 

@@ -103,7 +103,7 @@ void requireWritable(const std::string& path) {
 
 }  // namespace
 
-robot::TriangleMesh readMesh(const std::string& path, double unit_scale) {
+geometry::TriangleMesh readMesh(const std::string& path, double unit_scale) {
   if (!(unit_scale > 0.0) || !std::isfinite(unit_scale)) {
     throw std::invalid_argument(path + ": unit scale " + std::to_string(unit_scale) +
                                 ", expected a finite positive factor");
@@ -126,7 +126,7 @@ robot::TriangleMesh readMesh(const std::string& path, double unit_scale) {
   merged->ConvertLinesToPointsOff();
   runReporting(*merged, path);
 
-  robot::TriangleMesh mesh = fromVtkPolyData(*merged->GetOutput());
+  geometry::TriangleMesh mesh = fromVtkPolyData(*merged->GetOutput());
   if (mesh.faceCount() == 0) {
     throw std::invalid_argument(path + ": the file holds no triangles");
   }
@@ -137,9 +137,9 @@ robot::TriangleMesh readMesh(const std::string& path, double unit_scale) {
   return mesh;
 }
 
-robot::TriangleMesh loadObjectMesh(const std::string& path, double unit_scale) {
-  robot::TriangleMesh mesh = readMesh(path, unit_scale);
-  robot::requireClosedManifold(mesh, path);
+geometry::TriangleMesh loadObjectMesh(const std::string& path, double unit_scale) {
+  geometry::TriangleMesh mesh = readMesh(path, unit_scale);
+  geometry::requireClosedManifold(mesh, path);
   const Eigen::Vector3d centroid = mesh.volumeCentroid();
   mesh.vertices.colwise() -= centroid;
   return mesh;
@@ -149,7 +149,7 @@ namespace {
 
 // VTK's STL and PLY writers share this interface; both files are written binary.
 template <typename VtkWriter>
-void writeBinary(const std::string& path, const robot::TriangleMesh& mesh, const char* format) {
+void writeBinary(const std::string& path, const geometry::TriangleMesh& mesh, const char* format) {
   requireWritable(path);
   vtkSmartPointer<vtkPolyData> poly = toVtkPolyData(mesh);
   vtkNew<VtkWriter> writer;
@@ -163,11 +163,11 @@ void writeBinary(const std::string& path, const robot::TriangleMesh& mesh, const
 
 }  // namespace
 
-void writeStl(const std::string& path, const robot::TriangleMesh& mesh) {
+void writeStl(const std::string& path, const geometry::TriangleMesh& mesh) {
   writeBinary<vtkSTLWriter>(path, mesh, "STL");
 }
 
-void writePly(const std::string& path, const robot::TriangleMesh& mesh) {
+void writePly(const std::string& path, const geometry::TriangleMesh& mesh) {
   writeBinary<vtkPLYWriter>(path, mesh, "PLY");
 }
 

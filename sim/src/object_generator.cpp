@@ -70,7 +70,7 @@ vtkSmartPointer<vtkPolyData> cleanTriangles(vtkAlgorithmOutput* input) {
   return clean->GetOutput();
 }
 
-int connectedComponents(const robot::TriangleMesh& mesh) {
+int connectedComponents(const geometry::TriangleMesh& mesh) {
   std::vector<int> parent(static_cast<std::size_t>(mesh.vertexCount()));
   std::iota(parent.begin(), parent.end(), 0);
   auto root = [&](int v) {
@@ -89,8 +89,8 @@ int connectedComponents(const robot::TriangleMesh& mesh) {
 }
 
 // Closed, oriented, one component, genus 0; returns why not, or an empty string.
-std::string genusZeroDefect(const robot::TriangleMesh& mesh) {
-  const robot::MeshTopology topology = robot::analyzeTopology(mesh);
+std::string genusZeroDefect(const geometry::TriangleMesh& mesh) {
+  const geometry::MeshTopology topology = geometry::analyzeTopology(mesh);
   if (!topology.closedOrientedManifold()) return "not a closed oriented manifold";
   if (connectedComponents(mesh) != 1) return "more than one connected component";
   if (topology.euler_characteristic != 2) {
@@ -99,7 +99,7 @@ std::string genusZeroDefect(const robot::TriangleMesh& mesh) {
   return "";
 }
 
-robot::TriangleMesh orientOutwards(robot::TriangleMesh mesh) {
+geometry::TriangleMesh orientOutwards(geometry::TriangleMesh mesh) {
   if (mesh.volume() < 0.0) mesh.faces.row(1).swap(mesh.faces.row(2));
   return mesh;
 }
@@ -107,7 +107,7 @@ robot::TriangleMesh orientOutwards(robot::TriangleMesh mesh) {
 // Quadric decimation keeps the shape best but does not promise to keep the topology: near a
 // pinch of the dense surface it can fold an edge onto three faces. The caller tries another
 // target (or grid) then.
-robot::TriangleMesh decimate(vtkPolyData& dense, int target_faces) {
+geometry::TriangleMesh decimate(vtkPolyData& dense, int target_faces) {
   const double reduction =
       std::clamp(1.0 - static_cast<double>(target_faces) / dense.GetNumberOfPolys(), 0.0, 0.99);
   vtkNew<vtkQuadricDecimation> quadric;
@@ -130,7 +130,8 @@ vtkSmartPointer<vtkPolyData> denseSurface(const ObjectSpec& spec, double spacing
 
 }  // namespace
 
-robot::TriangleMesh meshObjectSpec(const ObjectSpec& spec, const ObjectGeneratorOptions& options) {
+geometry::TriangleMesh meshObjectSpec(const ObjectSpec& spec,
+                                      const ObjectGeneratorOptions& options) {
   if (spec.primitives.empty()) throw std::invalid_argument("meshObjectSpec: no primitives");
   if (!(options.grid_spacing > 0.0) || options.target_faces < 100) {
     throw std::invalid_argument("meshObjectSpec: grid spacing " +
@@ -146,7 +147,7 @@ robot::TriangleMesh meshObjectSpec(const ObjectSpec& spec, const ObjectGenerator
       throw std::runtime_error("meshObjectSpec: the signed distance has no zero set on the grid");
     }
     for (const double target_factor : {1.0, 1.12, 0.89}) {
-      const robot::TriangleMesh mesh =
+      const geometry::TriangleMesh mesh =
           decimate(*dense, static_cast<int>(target_factor * options.target_faces));
       defect = genusZeroDefect(mesh);
       if (defect.empty()) return mesh;
@@ -155,7 +156,7 @@ robot::TriangleMesh meshObjectSpec(const ObjectSpec& spec, const ObjectGenerator
   throw std::runtime_error("meshObjectSpec: the meshed union is " + defect);
 }
 
-double widestExtent(const robot::TriangleMesh& mesh) {
+double widestExtent(const geometry::TriangleMesh& mesh) {
   double widest_squared = 0.0;
   const Eigen::Index n = mesh.vertices.cols();
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -188,7 +189,7 @@ GeneratedObject drawObject(std::mt19937_64& rng, const ObjectGeneratorOptions& o
                            " draws; last: " + last_defect);
 }
 
-robot::TriangleMesh generateObject(std::uint64_t seed, const ObjectGeneratorOptions& options) {
+geometry::TriangleMesh generateObject(std::uint64_t seed, const ObjectGeneratorOptions& options) {
   std::mt19937_64 rng(seed);
   return drawObject(rng, options).mesh;
 }

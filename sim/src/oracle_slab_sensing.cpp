@@ -31,7 +31,7 @@ int clipByPlane(const std::array<Eigen::Vector3d, 5>& in, int count, const Eigen
 }
 
 // The mesh's surface cut to the slab, as triangles.
-std::vector<Triangle> slabTriangles(const robot::TriangleMesh& mesh, const OracleSlab& slab) {
+std::vector<Triangle> slabTriangles(const geometry::TriangleMesh& mesh, const OracleSlab& slab) {
   std::vector<Triangle> pieces;
   for (int f = 0; f < mesh.faceCount(); ++f) {
     std::array<Eigen::Vector3d, 5> polygon{mesh.vertices.col(mesh.faces(0, f)),

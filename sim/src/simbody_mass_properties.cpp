@@ -7,7 +7,7 @@
 
 namespace tactex::sim {
 
-MeshMassProperties meshMassProperties(const robot::TriangleMesh& mesh, double density) {
+MeshMassProperties meshMassProperties(const geometry::TriangleMesh& mesh, double density) {
   if (!(density > 0.0)) {
     throw std::invalid_argument("meshMassProperties: density = " + std::to_string(density) +
                                 ", expected > 0");

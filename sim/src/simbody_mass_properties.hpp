@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::sim {
 
@@ -15,7 +15,7 @@ struct MeshMassProperties {
 
 // Exact for a closed, outward-oriented mesh (sums signed tetrahedra from the origin). Throws
 // std::invalid_argument when the enclosed volume is not positive or density is not > 0.
-[[nodiscard]] MeshMassProperties meshMassProperties(const robot::TriangleMesh& mesh,
+[[nodiscard]] MeshMassProperties meshMassProperties(const geometry::TriangleMesh& mesh,
                                                     double density);
 
 }  // namespace tactex::sim

@@ -58,7 +58,7 @@ SimTK::Body::Rigid linkBody() {
       kLinkMass, SimTK::Vec3(0), SimTK::UnitInertia(kLinkGyration * kLinkGyration)));
 }
 
-SimTK::PolygonalMesh toPolygonalMesh(const robot::TriangleMesh& mesh) {
+SimTK::PolygonalMesh toPolygonalMesh(const geometry::TriangleMesh& mesh) {
   SimTK::PolygonalMesh poly;
   for (int v = 0; v < mesh.vertexCount(); ++v)
     poly.addVertex(toVec3(mesh.vertices.col(v)));

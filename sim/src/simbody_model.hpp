@@ -8,8 +8,8 @@
 #include <array>
 #include <memory>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/joints.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 #include "tactex/sim/simbody_world.hpp"
 #include "tactex/sim/world_config.hpp"
 
@@ -19,12 +19,12 @@ namespace tactex::sim {
 struct SimbodyModelSpec {
   WorldConfig config;
   SimbodyWorldOptions options;
-  robot::TriangleMesh object_mesh;  // object frame, origin at the volume centroid
+  geometry::TriangleMesh object_mesh;  // object frame, origin at the volume centroid
   Eigen::Isometry3d world_from_flange = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d hand_from_object = Eigen::Isometry3d::Identity();
   std::array<double, 2> finger_position{0.0, 0.0};  // m, first contact, by index(Side)
   std::array<double, 2> finger_setpoint{0.0, 0.0};  // m
-  robot::TriangleMesh plate_mesh;                   // world frame
+  geometry::TriangleMesh plate_mesh;                // world frame
 };
 
 class SimbodyModel {

@@ -26,8 +26,8 @@ double rimRadius(const Eigen::Vector2d& half_size, double theta) {
 
 }  // namespace
 
-robot::TriangleMesh makeHolePlateMesh(const robot::WorkCellLayout& cell,
-                                      const robot::HoleContour& hole, int samples) {
+geometry::TriangleMesh makeHolePlateMesh(const robot::WorkCellLayout& cell,
+                                         const robot::HoleContour& hole, int samples) {
   if (samples < robot::HoleContour::kMinSamples) {
     throw std::invalid_argument("makeHolePlateMesh: samples = " + std::to_string(samples) +
                                 ", expected at least 16");
@@ -49,7 +49,7 @@ robot::TriangleMesh makeHolePlateMesh(const robot::WorkCellLayout& cell,
   auto top = [n](int ring, int k) { return ring * n + k % n; };
   auto bottom_inner = [n, top_count](int k) { return top_count + k % n; };
   auto bottom_outer = [n, top_count](int k) { return top_count + n + k % n; };
-  robot::TriangleMesh mesh;
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, top_count + 2 * n);
   for (int k = 0; k < n; ++k) {
     const double theta = kTwoPi * k / n;

@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/hole_contour.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 #include "tactex/robot/work_cell.hpp"
 
 namespace tactex::sim {
@@ -14,8 +14,8 @@ namespace tactex::sim {
 // from +x toward +y about plate_centre. Genus one, closed, outward-oriented. `samples` polar
 // angles are used for both the hole and the outer rim. Throws std::invalid_argument when the
 // hole reaches the plate's edge.
-[[nodiscard]] robot::TriangleMesh makeHolePlateMesh(const robot::WorkCellLayout& cell,
-                                                    const robot::HoleContour& hole,
-                                                    int samples = 120);
+[[nodiscard]] geometry::TriangleMesh makeHolePlateMesh(const robot::WorkCellLayout& cell,
+                                                       const robot::HoleContour& hole,
+                                                       int samples = 120);
 
 }  // namespace tactex::sim

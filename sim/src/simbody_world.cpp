@@ -160,7 +160,7 @@ struct SimbodyWorld::Impl {
   class Truth final : public Oracle {
    public:
     explicit Truth(const Impl& world) : world_(world) {}
-    [[nodiscard]] const robot::TriangleMesh& objectMesh() const override { return world_.mesh; }
+    [[nodiscard]] const geometry::TriangleMesh& objectMesh() const override { return world_.mesh; }
     [[nodiscard]] Eigen::Isometry3d objectPose() const override {
       return world_.model->worldFromObject();
     }
@@ -174,7 +174,7 @@ struct SimbodyWorld::Impl {
     const Impl& world_;
   };
 
-  Impl(const WorldConfig& cfg, robot::TriangleMesh object_mesh, const Eigen::Quaterniond& q,
+  Impl(const WorldConfig& cfg, geometry::TriangleMesh object_mesh, const Eigen::Quaterniond& q,
        const robot::HoleContour& hole, const SimbodyWorldOptions& opt);
 
   robot::SensorFrame& step(double dt);
@@ -183,7 +183,7 @@ struct SimbodyWorld::Impl {
 
   WorldConfig config;
   SimbodyWorldOptions options;
-  robot::TriangleMesh mesh;  // centred on its volume centroid
+  geometry::TriangleMesh mesh;  // centred on its volume centroid
   std::unique_ptr<SimbodyModel> model;
   TactileRenderer renderer;
   std::mt19937_64 rng;
@@ -198,15 +198,15 @@ struct SimbodyWorld::Impl {
 
 namespace {
 
-robot::TriangleMesh centredMesh(robot::TriangleMesh mesh) {
-  robot::requireClosedManifold(mesh, "SimbodyWorld object mesh");
+geometry::TriangleMesh centredMesh(geometry::TriangleMesh mesh) {
+  geometry::requireClosedManifold(mesh, "SimbodyWorld object mesh");
   const Eigen::Vector3d centroid = mesh.volumeCentroid();
   mesh.vertices.colwise() -= centroid;
   return mesh;
 }
 
 SimbodyModelSpec placeGrasp(const WorldConfig& cfg, const SimbodyWorldOptions& opt,
-                            const robot::TriangleMesh& mesh, const Eigen::Quaterniond& q,
+                            const geometry::TriangleMesh& mesh, const Eigen::Quaterniond& q,
                             const robot::HoleContour& hole) {
   const robot::GripperModel& g = cfg.gripper;
   if (!q.coeffs().allFinite() || q.norm() < 1e-9) {
@@ -251,7 +251,7 @@ SimbodyModelSpec placeGrasp(const WorldConfig& cfg, const SimbodyWorldOptions& o
 
 }  // namespace
 
-SimbodyWorld::Impl::Impl(const WorldConfig& cfg, robot::TriangleMesh object_mesh,
+SimbodyWorld::Impl::Impl(const WorldConfig& cfg, geometry::TriangleMesh object_mesh,
                          const Eigen::Quaterniond& q, const robot::HoleContour& hole,
                          const SimbodyWorldOptions& opt)
     : config(cfg),
@@ -348,11 +348,11 @@ void SimbodyWorld::Impl::makeReading() {
   }
 }
 
-SimbodyWorld::SimbodyWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
+SimbodyWorld::SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
                            const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole)
     : SimbodyWorld(config, std::move(object_mesh), object_in_hand, hole, SimbodyWorldOptions{}) {}
 
-SimbodyWorld::SimbodyWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
+SimbodyWorld::SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
                            const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole,
                            const SimbodyWorldOptions& options) {
   config.gripper.validate();

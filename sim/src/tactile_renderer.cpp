@@ -71,7 +71,7 @@ UniformAxis uniformAxis(int count, Value value, const char* what) {
   return axis;
 }
 
-std::unique_ptr<TriMesh> buildSimbodyMesh(const robot::TriangleMesh& mesh) {
+std::unique_ptr<TriMesh> buildSimbodyMesh(const geometry::TriangleMesh& mesh) {
   std::vector<SimTK::Vec3> vertices(mesh.vertexCount());
   for (int i = 0; i < mesh.vertexCount(); ++i) {
     vertices[i] = SimTK::Vec3(mesh.vertices(0, i), mesh.vertices(1, i), mesh.vertices(2, i));
@@ -134,7 +134,7 @@ struct TactileRenderer::Impl {
   mutable std::vector<double> depth;
   mutable detail::RegionFiller regions;
 
-  Impl(const robot::GripperModel& gripper, const robot::TriangleMesh& mesh);
+  Impl(const robot::GripperModel& gripper, const geometry::TriangleMesh& mesh);
 
   bool sphereNearShell(const Eigen::Vector3d& centre, double radius) const;
   bool nearShell(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
@@ -148,7 +148,7 @@ struct TactileRenderer::Impl {
   void writeMap(double sigma, std::mt19937_64& rng, robot::TactileMap& out) const;
 };
 
-TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const robot::TriangleMesh& mesh)
+TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const geometry::TriangleMesh& mesh)
     : model(gripper),
       tree(buildSimbodyMesh(mesh)),
       regions(gripper.sensor.rows, gripper.sensor.cols) {
@@ -366,7 +366,7 @@ void TactileRenderer::Impl::writeMap(double sigma, std::mt19937_64& rng,
 }
 
 TactileRenderer::TactileRenderer(const robot::GripperModel& model,
-                                 const robot::TriangleMesh& object_mesh)
+                                 const geometry::TriangleMesh& object_mesh)
     : impl_(std::make_unique<Impl>(model, object_mesh)) {}
 
 TactileRenderer::~TactileRenderer() = default;

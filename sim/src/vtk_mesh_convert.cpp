@@ -10,8 +10,8 @@
 
 namespace tactex::sim {
 
-robot::TriangleMesh fromVtkPolyData(vtkPolyData& poly) {
-  robot::TriangleMesh mesh;
+geometry::TriangleMesh fromVtkPolyData(vtkPolyData& poly) {
+  geometry::TriangleMesh mesh;
   const vtkIdType point_count = poly.GetNumberOfPoints();
   mesh.vertices.resize(3, point_count);
   for (vtkIdType i = 0; i < point_count; ++i) {
@@ -39,7 +39,7 @@ robot::TriangleMesh fromVtkPolyData(vtkPolyData& poly) {
   return mesh;
 }
 
-vtkSmartPointer<vtkPolyData> toVtkPolyData(const robot::TriangleMesh& mesh) {
+vtkSmartPointer<vtkPolyData> toVtkPolyData(const geometry::TriangleMesh& mesh) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(mesh.vertexCount());

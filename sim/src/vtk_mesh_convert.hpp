@@ -4,14 +4,14 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::sim {
 
 // Triangles only; other cells (lines, vertices, polygons with more corners) are skipped, so
 // triangulate first. Throws std::invalid_argument when a cell refers to a missing point.
-robot::TriangleMesh fromVtkPolyData(vtkPolyData& poly);
+geometry::TriangleMesh fromVtkPolyData(vtkPolyData& poly);
 
-vtkSmartPointer<vtkPolyData> toVtkPolyData(const robot::TriangleMesh& mesh);
+vtkSmartPointer<vtkPolyData> toVtkPolyData(const geometry::TriangleMesh& mesh);
 
 }  // namespace tactex::sim

@@ -1,5 +1,5 @@
 // The files `tactex reconstruct` writes.
-#include "tactex/estimation/belief_io.hpp"
+#include "tactex/estimation/belief/belief_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -52,7 +52,7 @@ TEST(BeliefIo, ExportsMeanMeshCloudAndHyperparameters) {
   const PlyHeader mesh_header = readHeader(mesh_file);
   EXPECT_EQ(mesh_header.vertices, 24 * 12 + 2);
   EXPECT_TRUE(mesh_header.has_std);
-  robot::TriangleMesh mesh;
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, mesh_header.vertices);
   Eigen::VectorXd std_dev(mesh_header.vertices);
   for (int i = 0; i < mesh_header.vertices; ++i) {
@@ -65,7 +65,7 @@ TEST(BeliefIo, ExportsMeanMeshCloudAndHyperparameters) {
     ASSERT_EQ(three, 3);
   }
   ASSERT_TRUE(mesh_file);
-  EXPECT_NO_THROW(robot::requireClosedManifold(mesh, written.mean_mesh_path));
+  EXPECT_NO_THROW(geometry::requireClosedManifold(mesh, written.mean_mesh_path));
   EXPECT_GT(std_dev.minCoeff(), 0.0);
   // The mean of a sphere seen from inside it: every vertex within a few noise levels.
   const Eigen::VectorXd distance = (mesh.vertices.colwise() - centre).colwise().norm();

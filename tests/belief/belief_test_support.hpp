@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "tactex/estimation/gp_hyperparameters.hpp"
+#include "tactex/estimation/belief/gp_hyperparameters.hpp"
 
 namespace tactex::estimation::testing {
 
@@ -65,7 +65,8 @@ class SklearnReference {
   SklearnReference& operator=(const SklearnReference&) = delete;
 
   static std::string script() {
-    return (std::filesystem::path(__FILE__).parent_path() / "sklearn_reference.py").string();
+    return (std::filesystem::path(TACTEX_SOURCE_DIR) / "tests/belief/sklearn_reference.py")
+        .string();
   }
 
   void writeMatrix(const std::string& name, const Eigen::MatrixXd& m) const {

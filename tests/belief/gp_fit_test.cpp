@@ -7,8 +7,8 @@
 #include <random>
 
 #include "belief/belief_test_support.hpp"
-#include "tactex/estimation/gp_hyperparameter_fit.hpp"
-#include "tactex/estimation/gp_likelihood.hpp"
+#include "tactex/estimation/belief/gp_hyperparameter_fit.hpp"
+#include "tactex/estimation/belief/gp_likelihood.hpp"
 
 namespace tactex::estimation {
 namespace {

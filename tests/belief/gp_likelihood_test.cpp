@@ -1,5 +1,5 @@
 // The likelihood's algebra: the blocked inverse and the analytic gradient.
-#include "tactex/estimation/gp_likelihood.hpp"
+#include "tactex/estimation/belief/gp_likelihood.hpp"
 
 #include <gtest/gtest.h>
 

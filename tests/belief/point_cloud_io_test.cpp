@@ -1,12 +1,12 @@
 // Point clouds from other tools: PLY with double or float coordinates and PCD, through PCL.
-#include "tactex/estimation/point_cloud_io.hpp"
+#include "tactex/estimation/belief/point_cloud_io.hpp"
+
+#include <gtest/gtest.h>
 
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 #include <string>
-
-#include <gtest/gtest.h>
 
 namespace tactex::estimation {
 namespace {
@@ -18,11 +18,11 @@ std::string writeFile(const std::string& name, const std::string& text) {
 }
 
 TEST(PointCloudIoTest, ReadsDoublePlyWithExtraProperties) {
-  const std::string path = writeFile(
-      "tactex_cloud_double.ply",
-      "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
-      "property double z\nproperty double std\nend_header\n0.0123456789 -0.02 0.03 0.5\n"
-      "1 2 3 0.1\n");
+  const std::string path =
+      writeFile("tactex_cloud_double.ply",
+                "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+                "property double z\nproperty double std\nend_header\n0.0123456789 -0.02 0.03 0.5\n"
+                "1 2 3 0.1\n");
   const Eigen::Matrix3Xd points = readPointCloud(path);
   ASSERT_EQ(points.cols(), 2);
   EXPECT_DOUBLE_EQ(points(0, 0), 0.0123456789);  // doubles stay doubles
@@ -32,10 +32,10 @@ TEST(PointCloudIoTest, ReadsDoublePlyWithExtraProperties) {
 }
 
 TEST(PointCloudIoTest, ReadsFloatPcd) {
-  const std::string path = writeFile(
-      "tactex_cloud.pcd",
-      "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n"
-      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n0.5 0 0\n0 0.25 0\n0 0 -1\n");
+  const std::string path =
+      writeFile("tactex_cloud.pcd",
+                "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n"
+                "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 3\nDATA ascii\n0.5 0 0\n0 0.25 0\n0 0 -1\n");
   const Eigen::Matrix3Xd points = readPointCloud(path);
   ASSERT_EQ(points.cols(), 3);
   EXPECT_FLOAT_EQ(static_cast<float>(points(0, 0)), 0.5F);
@@ -46,10 +46,10 @@ TEST(PointCloudIoTest, ReadsFloatPcd) {
 
 TEST(PointCloudIoTest, ErrorsNameTheFile) {
   EXPECT_THROW((void)readPointCloud("/nonexistent/cloud.ply"), std::invalid_argument);
-  const std::string no_z = writeFile(
-      "tactex_cloud_no_z.ply",
-      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-      "end_header\n1 2\n");
+  const std::string no_z =
+      writeFile("tactex_cloud_no_z.ply",
+                "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                "end_header\n1 2\n");
   try {
     (void)readPointCloud(no_z);
     FAIL() << "a cloud without z was read";

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "belief/belief_test_support.hpp"
-#include "tactex/estimation/shape_belief.hpp"
+#include "tactex/estimation/belief/shape_belief.hpp"
 
 namespace tactex::estimation {
 namespace {

@@ -7,8 +7,8 @@
 #include <stdexcept>
 
 #include "belief/belief_test_support.hpp"
-#include "tactex/estimation/direction_grid.hpp"
-#include "tactex/estimation/shape_belief.hpp"
+#include "tactex/estimation/belief/direction_grid.hpp"
+#include "tactex/estimation/belief/shape_belief.hpp"
 
 namespace tactex::estimation {
 namespace {
@@ -27,8 +27,8 @@ TEST(BeliefSurfaceMesh, VerticesLieKStandardDeviationsOutsideTheMean) {
   const DirectionGrid grid = DirectionGrid::latLong(24, 12);
   Eigen::VectorXd mean, variance;
   belief.predict(grid.directions(), mean, variance);
-  const robot::TriangleMesh shell = belief.surfaceMesh(grid, 2.0);
-  const robot::TriangleMesh mean_mesh = belief.meanMesh(grid);
+  const geometry::TriangleMesh shell = belief.surfaceMesh(grid, 2.0);
+  const geometry::TriangleMesh mean_mesh = belief.meanMesh(grid);
   ASSERT_EQ(shell.vertexCount(), grid.size());
   EXPECT_EQ(shell.faces, grid.triangles());
   for (int i = 0; i < grid.size(); ++i) {
@@ -43,7 +43,7 @@ TEST(BeliefSurfaceMesh, AShellFarInsideCollapsesToTheCentreAndNanIsRefused) {
   std::mt19937_64 rng(4);
   const ShapeBelief belief = scannedSphere(rng);
   const DirectionGrid grid = DirectionGrid::latLong(12, 6);
-  const robot::TriangleMesh collapsed = belief.surfaceMesh(grid, -1e6);
+  const geometry::TriangleMesh collapsed = belief.surfaceMesh(grid, -1e6);
   EXPECT_LT((collapsed.vertices.colwise() - belief.centre()).colwise().norm().maxCoeff(), 1e-15);
   EXPECT_THROW((void)belief.surfaceMesh(grid, std::numeric_limits<double>::quiet_NaN()),
                std::invalid_argument);

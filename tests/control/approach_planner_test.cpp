@@ -12,7 +12,7 @@
 namespace tactex::control {
 namespace {
 
-using Fixtures = std::vector<std::pair<std::string, robot::TriangleMesh>>;
+using Fixtures = std::vector<std::pair<std::string, geometry::TriangleMesh>>;
 
 Eigen::Isometry3d handAt(double x, double y, double z) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -21,10 +21,10 @@ Eigen::Isometry3d handAt(double x, double y, double z) {
 }
 
 // Hand plus a held cylinder, in the hand frame.
-robot::TriangleMesh handWithObject() {
+geometry::TriangleMesh handWithObject() {
   const robot::GripperModel model;
-  robot::TriangleMesh moving = handCollisionMesh(model, robot::JointVector::Zero());
-  const robot::TriangleMesh object = testing::cylinderMesh(0.015, 0.04, 24);
+  geometry::TriangleMesh moving = handCollisionMesh(model, robot::JointVector::Zero());
+  const geometry::TriangleMesh object = testing::cylinderMesh(0.015, 0.04, 24);
   const int offset = moving.vertexCount();
   moving.vertices.conservativeResize(3, offset + object.vertexCount());
   moving.vertices.rightCols(object.vertexCount()) = object.vertices;
@@ -33,7 +33,7 @@ robot::TriangleMesh handWithObject() {
   return moving;
 }
 
-std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> fclModel(const robot::TriangleMesh& mesh) {
+std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> fclModel(const geometry::TriangleMesh& mesh) {
   std::vector<fcl::Vector3d> points;
   for (int i = 0; i < mesh.vertexCount(); ++i)
     points.emplace_back(mesh.vertices.col(i));
@@ -50,7 +50,7 @@ std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> fclModel(const robot::TriangleMesh&
 
 // Checks the path with FCL directly, independent of the planner's own checks: every waypoint
 // and every 1 mm (and 0.5 deg) along each segment, interpolated as OMPL's SE(3) space does.
-void expectCollisionFree(const ApproachPath& path, const robot::TriangleMesh& moving,
+void expectCollisionFree(const ApproachPath& path, const geometry::TriangleMesh& moving,
                          const Fixtures& fixtures) {
   const auto moving_model = fclModel(moving);
   std::vector<fcl::CollisionObjectd> obstacles;
@@ -90,7 +90,7 @@ Fixtures wallBetween() {
 TEST(ApproachPlanner, FindsAPathAroundAWallThatIsCollisionFree) {
   const Fixtures fixtures = wallBetween();
   const ApproachPlanner planner(fixtures);
-  const robot::TriangleMesh moving = handWithObject();
+  const geometry::TriangleMesh moving = handWithObject();
   std::mt19937_64 rng(1);
   for (const char* name : {"RRTConnect", "KPIECE1"}) {
     ApproachOptions options;
@@ -110,7 +110,7 @@ TEST(ApproachPlanner, FindsAPathAroundAWallThatIsCollisionFree) {
 
 TEST(ApproachPlanner, TheSameSeedGivesTheSamePathWithinOneProcess) {
   const ApproachPlanner planner(wallBetween());
-  const robot::TriangleMesh moving = handWithObject();
+  const geometry::TriangleMesh moving = handWithObject();
   auto planWithSeed = [&](std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     return planner.plan(moving, handAt(0.0, 0.0, 0.15), handAt(0.3, 0.0, 0.15), ApproachOptions{},
@@ -158,7 +158,7 @@ TEST(ApproachPlanner, EnclosedGoalIsAClearFailure) {
 
 TEST(ApproachPlanner, AStartInsideTheClearanceMarginIsRefused) {
   const ApproachPlanner planner(wallBetween());
-  const robot::TriangleMesh moving = handWithObject();
+  const geometry::TriangleMesh moving = handWithObject();
   // Bisect for the x where the hand first touches the wall, then back off by half a margin.
   double free_x = 0.0;
   double hit_x = 0.15;

@@ -27,7 +27,7 @@
 
 #include "scoring/test_shapes.hpp"
 #include "tactex/control/insertion_clearance.hpp"
-#include "tactex/estimation/fit_scorer.hpp"
+#include "tactex/estimation/scoring/fit_scorer.hpp"
 
 namespace tactex::control {
 namespace {
@@ -37,8 +37,8 @@ constexpr int kHoleSamples = 720;
 const Eigen::Vector3d kBoxHalf(0.006, 0.009, 0.020);
 
 // The belief's surface as a triangle mesh: what the scorer cuts sections from.
-robot::TriangleMesh beliefMesh(const estimation::SurfaceSamples& samples) {
-  robot::TriangleMesh mesh;
+geometry::TriangleMesh beliefMesh(const estimation::SurfaceSamples& samples) {
+  geometry::TriangleMesh mesh;
   const estimation::DirectionGrid& grid = *samples.grid;
   mesh.vertices = grid.directions() * samples.radius.col(0).asDiagonal();
   mesh.faces = grid.triangles();
@@ -55,7 +55,7 @@ TEST(ClearanceVersusScorer, FclClearanceAndInterferenceMatchTheOrientationScore)
   const estimation::SurfaceSamples belief = estimation::testing::exactSamples(
       grid, [](const Eigen::Vector3d& d) { return estimation::testing::boxRadius(kBoxHalf, d); },
       1);
-  const robot::TriangleMesh mesh = beliefMesh(belief);
+  const geometry::TriangleMesh mesh = beliefMesh(belief);
 
   // Upright (clears by about R - 10.8 mm), a slight tilt that still clears, tilts that jam by
   // 0.7 mm up to 9 mm, and a skew tilt.

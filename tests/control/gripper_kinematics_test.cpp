@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "tactex/control/so3.hpp"
+#include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 namespace {
@@ -156,12 +156,13 @@ TEST(OrientationOdometry, IntegratesPiecewiseConstantRatesExactly) {
   joints[robot::kWrist] += 0.7;
   odometry.update(joints, 1.01, d, true);
   const double angle = -(model.roller_radius / (2 * d)) * 2.0 * roll_rate * 1.0;
-  const Eigen::Matrix3d hand_from_flange = rotationAboutZ(-0.1);
+  const Eigen::Matrix3d hand_from_flange = geometry::rotationAboutZ(-0.1);
   const Eigen::Matrix3d expected =
-      rotationAboutZ(0.8) *
+      geometry::rotationAboutZ(0.8) *
       Eigen::AngleAxisd(angle, robot::GripperModel::rollerAxis(0.5)).toRotationMatrix() *
       hand_from_flange * start.toRotationMatrix();
-  EXPECT_LT(angularDistance(odometry.objectInFlange().toRotationMatrix(), expected), 1e-9);
+  EXPECT_LT(geometry::angularDistance(odometry.objectInFlange().toRotationMatrix(), expected),
+            1e-9);
 }
 
 TEST(OrientationOdometry, RejectsTimeGoingBackAndKeepsState) {
@@ -179,10 +180,10 @@ TEST(So3, LogInvertsExpIncludingNearIdentityAndHalfTurn) {
     Eigen::Vector3d v = randomVector(rng, 1.0);
     const double angle = trial < 100 ? 1e-9 * trial : 3.1 * v.norm() / std::sqrt(3.0);
     v = v.normalized() * angle;
-    EXPECT_LT((logMap<double>(expMap<double>(v)) - v).norm(), 1e-9);
+    EXPECT_LT((geometry::logMap<double>(geometry::expMap<double>(v)) - v).norm(), 1e-9);
   }
   const Eigen::Vector3d half_turn = M_PI * Eigen::Vector3d(0, 0.6, 0.8);
-  const Eigen::Vector3d back = logMap<double>(expMap<double>(half_turn));
+  const Eigen::Vector3d back = geometry::logMap<double>(geometry::expMap<double>(half_turn));
   EXPECT_NEAR(back.norm(), M_PI, 1e-9);
   EXPECT_LT(std::min((back - half_turn).norm(), (back + half_turn).norm()), 1e-6);
 }

@@ -77,9 +77,10 @@ TEST(InsertionClearance, OrientationDecides) {
 }
 
 TEST(InsertionClearance, RejectsAnEmptyMesh) {
-  EXPECT_THROW((void)checkInsertionClearance(robot::TriangleMesh{}, Eigen::Quaterniond::Identity(),
-                                             circularPlate(0.012, 64)),
-               std::invalid_argument);
+  EXPECT_THROW(
+      (void)checkInsertionClearance(geometry::TriangleMesh{}, Eigen::Quaterniond::Identity(),
+                                    circularPlate(0.012, 64)),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -7,14 +7,14 @@
 #include <utility>
 #include <vector>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::control::testing {
 
 // A closed cylinder about z, centred at the origin, with `segments` vertices on each rim
 // (the rims lie on the true circle; the sides' chords lie inside it).
-inline robot::TriangleMesh cylinderMesh(double radius, double height, int segments) {
-  robot::TriangleMesh mesh;
+inline geometry::TriangleMesh cylinderMesh(double radius, double height, int segments) {
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, 2 * segments + 2);
   for (int i = 0; i < segments; ++i) {
     const double angle = 2.0 * M_PI * i / segments;
@@ -38,9 +38,9 @@ inline robot::TriangleMesh cylinderMesh(double radius, double height, int segmen
 }
 
 // An axis-aligned closed box centred at `centre`.
-inline robot::TriangleMesh boxMesh(const Eigen::Vector3d& size,
-                                   const Eigen::Vector3d& centre = Eigen::Vector3d::Zero()) {
-  robot::TriangleMesh mesh;
+inline geometry::TriangleMesh boxMesh(const Eigen::Vector3d& size,
+                                      const Eigen::Vector3d& centre = Eigen::Vector3d::Zero()) {
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, 8);
   for (int i = 0; i < 8; ++i) {
     mesh.vertices.col(i) << (i & 1 ? 0.5 : -0.5) * size.x(), (i & 2 ? 0.5 : -0.5) * size.y(),
@@ -56,7 +56,7 @@ inline robot::TriangleMesh boxMesh(const Eigen::Vector3d& size,
 }
 
 // A closed sphere: an icosahedron subdivided `levels` times, vertices pushed onto the sphere.
-inline robot::TriangleMesh sphereMesh(double radius, int levels) {
+inline geometry::TriangleMesh sphereMesh(double radius, int levels) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Eigen::Vector3d> points{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
                                       {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
@@ -86,7 +86,7 @@ inline robot::TriangleMesh sphereMesh(double radius, int levels) {
     }
     faces = std::move(finer);
   }
-  robot::TriangleMesh mesh;
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, static_cast<int>(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i)
     mesh.vertices.col(static_cast<int>(i)) = radius * points[i];

@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "tactex/control/so3.hpp"
+#include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 namespace {
@@ -41,8 +41,8 @@ Eigen::Matrix3d replayWithForwardMap(const robot::GripperModel& model,
           model.objectAngularVelocity(joints, rates, plan.half_separation, true);
       // Constant rates: the midpoint wrist angle makes this step exact to second order.
       const Eigen::Matrix3d flange_from_hand =
-          rotationAboutZ(joints[robot::kWrist] + 0.5 * rates.wrist * dt);
-      in_flange = expMap<double>(flange_from_hand * in_hand * dt) * in_flange;
+          geometry::rotationAboutZ(joints[robot::kWrist] + 0.5 * rates.wrist * dt);
+      in_flange = geometry::expMap<double>(flange_from_hand * in_hand * dt) * in_flange;
       joints[robot::kWrist] += rates.wrist * dt;
     }
   }
@@ -86,13 +86,13 @@ void planRandomPairs(std::uint64_t seed, int count) {
     EXPECT_EQ(plan.solver_status.rfind("Solve", 0), 0u) << plan.solver_status;
     iterations.push_back(plan.iterations);
     const Eigen::Matrix3d reached = replayWithForwardMap(model, plan, request.start);
-    EXPECT_LT(angularDistance(reached, request.target.toRotationMatrix()), 1.0 * kDeg)
+    EXPECT_LT(geometry::angularDistance(reached, request.target.toRotationMatrix()), 1.0 * kDeg)
         << "trial " << trial;
     EXPECT_LT(plan.terminal_error, options.terminal_tolerance);
     expectWithinLimits(model, plan, options.max_duration);
     // The knot orientations are the plan's own claim; the replay checks them.
-    EXPECT_LT(angularDistance(plan.object_in_flange.back().toRotationMatrix(),
-                              request.target.toRotationMatrix()),
+    EXPECT_LT(geometry::angularDistance(plan.object_in_flange.back().toRotationMatrix(),
+                                        request.target.toRotationMatrix()),
               1e-5);
   }
   std::sort(iterations.begin(), iterations.end());
@@ -135,8 +135,8 @@ TEST(ReorientationPlanner, WarmStartReplansFromADriftedStart) {
   drifted.start =
       Eigen::Quaterniond(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX())) * request.start;
   const ReorientationPlan replanned = planner.plan(drifted, &first);
-  EXPECT_LT(angularDistance(replayWithForwardMap(model, replanned, drifted.start),
-                            drifted.target.toRotationMatrix()),
+  EXPECT_LT(geometry::angularDistance(replayWithForwardMap(model, replanned, drifted.start),
+                                      drifted.target.toRotationMatrix()),
             1.0 * kDeg);
   ReorientationPlan wrong_size = first;
   wrong_size.pitch.pop_back();

@@ -30,7 +30,7 @@ constexpr double kHangBelow = 0.008;  // m the centroid hangs below the grasp ce
 constexpr double kStartGap = 0.005;   // m from the bar's bottom down to the plate top
 constexpr double kPassDepth = 0.003;  // m below the plate's bottom face that counts as through
 
-robot::TriangleMesh bar() {
+geometry::TriangleMesh bar() {
   return testing::taperedBox(kBottom, kTop, kHeight, 8);
 }
 
@@ -46,7 +46,7 @@ Attempt attempt(const Eigen::Quaterniond& object_in_hand, const InsertionOptions
   const auto clock_start = std::chrono::steady_clock::now();
   const sim::WorldConfig config;
   const robot::WorkCellLayout& cell = config.cell;
-  const robot::TriangleMesh mesh = bar();
+  const geometry::TriangleMesh mesh = bar();
   const robot::HoleContour hole = sim::makeHole(mesh, Eigen::Matrix3d::Identity());
   sim::SimbodyWorldOptions world_options;
   world_options.object_offset_in_hand = {0.0, 0.0, -kHangBelow};

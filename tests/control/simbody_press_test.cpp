@@ -29,7 +29,7 @@ const Eigen::Vector2d kTop(0.024, 0.024);
 constexpr double kHeight = 0.030;
 
 std::unique_ptr<sim::SimbodyWorld> makeWorld() {
-  const robot::TriangleMesh mesh = testing::taperedBox(kBottom, kTop, kHeight, 10);
+  const geometry::TriangleMesh mesh = testing::taperedBox(kBottom, kTop, kHeight, 10);
   sim::SimbodyWorldOptions options;
   options.initial_hand_height = kGap - mesh.bounds().min().z();
   return std::make_unique<sim::SimbodyWorld>(sim::WorldConfig{}, mesh,

@@ -6,16 +6,16 @@
 #include <Eigen/Core>
 
 #include "simbody/simbody_test_meshes.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::control::testing {
 
 // Bottom face `bottom` (x, y full size), top face `top`, `height` along z; each face an n-by-n
 // grid (the elastic-foundation contact samples face centroids, so faces must be small). The
 // origin is moved to the volume centroid, as the simulator and the scorers expect.
-inline robot::TriangleMesh taperedBox(const Eigen::Vector2d& bottom, const Eigen::Vector2d& top,
-                                      double height, int n) {
-  robot::TriangleMesh mesh =
+inline geometry::TriangleMesh taperedBox(const Eigen::Vector2d& bottom, const Eigen::Vector2d& top,
+                                         double height, int n) {
+  geometry::TriangleMesh mesh =
       sim::testing::makeBox(Eigen::Vector3d(bottom.x(), bottom.y(), height), n);
   for (int i = 0; i < mesh.vertexCount(); ++i) {
     // Scaling x and y linearly in z keeps every face of the lattice planar.

@@ -5,8 +5,8 @@
 
 #include "tactex/control/plan_tracker.hpp"
 #include "tactex/control/reorientation_planner.hpp"
-#include "tactex/control/so3.hpp"
 #include "tactex/control/velocity_controller.hpp"
+#include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 namespace {
@@ -23,7 +23,7 @@ struct RollingGrasp {
   double slip = 0.0;
 
   Eigen::Quaterniond objectInFlange() const {
-    return Eigen::Quaterniond(rotationAboutZ(joints[robot::kWrist]) * object_in_hand);
+    return Eigen::Quaterniond(geometry::rotationAboutZ(joints[robot::kWrist]) * object_in_hand);
   }
   void step(const robot::JointRates& rates, double dt) {
     robot::JointRates transmitted = rates;
@@ -32,7 +32,7 @@ struct RollingGrasp {
       roll *= 1.0 - slip;
     const Eigen::Vector3d velocity =
         model.objectAngularVelocity(joints, transmitted, half_separation, true);
-    object_in_hand = expMap<double>(velocity * dt) * object_in_hand;
+    object_in_hand = geometry::expMap<double>(velocity * dt) * object_in_hand;
     joints[robot::kWrist] += rates.wrist * dt;
     for (robot::Side side : robot::kBothSides) {
       joints[robot::pitchJoint(side)] += rates.pitch[robot::index(side)] * dt;

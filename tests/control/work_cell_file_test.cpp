@@ -68,8 +68,7 @@ void expectErrorMentions(const std::string& text, const std::string& folder,
 
 TEST(WorkCellFile, ReadsTheShippedDefaultCell) {
   // The examples folder sits two levels above this test file.
-  const fs::path shipped = fs::path(__FILE__).parent_path().parent_path().parent_path() /
-                           "examples/cells/default_cell.txt";
+  const fs::path shipped = fs::path(TACTEX_SOURCE_DIR) / "examples/cells/default_cell.txt";
   const WorkCell cell = readWorkCellFile(shipped.string());
   ASSERT_TRUE(cell.support.has_value());
   ASSERT_TRUE(cell.plate.has_value());
@@ -90,7 +89,7 @@ TEST(WorkCellFile, ReadsMeshesRelativeToTheCellFileWithPoseAndScale) {
             "plate 0 0 0.05 0 0 0 0.01 0.1 0.1 hole hole.txt\n");
   const WorkCell cell = readWorkCellFile((folder / "cell.txt").string());
   ASSERT_EQ(cell.meshes.size(), 1u);
-  const robot::TriangleMesh& mesh = cell.meshes[0].mesh;
+  const geometry::TriangleMesh& mesh = cell.meshes[0].mesh;
   EXPECT_EQ(mesh.faceCount(), 3);
   // The cube's (1, 0, 0) corner, scaled to 1 cm and turned a quarter about z, lands at
   // (1, 2.01, 3).
@@ -134,8 +133,9 @@ TEST(WorkCellFile, PlateWithoutAHoleIsAClearError) {
 }
 
 TEST(WorkCellFile, BoxMeshIsClosedAndOutward) {
-  const robot::TriangleMesh box = boxMesh(Eigen::Vector3d(1, 2, 3), Eigen::Isometry3d::Identity());
-  EXPECT_TRUE(robot::analyzeTopology(box).closedOrientedManifold());
+  const geometry::TriangleMesh box =
+      boxMesh(Eigen::Vector3d(1, 2, 3), Eigen::Isometry3d::Identity());
+  EXPECT_TRUE(geometry::analyzeTopology(box).closedOrientedManifold());
   EXPECT_NEAR(box.volume(), 6.0, 1e-12);
   EXPECT_NEAR(boxMesh(Eigen::Vector3d(1, 2, 3), Eigen::Isometry3d(Eigen::Translation3d(1, 0, 0)))
                   .volumeCentroid()

@@ -12,9 +12,9 @@
 #include <random>
 
 #include "reconstruction/synthetic_scene.hpp"
-#include "tactex/estimation/cloud_merge.hpp"
-#include "tactex/estimation/shape_belief.hpp"
-#include "tactex/estimation/tactile_reconstructor.hpp"
+#include "tactex/estimation/belief/shape_belief.hpp"
+#include "tactex/estimation/reconstruction/cloud_merge.hpp"
+#include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 
@@ -53,7 +53,7 @@ double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   return (p - (a + ab * (vb * denominator) + ac * (vc * denominator))).norm();
 }
 
-double meshDistance(const robot::TriangleMesh& mesh, const Eigen::Vector3d& p) {
+double meshDistance(const geometry::TriangleMesh& mesh, const Eigen::Vector3d& p) {
   double best = INFINITY;
   for (int f = 0; f < mesh.faceCount(); ++f) {
     best = std::min(best, pointTriangleDistance(p, mesh.vertices.col(mesh.faces(0, f)),
@@ -132,7 +132,7 @@ class SectionScan {
   Eigen::Isometry3d trueFromEstimated() const {
     return true_start_.inverse() * reconstructor_.keyframePoses().front();
   }
-  const robot::TriangleMesh& trueMesh() const { return world_.oracle().objectMesh(); }
+  const geometry::TriangleMesh& trueMesh() const { return world_.oracle().objectMesh(); }
 
  private:
   static sim::WorldConfig config() {
@@ -191,7 +191,7 @@ ObjectResult scanObject(int index) {
 
   // Mean surface along the data directions, in the true object frame, to the mesh.
   const Eigen::Isometry3d true_from_estimated = scan.trueFromEstimated();
-  const robot::TriangleMesh& mesh = scan.trueMesh();
+  const geometry::TriangleMesh& mesh = scan.trueMesh();
   Eigen::Matrix3Xd directions = cloud.colwise() - belief.centre();
   directions.colwise().normalize();
   Eigen::VectorXd mean, variance;

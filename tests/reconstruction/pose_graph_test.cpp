@@ -1,19 +1,19 @@
 // The SE(3) pose graph: exactness on consistent data, averaging on conflicting data, error
 // reduction on a noisy ring with a loop closure, and refusal of malformed input.
-#include "tactex/estimation/pose_graph.hpp"
+#include "tactex/estimation/reconstruction/pose_graph.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "tactex/estimation/se3.hpp"
+#include "tactex/geometry/se3.hpp"
 
 namespace tactex::estimation {
 namespace {
 
-Vector6d randomTwist(std::mt19937_64& rng, double rotation, double translation) {
+geometry::Vector6d randomTwist(std::mt19937_64& rng, double rotation, double translation) {
   std::normal_distribution<double> gauss(0.0, 1.0);
-  Vector6d twist;
+  geometry::Vector6d twist;
   for (int i = 0; i < 3; ++i)
     twist[i] = rotation * gauss(rng);
   for (int i = 3; i < 6; ++i)
@@ -22,19 +22,19 @@ Vector6d randomTwist(std::mt19937_64& rng, double rotation, double translation) 
 }
 
 double poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return se3Log(a.inverse() * b).norm();
+  return geometry::se3Log(a.inverse() * b).norm();
 }
 
 TEST(Se3, ExpAndLogAreInverse) {
   std::mt19937_64 rng(3);
   for (int trial = 0; trial < 50; ++trial) {
-    const Vector6d twist = randomTwist(rng, 0.8, 0.05);
-    EXPECT_LT((se3Log(se3Exp(twist)) - twist).norm(), 1e-10);
-    const Eigen::Isometry3d motion = se3Exp(twist);
-    const Vector6d xi = randomTwist(rng, 0.1, 0.01);
+    const geometry::Vector6d twist = randomTwist(rng, 0.8, 0.05);
+    EXPECT_LT((geometry::se3Log(geometry::se3Exp(twist)) - twist).norm(), 1e-10);
+    const Eigen::Isometry3d motion = geometry::se3Exp(twist);
+    const geometry::Vector6d xi = randomTwist(rng, 0.1, 0.01);
     // T exp(xi) T^-1 = exp(Ad_T xi)
-    const Eigen::Isometry3d left = motion * se3Exp(xi) * motion.inverse();
-    EXPECT_LT(poseError(left, se3Exp(adjoint(motion) * xi)), 1e-10);
+    const Eigen::Isometry3d left = motion * geometry::se3Exp(xi) * motion.inverse();
+    EXPECT_LT(poseError(left, geometry::se3Exp(geometry::adjoint(motion) * xi)), 1e-10);
   }
 }
 
@@ -42,10 +42,10 @@ TEST(Se3, ExpAndLogAreInverse) {
 std::vector<Eigen::Isometry3d> ringOfPoses(int count) {
   std::vector<Eigen::Isometry3d> poses;
   for (int k = 0; k < count; ++k) {
-    Vector6d twist = Vector6d::Zero();
+    geometry::Vector6d twist = geometry::Vector6d::Zero();
     twist[1] = 2.0 * M_PI * k / count;
     twist[3] = 0.002 * std::sin(0.3 * k);
-    poses.push_back(se3Exp(twist));
+    poses.push_back(geometry::se3Exp(twist));
   }
   return poses;
 }
@@ -55,11 +55,12 @@ TEST(PoseGraph, ConsistentMeasurementsAreReproducedExactly) {
   const std::vector<Eigen::Isometry3d> truth = ringOfPoses(40);
   PoseGraph graph;
   for (int k = 0; k < 40; ++k) {
-    graph.addNode(k == 0 ? truth[0] : truth[k] * se3Exp(randomTwist(rng, 0.05, 0.002)));
+    graph.addNode(k == 0 ? truth[0] : truth[k] * geometry::se3Exp(randomTwist(rng, 0.05, 0.002)));
   }
   for (int k = 0; k < 40; ++k) {
     const int next = (k + 1) % 40;
-    graph.addEdge({k, next, truth[k].inverse() * truth[next], Matrix6d::Identity() * 100.0});
+    graph.addEdge(
+        {k, next, truth[k].inverse() * truth[next], geometry::Matrix6d::Identity() * 100.0});
   }
   const PoseGraphSummary summary = graph.optimize();
   EXPECT_TRUE(summary.converged);
@@ -74,13 +75,13 @@ TEST(PoseGraph, TwoConflictingMeasurementsAverageByInformation) {
   PoseGraph graph;
   graph.addNode(Eigen::Isometry3d::Identity());
   graph.addNode(Eigen::Isometry3d::Identity());
-  Vector6d a = Vector6d::Zero(), b = Vector6d::Zero();
+  geometry::Vector6d a = geometry::Vector6d::Zero(), b = geometry::Vector6d::Zero();
   a[1] = 0.10;
   b[1] = 0.16;
-  graph.addEdge({0, 1, se3Exp(a), Matrix6d::Identity() * 3.0});
-  graph.addEdge({0, 1, se3Exp(b), Matrix6d::Identity() * 1.0});
+  graph.addEdge({0, 1, geometry::se3Exp(a), geometry::Matrix6d::Identity() * 3.0});
+  graph.addEdge({0, 1, geometry::se3Exp(b), geometry::Matrix6d::Identity() * 1.0});
   graph.optimize();
-  const Vector6d result = se3Log(graph.pose(1));
+  const geometry::Vector6d result = geometry::se3Log(graph.pose(1));
   EXPECT_NEAR(result[1], (3.0 * 0.10 + 1.0 * 0.16) / 4.0, 1e-9);
   EXPECT_NEAR(result.norm(), std::abs(result[1]), 1e-9);
 }
@@ -95,15 +96,16 @@ TEST(PoseGraph, LoopClosureSpreadsOdometryDriftAroundTheRing) {
   Eigen::Isometry3d integrated = truth[0];
   graph.addNode(integrated);
   for (int k = 1; k < count; ++k) {
-    Vector6d bias = Vector6d::Zero();
+    geometry::Vector6d bias = geometry::Vector6d::Zero();
     bias[1] = -0.1 * 2.0 * M_PI / count;  // 10% slip
     const Eigen::Isometry3d measured =
-        truth[k - 1].inverse() * truth[k] * se3Exp(bias + randomTwist(rng, 1e-3, 1e-5));
+        truth[k - 1].inverse() * truth[k] * geometry::se3Exp(bias + randomTwist(rng, 1e-3, 1e-5));
     integrated = integrated * measured;
     graph.addNode(integrated);
-    graph.addEdge({k - 1, k, measured, Matrix6d::Identity()});
+    graph.addEdge({k - 1, k, measured, geometry::Matrix6d::Identity()});
   }
-  graph.addEdge({count - 1, 0, truth[count - 1].inverse() * truth[0], Matrix6d::Identity()});
+  graph.addEdge(
+      {count - 1, 0, truth[count - 1].inverse() * truth[0], geometry::Matrix6d::Identity()});
   const double before = poseError(graph.pose(count - 1), truth[count - 1]);
   const PoseGraphSummary summary = graph.optimize();
   const double after = poseError(graph.pose(count - 1), truth[count - 1]);
@@ -118,19 +120,19 @@ TEST(PoseGraph, ZeroInformationDirectionsAreFilledByOtherEdges) {
   PoseGraph graph;
   graph.addNode(Eigen::Isometry3d::Identity());
   graph.addNode(Eigen::Isometry3d::Identity());
-  Vector6d icp = Vector6d::Zero(), odometry = Vector6d::Zero();
+  geometry::Vector6d icp = geometry::Vector6d::Zero(), odometry = geometry::Vector6d::Zero();
   icp << 0.01, 0.5, -0.02, 0.001, 0.0, 0.002;
   odometry << 0.0, 0.2, 0.0, 0.0, 0.0, 0.0;
-  Matrix6d icp_information = Matrix6d::Identity() * 1e6;
+  geometry::Matrix6d icp_information = geometry::Matrix6d::Identity() * 1e6;
   icp_information(1, 1) = 0.0;
-  graph.addEdge({0, 1, se3Exp(icp), icp_information});
-  graph.addEdge({0, 1, se3Exp(odometry), Matrix6d::Identity()});
+  graph.addEdge({0, 1, geometry::se3Exp(icp), icp_information});
+  graph.addEdge({0, 1, geometry::se3Exp(odometry), geometry::Matrix6d::Identity()});
   graph.optimize(50);
-  const Vector6d result = se3Log(graph.pose(1));
+  const geometry::Vector6d result = geometry::se3Log(graph.pose(1));
   EXPECT_NEAR(result[1], 0.2, 5e-3);
   EXPECT_NEAR(result[0], 0.01, 5e-3);
   // A right perturbation about y leaves the translation alone: it is the ICP edge's.
-  EXPECT_LT((graph.pose(1).translation() - se3Exp(icp).translation()).norm(), 1e-6);
+  EXPECT_LT((graph.pose(1).translation() - geometry::se3Exp(icp).translation()).norm(), 1e-6);
 }
 
 TEST(PoseGraph, RejectsMalformedEdgesAndDisconnectedNodes) {
@@ -138,18 +140,19 @@ TEST(PoseGraph, RejectsMalformedEdgesAndDisconnectedNodes) {
   graph.addNode(Eigen::Isometry3d::Identity());
   graph.addNode(Eigen::Isometry3d::Identity());
   graph.addNode(Eigen::Isometry3d::Identity());
-  EXPECT_THROW(graph.addEdge({0, 5, Eigen::Isometry3d::Identity(), Matrix6d::Identity()}),
+  EXPECT_THROW(graph.addEdge({0, 5, Eigen::Isometry3d::Identity(), geometry::Matrix6d::Identity()}),
                std::invalid_argument);
-  EXPECT_THROW(graph.addEdge({1, 1, Eigen::Isometry3d::Identity(), Matrix6d::Identity()}),
+  EXPECT_THROW(graph.addEdge({1, 1, Eigen::Isometry3d::Identity(), geometry::Matrix6d::Identity()}),
                std::invalid_argument);
-  EXPECT_THROW(graph.addEdge({0, 1, Eigen::Isometry3d::Identity(), -Matrix6d::Identity()}),
-               std::invalid_argument);
-  Matrix6d nan_information = Matrix6d::Identity();
+  EXPECT_THROW(
+      graph.addEdge({0, 1, Eigen::Isometry3d::Identity(), -geometry::Matrix6d::Identity()}),
+      std::invalid_argument);
+  geometry::Matrix6d nan_information = geometry::Matrix6d::Identity();
   nan_information(2, 2) = std::nan("");
   EXPECT_THROW(graph.addEdge({0, 1, Eigen::Isometry3d::Identity(), nan_information}),
                std::invalid_argument);
   EXPECT_EQ(graph.edgeCount(), 0);
-  graph.addEdge({0, 1, Eigen::Isometry3d::Identity(), Matrix6d::Identity()});
+  graph.addEdge({0, 1, Eigen::Isometry3d::Identity(), geometry::Matrix6d::Identity()});
   EXPECT_THROW(graph.optimize(), std::runtime_error);  // node 2 is not connected
 }
 

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "reconstruction/synthetic_scene.hpp"
-#include "tactex/estimation/tactile_reconstructor.hpp"
+#include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
 
 namespace tactex::estimation {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "tactex/estimation/loop_closure.hpp"
-#include "tactex/estimation/rotation_centre.hpp"
+#include "tactex/estimation/reconstruction/loop_closure.hpp"
+#include "tactex/estimation/reconstruction/rotation_centre.hpp"
 
 namespace tactex::estimation {
 namespace {

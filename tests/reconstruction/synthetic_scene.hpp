@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "tactex/estimation/tactile_patch.hpp"
+#include "tactex/estimation/reconstruction/tactile_patch.hpp"
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/robot/sensor_frame.hpp"
 

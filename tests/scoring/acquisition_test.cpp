@@ -1,5 +1,5 @@
 // The acquisition policies on beliefs whose uncertainty we control.
-#include "tactex/estimation/acquisition.hpp"
+#include "tactex/estimation/scoring/acquisition.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The direction grids must be closed, consistently outward-oriented triangulations of the
 // sphere: the scorer treats every sample as the star-shaped mesh over them.
-#include "tactex/estimation/direction_grid.hpp"
+#include "tactex/estimation/belief/direction_grid.hpp"
 
 #include <gtest/gtest.h>
 

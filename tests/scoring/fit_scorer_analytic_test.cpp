@@ -6,7 +6,7 @@
 #include <random>
 
 #include "scoring/test_shapes.hpp"
-#include "tactex/estimation/fit_scorer.hpp"
+#include "tactex/estimation/scoring/fit_scorer.hpp"
 
 namespace tactex::estimation {
 namespace {

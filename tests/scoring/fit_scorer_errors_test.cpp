@@ -10,7 +10,7 @@
 #include <string>
 
 #include "scoring/test_shapes.hpp"
-#include "tactex/estimation/fit_scorer.hpp"
+#include "tactex/estimation/scoring/fit_scorer.hpp"
 
 namespace tactex::estimation {
 namespace {

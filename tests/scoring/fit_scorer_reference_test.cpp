@@ -12,8 +12,8 @@
 
 #include "scoring/reference_scorer.hpp"
 #include "scoring/test_shapes.hpp"
-#include "tactex/estimation/acquisition.hpp"
-#include "tactex/estimation/fit_scorer.hpp"
+#include "tactex/estimation/scoring/acquisition.hpp"
+#include "tactex/estimation/scoring/fit_scorer.hpp"
 
 namespace tactex::estimation {
 namespace {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "scoring/test_shapes.hpp"
-#include "tactex/estimation/fit_scorer.hpp"
-#include "tactex/estimation/section_contour.hpp"
+#include "tactex/estimation/scoring/fit_scorer.hpp"
+#include "tactex/estimation/scoring/section_contour.hpp"
 
 namespace tactex::estimation {
 namespace {

@@ -1,5 +1,5 @@
 // The candidate orientations: coverage of SO(3), mirror twins, and the documented angles.
-#include "tactex/estimation/orientation_grid.hpp"
+#include "tactex/estimation/scoring/orientation_grid.hpp"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <vector>
 
-#include "tactex/estimation/direction_grid.hpp"
+#include "tactex/estimation/belief/direction_grid.hpp"
 
 namespace tactex::estimation::testing {
 

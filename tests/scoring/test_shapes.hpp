@@ -9,8 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "tactex/estimation/direction_grid.hpp"
-#include "tactex/estimation/surface_samples.hpp"
+#include "tactex/estimation/belief/direction_grid.hpp"
+#include "tactex/estimation/belief/surface_samples.hpp"
 
 namespace tactex::estimation::testing {
 

@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::sim::testing {
 
 // Axis-aligned box centred at the origin with the given half extents, outward oriented.
-inline robot::TriangleMesh centredBox(double hx, double hy, double hz) {
-  robot::TriangleMesh mesh;
+inline geometry::TriangleMesh centredBox(double hx, double hy, double hz) {
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, 8);
   for (int i = 0; i < 8; ++i) {
     mesh.vertices.col(i) << (i & 1 ? hx : -hx), (i & 2 ? hy : -hy), (i & 4 ? hz : -hz);
@@ -24,8 +24,8 @@ inline robot::TriangleMesh centredBox(double hx, double hy, double hz) {
 
 // Cylinder about z, radius r, z in [-h, h], `sides` vertices per rim (vertex 0 at angle 0),
 // plus one centre vertex per cap.
-inline robot::TriangleMesh centredCylinder(double r, double h, int sides) {
-  robot::TriangleMesh mesh;
+inline geometry::TriangleMesh centredCylinder(double r, double h, int sides) {
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, 2 * sides + 2);
   for (int i = 0; i < sides; ++i) {
     const double angle = 2.0 * M_PI * i / sides;

@@ -14,7 +14,7 @@ namespace {
 constexpr double kMm = 1e-3;
 
 TEST(HoleGenerator, TargetOrientationScoresExactlyTheClearance) {
-  const robot::TriangleMesh mesh = generateObject(21);
+  const geometry::TriangleMesh mesh = generateObject(21);
   std::mt19937_64 rng(4);
   for (const double clearance : {0.5 * kMm, 1.0 * kMm, 2.0 * kMm}) {
     const Eigen::Matrix3d target = uniformRotation(rng).toRotationMatrix();
@@ -34,7 +34,7 @@ TEST(HoleGenerator, TargetOrientationScoresExactlyTheClearance) {
 
 TEST(HoleGenerator, BoxHoleIsTheDilatedRectangle) {
   const double a = 15 * kMm, b = 6 * kMm, c = 1 * kMm;
-  const robot::TriangleMesh box = testing::centredBox(a, b, 10 * kMm);
+  const geometry::TriangleMesh box = testing::centredBox(a, b, 10 * kMm);
   HoleOptions options;
   options.clearance = c;
   const robot::HoleContour hole = makeHole(box, Eigen::Matrix3d::Identity(), options);
@@ -48,8 +48,8 @@ TEST(HoleGenerator, BoxHoleIsTheDilatedRectangle) {
 TEST(HoleGenerator, SymmetricShapesDoNotGetAUniqueFamily) {
   // A box fits again when turned half a turn about the axis; so does an upright cylinder
   // turned by any angle.
-  for (const robot::TriangleMesh& mesh : {testing::centredBox(15 * kMm, 6 * kMm, 20 * kMm),
-                                          testing::centredCylinder(8 * kMm, 20 * kMm, 96)}) {
+  for (const geometry::TriangleMesh& mesh : {testing::centredBox(15 * kMm, 6 * kMm, 20 * kMm),
+                                             testing::centredCylinder(8 * kMm, 20 * kMm, 96)}) {
     const robot::HoleContour hole = makeHole(mesh, Eigen::Matrix3d::Identity());
     const FitFamilyReport report = checkFitFamily(mesh, hole, Eigen::Matrix3d::Identity());
     EXPECT_EQ(report.target_error, 0.0);
@@ -60,7 +60,7 @@ TEST(HoleGenerator, SymmetricShapesDoNotGetAUniqueFamily) {
 }
 
 TEST(HoleGenerator, FullScanFindsTheBoxHalfTurn) {
-  const robot::TriangleMesh box = testing::centredBox(15 * kMm, 6 * kMm, 20 * kMm);
+  const geometry::TriangleMesh box = testing::centredBox(15 * kMm, 6 * kMm, 20 * kMm);
   const robot::HoleContour hole = makeHole(box, Eigen::Matrix3d::Identity());
   FitFamilyOptions options;
   options.stop_at_first_fit = false;
@@ -87,7 +87,7 @@ TEST(HoleGenerator, RotationHelpers) {
 }
 
 TEST(HoleGenerator, BadOptionsAreRejected) {
-  const robot::TriangleMesh box = testing::centredBox(0.01, 0.01, 0.01);
+  const geometry::TriangleMesh box = testing::centredBox(0.01, 0.01, 0.01);
   HoleOptions options;
   options.clearance = 0.0;
   EXPECT_THROW((void)makeHole(box, Eigen::Matrix3d::Identity(), options), std::invalid_argument);

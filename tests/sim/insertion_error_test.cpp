@@ -34,7 +34,7 @@ TEST(InsertionError, UprightCylinderInCircularHoleScoresTheClearance) {
   const double r = 10 * kMm;
   const double c = 1 * kMm;
   // 720 sides put a rim vertex in every 0.5 degree bin, so the contour is r in each bin.
-  const robot::TriangleMesh cylinder = testing::centredCylinder(r, 15 * kMm, 720);
+  const geometry::TriangleMesh cylinder = testing::centredCylinder(r, 15 * kMm, 720);
   InsertionErrorEvaluator evaluator(cylinder, robot::HoleContour::circle(r + c));
   const InsertionResult result = evaluator.evaluate(Eigen::Matrix3d::Identity());
   EXPECT_NEAR(result.orientation_score, c, 1e-9);
@@ -51,7 +51,7 @@ TEST(InsertionError, TiltedCylinderStadiumReachMatchesGeometry) {
   const double r = 8 * kMm;
   const double h = 20 * kMm;
   const double c = 1 * kMm;
-  const robot::TriangleMesh cylinder = testing::centredCylinder(r, h, 720);
+  const geometry::TriangleMesh cylinder = testing::centredCylinder(r, h, 720);
   InsertionErrorEvaluator evaluator(cylinder, robot::HoleContour::circle(r + c));
   for (const double degrees : {5.0, 20.0, 45.0}) {
     const double alpha = degrees * M_PI / 180.0;
@@ -67,7 +67,7 @@ class BoxInRectangularHole : public ::testing::Test {
  protected:
   // Box 40 x 16 x 24 mm, hole 42 x 18 mm (1 mm clearance per side).
   const double a = 20 * kMm, b = 8 * kMm, h = 12 * kMm, c = 1 * kMm;
-  const robot::TriangleMesh box = testing::centredBox(a, b, h);
+  const geometry::TriangleMesh box = testing::centredBox(a, b, h);
   InsertionErrorEvaluator evaluator{box, rectangleHole(a + c, b + c)};
 };
 
@@ -107,9 +107,9 @@ TEST_F(BoxInRectangularHole, QuarterTurnAboutTheAxisJamsByTheLengthDifference) {
 // slack in angle, it must not be above it by more than the sample spacing (not needlessly
 // pessimistic: a thin sliver of a triangle in a slab may hold no sample, but samples lie
 // just beside it).
-Eigen::MatrixXd bruteForceContours(const robot::TriangleMesh& mesh, const Eigen::Matrix3d& rotation,
-                                   double slab_width, int bins, double z_min, int slabs,
-                                   double widen) {
+Eigen::MatrixXd bruteForceContours(const geometry::TriangleMesh& mesh,
+                                   const Eigen::Matrix3d& rotation, double slab_width, int bins,
+                                   double z_min, int slabs, double widen) {
   Eigen::MatrixXd contours = Eigen::MatrixXd::Zero(bins, slabs);
   const double bin_width = 2.0 * M_PI / bins;
   constexpr int kSteps = 40;
@@ -135,7 +135,7 @@ Eigen::MatrixXd bruteForceContours(const robot::TriangleMesh& mesh, const Eigen:
 }
 
 TEST(InsertionError, SectionContoursBoundDenseSamplesOfAGeneratedObject) {
-  const robot::TriangleMesh mesh = generateObject(7);
+  const geometry::TriangleMesh mesh = generateObject(7);
   PolarProjector projector(mesh, 720);
   std::mt19937_64 rng(3);
   for (int trial = 0; trial < 2; ++trial) {
@@ -169,7 +169,7 @@ TEST(InsertionError, SectionContoursBoundDenseSamplesOfAGeneratedObject) {
 }
 
 TEST(InsertionError, OrientationScoreIsTheWorstSectionAndTurnsWithTheHole) {
-  const robot::TriangleMesh mesh = generateObject(11);
+  const geometry::TriangleMesh mesh = generateObject(11);
   std::mt19937_64 rng(5);
   const Eigen::Matrix3d target = uniformRotation(rng).toRotationMatrix();
   PolarProjector projector(mesh, 720);
@@ -188,13 +188,13 @@ TEST(InsertionError, OrientationScoreIsTheWorstSectionAndTurnsWithTheHole) {
 }
 
 TEST(InsertionError, BadOptionsAreRejected) {
-  const robot::TriangleMesh box = testing::centredBox(0.01, 0.01, 0.01);
+  const geometry::TriangleMesh box = testing::centredBox(0.01, 0.01, 0.01);
   InsertionErrorOptions options;
   options.slab_width = 0.0;
   EXPECT_THROW(InsertionErrorEvaluator(box, robot::HoleContour::circle(0.02), options),
                std::invalid_argument);
   EXPECT_THROW(PolarProjector(box, 8), std::invalid_argument);
-  EXPECT_THROW(PolarProjector(robot::TriangleMesh{}, 720), std::invalid_argument);
+  EXPECT_THROW(PolarProjector(geometry::TriangleMesh{}, 720), std::invalid_argument);
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ double turnAboutMinusY(const Eigen::Quaterniond& now, const Eigen::Quaterniond& 
 // along x (vertex support, |z| <= rho, within the roller length), and only the roller surface
 // velocity across the grasp axis, r w cos(phi), turns the object: omega (x_R - x_L) =
 // r w (cos L + cos R).
-double noSlipRatePerSurfaceSpeed(const robot::TriangleMesh& mesh, const Eigen::Isometry3d& pose) {
+double noSlipRatePerSurfaceSpeed(const geometry::TriangleMesh& mesh,
+                                 const Eigen::Isometry3d& pose) {
   const double rho = kModel.roller_radius - kOptions.gel_indentation;
   double left = INFINITY, right = -INFINITY, left_x = 0.0, right_x = 0.0;
   double left_cos = 1.0, right_cos = 1.0;
@@ -62,7 +63,7 @@ struct Roll {
 };
 
 Roll rollOneRevolution(KinematicWorld& world) {
-  const robot::TriangleMesh& mesh = world.oracle().objectMesh();
+  const geometry::TriangleMesh& mesh = world.oracle().objectMesh();
   robot::JointRates rates;
   rates.roll = {kRollRate, kRollRate};
   world.grasper().commandJointRates(rates);

@@ -91,7 +91,7 @@ TEST(KinematicInterfaceTest, NonFiniteAndOutOfRangeCommandsNameTheValue) {
 TEST(KinematicInterfaceTest, ObjectWiderThanTheGripperOpensIsRejected) {
   // Half width 40 mm along the grasp axis: the rollers would need finger position
   // 0.040 + (0.020 - 0.0008) - 0.045 = 14.2 mm > finger_max = 10 mm.
-  const robot::TriangleMesh wide = test::makeBox({0.040, 0.010, 0.010});
+  const geometry::TriangleMesh wide = test::makeBox({0.040, 0.010, 0.010});
   try {
     KinematicWorld world(quietConfig(), wide, Eigen::Quaterniond::Identity());
     ADD_FAILURE() << "a 80 mm wide object was accepted";
@@ -103,7 +103,7 @@ TEST(KinematicInterfaceTest, ObjectWiderThanTheGripperOpensIsRejected) {
       KinematicWorld(quietConfig(), wide,
                      Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))));
   // An open mesh is refused before anything else.
-  robot::TriangleMesh open = test::makeBox({0.01, 0.01, 0.01});
+  geometry::TriangleMesh open = test::makeBox({0.01, 0.01, 0.01});
   open.faces.conservativeResize(3, open.faceCount() - 1);
   EXPECT_THROW(KinematicWorld(quietConfig(), open, Eigen::Quaterniond::Identity()),
                std::invalid_argument);

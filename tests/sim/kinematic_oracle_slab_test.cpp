@@ -1,7 +1,5 @@
 // ORACLE slab sensing (the paper's idealised input): the explored slab follows the true grasp,
 // and its samples lie on the true surface, inside the slab, uniform by area.
-#include "tactex/sim/oracle_slab_sensing.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +7,7 @@
 
 #include "sim/kinematic_test_meshes.hpp"
 #include "tactex/sim/kinematic_world.hpp"
+#include "tactex/sim/oracle_slab_sensing.hpp"
 
 namespace tactex::sim {
 namespace {
@@ -17,7 +16,7 @@ TEST(KinematicOracleSlabTest, OracleSamplesLieOnTheTrueSurfaceInsideTheExploredS
   WorldConfig config;
   config.encoder_noise_sigma = 0.0;
   const double radius = 0.024;  // wider than the 40 mm slab, so the slab cuts it
-  const robot::TriangleMesh sphere = test::makeSphere(radius, 4);
+  const geometry::TriangleMesh sphere = test::makeSphere(radius, 4);
   KinematicWorld world(config, sphere, Eigen::Quaterniond::Identity());
   const robot::JointVector& joints = world.grasper().latest().joints;
   const OracleSlab slab = oracleExploredSlab(world.oracle(), config.gripper, joints);
@@ -56,12 +55,10 @@ TEST(KinematicOracleSlabTest, RejectsBadRequests) {
   slab.half_width = 0.01;
   EXPECT_THROW((void)oracleSlabSurfacePoints(world.oracle(), slab, 0, rng), std::invalid_argument);
   slab.centre = 1.0;  // a metre away from the object
-  EXPECT_THROW((void)oracleSlabSurfacePoints(world.oracle(), slab, 10, rng),
-               std::invalid_argument);
+  EXPECT_THROW((void)oracleSlabSurfacePoints(world.oracle(), slab, 10, rng), std::invalid_argument);
   slab.centre = 0.0;
   slab.normal = Eigen::Vector3d(1, 1, 0);  // not unit
-  EXPECT_THROW((void)oracleSlabSurfacePoints(world.oracle(), slab, 10, rng),
-               std::invalid_argument);
+  EXPECT_THROW((void)oracleSlabSurfacePoints(world.oracle(), slab, 10, rng), std::invalid_argument);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ TEST(KinematicPressTest, PressWidensFingersAndPitchLeavesThePressedObjectStill) 
   WorldConfig config;
   config.encoder_noise_sigma = 0.0;
   const double radius = 0.015;
-  const robot::TriangleMesh sphere = test::makeSphere(radius, 3);
+  const geometry::TriangleMesh sphere = test::makeSphere(radius, 3);
   const double facet_gap = radius - test::inscribedRadius(sphere);
   KinematicWorld world(config, sphere, Eigen::Quaterniond::Identity());
   robot::RollerGrasper& grasper = world.grasper();
@@ -100,7 +100,7 @@ TEST(KinematicPressTest, ArmStopsWhenThePressRunsOutOfTravel) {
   const double descent = start_z - grasper.latest().flange_pose.translation().z();
   EXPECT_NEAR(descent, kOptions.initial_clearance + kOptions.max_press_travel, 1e-9);
   // The object rests on the table, not in it.
-  const robot::TriangleMesh posed =
+  const geometry::TriangleMesh posed =
       world.oracle().objectMesh().transformed(world.oracle().objectPose());
   EXPECT_NEAR(posed.vertices.row(2).minCoeff(), config.cell.surface_height, 1e-9);
 }

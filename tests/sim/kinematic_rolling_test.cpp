@@ -61,7 +61,7 @@ struct SphereGrasp {
 
 TEST(KinematicRollingTest, SphereTurnsByTheRollingPrediction) {
   const double radius = 0.015;
-  const robot::TriangleMesh sphere = test::makeSphere(radius, 4);
+  const geometry::TriangleMesh sphere = test::makeSphere(radius, 4);
   KinematicWorld world(quietConfig(), sphere, Eigen::Quaterniond::Identity());
   const SphereGrasp grasp{radius};
   // Faceting moves the mesh inward by at most this much, which bounds every geometric error.
@@ -160,7 +160,7 @@ TEST(KinematicRollingTest, BoxTurnsByTheIntegratedRollingPrediction) {
 
 TEST(KinematicRollingTest, SlipFractionReducesTheTurn) {
   const double radius = 0.015;
-  const robot::TriangleMesh sphere = test::makeSphere(radius, 3);
+  const geometry::TriangleMesh sphere = test::makeSphere(radius, 3);
   WorldConfig no_slip = quietConfig();
   WorldConfig slipping = quietConfig();
   slipping.slip.fraction = 0.25;

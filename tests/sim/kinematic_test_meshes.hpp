@@ -8,15 +8,15 @@
 #include <map>
 #include <vector>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::sim::test {
 
 // Triangle soup -> indexed mesh, merging vertices that coincide to 1e-9 m.
-inline robot::TriangleMesh weld(const std::vector<std::array<Eigen::Vector3d, 3>>& triangles) {
+inline geometry::TriangleMesh weld(const std::vector<std::array<Eigen::Vector3d, 3>>& triangles) {
   std::map<std::array<long long, 3>, int> index_of;
   std::vector<Eigen::Vector3d> vertices;
-  robot::TriangleMesh mesh;
+  geometry::TriangleMesh mesh;
   mesh.faces.resize(3, static_cast<int>(triangles.size()));
   for (std::size_t f = 0; f < triangles.size(); ++f) {
     for (int k = 0; k < 3; ++k) {
@@ -44,7 +44,7 @@ inline void orientOutwardFromOrigin(std::vector<std::array<Eigen::Vector3d, 3>>&
 }
 
 // Axis-aligned box centred at the origin, each face split into n x n squares.
-inline robot::TriangleMesh makeBox(const Eigen::Vector3d& half_extents, int n = 1) {
+inline geometry::TriangleMesh makeBox(const Eigen::Vector3d& half_extents, int n = 1) {
   std::vector<std::array<Eigen::Vector3d, 3>> triangles;
   for (int axis = 0; axis < 3; ++axis) {
     const int u_axis = (axis + 1) % 3;
@@ -71,7 +71,7 @@ inline robot::TriangleMesh makeBox(const Eigen::Vector3d& half_extents, int n = 
 
 // Icosphere: an icosahedron subdivided `levels` times, vertices projected to the sphere
 // (20 * 4^levels faces, all vertices exactly on the sphere).
-inline robot::TriangleMesh makeSphere(double radius, int levels) {
+inline geometry::TriangleMesh makeSphere(double radius, int levels) {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
   const std::array<Eigen::Vector3d, 12> ico{
       Eigen::Vector3d(-1, g, 0),  Eigen::Vector3d(1, g, 0),   Eigen::Vector3d(-1, -g, 0),
@@ -109,7 +109,7 @@ inline robot::TriangleMesh makeSphere(double radius, int levels) {
 
 // Distance from the centre to the nearest face plane of a mesh inscribed in a sphere: the
 // faceted surface lies between this radius and the sphere's.
-inline double inscribedRadius(const robot::TriangleMesh& mesh) {
+inline double inscribedRadius(const geometry::TriangleMesh& mesh) {
   double nearest = INFINITY;
   for (int f = 0; f < mesh.faceCount(); ++f) {
     const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f));
@@ -121,8 +121,8 @@ inline double inscribedRadius(const robot::TriangleMesh& mesh) {
 }
 
 // Torus about the z axis (genus one, non-convex): rays can cross it four times.
-inline robot::TriangleMesh makeTorus(double ring_radius, double tube_radius, int ring_segments,
-                                     int tube_segments) {
+inline geometry::TriangleMesh makeTorus(double ring_radius, double tube_radius, int ring_segments,
+                                        int tube_segments) {
   auto point = [&](int i, int j) {
     const double u = 2.0 * M_PI * i / ring_segments;
     const double v = 2.0 * M_PI * j / tube_segments;
@@ -139,7 +139,7 @@ inline robot::TriangleMesh makeTorus(double ring_radius, double tube_radius, int
       triangles.push_back({p00, p11, p01});
     }
   }
-  robot::TriangleMesh mesh = weld(triangles);
+  geometry::TriangleMesh mesh = weld(triangles);
   if (mesh.volume() < 0.0) mesh.faces.row(1).swap(mesh.faces.row(2));
   return mesh;
 }

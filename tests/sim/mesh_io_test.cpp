@@ -58,7 +58,7 @@ std::string cubeObj(bool drop_one = false) {
 }
 
 TEST_F(MeshIo, StlAndPlyRoundTripKeepTheMesh) {
-  const robot::TriangleMesh mesh = generateObject(5);
+  const geometry::TriangleMesh mesh = generateObject(5);
   for (const std::string name : {"object.stl", "object.ply", "OBJECT.STL"}) {
     const std::string file = path(name);
     if (name.find(".ply") != std::string::npos) {
@@ -66,11 +66,11 @@ TEST_F(MeshIo, StlAndPlyRoundTripKeepTheMesh) {
     } else {
       writeStl(file, mesh);
     }
-    const robot::TriangleMesh back = readMesh(file);
+    const geometry::TriangleMesh back = readMesh(file);
     // STL stores corners per triangle; merging coincident corners restores the indexed mesh.
     EXPECT_EQ(back.vertexCount(), mesh.vertexCount()) << name;
     EXPECT_EQ(back.faceCount(), mesh.faceCount()) << name;
-    EXPECT_TRUE(robot::analyzeTopology(back).closedOrientedManifold()) << name;
+    EXPECT_TRUE(geometry::analyzeTopology(back).closedOrientedManifold()) << name;
     // Single precision in the files: relative error about 1e-7 per coordinate.
     EXPECT_NEAR(back.volume(), mesh.volume(), 1e-5 * mesh.volume()) << name;
     EXPECT_TRUE(back.bounds().min().isApprox(mesh.bounds().min(), 1e-5)) << name;
@@ -79,11 +79,11 @@ TEST_F(MeshIo, StlAndPlyRoundTripKeepTheMesh) {
 
 TEST_F(MeshIo, ObjQuadsAreTriangulatedAndScaled) {
   const std::string file = write("cube.obj", cubeObj());
-  const robot::TriangleMesh mesh = readMesh(file, 0.02);  // a 20 mm cube
+  const geometry::TriangleMesh mesh = readMesh(file, 0.02);  // a 20 mm cube
   EXPECT_EQ(mesh.faceCount(), 12);
   EXPECT_EQ(mesh.vertexCount(), 8);
   EXPECT_NEAR(mesh.volume(), 0.02 * 0.02 * 0.02, 1e-12);
-  const robot::TriangleMesh object = loadObjectMesh(file, 0.02);
+  const geometry::TriangleMesh object = loadObjectMesh(file, 0.02);
   EXPECT_LT(object.volumeCentroid().norm(), 1e-12);
   EXPECT_NEAR(object.bounds().max().x(), 0.01, 1e-12);
 }

@@ -28,7 +28,7 @@ TEST_P(CanonicalTask, HoleAdmitsExactlyOneOrientationFamily) {
   EXPECT_EQ(task.seed, canonicalSeeds()[static_cast<std::size_t>(GetParam())]);
   EXPECT_EQ(task.attempt, 0);
 
-  const robot::MeshTopology topology = robot::analyzeTopology(task.mesh);
+  const geometry::MeshTopology topology = geometry::analyzeTopology(task.mesh);
   EXPECT_TRUE(topology.closedOrientedManifold());
   EXPECT_EQ(topology.euler_characteristic, 2);
   EXPECT_LE(widestExtent(task.mesh), options.object.max_extent * (1.0 + 1e-9));

@@ -61,13 +61,13 @@ TEST(ObjectPrimitives, PosedPrimitiveBoundsContainTheSurface) {
 }
 
 TEST(ObjectGenerator, SameSeedSameMeshOtherSeedOtherMesh) {
-  const robot::TriangleMesh first = generateObject(42);
-  const robot::TriangleMesh again = generateObject(42);
+  const geometry::TriangleMesh first = generateObject(42);
+  const geometry::TriangleMesh again = generateObject(42);
   ASSERT_EQ(first.vertexCount(), again.vertexCount());
   ASSERT_EQ(first.faceCount(), again.faceCount());
   EXPECT_EQ(first.faces, again.faces);
   EXPECT_EQ(first.vertices, again.vertices);
-  const robot::TriangleMesh other = generateObject(43);
+  const geometry::TriangleMesh other = generateObject(43);
   EXPECT_FALSE(other.vertexCount() == first.vertexCount() && other.vertices == first.vertices);
 }
 
@@ -101,14 +101,14 @@ class GeneratedMesh : public ::testing::TestWithParam<std::uint64_t> {};
 
 TEST_P(GeneratedMesh, IsAClosedGenusZeroSolidWithinTheSizeLimit) {
   const ObjectGeneratorOptions options;
-  const robot::TriangleMesh mesh = generateObject(GetParam(), options);
-  const robot::MeshTopology topology = robot::analyzeTopology(mesh);
+  const geometry::TriangleMesh mesh = generateObject(GetParam(), options);
+  const geometry::MeshTopology topology = geometry::analyzeTopology(mesh);
   EXPECT_EQ(topology.boundary_edges, 0);
   EXPECT_EQ(topology.non_manifold_edges, 0);
   EXPECT_EQ(topology.inconsistent_edges, 0);
   EXPECT_EQ(topology.degenerate_faces, 0);
   EXPECT_EQ(topology.euler_characteristic, 2);
-  EXPECT_NO_THROW(robot::requireClosedManifold(mesh, "generated"));
+  EXPECT_NO_THROW(geometry::requireClosedManifold(mesh, "generated"));
   EXPECT_LE(widestExtent(mesh), options.max_extent * (1.0 + 1e-9));
   EXPECT_GT(widestExtent(mesh), 10 * kMm);
   EXPECT_LT(mesh.volumeCentroid().norm(), 1e-9);
@@ -124,7 +124,7 @@ TEST(ObjectGenerator, MeshFollowsTheSignedDistanceZeroSet) {
   ObjectSpec spec;
   spec.primitives.push_back(makePrimitive(PrimitiveKind::kBox, {0.015, 0.01, 0.008}));
   const ObjectGeneratorOptions options;
-  const robot::TriangleMesh mesh = meshObjectSpec(spec, options);
+  const geometry::TriangleMesh mesh = meshObjectSpec(spec, options);
   double worst = 0.0;
   for (int v = 0; v < mesh.vertexCount(); ++v) {
     worst = std::max(worst, std::abs(spec.signedDistance(mesh.vertices.col(v))));

@@ -6,13 +6,13 @@
 #include <cmath>
 #include <vector>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/gripper_model.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 
 namespace tactex::sim::test {
 
 // Ray parameters (any sign) where the line origin + s * direction crosses the mesh.
-inline std::vector<double> lineCrossings(const robot::TriangleMesh& mesh,
+inline std::vector<double> lineCrossings(const geometry::TriangleMesh& mesh,
                                          const Eigen::Vector3d& origin,
                                          const Eigen::Vector3d& direction) {
   std::vector<double> crossings;
@@ -36,9 +36,9 @@ inline std::vector<double> lineCrossings(const robot::TriangleMesh& mesh,
 
 // Noise-free depth map (rows x cols, row-major) of `mesh` seen by a roller.
 inline std::vector<double> referenceDepths(const robot::GripperModel& model,
-                                           const robot::TriangleMesh& mesh,
+                                           const geometry::TriangleMesh& mesh,
                                            const Eigen::Isometry3d& roller_from_object) {
-  const robot::TriangleMesh posed = mesh.transformed(roller_from_object);
+  const geometry::TriangleMesh posed = mesh.transformed(roller_from_object);
   const double r = model.roller_radius;
   const double t = model.sensor.gel_thickness;
   std::vector<double> depths(model.sensor.pixelCount(), 0.0);

@@ -30,7 +30,7 @@ double pixelDepth(const robot::TactileMap& map, int row, int col) {
 
 // A plate whose inner face is the plane x = r - press in the roller frame.
 struct PressedPlate {
-  robot::TriangleMesh mesh = test::makeBox({0.005, 0.03, 0.03});
+  geometry::TriangleMesh mesh = test::makeBox({0.005, 0.03, 0.03});
   Eigen::Isometry3d pose;
   double press;
   explicit PressedPlate(double press_depth)
@@ -84,7 +84,7 @@ double sphereDepth(const Eigen::Vector3d& centre, double radius, int row, int co
 
 void expectSphericalCap(double press, int levels) {
   const double radius = 0.012;
-  const robot::TriangleMesh sphere = test::makeSphere(radius, levels);
+  const geometry::TriangleMesh sphere = test::makeSphere(radius, levels);
   // Faceting: the mesh lies between its inscribed radius and the sphere; along a ray that
   // enters at up to ~60 degrees from the normal the depth differs by at most twice that gap.
   const double tolerance = 2.0 * (radius - test::inscribedRadius(sphere)) + 1e-9;
@@ -122,7 +122,7 @@ TEST(TactileRendererTest, DeepSphereSaturatesAtTheGelThickness) {
   expectSphericalCap(0.0045, 4);
 }
 
-Eigen::Isometry3d randomContactPose(const robot::TriangleMesh& mesh, std::mt19937_64& rng) {
+Eigen::Isometry3d randomContactPose(const geometry::TriangleMesh& mesh, std::mt19937_64& rng) {
   std::normal_distribution<double> gauss;
   std::uniform_real_distribution<double> press(0.0, 0.004), axial(-0.015, 0.015),
       around(-0.008, 0.008);
@@ -135,13 +135,13 @@ Eigen::Isometry3d randomContactPose(const robot::TriangleMesh& mesh, std::mt1993
 }
 
 TEST(TactileRendererTest, FastPathMatchesBruteForceReference) {
-  const std::vector<robot::TriangleMesh> meshes{test::makeBox({0.02, 0.015, 0.01}, 3),
-                                                test::makeSphere(0.01, 3),
-                                                test::makeTorus(0.012, 0.004, 32, 16)};
+  const std::vector<geometry::TriangleMesh> meshes{test::makeBox({0.02, 0.015, 0.01}, 3),
+                                                   test::makeSphere(0.01, 3),
+                                                   test::makeTorus(0.012, 0.004, 32, 16)};
   std::mt19937_64 rng(42);
   int contact_pixels = 0;
   int saturated_pixels = 0;
-  for (const robot::TriangleMesh& mesh : meshes) {
+  for (const geometry::TriangleMesh& mesh : meshes) {
     const TactileRenderer renderer(kModel, mesh);
     for (int trial = 0; trial < 8; ++trial) {
       const Eigen::Isometry3d pose = randomContactPose(mesh, rng);
@@ -220,7 +220,7 @@ TEST(TactileRendererTest, DepthNoiseHasTheConfiguredSpreadAndIsClamped) {
 }
 
 TEST(TactileRendererTest, RejectsOpenMeshesAndBadArguments) {
-  robot::TriangleMesh open = test::makeBox({0.01, 0.01, 0.01});
+  geometry::TriangleMesh open = test::makeBox({0.01, 0.01, 0.01});
   open.faces.conservativeResize(3, open.faceCount() - 1);
   EXPECT_THROW(TactileRenderer(kModel, open), std::invalid_argument);
 

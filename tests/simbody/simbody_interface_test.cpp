@@ -120,7 +120,7 @@ TEST(SimbodyConstruction, RejectsAnObjectWiderThanTheGripperOpens) {
 }
 
 TEST(SimbodyConstruction, RejectsAnOpenMesh) {
-  robot::TriangleMesh open = testing::makeBox({0.03, 0.03, 0.03}, 4);
+  geometry::TriangleMesh open = testing::makeBox({0.03, 0.03, 0.03}, 4);
   open.faces.conservativeResize(3, open.faceCount() - 2);
   EXPECT_THROW(SimbodyWorld(WorldConfig{}, open, Eigen::Quaterniond::Identity(),
                             robot::HoleContour::circle(0.02)),

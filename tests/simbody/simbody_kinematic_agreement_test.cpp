@@ -44,7 +44,7 @@ double angleDeg(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to) {
 }
 
 // Degrees between the two worlds' final hand <- object rotations (read through the oracles).
-double disagreementDeg(const robot::TriangleMesh& mesh) {
+double disagreementDeg(const geometry::TriangleMesh& mesh) {
   const WorldConfig config;
   const Eigen::Quaterniond start = Eigen::Quaterniond::Identity();
   SimbodyWorld dynamic(config, mesh, start, robot::HoleContour::circle(0.02));

@@ -50,7 +50,7 @@ TEST(SimbodyPress, PitchTurnsAFreeObjectButNotAPressedOne) {
   WorldConfig config;
   SimbodyWorldOptions options;
   options.initial_hand_height = 0.03;  // object 15 mm above the table
-  const robot::TriangleMesh box = testing::makeBox({0.03, 0.03, 0.03}, 10);
+  const geometry::TriangleMesh box = testing::makeBox({0.03, 0.03, 0.03}, 10);
 
   SimbodyWorld free_world(config, box, Eigen::Quaterniond::Identity(),
                           robot::HoleContour::circle(0.02), options);

@@ -18,7 +18,7 @@ constexpr double kPi = 3.141592653589793;
 
 // One revolution of both rollers at the same rate in world terms (the way that turns the
 // object rather than pushing it out).
-testing::TurnRecord rollOneRevolution(const robot::TriangleMesh& mesh) {
+testing::TurnRecord rollOneRevolution(const geometry::TriangleMesh& mesh) {
   WorldConfig config;
   config.encoder_noise_sigma = 0.0;
   SimbodyWorld world(config, mesh, Eigen::Quaterniond::Identity(),

@@ -9,13 +9,13 @@
 #include <utility>
 #include <vector>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::sim::testing {
 
 // A box of the given full size centred on the origin, each face an n-by-n grid of quads with
 // shared vertices along the edges, outward counter-clockwise faces.
-inline robot::TriangleMesh makeBox(const Eigen::Vector3d& size, int n) {
+inline geometry::TriangleMesh makeBox(const Eigen::Vector3d& size, int n) {
   std::map<std::array<int, 3>, int> index_of;  // lattice point -> vertex index
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Eigen::Vector3i> faces;
@@ -52,7 +52,7 @@ inline robot::TriangleMesh makeBox(const Eigen::Vector3d& size, int n) {
       }
     }
   }
-  robot::TriangleMesh mesh;
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, static_cast<int>(vertices.size()));
   for (size_t i = 0; i < vertices.size(); ++i)
     mesh.vertices.col(static_cast<int>(i)) = vertices[i];
@@ -64,7 +64,7 @@ inline robot::TriangleMesh makeBox(const Eigen::Vector3d& size, int n) {
 
 // An icosphere: the icosahedron with each face split `levels` times into four, vertices pushed
 // onto the sphere. 20 * 4^levels faces.
-inline robot::TriangleMesh makeSphere(double radius, int levels) {
+inline geometry::TriangleMesh makeSphere(double radius, int levels) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Eigen::Vector3d> vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
                                            {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
@@ -94,7 +94,7 @@ inline robot::TriangleMesh makeSphere(double radius, int levels) {
     }
     faces.swap(finer);
   }
-  robot::TriangleMesh mesh;
+  geometry::TriangleMesh mesh;
   mesh.vertices.resize(3, static_cast<int>(vertices.size()));
   for (size_t i = 0; i < vertices.size(); ++i)
     mesh.vertices.col(static_cast<int>(i)) = radius * vertices[i];

@@ -12,9 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/robot/joints.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 
 namespace tactex::control {
 
@@ -42,14 +42,14 @@ struct ApproachPath {
 
 // The hand's own collision shape in the hand frame for the given joints: both rollers (as
 // boxes around the cylinders) and the palm above them.
-[[nodiscard]] robot::TriangleMesh handCollisionMesh(const robot::GripperModel& model,
-                                                    const robot::JointVector& joints);
+[[nodiscard]] geometry::TriangleMesh handCollisionMesh(const robot::GripperModel& model,
+                                                       const robot::JointVector& joints);
 
 class ApproachPlanner {
  public:
   // `fixtures`: world-frame meshes (see WorkCell::obstacles). Throws std::invalid_argument on
   // an empty or malformed mesh.
-  explicit ApproachPlanner(std::vector<std::pair<std::string, robot::TriangleMesh>> fixtures);
+  explicit ApproachPlanner(std::vector<std::pair<std::string, geometry::TriangleMesh>> fixtures);
   ~ApproachPlanner();
   ApproachPlanner(const ApproachPlanner&) = delete;
   ApproachPlanner& operator=(const ApproachPlanner&) = delete;
@@ -60,12 +60,12 @@ class ApproachPlanner {
   // goal in collision (naming the fixture), and std::runtime_error when no path is found in
   // the time limit. The path is a function of `rng`: every plan re-seeds OMPL's process-wide
   // seed generator from it, so plans must not run concurrently in one process.
-  [[nodiscard]] ApproachPath plan(const robot::TriangleMesh& moving, const Eigen::Isometry3d& start,
-                                  const Eigen::Isometry3d& goal, const ApproachOptions& options,
-                                  std::mt19937_64& rng) const;
+  [[nodiscard]] ApproachPath plan(const geometry::TriangleMesh& moving,
+                                  const Eigen::Isometry3d& start, const Eigen::Isometry3d& goal,
+                                  const ApproachOptions& options, std::mt19937_64& rng) const;
 
   // The first fixture the moving geometry hits at `pose`, or an empty string.
-  [[nodiscard]] std::string collidingFixture(const robot::TriangleMesh& moving,
+  [[nodiscard]] std::string collidingFixture(const geometry::TriangleMesh& moving,
                                              const Eigen::Isometry3d& pose) const;
 
  private:

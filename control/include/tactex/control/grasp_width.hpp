@@ -5,14 +5,14 @@
 
 #include <Eigen/Geometry>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::control {
 
 // Half the extent along the grasp axis (hand x) of `object_mesh` (object frame, e.g. the
 // belief's mean surface) placed by `hand_from_object`: the rollers close on its two extreme
 // points. Throws std::invalid_argument for an empty or non-finite mesh.
-[[nodiscard]] double predictedHalfSeparation(const robot::TriangleMesh& object_mesh,
+[[nodiscard]] double predictedHalfSeparation(const geometry::TriangleMesh& object_mesh,
                                              const Eigen::Isometry3d& hand_from_object);
 
 }  // namespace tactex::control

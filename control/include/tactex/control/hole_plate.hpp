@@ -7,8 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/hole_contour.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 
 namespace tactex::control {
 
@@ -26,6 +26,6 @@ struct HolePlate {
 // The plate's surface in the plate frame, with the hole dilated radially by `dilation` (m):
 // radial strips from each contour sample to the outer rectangle on the top and bottom faces,
 // the hole's wall and the outer walls.
-[[nodiscard]] robot::TriangleMesh holePlateMesh(const HolePlate& plate, double dilation = 0.0);
+[[nodiscard]] geometry::TriangleMesh holePlateMesh(const HolePlate& plate, double dilation = 0.0);
 
 }  // namespace tactex::control

@@ -10,7 +10,7 @@
 #include <Eigen/Geometry>
 
 #include "tactex/control/hole_plate.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::control {
 
@@ -30,7 +30,7 @@ struct ClearanceReport {
 
 // `object` in its own frame; `object_in_plate` the plate <- object rotation of the chosen
 // orientation. Throws std::invalid_argument on an empty mesh or bad options.
-[[nodiscard]] ClearanceReport checkInsertionClearance(const robot::TriangleMesh& object,
+[[nodiscard]] ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
                                                       const Eigen::Quaterniond& object_in_plate,
                                                       const HolePlate& plate,
                                                       const ClearanceOptions& options = {});

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "tactex/control/hole_plate.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::control {
 
@@ -40,8 +40,8 @@ struct CellBox {
 
 struct CellMesh {
   std::string name;
-  std::string path;          // resolved file path
-  robot::TriangleMesh mesh;  // in the world frame (pose and scale applied)
+  std::string path;             // resolved file path
+  geometry::TriangleMesh mesh;  // in the world frame (pose and scale applied)
 };
 
 struct WorkCell {
@@ -52,7 +52,7 @@ struct WorkCell {
 
   // Every fixture as a world-frame triangle mesh (support slab 2 cm thick, boxes, meshes and
   // the plate around its hole), with its name, for collision checking.
-  [[nodiscard]] std::vector<std::pair<std::string, robot::TriangleMesh>> obstacles() const;
+  [[nodiscard]] std::vector<std::pair<std::string, geometry::TriangleMesh>> obstacles() const;
 };
 
 // Reads a cell file; mesh and hole files are resolved relative to its folder.
@@ -63,11 +63,11 @@ struct WorkCell {
                                      const std::string& base_folder);
 
 // A closed box mesh of the given size about the pose's origin.
-[[nodiscard]] robot::TriangleMesh boxMesh(const Eigen::Vector3d& size,
-                                          const Eigen::Isometry3d& pose);
+[[nodiscard]] geometry::TriangleMesh boxMesh(const Eigen::Vector3d& size,
+                                             const Eigen::Isometry3d& pose);
 
 // Reads an STL or PLY file (by extension) into a triangle mesh; throws std::invalid_argument
 // naming the file when it cannot be read or holds no triangles.
-[[nodiscard]] robot::TriangleMesh readMeshFile(const std::string& path);
+[[nodiscard]] geometry::TriangleMesh readMeshFile(const std::string& path);
 
 }  // namespace tactex::control

@@ -13,9 +13,9 @@
 #include <random>
 #include <vector>
 
-#include "tactex/estimation/acquisition.hpp"
-#include "tactex/estimation/direction_grid.hpp"
-#include "tactex/estimation/fit_scorer.hpp"
+#include "tactex/estimation/belief/direction_grid.hpp"
+#include "tactex/estimation/scoring/acquisition.hpp"
+#include "tactex/estimation/scoring/fit_scorer.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 
 namespace tactex::evaluation {

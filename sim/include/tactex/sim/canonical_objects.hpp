@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/hole_contour.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 #include "tactex/sim/hole_generator.hpp"
 #include "tactex/sim/object_generator.hpp"
 
@@ -16,8 +16,8 @@ namespace tactex::sim {
 
 struct InsertionTask {
   std::uint64_t seed = 0;
-  int attempt = 0;           // sub-seed of the accepted object draw (0 for the canonical set)
-  robot::TriangleMesh mesh;  // object frame, origin at the volume centroid
+  int attempt = 0;              // sub-seed of the accepted object draw (0 for the canonical set)
+  geometry::TriangleMesh mesh;  // object frame, origin at the volume centroid
   Eigen::Quaterniond target = Eigen::Quaterniond::Identity();  // world <- object that fits
   robot::HoleContour hole = robot::HoleContour::circle(0.01);
   FitFamilyReport fit;  // the acceptance check's numbers

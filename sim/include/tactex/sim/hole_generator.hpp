@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/hole_contour.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 #include "tactex/sim/insertion_error.hpp"
 
 namespace tactex::sim {
@@ -29,7 +29,7 @@ struct HoleOptions {
 // every angle: the target orientation scores at least the clearance. The hole's centre is the
 // object's origin (its volume centroid). Throws std::invalid_argument on a clearance <= 0 or
 // fewer than HoleContour::kMinSamples samples.
-[[nodiscard]] robot::HoleContour makeHole(const robot::TriangleMesh& mesh,
+[[nodiscard]] robot::HoleContour makeHole(const geometry::TriangleMesh& mesh,
                                           const Eigen::Matrix3d& target_world_from_object,
                                           const HoleOptions& options = {});
 
@@ -66,7 +66,7 @@ struct FitFamilyReport {
 // Evaluates the target and every grid orientation farther than family_angle from it. Uses the
 // fact that turning the object about the insertion axis turns its outline, so one projection per
 // axis direction serves all turns.
-[[nodiscard]] FitFamilyReport checkFitFamily(const robot::TriangleMesh& mesh,
+[[nodiscard]] FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh,
                                              const robot::HoleContour& hole,
                                              const Eigen::Matrix3d& target_world_from_object,
                                              const FitFamilyOptions& options = {});

@@ -20,8 +20,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/hole_contour.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 
 namespace tactex::sim {
 
@@ -37,7 +37,7 @@ class PolarProjector {
  public:
   // Throws std::invalid_argument when the mesh is not a closed, consistently oriented manifold
   // (requireClosedManifold), or angle_bins < 16.
-  PolarProjector(const robot::TriangleMesh& mesh, int angle_bins);
+  PolarProjector(const geometry::TriangleMesh& mesh, int angle_bins);
 
   [[nodiscard]] int angleBins() const { return bins_; }
   [[nodiscard]] double binWidth() const { return bin_width_; }
@@ -84,7 +84,7 @@ struct InsertionResult {
 // The measure for one mesh against one hole. Not thread-safe (it owns a PolarProjector).
 class InsertionErrorEvaluator {
  public:
-  InsertionErrorEvaluator(const robot::TriangleMesh& mesh, const robot::HoleContour& hole,
+  InsertionErrorEvaluator(const geometry::TriangleMesh& mesh, const robot::HoleContour& hole,
                           InsertionErrorOptions options = {});
 
   // Full result with the per-section scores.

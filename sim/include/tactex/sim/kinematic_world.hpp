@@ -26,8 +26,8 @@
 #include <Eigen/Geometry>
 #include <memory>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/roller_grasper.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 #include "tactex/sim/oracle.hpp"
 #include "tactex/sim/world_config.hpp"
 
@@ -50,10 +50,10 @@ class KinematicWorld {
   // it, the hand pointing down above WorkCellLayout::surface_centre. Throws
   // std::invalid_argument when the mesh is not a closed manifold, a setting is out of range,
   // or the object is wider along the grasp axis than the gripper opens.
-  KinematicWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
+  KinematicWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
                  const Eigen::Quaterniond& object_in_hand);
   KinematicWorld(const WorldConfig& config, const KinematicOptions& options,
-                 robot::TriangleMesh object_mesh, const Eigen::Quaterniond& object_in_hand);
+                 geometry::TriangleMesh object_mesh, const Eigen::Quaterniond& object_in_hand);
   ~KinematicWorld();
   KinematicWorld(const KinematicWorld&) = delete;
   KinematicWorld& operator=(const KinematicWorld&) = delete;

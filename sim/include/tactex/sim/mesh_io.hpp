@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::sim {
 
@@ -13,14 +13,15 @@ namespace tactex::sim {
 // mesh. `unit_scale` multiplies every coordinate (0.001 for a file in millimetres). Throws
 // std::invalid_argument naming the file when it is missing, unreadable, of an unknown type or
 // holds no triangles. The mesh is not checked for closure here.
-[[nodiscard]] robot::TriangleMesh readMesh(const std::string& path, double unit_scale = 1.0);
+[[nodiscard]] geometry::TriangleMesh readMesh(const std::string& path, double unit_scale = 1.0);
 
 // readMesh, then requireClosedManifold (the error names the file), then shifted so that the
 // origin is the volume centroid, as every simulated object's own frame is.
-[[nodiscard]] robot::TriangleMesh loadObjectMesh(const std::string& path, double unit_scale = 1.0);
+[[nodiscard]] geometry::TriangleMesh loadObjectMesh(const std::string& path,
+                                                    double unit_scale = 1.0);
 
 // Binary STL / binary PLY. Throw std::invalid_argument naming the file when it cannot be written.
-void writeStl(const std::string& path, const robot::TriangleMesh& mesh);
-void writePly(const std::string& path, const robot::TriangleMesh& mesh);
+void writeStl(const std::string& path, const geometry::TriangleMesh& mesh);
+void writePly(const std::string& path, const geometry::TriangleMesh& mesh);
 
 }  // namespace tactex::sim

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::sim {
 
@@ -61,13 +61,13 @@ struct ObjectGeneratorOptions {
 
 // Meshes the union. Throws std::runtime_error when the result is not a closed genus-0
 // manifold (which drawObject then treats as a rejected draw).
-[[nodiscard]] robot::TriangleMesh meshObjectSpec(const ObjectSpec& spec,
-                                                 const ObjectGeneratorOptions& options = {});
+[[nodiscard]] geometry::TriangleMesh meshObjectSpec(const ObjectSpec& spec,
+                                                    const ObjectGeneratorOptions& options = {});
 
 struct GeneratedObject {
-  ObjectSpec spec;           // primitives in the frame before recentring and scaling
-  double scale = 1.0;        // applied to reach max_extent (1 when already small enough)
-  robot::TriangleMesh mesh;  // origin at the volume centroid
+  ObjectSpec spec;              // primitives in the frame before recentring and scaling
+  double scale = 1.0;           // applied to reach max_extent (1 when already small enough)
+  geometry::TriangleMesh mesh;  // origin at the volume centroid
 };
 
 // Draws specs until one meshes into a closed genus-0 manifold. Throws std::runtime_error after
@@ -76,11 +76,11 @@ struct GeneratedObject {
                                          const ObjectGeneratorOptions& options = {});
 
 // drawObject with a generator seeded by `seed`: the same seed gives the same mesh.
-[[nodiscard]] robot::TriangleMesh generateObject(std::uint64_t seed,
-                                                 const ObjectGeneratorOptions& options = {});
+[[nodiscard]] geometry::TriangleMesh generateObject(std::uint64_t seed,
+                                                    const ObjectGeneratorOptions& options = {});
 
 // Largest distance between two vertices (the object's width in its widest direction).
-[[nodiscard]] double widestExtent(const robot::TriangleMesh& mesh);
+[[nodiscard]] double widestExtent(const geometry::TriangleMesh& mesh);
 
 // Uniform draws from raw generator output, so a seed means the same object with every
 // standard library (std::uniform_real_distribution is implementation-defined).

@@ -5,7 +5,7 @@
 
 #include <Eigen/Geometry>
 
-#include "tactex/robot/triangle_mesh.hpp"
+#include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::sim {
 
@@ -13,7 +13,7 @@ class Oracle {
  public:
   virtual ~Oracle() = default;
   // The object's true mesh in its own frame (origin at its volume centroid).
-  [[nodiscard]] virtual const robot::TriangleMesh& objectMesh() const = 0;
+  [[nodiscard]] virtual const geometry::TriangleMesh& objectMesh() const = 0;
   // World <- object and hand <- object, now.
   [[nodiscard]] virtual Eigen::Isometry3d objectPose() const = 0;
   [[nodiscard]] virtual Eigen::Isometry3d objectInHand() const = 0;

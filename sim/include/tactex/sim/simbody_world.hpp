@@ -7,9 +7,9 @@
 #include <Eigen/Geometry>
 #include <memory>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/hole_contour.hpp"
 #include "tactex/robot/roller_grasper.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 #include "tactex/sim/oracle.hpp"
 #include "tactex/sim/world_config.hpp"
 
@@ -50,9 +50,9 @@ class SimbodyWorld {
   // Places the object in the grasp with the given hand <- object rotation. The hole plate gets
   // `hole` cut at WorkCellLayout::plate_centre. Throws std::invalid_argument on a mesh that is
   // not a closed manifold or an object wider than the gripper opens.
-  SimbodyWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
+  SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
                const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole);
-  SimbodyWorld(const WorldConfig& config, robot::TriangleMesh object_mesh,
+  SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
                const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole,
                const SimbodyWorldOptions& options);
   ~SimbodyWorld();

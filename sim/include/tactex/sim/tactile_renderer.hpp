@@ -8,16 +8,16 @@
 #include <memory>
 #include <random>
 
+#include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/robot/sensor_frame.hpp"
-#include "tactex/robot/triangle_mesh.hpp"
 
 namespace tactex::sim {
 
 class TactileRenderer {
  public:
   // Builds the mesh's acceleration structure once. The mesh is in the object frame.
-  TactileRenderer(const robot::GripperModel& model, const robot::TriangleMesh& object_mesh);
+  TactileRenderer(const robot::GripperModel& model, const geometry::TriangleMesh& object_mesh);
   ~TactileRenderer();
   TactileRenderer(TactileRenderer&&) noexcept;
   TactileRenderer& operator=(TactileRenderer&&) noexcept;

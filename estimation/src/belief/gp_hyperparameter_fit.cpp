@@ -1,0 +1,437 @@
+#include "tactex/estimation/belief/gp_hyperparameter_fit.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <IpIpoptApplication.hpp>
+#include <IpTNLP.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "tactex/estimation/belief/gp_likelihood.hpp"
+
+namespace tactex::estimation {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// A search level extrapolates its curvature and optimum to at most this many times its points.
+constexpr int kMaxLevelRatio = 4;
+
+// Ipopt searches log length scale and log noise-to-signal ratio; the mean and the common scale
+// of the variances are maximized in closed form at every point (evaluateProfiled). Besides
+// halving the dimension this removes the worst conditioning: in metres the mean's curvature is
+// ~N / noise variance, orders of magnitude above that of the log coordinates.
+class NegativeLikelihood : public Ipopt::TNLP {
+ public:
+  // `curvature` (optional, positive definite): the negative likelihood's Hessian in these
+  // coordinates near the start. Ipopt then searches y with x = start + T y, T = L^-T for
+  // H = L L^T, where the Hessian is close to the identity its limited-memory approximation
+  // starts from, so the first steps are nearly Newton steps even along the curved valley in
+  // which length scale and noise trade off. The box bounds on x become two linear constraints.
+  NegativeLikelihood(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
+                     const GpHyperparameters& start,
+                     const std::optional<Eigen::Matrix2d>& curvature = std::nullopt)
+      : workspace_(workspace), bounds_(bounds) {
+    const GpHyperparameters s = bounds.clamp(start);
+    lower_ = {std::log(bounds.min_length_scale),
+              std::log(bounds.min_noise_variance / bounds.max_signal_variance)};
+    upper_ = {std::log(bounds.max_length_scale),
+              std::log(bounds.max_noise_variance / bounds.min_signal_variance)};
+    start_ = {std::log(s.length_scale), std::log(s.noise_variance / s.signal_variance)};
+    if (curvature) {
+      const Eigen::Matrix2d lower_factor = curvature->llt().matrixL();
+      transform_ = lower_factor.transpose().inverse();
+    }
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = 2;
+    m = transform_ ? 2 : 0;
+    nnz_jac_g = transform_ ? 4 : 0;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = transform_ ? -kNoBound : lower_(i);
+      x_u[i] = transform_ ? kNoBound : upper_(i);
+    }
+    for (Index i = 0; i < m; ++i) {
+      g_l[i] = lower_(i);
+      g_u[i] = upper_(i);
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool /*init_z*/, Number* /*z_L*/,
+                          Number* /*z_U*/, Index /*m*/, bool /*init_lambda*/,
+                          Number* /*lambda*/) override {
+    if (init_x) {
+      for (Index i = 0; i < n; ++i)
+        x[i] = transform_ ? 0.0 : start_(i);
+    }
+    return true;
+  }
+
+  bool eval_f(Index /*n*/, const Number* x, bool /*new_x*/, Number& obj_value) override {
+    GpLikelihood result;
+    if (!evaluate(x, false, result)) return false;
+    obj_value = -result.value;
+    return true;
+  }
+
+  bool eval_grad_f(Index /*n*/, const Number* x, bool /*new_x*/, Number* grad_f) override {
+    GpLikelihood result;
+    if (!evaluate(x, true, result)) return false;
+    // Profiled derivatives: by log length scale and by log noise-to-signal ratio.
+    Eigen::Vector2d gradient(-result.gradient(0), -result.gradient(2));
+    if (transform_) gradient = transform_->transpose() * gradient;
+    grad_f[0] = gradient(0);
+    grad_f[1] = gradient(1);
+    return true;
+  }
+
+  bool eval_g(Index /*n*/, const Number* x, bool /*new_x*/, Index m, Number* g) override {
+    if (m == 0) return true;
+    const Eigen::Vector2d point = toSearch(x);
+    g[0] = point(0);
+    g[1] = point(1);
+    return true;
+  }
+
+  bool eval_jac_g(Index /*n*/, const Number* /*x*/, bool /*new_x*/, Index m, Index /*nele_jac*/,
+                  Index* rows, Index* cols, Number* values) override {
+    if (m == 0) return true;
+    for (Index k = 0; k < 4; ++k) {
+      if (values == nullptr) {
+        rows[k] = k / 2;
+        cols[k] = k % 2;
+      } else {
+        values[k] = (*transform_)(k / 2, k % 2);
+      }
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
+                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {}
+
+  [[nodiscard]] bool found() const {
+    return best_value_ > -std::numeric_limits<double>::infinity();
+  }
+  [[nodiscard]] const GpHyperparameters& best() const { return best_; }
+  [[nodiscard]] double bestValue() const { return best_value_; }
+  [[nodiscard]] int evaluations() const { return evaluations_; }
+
+ private:
+  static constexpr double kNoBound = 1e20;  // beyond Ipopt's default infinity, 1e19
+
+  // (log length scale, log noise ratio) of Ipopt's variables.
+  [[nodiscard]] Eigen::Vector2d toSearch(const Number* x) const {
+    const Eigen::Vector2d variables(x[0], x[1]);
+    return transform_ ? Eigen::Vector2d(start_ + *transform_ * variables) : variables;
+  }
+
+  bool evaluate(const Number* x, bool with_gradient, GpLikelihood& result) {
+    const Eigen::Vector2d point = toSearch(x);
+    // Ipopt keeps the linear constraints within their bounds only up to its tolerances.
+    const Eigen::Vector2d clamped = point.cwiseMax(lower_).cwiseMin(upper_);
+    GpHyperparameters h;
+    ++evaluations_;
+    if (!workspace_.evaluateProfiled(std::exp(clamped(0)), std::exp(clamped(1)), bounds_,
+                                     with_gradient, result, h)) {
+      return false;
+    }
+    if (result.value > best_value_) {
+      best_value_ = result.value;
+      best_ = h;
+    }
+    return true;
+  }
+
+  GpLikelihoodWorkspace& workspace_;
+  GpHyperparameterBounds bounds_;
+  std::optional<Eigen::Matrix2d> transform_;
+  Eigen::Vector2d lower_, upper_, start_;
+  GpHyperparameters best_;
+  double best_value_ = -std::numeric_limits<double>::infinity();
+  int evaluations_ = 0;
+};
+
+struct RunResult {
+  bool found = false;
+  GpHyperparameters best;
+  double value = -std::numeric_limits<double>::infinity();
+  int evaluations = 0;
+};
+
+// One Ipopt application for all runs of a fit: creating and initializing one registers and
+// parses every Ipopt option, which costs more than a small subset run itself.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  // MUMPS by default reserves ten times its workspace estimate and touches it at every
+  // factorization; for these 2 x 2 (whitened: 4 x 4) KKT systems that costs more than the
+  // solve. Ipopt enlarges the workspace and refactors if it runs short.
+  app->Options()->SetIntegerValue("mumps_mem_percent", 5);
+  // No options file: an ipopt.opt in the working directory must not change the fit.
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("fitGpHyperparameters: Ipopt failed to initialize");
+  }
+  return app;
+}
+
+RunResult runIpopt(Ipopt::IpoptApplication& app, GpLikelihoodWorkspace& workspace,
+                   const GpHyperparameterBounds& bounds, const GpHyperparameters& start,
+                   int max_iterations, double tolerance,
+                   const std::optional<Eigen::Matrix2d>& curvature = std::nullopt) {
+  Ipopt::SmartPtr<NegativeLikelihood> problem =
+      new NegativeLikelihood(workspace, bounds, start, curvature);
+  app.Options()->SetIntegerValue("max_iter", max_iterations);
+  app.Options()->SetNumericValue("tol", tolerance);
+  app.Options()->SetNumericValue("acceptable_tol", 10.0 * tolerance);
+  // Whitened variables (curvature given) need no gradient scaling and start from a unit
+  // Hessian; otherwise Ipopt's defaults.
+  app.Options()->SetStringValue("nlp_scaling_method", curvature ? "none" : "gradient-based");
+  app.Options()->SetStringValue("limited_memory_initialization",
+                                curvature ? "constant" : "scalar1");
+  app.Options()->SetNumericValue("limited_memory_init_val", 1.0);
+  app.Options()->SetStringValue("jac_d_constant", curvature ? "yes" : "no");
+  app.OptimizeTNLP(Ipopt::GetRawPtr(problem));
+  return {problem->found(), problem->best(), problem->bestValue(), problem->evaluations()};
+}
+
+double logUniform(double low, double high, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(std::log(low), std::log(high));
+  return std::exp(unit(rng));
+}
+
+double mean(const Eigen::VectorXd& v) {
+  return v.mean();
+}
+
+double variance(const Eigen::VectorXd& v) {
+  return (v.array() - v.mean()).square().sum() / static_cast<double>(v.size());
+}
+
+GpHyperparameters defaultStart(const Eigen::VectorXd& radii, const GpHyperparameterBounds& b) {
+  const double spread = std::max(variance(radii), 1e-6 * radii.squaredNorm() / radii.size());
+  return b.clamp({0.5, spread, 0.1 * spread, mean(radii)});
+}
+
+// Restart box: a data-scaled region inside the bounds, so random starts are plausible shapes.
+GpHyperparameters randomStart(const Eigen::VectorXd& radii, const GpHyperparameterBounds& b,
+                              std::mt19937_64& rng) {
+  const double spread = std::max(variance(radii), 1e-6 * radii.squaredNorm() / radii.size());
+  GpHyperparameters h;
+  h.length_scale =
+      logUniform(std::max(b.min_length_scale, 0.1), std::min(b.max_length_scale, 2.0), rng);
+  h.signal_variance = logUniform(std::max(b.min_signal_variance, 0.01 * spread),
+                                 std::min(b.max_signal_variance, 10.0 * spread), rng);
+  h.noise_variance = logUniform(std::max(b.min_noise_variance, 1e-4 * spread),
+                                std::min(b.max_noise_variance, spread), rng);
+  h.mean = mean(radii);
+  return b.clamp(h);
+}
+
+std::vector<Eigen::Index> randomSubset(Eigen::Index n, Eigen::Index count, std::mt19937_64& rng) {
+  std::vector<Eigen::Index> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), Eigen::Index{0});
+  for (Eigen::Index i = 0; i < count; ++i) {
+    std::uniform_int_distribution<Eigen::Index> pick(i, n - 1);
+    std::swap(order[static_cast<size_t>(i)], order[static_cast<size_t>(pick(rng))]);
+  }
+  order.resize(static_cast<size_t>(count));
+  return order;
+}
+
+// The negative profiled likelihood's Hessian at h in Ipopt's coordinates (log length scale, log
+// noise ratio), by forward differences of the analytic gradient on `workspace`, multiplied by
+// `growth` (a likelihood's curvature grows about with the number of points). Empty when it is
+// not positive definite there (at a bound, or outside the basin's convex part).
+std::optional<Eigen::Matrix2d> curvatureAt(GpLikelihoodWorkspace& workspace,
+                                           const GpHyperparameterBounds& bounds,
+                                           const GpHyperparameters& h, double growth) {
+  constexpr double kStep = 1e-2;
+  const double log_length = std::log(h.length_scale);
+  const double log_ratio = std::log(h.noise_variance / h.signal_variance);
+  GpHyperparameters ignored;
+  auto gradient = [&](double dl, double dr, Eigen::Vector2d& g) {
+    GpLikelihood out;
+    if (!workspace.evaluateProfiled(std::exp(log_length + dl), std::exp(log_ratio + dr), bounds,
+                                    true, out, ignored)) {
+      return false;
+    }
+    g = {-out.gradient(0), -out.gradient(2)};
+    return true;
+  };
+  Eigen::Vector2d at, length_step, ratio_step;
+  if (!gradient(0.0, 0.0, at) || !gradient(kStep, 0.0, length_step) ||
+      !gradient(0.0, kStep, ratio_step)) {
+    return std::nullopt;
+  }
+  Eigen::Matrix2d hessian;
+  hessian << (length_step - at) / kStep, (ratio_step - at) / kStep;
+  hessian = growth * 0.5 * (hessian + hessian.transpose()).eval();
+  const bool positive = hessian(0, 0) > 0.0 && hessian.determinant() > 0.0;
+  if (!positive || !hessian.allFinite()) return std::nullopt;
+  return hessian;
+}
+
+// The curvature on all n points, extrapolated from the subset's and from that of its first half
+// (a random half too): curvature ~ count^p, with p from the two (clamped to [0, 1]: more points
+// never lower it, and their information grows at most linearly; close data points on a sphere
+// add less than independent ones, so p is often well below 1).
+std::optional<Eigen::Matrix2d> extrapolatedCurvature(GpLikelihoodWorkspace& subset,
+                                                     GpLikelihoodWorkspace& halved,
+                                                     const GpHyperparameterBounds& bounds,
+                                                     const GpHyperparameters& at, double n) {
+  const auto whole = curvatureAt(subset, bounds, at, 1.0);
+  const auto part = curvatureAt(halved, bounds, at, 1.0);
+  if (!whole) return std::nullopt;
+  double exponent = 1.0;
+  if (part) {
+    const double ratio = std::sqrt(whole->determinant() / part->determinant());
+    const double sizes = static_cast<double>(subset.size()) / static_cast<double>(halved.size());
+    exponent = std::clamp(std::log(ratio) / std::log(sizes), 0.0, 1.0);
+  }
+  return std::pow(n / static_cast<double>(subset.size()), exponent) * *whole;
+}
+
+void requireInput(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii) {
+  if (directions.cols() != radii.size()) {
+    throw std::invalid_argument("fitGpHyperparameters: directions and radii differ in count");
+  }
+  if (radii.size() < 4) {
+    std::ostringstream message;
+    message << "fitGpHyperparameters: " << radii.size()
+            << " points, need at least 4 (one per hyperparameter)";
+    throw std::invalid_argument(message.str());
+  }
+  if (!directions.allFinite() || !radii.allFinite()) {
+    throw std::invalid_argument("fitGpHyperparameters: non-finite direction or radius");
+  }
+}
+
+GpFitResult finish(const RunResult& best_run, GpFitResult result) {
+  if (!best_run.found) {
+    throw std::runtime_error("fitGpHyperparameters: no start gave a positive-definite covariance");
+  }
+  result.hyperparameters = best_run.best;
+  result.log_marginal_likelihood = best_run.value;
+  return result;
+}
+
+}  // namespace
+
+GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
+                                 const GpHyperparameterBounds& bounds,
+                                 const std::optional<GpHyperparameters>& warm_start,
+                                 const GpFitOptions& options, std::mt19937_64& rng) {
+  requireInput(directions, radii);
+  std::vector<GpHyperparameters> starts{warm_start ? bounds.clamp(*warm_start)
+                                                   : defaultStart(radii, bounds)};
+  for (int i = 0; i < options.restarts; ++i)
+    starts.push_back(randomStart(radii, bounds, rng));
+
+  GpFitResult result;
+  const Eigen::Index n = radii.size();
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = makeApplication();
+  if (n <= options.subset_size) {
+    RunResult best_run;
+    GpLikelihoodWorkspace full(directions, radii);
+    for (const auto& start : starts) {
+      const RunResult run =
+          runIpopt(*app, full, bounds, start, options.max_iterations, options.tolerance);
+      result.evaluations += run.evaluations;
+      if (run.found && run.value > best_run.value) best_run = run;
+    }
+    return finish(best_run, result);
+  }
+  // Many points: restarts on half a random subset pick the basin (loosely converged), the
+  // subset refines the winner, both measure the curvature, and one Ipopt run on all points in
+  // whitened coordinates polishes it (with a middle level first for n > 4 x subset):
+  // typically 5 factorizations of the full covariance.
+  const auto subset = randomSubset(n, options.subset_size, rng);
+  Eigen::Matrix3Xd sub_directions(3, options.subset_size);
+  Eigen::VectorXd sub_radii(options.subset_size);
+  for (int i = 0; i < options.subset_size; ++i) {
+    sub_directions.col(i) = directions.col(subset[static_cast<size_t>(i)]);
+    sub_radii(i) = radii(subset[static_cast<size_t>(i)]);
+  }
+  GpLikelihoodWorkspace partial(sub_directions, sub_radii);
+  const Eigen::Index half = options.subset_size / 2;
+  GpLikelihoodWorkspace halved(sub_directions.leftCols(half), sub_radii.head(half));
+  GpHyperparameters polish_start = starts.front();
+  if (starts.size() > 1) {
+    // Restarts on half the subset pick the basin; the subset refines the winner.
+    double best = -std::numeric_limits<double>::infinity();
+    for (const auto& start : starts) {
+      const RunResult run = runIpopt(*app, halved, bounds, start, options.restart_max_iterations,
+                                     options.restart_tolerance);
+      result.subset_evaluations += run.evaluations;
+      if (run.found && run.value > best) {
+        best = run.value;
+        polish_start = run.best;
+      }
+    }
+    // Curvature grows sublinearly with the count (exponents of 0.3 to 0.5 measured on scanned
+    // spheres, see extrapolatedCurvature): sqrt(2) for twice the points.
+    const auto half_curvature = curvatureAt(halved, bounds, polish_start, std::sqrt(2.0));
+    result.subset_evaluations += 3;
+    const RunResult refined = runIpopt(*app, partial, bounds, polish_start, options.max_iterations,
+                                       options.subset_tolerance, half_curvature);
+    result.subset_evaluations += refined.evaluations;
+    if (refined.found) polish_start = refined.best;
+  }
+  auto curvature =
+      extrapolatedCurvature(partial, halved, bounds, polish_start, static_cast<double>(n));
+  result.subset_evaluations += 6;
+  if (n > kMaxLevelRatio * options.subset_size) {
+    // Far more points than the subset: its optimum may lie far from theirs. A middle level of
+    // sqrt(subset x n) random points, polished the same way, brings the start closer for a
+    // small fraction of a full factorization per step.
+    const auto middle_size = static_cast<Eigen::Index>(
+        std::sqrt(static_cast<double>(options.subset_size) * static_cast<double>(n)));
+    const auto middle_subset = randomSubset(n, middle_size, rng);
+    Eigen::Matrix3Xd middle_directions(3, middle_size);
+    Eigen::VectorXd middle_radii(middle_size);
+    for (Eigen::Index i = 0; i < middle_size; ++i) {
+      middle_directions.col(i) = directions.col(middle_subset[static_cast<size_t>(i)]);
+      middle_radii(i) = radii(middle_subset[static_cast<size_t>(i)]);
+    }
+    GpLikelihoodWorkspace middle(middle_directions, middle_radii);
+    const auto middle_curvature = extrapolatedCurvature(partial, halved, bounds, polish_start,
+                                                        static_cast<double>(middle_size));
+    const RunResult run = runIpopt(*app, middle, bounds, polish_start, options.max_iterations,
+                                   options.subset_tolerance, middle_curvature);
+    result.subset_evaluations += run.evaluations + 6;
+    if (run.found) {
+      polish_start = run.best;
+      curvature =
+          extrapolatedCurvature(middle, partial, bounds, polish_start, static_cast<double>(n));
+    }
+  }
+  GpLikelihoodWorkspace full(directions, radii);
+  const RunResult best_run =
+      runIpopt(*app, full, bounds, polish_start, options.final_max_iterations,
+               options.final_tolerance, curvature);
+  result.evaluations += best_run.evaluations;
+  return finish(best_run, result);
+}
+
+}  // namespace tactex::estimation
