@@ -61,6 +61,8 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   find_package(PCL REQUIRED COMPONENTS common io kdtree registration filters features)
   find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial)
   find_package(PNG REQUIRED)
+  # Figures with axes, legends and colour bars: PLplot's C API, drawing through pngcairo.
+  pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 endif()
 
 if(TACTEX_BUILD_TESTS)

@@ -10,6 +10,7 @@ target_include_directories(tactex PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tactex PRIVATE tactex::executive)
 
 if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_subdirectory(figures)
   file(GLOB robot_tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
   target_sources(tactex PRIVATE png_canvas.cpp ${robot_tool_sources})
   target_compile_definitions(tactex PRIVATE TACTEX_WITH_ROBOT_TOOLS=1)

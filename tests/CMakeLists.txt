@@ -52,11 +52,11 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   tactex_add_folder_suite(tactex_evaluation_tests evaluation evaluation tactex::evaluation)
 endif()
 
-# The command-line tools' own pieces.
+# The command-line tools' own pieces: the figures (read back with libpng; PLplot directly for
+# the stream-handling checks).
 if(NOT TACTEX_EXECUTIVE_ONLY)
-  tactex_add_test_suite(tactex_apps_tests LABEL apps
-    SOURCES apps/png_canvas_test.cpp ${PROJECT_SOURCE_DIR}/apps/png_canvas.cpp
-    LIBS Eigen3::Eigen PNG::PNG)
+  tactex_add_folder_suite(tactex_apps_tests apps apps tactex::figures PNG::PNG PkgConfig::PLPLOT)
+  target_sources(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/png_canvas.cpp)
   target_include_directories(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 endif()
 if(NOT TACTEX_EXECUTIVE_ONLY)
