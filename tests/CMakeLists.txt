@@ -56,8 +56,6 @@ endif()
 # the stream-handling checks).
 if(NOT TACTEX_EXECUTIVE_ONLY)
   tactex_add_folder_suite(tactex_apps_tests apps apps tactex::figures PNG::PNG PkgConfig::PLPLOT)
-  target_sources(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/png_canvas.cpp)
-  target_include_directories(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 endif()
 if(NOT TACTEX_EXECUTIVE_ONLY)
   add_test(NAME apps.tools_chain

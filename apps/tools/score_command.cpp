@@ -15,13 +15,13 @@
 #include <vector>
 
 #include "cli_args.hpp"
-#include "png_canvas.hpp"
 #include "tactex/estimation/belief/direction_grid.hpp"
 #include "tactex/estimation/belief/point_cloud_io.hpp"
 #include "tactex/estimation/belief/shape_belief.hpp"
 #include "tactex/estimation/scoring/fit_scorer.hpp"
 #include "tactex/estimation/scoring/orientation_grid.hpp"
 #include "tactex/executive/json.hpp"
+#include "tactex/figures/score_map.hpp"
 #include "tactex/robot/hole_contour.hpp"
 #include "tool_commands.hpp"
 
@@ -36,7 +36,8 @@ const char* const kScoreHelp =
     "orientations with their mean score, its standard deviation and the probability that the\n"
     "insertion error is below 3 mm, one JSON line each, and writes score_map.png: per tilt of\n"
     "the insertion axis (azimuth across, polar angle down), the best mean score over the\n"
-    "rotations about the axis (left) and its standard deviation (right).\n"
+    "rotations about the axis (top) and its standard deviation (below), in mm, with the best\n"
+    "orientation marked.\n"
     "  --samples N       joint samples (default 64)\n"
     "  --top N           orientations to print (default 5)\n"
     "  --tilt-step DEG   tilt grid spacing (default 9)\n"
@@ -81,40 +82,50 @@ double parseDegrees(const ParsedArgs& parsed, const std::string& flag, double fa
   return value;
 }
 
+// Whole degrees in [0, 360), as the map's azimuth axis shows them.
+std::string degrees(double radians) {
+  const double wrapped = std::fmod(std::fmod(radians / kDegree, 360.0) + 360.0, 360.0);
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(0) << wrapped << "°";
+  return text.str();
+}
+
 // Best axial rotation per tilt: the map a person reads to see which way up the object fits.
+// Top: the best mean score over the rotations about the insertion axis; below: the standard
+// deviation of that same orientation's score. The best orientation overall is marked.
 void drawScoreMap(const estimation::OrientationGrid& grid,
-                  const estimation::OrientationScores& scores, const std::string& path) {
-  constexpr int kPanel = 360;
-  constexpr int kHeight = 180;
-  PngCanvas canvas(2 * kPanel + 10, kHeight, {255, 255, 255});
+                  const estimation::OrientationScores& scores, int best_orientation,
+                  const std::string& hole_name, int samples, const std::string& path) {
   const int tilts = grid.tiltCount();
-  std::vector<double> best_mean(static_cast<std::size_t>(tilts));
-  std::vector<double> best_std(static_cast<std::size_t>(tilts));
+  figures::ScoreMapFigure figure;
+  figure.title = "Orientation scores against " + hole_name + " (" + std::to_string(samples) +
+                 " belief samples)";
+  figure.tilt_polar_deg.resize(tilts);
+  figure.tilt_azimuth_deg.resize(tilts);
+  figures::TiltMapPanel best_mean{"best mean score over the rotation about the insertion axis",
+                                  "mean score (mm)", Eigen::VectorXd(tilts)};
+  figures::TiltMapPanel best_std{"standard deviation of that orientation's score",
+                                 "standard deviation (mm)", Eigen::VectorXd(tilts)};
   for (int t = 0; t < tilts; ++t) {
     int best = grid.index(t, 0);
     for (int a = 1; a < grid.axialCount(); ++a) {
       if (scores.mean[grid.index(t, a)] > scores.mean[best]) best = grid.index(t, a);
     }
-    best_mean[static_cast<std::size_t>(t)] = scores.mean[best];
-    best_std[static_cast<std::size_t>(t)] = scores.stddev[best];
-  }
-  const auto [mean_lo, mean_hi] = std::minmax_element(best_mean.begin(), best_mean.end());
-  const double std_hi = *std::max_element(best_std.begin(), best_std.end());
-  for (int t = 0; t < tilts; ++t) {
     const estimation::OrientationAngles angles = grid.angles(grid.index(t, 0));
-    double azimuth = std::fmod(angles.tilt_azimuth, 2 * 3.141592653589793);
-    if (azimuth < 0) azimuth += 2 * 3.141592653589793;
-    const int x = static_cast<int>(azimuth / kDegree);
-    const int y = static_cast<int>(angles.tilt_polar / kDegree);
-    const double mean_t =
-        (best_mean[static_cast<std::size_t>(t)] - *mean_lo) / std::max(1e-12, *mean_hi - *mean_lo);
-    const double std_t = best_std[static_cast<std::size_t>(t)] / std::max(1e-12, std_hi);
-    const int half = 5;
-    canvas.fillRect(x - half, y - half, x + half, y + half, heatColour(mean_t));
-    canvas.fillRect(kPanel + 10 + x - half, y - half, kPanel + 10 + x + half, y + half,
-                    heatColour(std_t));
+    figure.tilt_polar_deg[t] = angles.tilt_polar / kDegree;
+    figure.tilt_azimuth_deg[t] = angles.tilt_azimuth / kDegree;
+    best_mean.values[t] = 1000.0 * scores.mean[best];
+    best_std.values[t] = 1000.0 * scores.stddev[best];
   }
-  canvas.writePng(path);
+  figure.panels = {best_mean, best_std};
+  figure.marked_tilt = grid.tiltOf(best_orientation);
+  const estimation::OrientationAngles best = grid.angles(best_orientation);
+  std::ostringstream label;
+  label << "best orientation: tilt polar " << degrees(best.tilt_polar) << ", azimuth "
+        << degrees(best.tilt_azimuth) << ", axial " << degrees(best.axial) << "; mean score "
+        << std::fixed << std::setprecision(2) << 1000.0 * scores.mean[best_orientation] << " mm";
+  figure.marked_label = label.str();
+  figures::writeScoreMap(figure, path);
 }
 
 }  // namespace
@@ -168,7 +179,9 @@ int runScore(const std::vector<std::string>& args) {
   }
   const std::filesystem::path out = parsed.value("--out").value_or(*belief_dir);
   std::filesystem::create_directories(out);
-  drawScoreMap(scorer.orientations(), scores, (out / "score_map.png").string());
+  drawScoreMap(scorer.orientations(), scores, order.front(),
+               std::filesystem::path(*hole_file).filename().string(), samples,
+               (out / "score_map.png").string());
   std::cout << "{\"heat_map\": " << bt::jsonQuote((out / "score_map.png").string()) << "}\n";
   return 0;
 }

@@ -14,9 +14,9 @@
 #include <vector>
 
 #include "cli_args.hpp"
-#include "png_canvas.hpp"
 #include "point_ply.hpp"
 #include "tactex/executive/json.hpp"
+#include "tactex/figures/task_picture.hpp"
 #include "tactex/robot/frame_log.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tactex/sim/kinematic_world.hpp"
@@ -34,7 +34,7 @@ const char* const kSimHelp =
     "objects  writes the canonical insertion tasks (or N tasks drawn from seed S onward):\n"
     "         object_NN.stl (object frame, metres, origin at the volume centroid),\n"
     "         hole_NN.txt (tactex-hole format), object_NN.png (the object seen along the\n"
-    "         insertion axis in its target orientation, with the hole outline in red) and\n"
+    "         insertion axis in its target orientation with the hole outline, in mm) and\n"
     "         tasks.json (seeds, target orientations, acceptance numbers).\n"
     "roll     rolls canonical object N (0..14) in the simulated gripper with both rollers at\n"
     "         the same rate and records every reading to DIR/frames.bin (the frame-log format,\n"
@@ -74,35 +74,19 @@ std::string twoDigits(int index) {
 
 // The object's silhouette seen along the insertion axis in the target orientation, and the
 // hole's outline over it: what a person checks to see that the hole was made for this object.
-void drawTask(const sim::InsertionTask& task, const std::string& path) {
-  constexpr int kSize = 480;
-  double reach = 0.0;
-  for (double r : task.hole.radius())
-    reach = std::max(reach, r);
-  const double pixels_per_metre = 0.42 * kSize / reach;
-  auto toPixel = [&](const Eigen::Vector2d& xy) {
-    return Eigen::Vector2d(kSize / 2.0 + xy.x() * pixels_per_metre,
-                           kSize / 2.0 - xy.y() * pixels_per_metre);
-  };
-  PngCanvas canvas(kSize, kSize);
-  const Eigen::Matrix3d rotation = task.target.toRotationMatrix();
-  const Eigen::Matrix3Xd world = rotation * task.mesh.vertices;
-  for (int f = 0; f < task.mesh.faceCount(); ++f) {
-    const auto& face = task.mesh.faces.col(f);
-    canvas.fillTriangle(toPixel(world.col(face[0]).head<2>()),
-                        toPixel(world.col(face[1]).head<2>()),
-                        toPixel(world.col(face[2]).head<2>()), {150, 150, 160});
-  }
-  std::vector<Eigen::Vector2d> outline;
+void drawTask(const sim::InsertionTask& task, int index, const std::string& path) {
+  figures::TaskPictureFigure figure;
+  figure.title = "Task " + twoDigits(index) + " (seed " + std::to_string(task.seed) +
+                 "): object along the insertion axis, and its hole";
+  figure.vertices_m = task.target.toRotationMatrix() * task.mesh.vertices;
+  figure.faces = task.mesh.faces;
+  figure.hole_outline_m.resize(2, task.hole.size());
   for (int k = 0; k < task.hole.size(); ++k) {
     const double theta = task.hole.theta()[static_cast<std::size_t>(k)];
     const double r = task.hole.radius()[static_cast<std::size_t>(k)];
-    outline.push_back(toPixel(r * Eigen::Vector2d(std::cos(theta), std::sin(theta))));
+    figure.hole_outline_m.col(k) = r * Eigen::Vector2d(std::cos(theta), std::sin(theta));
   }
-  canvas.drawPolyline(outline, {210, 30, 30}, true, 2);
-  canvas.drawLine(toPixel({-0.002, 0}), toPixel({0.002, 0}), {0, 0, 0});
-  canvas.drawLine(toPixel({0, -0.002}), toPixel({0, 0.002}), {0, 0, 0});
-  canvas.writePng(path);
+  figures::writeTaskPicture(figure, path);
 }
 
 void writeTaskEntry(std::ostream& out, int index, const sim::InsertionTask& task) {
@@ -137,7 +121,7 @@ int runObjects(const ParsedArgs& parsed) {
     const int n = static_cast<int>(i);
     sim::writeStl((out / ("object_" + twoDigits(n) + ".stl")).string(), tasks[i].mesh);
     robot::writeHoleFile((out / ("hole_" + twoDigits(n) + ".txt")).string(), tasks[i].hole);
-    drawTask(tasks[i], (out / ("object_" + twoDigits(n) + ".png")).string());
+    drawTask(tasks[i], n, (out / ("object_" + twoDigits(n) + ".png")).string());
     writeTaskEntry(index, n, tasks[i]);
     index << (i + 1 < tasks.size() ? ",\n" : "\n");
   }
