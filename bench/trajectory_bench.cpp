@@ -10,15 +10,16 @@
 #include <chrono>
 #include <ctime>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "tactex/control/reorientation_planner.hpp"
 
 namespace {
 
-using tactex::control::PlanningError;
 using tactex::control::ReorientationPlan;
 using tactex::control::ReorientationPlanner;
+using tactex::control::ReorientationPlanOutcome;
 using tactex::control::ReorientationRequest;
 using tactex::control::TrajectoryOptions;
 namespace robot = tactex::robot;
@@ -77,23 +78,19 @@ struct SolveSamples {
   }
 };
 
-// Solves `request` once, timing it; a PlanningError is counted (the planner test is where
+// Solves `request` once, timing it; a failed solve is counted (the planner test is where
 // correctness is checked), never hidden.
 void timedSolve(const ReorientationPlanner& planner, const ReorientationRequest& request,
                 const ReorientationPlan* warm_start, SolveSamples& samples) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double cpu_start = threadCpuSeconds();
-  try {
-    const ReorientationPlan plan = planner.plan(request, warm_start);
-    samples.iterations.push_back(plan.iterations);
-    benchmark::DoNotOptimize(plan.interval);
-  } catch (const PlanningError& error) {
-    ++samples.failures;
-    samples.iterations.push_back(error.iterations());
-  }
+  const ReorientationPlanOutcome outcome = planner.plan(request, warm_start);
   samples.cpu_ms.push_back(1e3 * (threadCpuSeconds() - cpu_start));
   samples.wall_ms.push_back(
       1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+  samples.iterations.push_back(outcome.iterations);
+  if (!outcome.success()) ++samples.failures;
+  benchmark::DoNotOptimize(outcome.terminal_error);
 }
 
 void BM_PlanColdStart(benchmark::State& state) {
@@ -116,11 +113,9 @@ void BM_ReplanWarmStart(benchmark::State& state) {
   std::vector<ReorientationRequest> drifted;
   std::vector<ReorientationPlan> previous;
   for (const ReorientationRequest& request : requests) {
-    try {
-      previous.push_back(planner.plan(request));
-    } catch (const PlanningError&) {
-      continue;  // counted by the cold-start benchmark
-    }
+    ReorientationPlanOutcome outcome = planner.plan(request);
+    if (!outcome.plan) continue;  // counted by the cold-start benchmark
+    previous.push_back(std::move(*outcome.plan));
     drifted.push_back(request);
     drifted.back().start =
         Eigen::Quaterniond(Eigen::AngleAxisd(0.035, Eigen::Vector3d::UnitX())) * request.start;

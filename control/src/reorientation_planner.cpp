@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
 
 #include "reorientation_nlp.hpp"
 #include "tactex/geometry/so3.hpp"
@@ -14,22 +16,6 @@ namespace tactex::control {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-
-void requirePositive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    std::ostringstream message;
-    message << "TrajectoryOptions::" << field << " must be finite and positive, got " << value;
-    throw std::invalid_argument(message.str());
-  }
-}
-
-void requireNonNegative(double value, const char* field) {
-  if (!std::isfinite(value) || value < 0.0) {
-    std::ostringstream message;
-    message << "TrajectoryOptions::" << field << " must be finite and >= 0, got " << value;
-    throw std::invalid_argument(message.str());
-  }
-}
 
 std::string statusName(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
@@ -232,31 +218,48 @@ void configureSolver(Ipopt::IpoptApplication& app, const TrajectoryOptions& opti
 
 }  // namespace
 
-void TrajectoryOptions::validate() const {
-  if (intervals < 1 || intervals > 2000) {
-    std::ostringstream message;
-    message << "TrajectoryOptions::intervals must be in [1, 2000], got " << intervals;
-    throw std::invalid_argument(message.str());
-  }
-  requirePositive(max_duration, "max_duration");
-  requirePositive(min_interval, "min_interval");
-  if (min_interval * intervals >= max_duration) {
-    throw std::invalid_argument(
-        "TrajectoryOptions: min_interval * intervals must be below max_duration");
-  }
-  requirePositive(rate_margin, "rate_margin");
-  if (rate_margin > 1.0) throw std::invalid_argument("TrajectoryOptions::rate_margin above 1");
-  requirePositive(time_weight, "time_weight");
-  requireNonNegative(effort_weight, "effort_weight");
-  requireNonNegative(pitch_change_weight, "pitch_change_weight");
-  requirePositive(pitch_change_smoothing, "pitch_change_smoothing");
-  requirePositive(constraint_tolerance, "constraint_tolerance");
-  requirePositive(terminal_tolerance, "terminal_tolerance");
-  if (max_iterations < 1) throw std::invalid_argument("TrajectoryOptions::max_iterations < 1");
+const robot::ParameterList<TrajectoryOptions>& TrajectoryOptions::parameters() {
+  using robot::ValueRange;
+  using O = TrajectoryOptions;
+  static const robot::ParameterList<O> list = [] {
+    robot::ParameterList<O> built("TrajectoryOptions");
+    built
+        .integer("intervals", &O::intervals, "", ValueRange::closed(1, 2000),
+                 "shooting intervals of the plan")
+        .real("max_duration", &O::max_duration, "s", ValueRange::positive(),
+              "longest rolling and wrist motion a plan may take")
+        .real("min_interval", &O::min_interval, "s", ValueRange::positive(),
+              "shortest interval length")
+        .real("rate_margin", &O::rate_margin, "", ValueRange::leftOpen(0.0, 1.0),
+              "share of each rate limit a plan may use")
+        .real("time_weight", &O::time_weight, "1/s", ValueRange::positive(),
+              "cost per second of motion")
+        .real("effort_weight", &O::effort_weight, "1/s", ValueRange::nonNegative(),
+              "cost per second at full roll and wrist rate")
+        .real("pitch_change_weight", &O::pitch_change_weight, "1/rad", ValueRange::nonNegative(),
+              "cost per radian of pitch change (each one is a surface press)")
+        .real("pitch_change_smoothing", &O::pitch_change_smoothing, "rad", ValueRange::positive(),
+              "rounding of the pitch-change cost at zero")
+        .real("constraint_tolerance", &O::constraint_tolerance, "rad", ValueRange::positive(),
+              "largest defect or terminal residual the solver may leave")
+        .real("terminal_tolerance", &O::terminal_tolerance, "rad", ValueRange::positive(),
+              "largest accepted planned final orientation error")
+        .integer("max_iterations", &O::max_iterations, "", ValueRange::atLeast(1),
+                 "Ipopt iteration limit");
+    return built;
+  }();
+  return list;
 }
 
-PlanningError::PlanningError(const std::string& message, std::string status, int iterations)
-    : std::runtime_error(message), status_(std::move(status)), iterations_(iterations) {}
+void TrajectoryOptions::validate() const {
+  parameters().validate(*this);
+  if (min_interval * intervals >= max_duration) {
+    std::ostringstream message;
+    message << "TrajectoryOptions.min_interval = " << min_interval
+            << " s, expected below max_duration / intervals = " << max_duration / intervals << " s";
+    throw robot::InvalidParameter(message.str());
+  }
+}
 
 ReorientationPlanner::ReorientationPlanner(robot::GripperModel model, TrajectoryOptions options)
     : model_(std::move(model)), options_(options) {
@@ -264,8 +267,8 @@ ReorientationPlanner::ReorientationPlanner(robot::GripperModel model, Trajectory
   options_.validate();
 }
 
-ReorientationPlan ReorientationPlanner::plan(const ReorientationRequest& request,
-                                             const ReorientationPlan* warm_start) const {
+ReorientationPlanOutcome ReorientationPlanner::plan(const ReorientationRequest& request,
+                                                    const ReorientationPlan* warm_start) const {
   validateRequest(request);
   const Eigen::Matrix3d start = request.start.normalized().toRotationMatrix();
   const Eigen::Matrix3d target = request.target.normalized().toRotationMatrix();
@@ -300,7 +303,7 @@ ReorientationPlan ReorientationPlanner::plan(const ReorientationRequest& request
   configureSolver(*app, options_);
   // No options file: an ipopt.opt lying in the working directory must not change the plans.
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
-    throw PlanningError("Ipopt failed to initialise", "Initialize_Failed", 0);
+    throw std::runtime_error("ReorientationPlanner: Ipopt failed to initialise");
   }
   Ipopt::SmartPtr<detail::ReorientationNlp> nlp = new detail::ReorientationNlp(problem, seed);
   const auto clock_start = std::chrono::steady_clock::now();
@@ -338,22 +341,37 @@ ReorientationPlan ReorientationPlanner::plan(const ReorientationRequest& request
           ? std::numeric_limits<double>::infinity()
           : geometry::angularDistance(plan.object_in_flange.back().toRotationMatrix(), target);
 
+  ReorientationPlanOutcome outcome;
+  outcome.solver_status = status_text;
+  outcome.iterations = plan.iterations;
+  outcome.solve_seconds = seconds;
+  outcome.terminal_error = plan.terminal_error;
   const bool converged =
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-  if (!converged || plan.terminal_error > options_.terminal_tolerance) {
-    std::ostringstream message;
-    message << "reorientation plan failed: Ipopt " << status_text << " after " << plan.iterations
-            << " iterations; the best plan ends " << plan.terminal_error * kRadToDeg
-            << " deg from the target (tolerance " << options_.terminal_tolerance * kRadToDeg
-            << " deg)";
-    if (status == Ipopt::Infeasible_Problem_Detected || status == Ipopt::Restoration_Failed ||
-        (converged && plan.terminal_error > options_.terminal_tolerance)) {
-      message << ": the target is not reachable within the joint and rate limits and "
-              << options_.max_duration << " s";
-    }
-    throw PlanningError(message.str(), status_text, plan.iterations);
+  std::ostringstream reason;
+  if (converged && plan.terminal_error <= options_.terminal_tolerance) {
+    outcome.result = ReorientationPlanResult::kPlanned;
+    reason << "planned: " << plan.motionDuration() << " s of motion, " << plan.pitchChanges().size()
+           << " pitch changes, Ipopt " << status_text << " after " << plan.iterations
+           << " iterations";
+    outcome.reason = reason.str();
+    outcome.plan = std::move(plan);
+    return outcome;
   }
-  return plan;
+  const bool unreachable = status == Ipopt::Infeasible_Problem_Detected ||
+                           status == Ipopt::Restoration_Failed || converged;
+  outcome.result =
+      unreachable ? ReorientationPlanResult::kUnreachable : ReorientationPlanResult::kNotConverged;
+  reason << "reorientation plan failed: Ipopt " << status_text << " after " << plan.iterations
+         << " iterations; the best plan ends " << plan.terminal_error * kRadToDeg
+         << " deg from the target (tolerance " << options_.terminal_tolerance * kRadToDeg
+         << " deg)";
+  if (unreachable) {
+    reason << ": the target is not reachable within the joint and rate limits and "
+           << options_.max_duration << " s";
+  }
+  outcome.reason = reason.str();
+  return outcome;
 }
 
 }  // namespace tactex::control

@@ -7,13 +7,17 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
 #include <string>
 
+#include "control/planning_support.hpp"
 #include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 namespace {
+
+using testing::planOrThrow;
 
 constexpr double kDeg = M_PI / 180.0;
 
@@ -82,7 +86,7 @@ void planRandomPairs(std::uint64_t seed, int count) {
     request.joints[robot::kLeftPitch] = request.joints[robot::kRightPitch] = pitch(rng);
     request.joints[robot::kWrist] = wrist(rng);
     request.half_separation = separation(rng);
-    const ReorientationPlan plan = planner.plan(request);
+    const ReorientationPlan plan = planOrThrow(planner, request);
     EXPECT_EQ(plan.solver_status.rfind("Solve", 0), 0u) << plan.solver_status;
     iterations.push_back(plan.iterations);
     const Eigen::Matrix3d reached = replayWithForwardMap(model, plan, request.start);
@@ -115,7 +119,7 @@ TEST(ReorientationPlanner, PlansAreTimeEfficientAndPressSparingly) {
   // A pure rolling turn about the current roller axis: no pitch change is needed.
   request.target = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()));
   request.half_separation = 0.02;
-  const ReorientationPlan plan = planner.plan(request);
+  const ReorientationPlan plan = planOrThrow(planner, request);
   EXPECT_TRUE(plan.pitchChanges().empty());
   // Time-optimal: rolling at the rate limit, object speed (r / 2d) * 2 * roll_max.
   const double fastest =
@@ -130,11 +134,11 @@ TEST(ReorientationPlanner, WarmStartReplansFromADriftedStart) {
   request.start = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 0, 1).normalized()));
   request.target =
       Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()));
-  const ReorientationPlan first = planner.plan(request);
+  const ReorientationPlan first = planOrThrow(planner, request);
   ReorientationRequest drifted = request;
   drifted.start =
       Eigen::Quaterniond(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX())) * request.start;
-  const ReorientationPlan replanned = planner.plan(drifted, &first);
+  const ReorientationPlan replanned = planOrThrow(planner, drifted, &first);
   EXPECT_LT(geometry::angularDistance(replayWithForwardMap(model, replanned, drifted.start),
                                       drifted.target.toRotationMatrix()),
             1.0 * kDeg);
@@ -143,7 +147,7 @@ TEST(ReorientationPlanner, WarmStartReplansFromADriftedStart) {
   EXPECT_THROW((void)planner.plan(drifted, &wrong_size), std::invalid_argument);
 }
 
-TEST(ReorientationPlanner, UnreachableTargetWithinLimitsIsAClearError) {
+TEST(ReorientationPlanner, UnreachableTargetWithinLimitsIsAFailureWithAReason) {
   robot::GripperModel model;
   // Rollers that can hardly pitch roll about y only; with the wrist about z the object can
   // never turn y onto z.
@@ -152,22 +156,42 @@ TEST(ReorientationPlanner, UnreachableTargetWithinLimitsIsAClearError) {
   const ReorientationPlanner planner(model);
   ReorientationRequest request;
   request.target = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));
-  try {
-    (void)planner.plan(request);
-    FAIL() << "expected PlanningError";
-  } catch (const PlanningError& error) {
-    EXPECT_NE(std::string(error.what()).find("not reachable"), std::string::npos) << error.what();
-    EXPECT_FALSE(error.status().empty());
-  }
+  const ReorientationPlanOutcome outcome = planner.plan(request);
+  std::cout << outcome.reason << "\n";
+  EXPECT_EQ(outcome.result, ReorientationPlanResult::kUnreachable) << outcome.reason;
+  EXPECT_FALSE(outcome.plan.has_value());
+  EXPECT_NE(outcome.reason.find("not reachable"), std::string::npos) << outcome.reason;
+  EXPECT_FALSE(outcome.solver_status.empty());
+  EXPECT_GT(outcome.terminal_error, planner.options().terminal_tolerance);
 }
 
-TEST(ReorientationPlanner, TooShortAHorizonIsAClearError) {
+TEST(ReorientationPlanner, TooShortAHorizonIsAFailureWithAReason) {
   TrajectoryOptions options;
   options.max_duration = 0.1;  // a half turn needs about 0.5 s at the rate limits
   const ReorientationPlanner planner(robot::GripperModel{}, options);
   ReorientationRequest request;
   request.target = Eigen::Quaterniond(Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitY()));
-  EXPECT_THROW((void)planner.plan(request), PlanningError);
+  const ReorientationPlanOutcome outcome = planner.plan(request);
+  std::cout << outcome.reason << "\n";
+  EXPECT_EQ(outcome.result, ReorientationPlanResult::kUnreachable) << outcome.reason;
+  EXPECT_FALSE(outcome.plan.has_value());
+  EXPECT_NE(outcome.reason.find(outcome.solver_status), std::string::npos) << outcome.reason;
+  EXPECT_NE(outcome.reason.find("0.1 s"), std::string::npos) << outcome.reason;
+}
+
+TEST(ReorientationPlanner, AnIterationLimitTooLowIsAFailureWithAReason) {
+  TrajectoryOptions options;
+  options.max_iterations = 1;
+  const ReorientationPlanner planner(robot::GripperModel{}, options);
+  ReorientationRequest request;
+  request.target =
+      Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()));
+  const ReorientationPlanOutcome outcome = planner.plan(request);
+  std::cout << outcome.reason << "\n";
+  EXPECT_EQ(outcome.result, ReorientationPlanResult::kNotConverged) << outcome.reason;
+  EXPECT_FALSE(outcome.plan.has_value());
+  EXPECT_EQ(outcome.solver_status, "Maximum_Iterations_Exceeded");
+  EXPECT_NE(outcome.reason.find("after 1 iterations"), std::string::npos) << outcome.reason;
 }
 
 // Ipopt reads ipopt.opt from the working directory unless told not to; the planner's settings
@@ -184,7 +208,7 @@ TEST(ReorientationPlanner, IgnoresAnIpoptOptionsFileInTheWorkingDirectory) {
   request.target =
       Eigen::Quaterniond(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 1, 0).normalized()));
   ReorientationPlan plan;
-  EXPECT_NO_THROW(plan = planner.plan(request));
+  EXPECT_NO_THROW(plan = planOrThrow(planner, request));
   std::filesystem::current_path(previous);
   std::filesystem::remove_all(scratch);
   EXPECT_GT(plan.iterations, 1);

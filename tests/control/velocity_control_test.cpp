@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "control/planning_support.hpp"
 #include "tactex/control/plan_tracker.hpp"
 #include "tactex/control/reorientation_planner.hpp"
 #include "tactex/control/velocity_controller.hpp"
@@ -97,7 +98,7 @@ TEST(PlanTracker, FollowsAPlanThroughSlipWithPressesAndReplans) {
     request.start = grasp.objectInFlange();
     request.target = randomOrientation(rng);
     request.joints = grasp.joints;
-    ReorientationPlan plan = planner.plan(request);
+    ReorientationPlan plan = testing::planOrThrow(planner, request);
     tracker.start(plan);
     for (int tick = 0; tick < 5000; ++tick) {
       const TrackingCommand command = tracker.update(grasp.objectInFlange(), grasp.joints);
@@ -105,7 +106,7 @@ TEST(PlanTracker, FollowsAPlanThroughSlipWithPressesAndReplans) {
       if (command.replan) {
         request.start = grasp.objectInFlange();
         request.joints = grasp.joints;
-        plan = planner.plan(request, &tracker.plan());
+        plan = testing::planOrThrow(planner, request, &tracker.plan());
         tracker.start(plan);
         ++replans;
         continue;

@@ -17,12 +17,13 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <stdexcept>
+#include <optional>
 #include <string>
 
 #include "tactex/control/reorientation_plan.hpp"
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/robot/joints.hpp"
+#include "tactex/robot/parameter_list.hpp"
 
 namespace tactex::control {
 
@@ -51,19 +52,30 @@ struct TrajectoryOptions {
   double terminal_tolerance = 1e-6;  // rad, largest accepted planned final error
   int max_iterations = 400;
 
-  void validate() const;  // throws std::invalid_argument naming the field
+  // Every field above, with unit and range.
+  static const robot::ParameterList<TrajectoryOptions>& parameters();
+  // Throws robot::InvalidParameter (a std::invalid_argument) naming the first field out of
+  // range, or min_interval when the intervals cannot fit in max_duration.
+  void validate() const;
 };
 
-// A solve that did not give a feasible plan. Never replaced by a fallback plan.
-class PlanningError : public std::runtime_error {
- public:
-  PlanningError(const std::string& message, std::string status, int iterations);
-  [[nodiscard]] const std::string& status() const { return status_; }
-  [[nodiscard]] int iterations() const { return iterations_; }
+enum class ReorientationPlanResult {
+  kPlanned,       // a plan within the limits that ends within terminal_tolerance
+  kUnreachable,   // Ipopt found the target out of reach within the limits and max_duration
+  kNotConverged,  // Ipopt stopped without a plan (iteration limit, numerical trouble)
+};
 
- private:
-  std::string status_;
-  int iterations_;
+// What a solve gave. A plan is only handed out when it is feasible: a failed solve is never
+// replaced by a fallback plan.
+struct ReorientationPlanOutcome {
+  ReorientationPlanResult result = ReorientationPlanResult::kNotConverged;
+  std::string reason;  // one line with the numbers
+  std::optional<ReorientationPlan> plan;
+  std::string solver_status;  // Ipopt's return status
+  int iterations = 0;
+  double solve_seconds = 0.0;
+  double terminal_error = 0.0;  // rad, the solver's last iterate to the target
+  [[nodiscard]] bool success() const { return result == ReorientationPlanResult::kPlanned; }
 };
 
 class ReorientationPlanner {
@@ -72,10 +84,12 @@ class ReorientationPlanner {
 
   // Plans from request.start to request.target. `warm_start`, when given, seeds the solver
   // with its controls (it must have the same interval count): replanning after drift starts
-  // from the previous plan. Throws std::invalid_argument on bad input and PlanningError when
-  // Ipopt does not converge to a plan that reaches the target within the limits.
-  [[nodiscard]] ReorientationPlan plan(const ReorientationRequest& request,
-                                       const ReorientationPlan* warm_start = nullptr) const;
+  // from the previous plan. A target Ipopt cannot reach is an outcome, not an error. Throws
+  // std::invalid_argument on bad input (a non-unit orientation, non-finite joints, a
+  // non-positive half-separation, a warm start of another size) and std::runtime_error when
+  // Ipopt itself cannot be initialised.
+  [[nodiscard]] ReorientationPlanOutcome plan(const ReorientationRequest& request,
+                                              const ReorientationPlan* warm_start = nullptr) const;
 
   [[nodiscard]] const TrajectoryOptions& options() const { return options_; }
   [[nodiscard]] const robot::GripperModel& model() const { return model_; }
