@@ -22,12 +22,15 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "fcl_mesh.hpp"
 #include "tactex/control/work_cell_file.hpp"
 
 namespace tactex::control {
 namespace {
+
+const Eigen::IOFormat kVectorFormat(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ");
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -127,6 +130,33 @@ const std::vector<std::string>& approachPlannerNames() {
   return names;
 }
 
+const robot::ParameterList<ApproachOptions>& ApproachOptions::parameters() {
+  using robot::ValueRange;
+  using O = ApproachOptions;
+  static const robot::ParameterList<O> list = [] {
+    robot::ParameterList<O> built("ApproachOptions");
+    built.choice("planner", &O::planner, approachPlannerNames(), "OMPL planner")
+        .real("time_limit", &O::time_limit, "s", ValueRange::positive(),
+              "planning time before giving up")
+        .boolean("simplify", &O::simplify, "shortcut and smooth the found path")
+        .real("clearance_margin", &O::clearance_margin, "m", ValueRange::positive(),
+              "distance every checked pose keeps from the fixtures");
+    return built;
+  }();
+  return list;
+}
+
+void ApproachOptions::validate() const {
+  parameters().validate(*this);
+  if (workspace.isEmpty() || !workspace.min().allFinite() || !workspace.max().allFinite()) {
+    std::ostringstream message;
+    message << "ApproachOptions.workspace = (" << workspace.min().format(kVectorFormat) << ") to ("
+            << workspace.max().format(kVectorFormat)
+            << ") m, expected a finite box with min below max";
+    throw robot::InvalidParameter(message.str());
+  }
+}
+
 double ApproachPath::translationLength() const {
   double length = 0.0;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
@@ -183,39 +213,48 @@ std::string ApproachPlanner::collidingFixture(const geometry::TriangleMesh& movi
   return impl_->firstHit(detail::toFclMesh(moving, "hand and object"), pose);
 }
 
-ApproachPath ApproachPlanner::plan(const geometry::TriangleMesh& moving,
-                                   const Eigen::Isometry3d& start, const Eigen::Isometry3d& goal,
-                                   const ApproachOptions& options, std::mt19937_64& rng) const {
+ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,
+                                          const Eigen::Isometry3d& start,
+                                          const Eigen::Isometry3d& goal,
+                                          const ApproachOptions& options,
+                                          std::mt19937_64& rng) const {
   seedOmplFrom(rng);
-  auto space = std::make_shared<ob::SE3StateSpace>();
-  const ob::SpaceInformationPtr probe = std::make_shared<ob::SpaceInformation>(space);
-  if (makePlanner(options.planner, probe) == nullptr) {
-    std::ostringstream message;
-    message << "approach planner '" << options.planner << "' is unknown; valid planners:";
-    for (const std::string& name : approachPlannerNames())
-      message << " " << name;
-    throw std::invalid_argument(message.str());
-  }
-  if (!(options.time_limit > 0.0) || !(options.clearance_margin > 0.0)) {
-    throw std::invalid_argument("ApproachOptions: time_limit and clearance_margin must be > 0");
-  }
+  options.validate();
   const auto moving_model = detail::toFclMesh(moving, "hand and object");
-  for (const auto& [pose, what] : {std::pair{start, "start"}, std::pair{goal, "goal"}}) {
-    if (!options.workspace.contains(pose.translation())) {
-      throw std::invalid_argument(std::string("approach ") + what + " lies outside the workspace");
-    }
-    const std::string hit = impl_->firstHit(moving_model, pose);
-    if (!hit.empty()) {
-      throw std::invalid_argument(std::string("approach ") + what + " pose collides with " + hit);
-    }
-    if (!impl_->keepsMargin(moving_model, pose, options.clearance_margin)) {
+  struct Endpoint {
+    const Eigen::Isometry3d& pose;
+    const char* name;
+    ApproachPlanResult blocked;
+  };
+  const Endpoint endpoints[] = {{start, "start", ApproachPlanResult::kStartBlocked},
+                                {goal, "goal", ApproachPlanResult::kGoalBlocked}};
+  for (const Endpoint& end : endpoints) {
+    if (!end.pose.matrix().allFinite() || !options.workspace.contains(end.pose.translation())) {
       std::ostringstream message;
-      message << "approach " << what << " pose is closer than the clearance margin ("
-              << options.clearance_margin << " m) to a fixture";
+      message << "approach " << end.name << " at (" << end.pose.translation().format(kVectorFormat)
+              << ") m lies outside ApproachOptions.workspace";
       throw std::invalid_argument(message.str());
     }
   }
+  ApproachPlanOutcome outcome;
+  for (const Endpoint& end : endpoints) {
+    const std::string hit = impl_->firstHit(moving_model, end.pose);
+    if (!hit.empty()) {
+      outcome.result = end.blocked;
+      outcome.reason = std::string("approach ") + end.name + " pose collides with " + hit;
+      return outcome;
+    }
+    if (!impl_->keepsMargin(moving_model, end.pose, options.clearance_margin)) {
+      std::ostringstream reason;
+      reason << "approach " << end.name << " pose is closer than the clearance margin ("
+             << options.clearance_margin << " m) to a fixture";
+      outcome.result = end.blocked;
+      outcome.reason = reason.str();
+      return outcome;
+    }
+  }
 
+  auto space = std::make_shared<ob::SE3StateSpace>();
   ob::RealVectorBounds bounds(3);
   for (int i = 0; i < 3; ++i) {
     bounds.setLow(i, options.workspace.min()[i]);
@@ -241,23 +280,32 @@ ApproachPath ApproachPlanner::plan(const geometry::TriangleMesh& moving,
 
   const auto begin = std::chrono::steady_clock::now();
   const ob::PlannerStatus status = setup.solve(options.time_limit);
-  ApproachPath path;
-  path.planner = options.planner;
-  path.planning_seconds =
+  outcome.planning_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    std::ostringstream message;
-    message << "approach planning failed: " << options.planner << " found no collision-free path"
-            << " to the pre-insertion pose in " << options.time_limit
-            << " s (status: " << status.asString() << "); the goal may be enclosed by fixtures";
-    throw std::runtime_error(message.str());
+    std::ostringstream reason;
+    reason << "approach planning failed: " << options.planner << " found no collision-free path"
+           << " to the pre-insertion pose in " << options.time_limit
+           << " s (status: " << status.asString() << "); the goal may be enclosed by fixtures";
+    outcome.result = ApproachPlanResult::kNoPath;
+    outcome.reason = reason.str();
+    return outcome;
   }
   if (options.simplify) setup.simplifySolution();
+  ApproachPath path;
+  path.planner = options.planner;
+  path.planning_seconds = outcome.planning_seconds;
   og::PathGeometric& solution = setup.getSolutionPath();
   for (std::size_t i = 0; i < solution.getStateCount(); ++i) {
     path.waypoints.push_back(toPose(solution.getState(i)));
   }
-  return path;
+  std::ostringstream reason;
+  reason << "found: " << path.waypoints.size() << " waypoints, " << path.translationLength()
+         << " m of translation, " << outcome.planning_seconds << " s of planning";
+  outcome.result = ApproachPlanResult::kFound;
+  outcome.reason = reason.str();
+  outcome.path = std::move(path);
+  return outcome;
 }
 
 }  // namespace tactex::control

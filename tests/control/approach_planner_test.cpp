@@ -3,6 +3,7 @@
 #include <fcl/fcl.h>
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
 #include <stdexcept>
 
@@ -98,7 +99,9 @@ TEST(ApproachPlanner, FindsAPathAroundAWallThatIsCollisionFree) {
     options.time_limit = 10.0;  // an upper bound for a loaded CI machine; plans take ~0.1 s
     const Eigen::Isometry3d start = handAt(0.0, 0.0, 0.15);
     const Eigen::Isometry3d goal = handAt(0.3, 0.0, 0.15);
-    const ApproachPath path = planner.plan(moving, start, goal, options, rng);
+    const ApproachPlanOutcome outcome = planner.plan(moving, start, goal, options, rng);
+    ASSERT_TRUE(outcome.path.has_value()) << outcome.reason;
+    const ApproachPath& path = *outcome.path;
     ASSERT_GE(path.waypoints.size(), 3u) << "a straight line would cross the wall";
     EXPECT_LT((path.waypoints.front().translation() - start.translation()).norm(), 1e-9);
     EXPECT_LT((path.waypoints.back().translation() - goal.translation()).norm(), 1e-9);
@@ -113,8 +116,10 @@ TEST(ApproachPlanner, TheSameSeedGivesTheSamePathWithinOneProcess) {
   const geometry::TriangleMesh moving = handWithObject();
   auto planWithSeed = [&](std::uint64_t seed) {
     std::mt19937_64 rng(seed);
-    return planner.plan(moving, handAt(0.0, 0.0, 0.15), handAt(0.3, 0.0, 0.15), ApproachOptions{},
-                        rng);
+    ApproachPlanOutcome outcome = planner.plan(moving, handAt(0.0, 0.0, 0.15),
+                                               handAt(0.3, 0.0, 0.15), ApproachOptions{}, rng);
+    if (!outcome.path) throw std::runtime_error(outcome.reason);
+    return *outcome.path;
   };
   const ApproachPath first = planWithSeed(7);
   (void)planWithSeed(8);  // moves OMPL's generators on
@@ -125,7 +130,7 @@ TEST(ApproachPlanner, TheSameSeedGivesTheSamePathWithinOneProcess) {
   }
 }
 
-TEST(ApproachPlanner, EnclosedGoalIsAClearFailure) {
+TEST(ApproachPlanner, EnclosedGoalIsAFailureWithAReason) {
   // A closed cage of six walls around the goal: the goal itself is free but unreachable.
   Fixtures cage;
   const Eigen::Vector3d centre(0.3, 0.0, 0.25);
@@ -146,17 +151,31 @@ TEST(ApproachPlanner, EnclosedGoalIsAClearFailure) {
   ApproachOptions options;
   options.time_limit = 0.5;
   std::mt19937_64 rng(2);
-  try {
-    (void)planner.plan(handWithObject(), handAt(-0.2, 0.0, 0.25), handAt(0.3, 0.0, 0.25), options,
-                       rng);
-    FAIL() << "expected a planning failure";
-  } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("no collision-free path"), std::string::npos)
-        << error.what();
-  }
+  const ApproachPlanOutcome outcome =
+      planner.plan(handWithObject(), handAt(-0.2, 0.0, 0.25), handAt(0.3, 0.0, 0.25), options, rng);
+  std::cout << outcome.reason << "\n";
+  EXPECT_EQ(outcome.result, ApproachPlanResult::kNoPath) << outcome.reason;
+  EXPECT_FALSE(outcome.path.has_value());
+  EXPECT_NE(outcome.reason.find("no collision-free path"), std::string::npos) << outcome.reason;
+  EXPECT_NE(outcome.reason.find("0.5 s"), std::string::npos) << outcome.reason;
+  EXPECT_GE(outcome.planning_seconds, options.time_limit);
 }
 
-TEST(ApproachPlanner, AStartInsideTheClearanceMarginIsRefused) {
+TEST(ApproachPlanner, ATinyTimeLimitIsAFailureWithAReason) {
+  // Around a wall, with no time to grow trees: a path exists, but none is found.
+  const ApproachPlanner planner(wallBetween());
+  ApproachOptions options;
+  options.time_limit = 1e-6;
+  std::mt19937_64 rng(6);
+  const ApproachPlanOutcome outcome =
+      planner.plan(handWithObject(), handAt(0.0, 0.0, 0.15), handAt(0.3, 0.0, 0.15), options, rng);
+  std::cout << outcome.reason << "\n";
+  EXPECT_EQ(outcome.result, ApproachPlanResult::kNoPath) << outcome.reason;
+  EXPECT_FALSE(outcome.success());
+  EXPECT_NE(outcome.reason.find("1e-06 s"), std::string::npos) << outcome.reason;
+}
+
+TEST(ApproachPlanner, AStartInsideTheClearanceMarginIsBlocked) {
   const ApproachPlanner planner(wallBetween());
   const geometry::TriangleMesh moving = handWithObject();
   // Bisect for the x where the hand first touches the wall, then back off by half a margin.
@@ -169,13 +188,11 @@ TEST(ApproachPlanner, AStartInsideTheClearanceMarginIsRefused) {
   ApproachOptions options;
   std::mt19937_64 rng(5);
   const Eigen::Isometry3d start = handAt(free_x - 0.5 * options.clearance_margin, 0.0, 0.15);
-  try {
-    (void)planner.plan(moving, start, handAt(0.3, 0.0, 0.15), options, rng);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("closer than the clearance margin"), std::string::npos)
-        << error.what();
-  }
+  const ApproachPlanOutcome outcome =
+      planner.plan(moving, start, handAt(0.3, 0.0, 0.15), options, rng);
+  EXPECT_EQ(outcome.result, ApproachPlanResult::kStartBlocked) << outcome.reason;
+  EXPECT_NE(outcome.reason.find("closer than the clearance margin"), std::string::npos)
+      << outcome.reason;
 }
 
 TEST(ApproachPlanner, UnknownPlannerListsTheValidOnes) {
@@ -198,14 +215,29 @@ TEST(ApproachPlanner, UnknownPlannerListsTheValidOnes) {
 TEST(ApproachPlanner, StartInCollisionNamesTheFixture) {
   const ApproachPlanner planner(wallBetween());
   std::mt19937_64 rng(4);
-  try {
-    (void)planner.plan(handWithObject(), handAt(0.15, 0.0, 0.15), handAt(0.3, 0, 0.15),
-                       ApproachOptions{}, rng);
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("start pose collides with wall"), std::string::npos)
-        << error.what();
-  }
+  const ApproachPlanOutcome outcome = planner.plan(handWithObject(), handAt(0.15, 0.0, 0.15),
+                                                   handAt(0.3, 0, 0.15), ApproachOptions{}, rng);
+  EXPECT_EQ(outcome.result, ApproachPlanResult::kStartBlocked) << outcome.reason;
+  EXPECT_NE(outcome.reason.find("start pose collides with wall"), std::string::npos)
+      << outcome.reason;
+}
+
+TEST(ApproachPlanner, GoalInCollisionNamesTheFixture) {
+  const ApproachPlanner planner(wallBetween());
+  std::mt19937_64 rng(4);
+  const ApproachPlanOutcome outcome = planner.plan(handWithObject(), handAt(0.0, 0.0, 0.15),
+                                                   handAt(0.15, 0, 0.15), ApproachOptions{}, rng);
+  EXPECT_EQ(outcome.result, ApproachPlanResult::kGoalBlocked) << outcome.reason;
+  EXPECT_NE(outcome.reason.find("goal pose collides with wall"), std::string::npos)
+      << outcome.reason;
+}
+
+TEST(ApproachPlanner, APoseOutsideTheWorkspaceIsBadInput) {
+  const ApproachPlanner planner(wallBetween());
+  std::mt19937_64 rng(4);
+  EXPECT_THROW((void)planner.plan(handWithObject(), handAt(0.0, 0.0, 0.15), handAt(2.0, 0, 0.15),
+                                  ApproachOptions{}, rng),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -15,6 +16,7 @@
 #include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/gripper_model.hpp"
 #include "tactex/robot/joints.hpp"
+#include "tactex/robot/parameter_list.hpp"
 
 namespace tactex::control {
 
@@ -27,7 +29,14 @@ struct ApproachOptions {
   // two checks is within half a margin of a checked one, so the whole motion is collision-free
   // and not only its samples.
   double clearance_margin = 0.002;
+  // m, world frame: the box the hand's origin stays in.
   Eigen::AlignedBox3d workspace{Eigen::Vector3d(-0.5, -0.5, 0.0), Eigen::Vector3d(0.8, 0.5, 0.6)};
+
+  // planner (one of approachPlannerNames()), time_limit, simplify and clearance_margin.
+  static const robot::ParameterList<ApproachOptions>& parameters();
+  // Throws robot::InvalidParameter naming the first field out of range, or the workspace when
+  // it is empty or not finite.
+  void validate() const;
 };
 
 struct ApproachPath {
@@ -35,6 +44,21 @@ struct ApproachPath {
   std::string planner;
   double planning_seconds = 0.0;
   [[nodiscard]] double translationLength() const;
+};
+
+enum class ApproachPlanResult {
+  kFound,
+  kStartBlocked,  // the moving geometry at the start hits a fixture or is inside the margin
+  kGoalBlocked,   // likewise at the goal
+  kNoPath,        // no collision-free path within the time limit
+};
+
+struct ApproachPlanOutcome {
+  ApproachPlanResult result = ApproachPlanResult::kNoPath;
+  std::string reason;  // one line, naming the fixture or the planner and its time limit
+  std::optional<ApproachPath> path;
+  double planning_seconds = 0.0;
+  [[nodiscard]] bool success() const { return result == ApproachPlanResult::kFound; }
 };
 
 // Planner names accepted by ApproachOptions::planner.
@@ -55,14 +79,23 @@ class ApproachPlanner {
   ApproachPlanner& operator=(const ApproachPlanner&) = delete;
 
   // `moving`: the hand plus the held object (the object's predicted mesh, e.g. the GP mean
-  // inflated by k sigma, placed by its estimated pose), in the hand frame. Throws
-  // std::invalid_argument for an unknown planner name (listing the valid ones) or a start or
-  // goal in collision (naming the fixture), and std::runtime_error when no path is found in
-  // the time limit. The path is a function of `rng`: every plan re-seeds OMPL's process-wide
-  // seed generator from it, so plans must not run concurrently in one process.
-  [[nodiscard]] ApproachPath plan(const geometry::TriangleMesh& moving,
-                                  const Eigen::Isometry3d& start, const Eigen::Isometry3d& goal,
-                                  const ApproachOptions& options, std::mt19937_64& rng) const;
+  // inflated by k sigma, placed by its estimated pose), in the hand frame.
+  //
+  // A start or goal whose moving geometry hits a fixture or comes within the clearance margin
+  // is an outcome (kStartBlocked / kGoalBlocked, the reason naming the fixture), not an error:
+  // it depends on the predicted object, which the caller cannot check beforehand, and a tree
+  // can answer it (lift first, re-estimate, inflate less). So is finding no path in the time
+  // limit (kNoPath). Throws std::invalid_argument for bad options (an unknown planner name,
+  // listing the valid ones), an empty or non-finite mesh, or a start or goal outside the
+  // workspace (options that do not fit the cell).
+  //
+  // The path is a function of `rng`: every plan re-seeds OMPL's process-wide seed generator
+  // from it, so plans must not run concurrently in one process.
+  [[nodiscard]] ApproachPlanOutcome plan(const geometry::TriangleMesh& moving,
+                                         const Eigen::Isometry3d& start,
+                                         const Eigen::Isometry3d& goal,
+                                         const ApproachOptions& options,
+                                         std::mt19937_64& rng) const;
 
   // The first fixture the moving geometry hits at `pose`, or an empty string.
   [[nodiscard]] std::string collidingFixture(const geometry::TriangleMesh& moving,
