@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "fcl_mesh.hpp"
 
 namespace tactex::control {
 namespace {
+
+const Eigen::IOFormat kVectorFormat(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ");
 
 struct SweepResult {
   bool collided = false;
@@ -62,15 +65,43 @@ SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
 
 }  // namespace
 
+const robot::ParameterList<ClearanceOptions>& ClearanceOptions::parameters() {
+  using robot::ValueRange;
+  using O = ClearanceOptions;
+  static const robot::ParameterList<O> list = [] {
+    robot::ParameterList<O> built("ClearanceOptions");
+    built
+        .real("sweep_step", &O::sweep_step, "m", ValueRange::positive(),
+              "spacing of the sampled heights along the insertion axis")
+        .real("depth_resolution", &O::depth_resolution, "m", ValueRange::positive(),
+              "interference depth resolution of the bisection")
+        .real("max_depth", &O::max_depth, "m", ValueRange::positive(),
+              "deepest interference measured; deeper is reported as this");
+    return built;
+  }();
+  return list;
+}
+
+void ClearanceOptions::validate() const {
+  parameters().validate(*this);
+  if (!(max_depth > depth_resolution)) {
+    std::ostringstream message;
+    message << "ClearanceOptions.max_depth = " << max_depth
+            << " m, expected above depth_resolution = " << depth_resolution << " m";
+    throw robot::InvalidParameter(message.str());
+  }
+  if (!lateral_offset.allFinite()) {
+    std::ostringstream message;
+    message << "ClearanceOptions.lateral_offset = (" << lateral_offset.format(kVectorFormat)
+            << ") m, expected finite";
+    throw robot::InvalidParameter(message.str());
+  }
+}
+
 ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
                                         const Eigen::Quaterniond& object_in_plate,
                                         const HolePlate& plate, const ClearanceOptions& options) {
-  if (!(options.sweep_step > 0.0) || !(options.depth_resolution > 0.0) ||
-      !(options.max_depth > options.depth_resolution) || !options.lateral_offset.allFinite()) {
-    throw std::invalid_argument(
-        "ClearanceOptions: sweep_step, depth_resolution must be > 0 and max_depth above the "
-        "resolution");
-  }
+  options.validate();
   if (!object_in_plate.coeffs().allFinite()) {
     throw std::invalid_argument("checkInsertionClearance: orientation is not finite");
   }

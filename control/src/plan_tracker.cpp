@@ -8,13 +8,30 @@
 
 namespace tactex::control {
 
+const robot::ParameterList<PlanTrackerOptions>& PlanTrackerOptions::parameters() {
+  using robot::ValueRange;
+  using O = PlanTrackerOptions;
+  static const robot::ParameterList<O> list = [] {
+    robot::ParameterList<O> built("PlanTrackerOptions");
+    built
+        .real("feedback_gain", &O::feedback_gain, "1/s", ValueRange::nonNegative(),
+              "correction rate per radian of tracking error")
+        .real("replan_threshold", &O::replan_threshold, "rad", ValueRange::positive(),
+              "tracking error that asks for a replan")
+        .real("pitch_gain", &O::pitch_gain, "1/s", ValueRange::positive(),
+              "servo gain of the small pitch corrections made without a press");
+    return built;
+  }();
+  return list;
+}
+
+void PlanTrackerOptions::validate() const {
+  parameters().validate(*this);
+}
+
 PlanTracker::PlanTracker(GripperKinematics kinematics, PlanTrackerOptions options)
     : kinematics_(std::move(kinematics)), options_(options) {
-  if (!(options_.feedback_gain >= 0.0) || !(options_.replan_threshold > 0.0) ||
-      !(options_.pitch_gain > 0.0)) {
-    throw std::invalid_argument(
-        "PlanTrackerOptions: feedback_gain must be >= 0, replan_threshold and pitch_gain > 0");
-  }
+  options_.validate();
 }
 
 void PlanTracker::start(ReorientationPlan plan) {

@@ -1,30 +1,36 @@
 #include "tactex/control/velocity_controller.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
-namespace {
-
-void requirePositive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    std::ostringstream message;
-    message << "VelocityControllerOptions::" << field << " must be positive, got " << value;
-    throw std::invalid_argument(message.str());
-  }
+const robot::ParameterList<VelocityControllerOptions>& VelocityControllerOptions::parameters() {
+  using robot::ValueRange;
+  using O = VelocityControllerOptions;
+  static const robot::ParameterList<O> list = [] {
+    robot::ParameterList<O> built("VelocityControllerOptions");
+    built
+        .real("gain", &O::gain, "1/s", ValueRange::positive(),
+              "desired object rate per radian of orientation error")
+        .real("tolerance", &O::tolerance, "rad", ValueRange::positive(),
+              "orientation error below which the target counts as reached")
+        .real("pitch_limit_horizon", &O::pitch_limit_horizon, "s", ValueRange::positive(),
+              "pitch rates that would reach a pitch limit within this time are cut");
+    return built;
+  }();
+  return list;
 }
 
-}  // namespace
+void VelocityControllerOptions::validate() const {
+  parameters().validate(*this);
+}
 
 VelocityController::VelocityController(GripperKinematics kinematics,
                                        VelocityControllerOptions options)
     : kinematics_(std::move(kinematics)), options_(options) {
-  requirePositive(options_.gain, "gain");
-  requirePositive(options_.tolerance, "tolerance");
-  requirePositive(options_.pitch_limit_horizon, "pitch_limit_horizon");
+  options_.validate();
 }
 
 VelocityCommand VelocityController::update(const Eigen::Quaterniond& estimate,

@@ -11,6 +11,7 @@
 
 #include "tactex/control/hole_plate.hpp"
 #include "tactex/geometry/triangle_mesh.hpp"
+#include "tactex/robot/parameter_list.hpp"
 
 namespace tactex::control {
 
@@ -19,6 +20,11 @@ struct ClearanceOptions {
   double depth_resolution = 1e-5;            // m, bisection stops here
   double max_depth = 0.05;                   // m, deeper interference is reported as this
   Eigen::Vector2d lateral_offset{0.0, 0.0};  // m, object origin off the hole axis (plate x, y)
+
+  // The scalar fields (lateral_offset is a vector and checked by validate() alone).
+  static const robot::ParameterList<ClearanceOptions>& parameters();
+  // Throws robot::InvalidParameter naming the field; max_depth must exceed depth_resolution.
+  void validate() const;
 };
 
 struct ClearanceReport {

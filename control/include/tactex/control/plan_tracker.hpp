@@ -12,6 +12,7 @@
 #include "tactex/control/gripper_kinematics.hpp"
 #include "tactex/control/reorientation_plan.hpp"
 #include "tactex/robot/joints.hpp"
+#include "tactex/robot/parameter_list.hpp"
 
 namespace tactex::control {
 
@@ -19,6 +20,9 @@ struct PlanTrackerOptions {
   double feedback_gain = 3.0;                    // 1/s per radian of tracking error
   double replan_threshold = 5.0 * M_PI / 180.0;  // rad
   double pitch_gain = 10.0;                      // 1/s, small pitch corrections while free
+
+  static const robot::ParameterList<PlanTrackerOptions>& parameters();
+  void validate() const;  // throws robot::InvalidParameter naming the field
 };
 
 struct TrackingCommand {
@@ -32,6 +36,7 @@ struct TrackingCommand {
 
 class PlanTracker {
  public:
+  // Throws robot::InvalidParameter for bad options.
   PlanTracker(GripperKinematics kinematics, PlanTrackerOptions options = {});
 
   // Starts following `plan` from its beginning. Throws std::invalid_argument on an empty

@@ -9,6 +9,7 @@
 
 #include "tactex/control/gripper_kinematics.hpp"
 #include "tactex/robot/joints.hpp"
+#include "tactex/robot/parameter_list.hpp"
 
 namespace tactex::control {
 
@@ -17,6 +18,9 @@ struct VelocityControllerOptions {
   double tolerance = 3.0 * M_PI / 180.0;  // rad, converged below this error
   // Pitch rates that would carry a roller past its limit within this time are cut.
   double pitch_limit_horizon = 0.05;  // s
+
+  static const robot::ParameterList<VelocityControllerOptions>& parameters();
+  void validate() const;  // throws robot::InvalidParameter naming the field
 };
 
 struct VelocityCommand {
@@ -28,7 +32,7 @@ struct VelocityCommand {
 
 class VelocityController {
  public:
-  // Throws std::invalid_argument on a non-positive gain, tolerance or horizon.
+  // Throws robot::InvalidParameter (a std::invalid_argument) for bad options.
   VelocityController(GripperKinematics kinematics, VelocityControllerOptions options = {});
 
   // One control tick. `estimate` and `target` are flange <- object; `joints` the current
