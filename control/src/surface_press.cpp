@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "recent_mean.hpp"
 
@@ -18,31 +19,254 @@ double meanPitch(const robot::SensorFrame& frame) {
   return 0.5 * (frame.joints[robot::kLeftPitch] + frame.joints[robot::kRightPitch]);
 }
 
+double flangeHeight(const robot::RollerGrasper& grasper) {
+  return grasper.latest().flange_pose.translation().z();
+}
+
 void stopAll(robot::RollerGrasper& grasper) {
   grasper.commandJointRates(robot::JointRates{});
   grasper.commandFlangeTwist(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
 }
 
-// Raises the flange by `height` at `speed`.
-void lift(robot::RollerGrasper& grasper, double height, const SurfacePressOptions& options,
-          SurfacePressReport& report) {
-  const double start = grasper.latest().flange_pose.translation().z();
-  grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, options.lowering_speed),
-                             Eigen::Vector3d::Zero());
-  const int max_steps =
-      static_cast<int>(std::ceil(2.0 * height / (options.lowering_speed * options.period))) + 10;
-  for (int i = 0; i < max_steps; ++i) {
-    if (grasper.latest().flange_pose.translation().z() - start >= height) break;
-    grasper.step(options.period);
-    report.seconds += options.period;
-  }
-  grasper.commandFlangeTwist(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-}
-
 }  // namespace
 
-SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, double target_pitch,
-                                               const SurfacePressOptions& options) {
+const robot::ParameterList<SurfacePressOptions>& SurfacePressOptions::parameters() {
+  using robot::ValueRange;
+  using O = SurfacePressOptions;
+  static const robot::ParameterList<O> list = [] {
+    robot::ParameterList<O> built("SurfacePressOptions");
+    built
+        .real("lowering_speed", &O::lowering_speed, "m/s", ValueRange::positive(),
+              "hand speed down to the surface and back up")
+        .real("contact_widening", &O::contact_widening, "m", ValueRange::positive(),
+              "summed finger opening that means the object rests on the surface")
+        .real("max_lowering", &O::max_lowering, "m", ValueRange::positive(),
+              "lowering without contact before giving up")
+        .real("pitch_tolerance", &O::pitch_tolerance, "rad", ValueRange::positive(),
+              "pitch error at which both rollers count as settled")
+        .real("pitch_gain", &O::pitch_gain, "1/s", ValueRange::positive(),
+              "proportional gain of the pitch servo")
+        .real("max_pitch_time", &O::max_pitch_time, "s", ValueRange::positive(),
+              "pitching time before giving up")
+        .real("period", &O::period, "s", ValueRange::positive(), "control period")
+        .integer("rest_frames", &O::rest_frames, "", ValueRange::atLeast(1),
+                 "readings averaged for the finger opening at rest")
+        .integer("contact_frames", &O::contact_frames, "", ValueRange::atLeast(1),
+                 "readings averaged for the contact decision")
+        .real("press_speed", &O::press_speed, "m/s", ValueRange::nonNegative(),
+              "hand descent while pitching")
+        .real("max_pitch_rate", &O::max_pitch_rate, "rad/s", ValueRange::positive(),
+              "pitch rate cap while pressed")
+        .real("max_press_widening", &O::max_press_widening, "m", ValueRange::positive(),
+              "finger opening above which the hand stops descending while pitching");
+    return built;
+  }();
+  return list;
+}
+
+void SurfacePressOptions::validate() const {
+  parameters().validate(*this);
+  if (!(max_press_widening > contact_widening)) {
+    std::ostringstream message;
+    message << "SurfacePressOptions.max_press_widening = " << max_press_widening
+            << " m, expected above contact_widening = " << contact_widening << " m";
+    throw robot::InvalidParameter(message.str());
+  }
+}
+
+struct SurfacePressMotion::Impl {
+  enum class Phase { kRest, kLower, kPitch, kLift, kDone };
+
+  Impl(robot::RollerGrasper& grasper_in, double target, const SurfacePressOptions& options_in)
+      : grasper(grasper_in),
+        options(options_in),
+        target_pitch(target),
+        recent_widening(options_in.contact_frames) {}
+
+  robot::RollerGrasper& grasper;
+  SurfacePressOptions options;
+  double target_pitch;
+  Phase phase = Phase::kRest;
+  MotionStatus status = MotionStatus::kRunning;
+  SurfacePressReport report;
+  double start_height = 0.0;
+  double rest_sum = 0.0;
+  int rest_count = 0;
+  double rest_opening = 0.0;
+  detail::RecentMean recent_widening;
+  double pitch_time = 0.0;
+  // The lift back up, and what to report once it is done.
+  double lift_start = 0.0;
+  double lift_height = 0.0;
+  int lift_steps = 0;
+  int lift_max_steps = 0;
+  SurfacePressResult result_after_lift = SurfacePressResult::kRunning;
+  std::string reason_after_lift;
+
+  void begin() {
+    stopAll(grasper);
+    start_height = flangeHeight(grasper);
+    report.pitch_before = meanPitch(grasper.latest());
+  }
+
+  void tick() {
+    switch (phase) {
+      case Phase::kRest:
+        return tickRest();
+      case Phase::kLower:
+        return tickLower();
+      case Phase::kPitch:
+        return tickPitch();
+      case Phase::kLift:
+        return tickLift();
+      case Phase::kDone:
+        return;
+    }
+  }
+
+  void tickRest() {
+    rest_sum += fingerOpening(grasper.step(options.period));
+    report.seconds += options.period;
+    if (++rest_count < options.rest_frames) return;
+    rest_opening = rest_sum / options.rest_frames;
+    grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, -options.lowering_speed),
+                               Eigen::Vector3d::Zero());
+    phase = Phase::kLower;
+  }
+
+  // Lower until the surface pushes the object up between the rollers.
+  void tickLower() {
+    const robot::SensorFrame frame = grasper.step(options.period);
+    report.seconds += options.period;
+    report.lowered = start_height - frame.flange_pose.translation().z();
+    const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
+    if (recent_widening.full() && widening >= options.contact_widening) {
+      report.widening_at_contact = widening;
+      phase = Phase::kPitch;
+      return;
+    }
+    if (report.lowered > options.max_lowering) {
+      stopAll(grasper);
+      report.pitch_after = meanPitch(grasper.latest());
+      std::ostringstream reason;
+      reason << "surface press: no contact with the support surface after lowering "
+             << report.lowered << " m (fingers opened " << widening << " m, contact needs "
+             << options.contact_widening << " m)";
+      beginLift(report.lowered, SurfacePressResult::kNoContact, reason.str());
+    }
+  }
+
+  // Pitch both rollers while the object is held on the surface (creeping down at press_speed,
+  // zero by default: see the header).
+  void tickPitch() {
+    const robot::SensorFrame& frame = grasper.latest();
+    const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
+    report.max_widening = std::max(report.max_widening, widening);
+    const double descent = widening < options.max_press_widening ? options.press_speed : 0.0;
+    grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, -descent), Eigen::Vector3d::Zero());
+    const double rate_cap = std::min(grasper.model().limits.pitch_rate_max, options.max_pitch_rate);
+    robot::JointRates rates;
+    bool settled = true;
+    for (robot::Side side : robot::kBothSides) {
+      const double error = target_pitch - frame.joints[robot::pitchJoint(side)];
+      settled = settled && std::abs(error) < options.pitch_tolerance;
+      // Do not overshoot within one period, and respect the rate limit.
+      const double rate = std::clamp(options.pitch_gain * error, -rate_cap, rate_cap);
+      double& command = rates.pitch[robot::index(side)];
+      command = std::abs(rate * options.period) > std::abs(error) ? error / options.period : rate;
+      command = std::clamp(command, -rate_cap, rate_cap);
+    }
+    if (settled) {
+      stopAll(grasper);
+      report.pitch_after = meanPitch(grasper.latest());
+      std::ostringstream reason;
+      reason << "pitch changed from " << report.pitch_before << " to " << report.pitch_after
+             << " rad on the surface: lowered " << report.lowered << " m, fingers opened "
+             << report.widening_at_contact << " m at contact and " << report.max_widening
+             << " m at most";
+      beginLift(start_height - flangeHeight(grasper), SurfacePressResult::kPitchChanged,
+                reason.str());
+      tickLift();  // this tick's step
+      return;
+    }
+    if (pitch_time > options.max_pitch_time) {
+      report.pitch_after = meanPitch(frame);
+      stopAll(grasper);
+      std::ostringstream reason;
+      reason << "surface press: pitch did not reach " << target_pitch << " rad within "
+             << options.max_pitch_time << " s (at " << report.pitch_after << " rad)";
+      beginLift(start_height - flangeHeight(grasper), SurfacePressResult::kPitchNotSettled,
+                reason.str());
+      tickLift();
+      return;
+    }
+    grasper.commandJointRates(rates);
+    grasper.step(options.period);
+    pitch_time += options.period;
+    report.seconds += options.period;
+  }
+
+  // Raises the flange by `height` at lowering_speed, then reports `result`.
+  void beginLift(double height, SurfacePressResult result, std::string reason) {
+    lift_start = flangeHeight(grasper);
+    lift_height = height;
+    lift_steps = 0;
+    lift_max_steps =
+        static_cast<int>(std::ceil(2.0 * height / (options.lowering_speed * options.period))) + 10;
+    result_after_lift = result;
+    reason_after_lift = std::move(reason);
+    grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, options.lowering_speed),
+                               Eigen::Vector3d::Zero());
+    phase = Phase::kLift;
+  }
+
+  [[nodiscard]] bool liftDone() const {
+    return lift_steps >= lift_max_steps || flangeHeight(grasper) - lift_start >= lift_height;
+  }
+
+  void tickLift() {
+    if (!liftDone()) {
+      grasper.step(options.period);
+      report.seconds += options.period;
+      ++lift_steps;
+      if (!liftDone()) return;
+    }
+    grasper.commandFlangeTwist(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    finish(result_after_lift, std::move(reason_after_lift));
+  }
+
+  void finish(SurfacePressResult result, std::string reason) {
+    report.result = result;
+    report.reason = std::move(reason);
+    status = result == SurfacePressResult::kPitchChanged ? MotionStatus::kSucceeded
+                                                         : MotionStatus::kFailed;
+    phase = Phase::kDone;
+  }
+
+  [[nodiscard]] const char* phaseName() const {
+    switch (phase) {
+      case Phase::kRest:
+        return "reading the fingers at rest";
+      case Phase::kLower:
+        return "lowering";
+      case Phase::kPitch:
+        return "pitching on the surface";
+      case Phase::kLift:
+        return "lifting";
+      case Phase::kDone:
+        return "done";
+    }
+    return "";
+  }
+};
+
+SurfacePressMotion::SurfacePressMotion() = default;
+SurfacePressMotion::~SurfacePressMotion() = default;
+SurfacePressMotion::SurfacePressMotion(SurfacePressMotion&&) noexcept = default;
+SurfacePressMotion& SurfacePressMotion::operator=(SurfacePressMotion&&) noexcept = default;
+
+void SurfacePressMotion::start(robot::RollerGrasper& grasper, double target_pitch,
+                               const SurfacePressOptions& options) {
   const robot::JointLimits& limits = grasper.model().limits;
   if (!std::isfinite(target_pitch) || target_pitch < limits.pitch_min ||
       target_pitch > limits.pitch_max) {
@@ -51,93 +275,51 @@ SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, do
             << limits.pitch_min << ", " << limits.pitch_max << "]";
     throw std::invalid_argument(message.str());
   }
-  if (!(options.lowering_speed > 0.0) || !(options.contact_widening > 0.0) ||
-      !(options.max_lowering > 0.0) || !(options.pitch_tolerance > 0.0) ||
-      !(options.pitch_gain > 0.0) || !(options.period > 0.0) || !(options.max_pitch_time > 0.0) ||
-      options.rest_frames < 1 || options.contact_frames < 1 || !(options.press_speed >= 0.0) ||
-      !(options.max_pitch_rate > 0.0) || !(options.max_press_widening > options.contact_widening)) {
-    throw std::invalid_argument(
-        "SurfacePressOptions: every field must be positive (press_speed may be 0) and "
-        "max_press_widening above contact_widening");
-  }
-  SurfacePressReport report;
-  stopAll(grasper);
-  const double start_height = grasper.latest().flange_pose.translation().z();
-  report.pitch_before = meanPitch(grasper.latest());
-  double rest_opening = 0.0;
-  for (int i = 0; i < options.rest_frames; ++i) {
-    rest_opening += fingerOpening(grasper.step(options.period));
-    report.seconds += options.period;
-  }
-  rest_opening /= options.rest_frames;
-  detail::RecentMean recent_widening(options.contact_frames);
+  options.validate();
+  auto impl = std::make_unique<Impl>(grasper, target_pitch, options);
+  impl->begin();
+  impl_ = std::move(impl);
+}
 
-  // Lower until the surface pushes the object up between the rollers.
-  grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, -options.lowering_speed),
-                             Eigen::Vector3d::Zero());
-  while (true) {
-    const robot::SensorFrame& frame = grasper.step(options.period);
-    report.seconds += options.period;
-    report.lowered = start_height - frame.flange_pose.translation().z();
-    const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
-    if (recent_widening.full() && widening >= options.contact_widening) {
-      report.widening_at_contact = widening;
-      break;
-    }
-    if (report.lowered > options.max_lowering) {
-      stopAll(grasper);
-      lift(grasper, report.lowered, options, report);
-      std::ostringstream message;
-      message << "surface press: no contact with the support surface after lowering "
-              << report.lowered << " m (fingers opened " << widening << " m, contact needs "
-              << options.contact_widening << " m)";
-      throw std::runtime_error(message.str());
-    }
-  }
+MotionStatus SurfacePressMotion::tick() {
+  if (!impl_) throw std::logic_error("SurfacePressMotion::tick before start");
+  if (impl_->status == MotionStatus::kRunning) impl_->tick();
+  return impl_->status;
+}
 
-  // Pitch both rollers while the object is held on the surface (creeping down at press_speed,
-  // zero by default: see the header).
-  double pitch_time = 0.0;
-  while (true) {
-    const robot::SensorFrame& frame = grasper.latest();
-    const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
-    report.max_widening = std::max(report.max_widening, widening);
-    const double descent = widening < options.max_press_widening ? options.press_speed : 0.0;
-    grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, -descent), Eigen::Vector3d::Zero());
-    const double rate_cap = std::min(limits.pitch_rate_max, options.max_pitch_rate);
-    robot::JointRates rates;
-    bool settled = true;
-    for (robot::Side side : robot::kBothSides) {
-      const double error = target_pitch - frame.joints[robot::pitchJoint(side)];
-      settled = settled && std::abs(error) < options.pitch_tolerance;
-      // Do not overshoot within one period, and respect the rate limit.
-      const double rate = std::clamp(options.pitch_gain * error, -rate_cap, rate_cap);
-      rates.pitch[robot::index(side)] =
-          std::abs(rate * options.period) > std::abs(error) ? error / options.period : rate;
-      rates.pitch[robot::index(side)] =
-          std::clamp(rates.pitch[robot::index(side)], -rate_cap, rate_cap);
-    }
-    if (settled) break;
-    if (pitch_time > options.max_pitch_time) {
-      const double reached = meanPitch(frame);
-      stopAll(grasper);
-      lift(grasper, start_height - grasper.latest().flange_pose.translation().z(), options, report);
-      std::ostringstream message;
-      message << "surface press: pitch did not reach " << target_pitch << " rad within "
-              << options.max_pitch_time << " s (at " << reached << " rad)";
-      throw std::runtime_error(message.str());
-    }
-    grasper.commandJointRates(rates);
-    grasper.step(options.period);
-    pitch_time += options.period;
-    report.seconds += options.period;
-  }
-  stopAll(grasper);
-  report.pitch_after = meanPitch(grasper.latest());
+void SurfacePressMotion::halt() {
+  if (!impl_ || impl_->status != MotionStatus::kRunning) return;
+  stopAll(impl_->grasper);
+  std::ostringstream reason;
+  reason << "surface press halted while " << impl_->phaseName() << " after "
+         << impl_->report.seconds << " s";
+  impl_->report.pitch_after = meanPitch(impl_->grasper.latest());
+  impl_->report.result = SurfacePressResult::kHalted;
+  impl_->report.reason = reason.str();
+  impl_->status = MotionStatus::kHalted;
+  impl_->phase = Impl::Phase::kDone;
+}
 
-  // Lift back to where the press started.
-  lift(grasper, start_height - grasper.latest().flange_pose.translation().z(), options, report);
-  return report;
+MotionStatus SurfacePressMotion::status() const {
+  return impl_ ? impl_->status : MotionStatus::kIdle;
+}
+
+const SurfacePressReport& SurfacePressMotion::report() const {
+  static const SurfacePressReport kNotStarted;
+  return impl_ ? impl_->report : kNotStarted;
+}
+
+bool SurfacePressMotion::pitching() const {
+  return impl_ && impl_->status == MotionStatus::kRunning && impl_->phase == Impl::Phase::kPitch;
+}
+
+SurfacePressReport changePitchWithSurfacePress(robot::RollerGrasper& grasper, double target_pitch,
+                                               const SurfacePressOptions& options) {
+  SurfacePressMotion motion;
+  motion.start(grasper, target_pitch, options);
+  while (!isFinished(motion.tick())) {
+  }
+  return motion.report();
 }
 
 }  // namespace tactex::control

@@ -43,11 +43,13 @@ class FakeGrasper : public robot::RollerGrasper {
     rates_ = rates;
   }
   void commandFingerSetpoint(robot::Side, double) override {}
-  void commandFlangeTwist(const Eigen::Vector3d& linear, const Eigen::Vector3d&) override {
+  void commandFlangeTwist(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) override {
     linear_ = linear;
+    angular_ = angular;
   }
 
   robot::SensorFrame step(double dt) override {
+    ++steps_;
     frame_.time += dt;
     Eigen::Vector3d next = frame_.flange_pose.translation() + linear_ * dt;
     if (push(next.z()) > stall_push && linear_.z() < 0.0) {
@@ -67,6 +69,12 @@ class FakeGrasper : public robot::RollerGrasper {
   }
   const robot::SensorFrame& latest() const override { return frame_; }
 
+  // The commands in force (what the next step will apply).
+  const robot::JointRates& commandedRates() const { return rates_; }
+  const Eigen::Vector3d& commandedLinear() const { return linear_; }
+  const Eigen::Vector3d& commandedAngular() const { return angular_; }
+  int steps() const { return steps_; }
+
   double push(double flange_z) const {
     return std::max(0.0, surface_height - (flange_z - object_hang));
   }
@@ -76,6 +84,8 @@ class FakeGrasper : public robot::RollerGrasper {
   robot::SensorFrame frame_;
   robot::JointRates rates_;
   Eigen::Vector3d linear_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d angular_ = Eigen::Vector3d::Zero();
+  int steps_ = 0;
 };
 
 }  // namespace tactex::control::testing

@@ -55,13 +55,16 @@ TEST(SurfacePress, ACreepingPressStopsAtTheWideningCap) {
               options.lowering_speed * options.period + 1e-9);
 }
 
-TEST(SurfacePress, NoSurfaceWithinReachIsAnErrorAndTheHandComesBack) {
+TEST(SurfacePress, NoSurfaceWithinReachIsAFailureAndTheHandComesBack) {
   testing::FakeGrasper grasper;
   grasper.surface_height = -1.0;
   SurfacePressOptions options;
   options.max_lowering = 0.03;
   const double start_height = grasper.latest().flange_pose.translation().z();
-  EXPECT_THROW(changePitchWithSurfacePress(grasper, 0.5, options), std::runtime_error);
+  const SurfacePressReport report = changePitchWithSurfacePress(grasper, 0.5, options);
+  EXPECT_EQ(report.result, SurfacePressResult::kNoContact) << report.reason;
+  EXPECT_NE(report.reason.find("no contact"), std::string::npos) << report.reason;
+  EXPECT_GT(report.lowered, options.max_lowering);
   EXPECT_EQ(grasper.pitch_moved_while_free, 0.0);
   EXPECT_NEAR(grasper.latest().flange_pose.translation().z(), start_height, 2e-4);
 }
