@@ -178,7 +178,8 @@ detail::ShootingControls warmSeed(const detail::ShootingProblem& problem,
   return seed;
 }
 
-// Solver settings, measured on the 50 seeded pairs of bench/trajectory_bench.cpp.
+// Solver settings; README "Control notes" gives what each choice measured on the pairs of
+// bench/trajectory_bench.cpp.
 void configureSolver(Ipopt::IpoptApplication& app, const TrajectoryOptions& options) {
   Ipopt::OptionsList& list = *app.Options();
   list.SetIntegerValue("print_level", 0);
@@ -197,8 +198,7 @@ void configureSolver(Ipopt::IpoptApplication& app, const TrajectoryOptions& opti
   list.SetNumericValue("tol", std::max(kOptimalityTolerance, feasibility));
   // An "acceptable" stop must still pass the terminal check.
   list.SetNumericValue("acceptable_constr_viol_tol", feasibility);
-  // Looser barrier subproblems and no second-order corrections: fewer iterations (median 26
-  // -> 22.5, largest 64 -> 54), same plans.
+  // Looser barrier subproblems and no second-order corrections: fewer iterations, same plans.
   list.SetNumericValue("barrier_tol_factor", 100.0);
   list.SetIntegerValue("max_soc", 0);
   list.SetIntegerValue("max_iter", options.max_iterations);
@@ -207,12 +207,12 @@ void configureSolver(Ipopt::IpoptApplication& app, const TrajectoryOptions& opti
   list.SetNumericValue("mu_init", 1e-4);
   list.SetNumericValue("bound_push", 1e-6);
   list.SetNumericValue("bound_frac", 1e-6);
-  // MUMPS by default reserves ten times its workspace estimate, and for a KKT system of a few
-  // hundred rows allocating and touching that memory at every factorization cost more than
-  // the factorization itself. Ipopt enlarges the workspace and refactors if it runs short.
+  // MUMPS by default reserves ten times its workspace estimate; for a KKT system of a few
+  // hundred rows, allocating and touching that memory at every factorization is the larger
+  // cost. Ipopt enlarges the workspace and refactors if it runs short.
   list.SetIntegerValue("mumps_mem_percent", 5);
-  // Iterative refinement only when the backsolve residual asks for it (residual_ratio_max):
-  // the forced extra MUMPS solve per iteration was about a tenth of the solve time.
+  // Iterative refinement only when the backsolve residual asks for it (residual_ratio_max),
+  // not a forced extra MUMPS solve per iteration.
   list.SetIntegerValue("min_refinement_steps", 0);
 }
 

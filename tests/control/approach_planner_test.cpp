@@ -96,7 +96,7 @@ TEST(ApproachPlanner, FindsAPathAroundAWallThatIsCollisionFree) {
   for (const char* name : {"RRTConnect", "KPIECE1"}) {
     ApproachOptions options;
     options.planner = name;
-    options.time_limit = 10.0;  // an upper bound for a loaded CI machine; plans take ~0.1 s
+    options.time_limit = 10.0;  // an upper bound for a loaded machine, not the expected time
     const Eigen::Isometry3d start = handAt(0.0, 0.0, 0.15);
     const Eigen::Isometry3d goal = handAt(0.3, 0.0, 0.15);
     const ApproachPlanOutcome outcome = planner.plan(moving, start, goal, options, rng);

@@ -12,8 +12,8 @@
 // effort term, and a smoothed absolute value of every pitch change, because each one costs a
 // surface press. The Jacobian is analytic and the Lagrangian Hessian exact (the analytic
 // Jacobian differentiated once more with Eigen forward-mode automatic differentiation), both
-// given to Ipopt with their sparse structure. (Ipopt's limited-memory Hessian was measured:
-// it did not converge within 400 iterations on the benchmark pairs.)
+// given to Ipopt with their sparse structure (README "Control notes": why not Ipopt's
+// limited-memory Hessian).
 #pragma once
 
 #include <Eigen/Geometry>
