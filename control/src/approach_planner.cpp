@@ -190,7 +190,7 @@ geometry::TriangleMesh handCollisionMesh(const robot::GripperModel& model,
 }
 
 ApproachPlanner::ApproachPlanner(
-    std::vector<std::pair<std::string, geometry::TriangleMesh>> fixtures)
+    const std::vector<std::pair<std::string, geometry::TriangleMesh>>& fixtures)
     : impl_(new Impl) {
   try {
     for (auto& [name, mesh] : fixtures) {

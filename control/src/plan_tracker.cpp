@@ -30,7 +30,7 @@ void PlanTrackerOptions::validate() const {
 }
 
 PlanTracker::PlanTracker(GripperKinematics kinematics, PlanTrackerOptions options)
-    : kinematics_(std::move(kinematics)), options_(options) {
+    : kinematics_(kinematics), options_(options) {
   options_.validate();
 }
 

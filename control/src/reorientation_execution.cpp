@@ -38,7 +38,7 @@ void ReorientationExecutionOptions::validate() const {
 
 ReorientationExecution::ReorientationExecution(GripperKinematics kinematics,
                                                ReorientationExecutionOptions options)
-    : options_(std::move(options)), tracker_(std::move(kinematics), options_.tracking) {
+    : options_(options), tracker_(kinematics, options_.tracking) {
   options_.validate();
 }
 

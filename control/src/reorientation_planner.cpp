@@ -262,7 +262,7 @@ void TrajectoryOptions::validate() const {
 }
 
 ReorientationPlanner::ReorientationPlanner(robot::GripperModel model, TrajectoryOptions options)
-    : model_(std::move(model)), options_(options) {
+    : model_(model), options_(options) {
   model_.validate();
   options_.validate();
 }

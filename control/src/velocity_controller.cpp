@@ -29,7 +29,7 @@ void VelocityControllerOptions::validate() const {
 
 VelocityController::VelocityController(GripperKinematics kinematics,
                                        VelocityControllerOptions options)
-    : kinematics_(std::move(kinematics)), options_(options) {
+    : kinematics_(kinematics), options_(options) {
   options_.validate();
 }
 

@@ -73,7 +73,8 @@ class ApproachPlanner {
  public:
   // `fixtures`: world-frame meshes (see WorkCell::obstacles). Throws std::invalid_argument on
   // an empty or malformed mesh.
-  explicit ApproachPlanner(std::vector<std::pair<std::string, geometry::TriangleMesh>> fixtures);
+  explicit ApproachPlanner(
+      const std::vector<std::pair<std::string, geometry::TriangleMesh>>& fixtures);
   ~ApproachPlanner();
   ApproachPlanner(const ApproachPlanner&) = delete;
   ApproachPlanner& operator=(const ApproachPlanner&) = delete;
