@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -94,6 +95,8 @@ struct SurfacePressMotion::Impl {
   int rest_count = 0;
   double rest_opening = 0.0;
   detail::RecentMean recent_widening;
+  std::deque<double> recent_heights;  // flange heights of the last contact_frames readings
+  double lowering_time = 0.0;
   double pitch_time = 0.0;
   // The lift back up, and what to report once it is done.
   double lift_start = 0.0;
@@ -134,26 +137,51 @@ struct SurfacePressMotion::Impl {
     phase = Phase::kLower;
   }
 
-  // Lower until the surface pushes the object up between the rollers.
+  // Lower until the surface pushes the object up between the rollers, or until the hand stops
+  // descending: an arm that cannot go further is held up by the object resting on the surface
+  // (a prism gripped on parallel faces slides up in the grasp without opening the fingers, and
+  // the arm stops at its force limit).
   void tickLower() {
     const robot::SensorFrame frame = grasper.step(options.period);
     report.seconds += options.period;
-    report.lowered = start_height - frame.flange_pose.translation().z();
+    lowering_time += options.period;
+    const double height = frame.flange_pose.translation().z();
+    report.lowered = start_height - height;
     const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
     if (recent_widening.full() && widening >= options.contact_widening) {
       report.widening_at_contact = widening;
       phase = Phase::kPitch;
       return;
     }
-    if (report.lowered > options.max_lowering) {
+    if (handStalled(height)) {
+      report.widening_at_contact = widening;
+      report.contact_by_stall = true;
+      phase = Phase::kPitch;
+      return;
+    }
+    // At the commanded speed max_lowering takes max_lowering / lowering_speed; the time bound
+    // ends the lowering whatever the readings do.
+    const double lowering_time_limit = 2.0 * options.max_lowering / options.lowering_speed;
+    if (report.lowered > options.max_lowering || lowering_time > lowering_time_limit) {
       stopAll(grasper);
       report.pitch_after = meanPitch(grasper.latest());
       std::ostringstream reason;
       reason << "surface press: no contact with the support surface after lowering "
-             << report.lowered << " m (fingers opened " << widening << " m, contact needs "
-             << options.contact_widening << " m)";
+             << report.lowered << " m in " << lowering_time << " s (fingers opened " << widening
+             << " m, contact needs " << options.contact_widening << " m)";
       beginLift(report.lowered, SurfacePressResult::kNoContact, reason.str());
     }
+  }
+
+  // True when the flange went down by less than half the commanded descent over the last
+  // contact_frames readings.
+  bool handStalled(double height) {
+    recent_heights.push_back(height);
+    const auto window = static_cast<std::size_t>(options.contact_frames) + 1;
+    if (recent_heights.size() > window) recent_heights.pop_front();
+    if (recent_heights.size() < window) return false;
+    const double commanded = options.lowering_speed * options.period * options.contact_frames;
+    return recent_heights.front() - recent_heights.back() < 0.5 * commanded;
   }
 
   // Pitch both rollers while the object is held on the surface (creeping down at press_speed,
@@ -181,7 +209,8 @@ struct SurfacePressMotion::Impl {
       report.pitch_after = meanPitch(grasper.latest());
       std::ostringstream reason;
       reason << "pitch changed from " << report.pitch_before << " to " << report.pitch_after
-             << " rad on the surface: lowered " << report.lowered << " m, fingers opened "
+             << " rad on the surface: lowered " << report.lowered << " m"
+             << (report.contact_by_stall ? " until the hand stopped" : "") << ", fingers opened "
              << report.widening_at_contact << " m at contact and " << report.max_widening
              << " m at most";
       beginLift(start_height - flangeHeight(grasper), SurfacePressResult::kPitchChanged,

@@ -55,6 +55,29 @@ TEST(SurfacePress, ACreepingPressStopsAtTheWideningCap) {
               options.lowering_speed * options.period + 1e-9);
 }
 
+// A prism gripped on parallel faces: the surface pushes it up without opening the fingers, and
+// the arm stops at its force limit. The stopped hand is the contact.
+TEST(SurfacePress, AHandStoppedByTheSurfaceIsAContactWithoutWidening) {
+  testing::FakeGrasper grasper;
+  grasper.surface_height = 0.05;  // object bottom starts 2 cm above it
+  grasper.finger_compliance = 0.0;
+  grasper.stall_push = 0.001;
+  const SurfacePressOptions options;
+  const double start_height = grasper.latest().flange_pose.translation().z();
+  const SurfacePressReport report = changePitchWithSurfacePress(grasper, 0.8, options);
+  EXPECT_EQ(report.result, SurfacePressResult::kPitchChanged) << report.reason;
+  EXPECT_TRUE(report.contact_by_stall);
+  EXPECT_NE(report.reason.find("hand stopped"), std::string::npos) << report.reason;
+  EXPECT_EQ(report.widening_at_contact, 0.0);
+  // The arm stops 1 mm into the push; the stall is seen within contact_frames readings.
+  EXPECT_NEAR(report.lowered, 0.021,
+              options.contact_frames * options.lowering_speed * options.period + 1e-9);
+  EXPECT_EQ(grasper.pitch_moved_while_free, 0.0);
+  EXPECT_NEAR(grasper.pitch_moved_while_pressed, 0.8, options.pitch_tolerance);
+  EXPECT_NEAR(grasper.latest().flange_pose.translation().z(), start_height,
+              options.lowering_speed * options.period + 1e-9);
+}
+
 TEST(SurfacePress, NoSurfaceWithinReachIsAFailureAndTheHandComesBack) {
   testing::FakeGrasper grasper;
   grasper.surface_height = -1.0;

@@ -3,7 +3,10 @@
 // Contact is detected from the finger compliance in the joint readings: when the surface
 // pushes the object up between the rollers the compliant fingers open a little. That needs an
 // object whose grasped width grows below the contacts (a taper, a rounded end held above its
-// widest section); a prism gripped on parallel faces slides up without opening the fingers.
+// widest section); a prism gripped on parallel faces slides up without opening the fingers
+// until the arm stops at its force limit, so a hand that stops descending (the flange going
+// down by less than half the commanded speed over contact_frames readings) is resting too.
+// Lowering ends within 2 max_lowering / lowering_speed seconds whatever the readings.
 //
 // While the pitch changes the hand holds still by default. The sloping sides that let the
 // fingers feel the surface also keep the press: the finger springs push the object down onto
@@ -50,7 +53,7 @@ struct SurfacePressOptions {
 enum class SurfacePressResult {
   kRunning,          // not finished
   kPitchChanged,     // pitched while pressed and lifted back
-  kNoContact,        // no surface within max_lowering; lifted back
+  kNoContact,        // no surface within max_lowering (or its time bound); lifted back
   kPitchNotSettled,  // the pitch did not settle within max_pitch_time; lifted back
   kHalted,           // stopped by halt() where it was
 };
@@ -60,6 +63,7 @@ struct SurfacePressReport {
   std::string reason;                // one line with the numbers
   double lowered = 0.0;              // m the flange went down before contact (or giving up)
   double widening_at_contact = 0.0;  // m
+  bool contact_by_stall = false;     // contact was the hand stopping, not the fingers opening
   double max_widening = 0.0;         // m while pitching (how hard it pressed)
   double pitch_before = 0.0;         // rad, mean of both rollers
   double pitch_after = 0.0;          // rad, mean of both rollers when the pitching ended
