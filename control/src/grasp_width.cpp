@@ -1,6 +1,7 @@
 #include "tactex/control/grasp_width.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace tactex::control {
@@ -24,6 +25,26 @@ double predictedHalfSeparation(const geometry::TriangleMesh& object_mesh,
     highest = std::max(highest, x);
   }
   return 0.5 * (highest - lowest);
+}
+
+std::optional<double> measuredHalfSeparation(const robot::GripperModel& model,
+                                             const robot::SensorFrame& frame) {
+  double lever_sum = 0.0;
+  double cosine_sum = 0.0;
+  for (robot::Side side : robot::kBothSides) {
+    const robot::TactileMap& map = frame.tactile[robot::index(side)];
+    if (map.depth.size() == 0 || map.contactPixelCount() == 0) return std::nullopt;
+    Eigen::Index row = 0;
+    Eigen::Index column = 0;
+    const double depth = static_cast<double>(map.depth.maxCoeff(&row, &column));
+    const double arc = model.sensor.arcAngle(static_cast<int>(row));
+    lever_sum += model.finger_offset + frame.joints[robot::fingerJoint(side)] -
+                 (model.roller_radius - depth) * std::cos(arc);
+    cosine_sum += std::cos(arc);
+  }
+  const double lever = lever_sum / cosine_sum;
+  if (!std::isfinite(lever) || lever <= 0.0) return std::nullopt;
+  return lever;
 }
 
 }  // namespace tactex::control

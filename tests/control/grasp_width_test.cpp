@@ -1,4 +1,5 @@
-// The predicted contact half-separation from a predicted object surface.
+// The contact half-separation of the rolling kinematics: predicted from a predicted object
+// surface, and measured from the tactile maps of a reading.
 #include "tactex/control/grasp_width.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,8 @@
 #include <stdexcept>
 
 #include "control/mesh_shapes.hpp"
+#include "tactex/geometry/so3.hpp"
+#include "tactex/sim/kinematic_world.hpp"
 
 namespace tactex::control {
 namespace {
@@ -49,6 +52,47 @@ TEST(GraspWidth, EmptyOrNonFiniteInputIsRefused) {
   box.vertices(0, 3) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW((void)predictedHalfSeparation(box, Eigen::Isometry3d::Identity()),
                std::invalid_argument);
+}
+
+// Object rotation per roll-sum radian in the kinematic world, from a short roll at pitch 0.
+double worldRollingGain(sim::KinematicWorld& world) {
+  robot::RollerGrasper& grasper = world.grasper();
+  const Eigen::Matrix3d before = world.oracle().objectInHand().linear();
+  robot::JointRates rates;
+  rates.roll = {0.5, 0.5};
+  grasper.commandJointRates(rates);
+  grasper.step(0.01);
+  grasper.commandJointRates(robot::JointRates{});
+  const Eigen::Matrix3d after = world.oracle().objectInHand().linear();
+  return geometry::angularDistance(before, after) / (1.0 * 0.01);
+}
+
+TEST(GraspWidth, TheMeasuredLeverGivesTheRateTheObjectTurnsAt) {
+  // A sphere touches each roller below its axis (the object hangs below the axes plane), a
+  // box held on two faces at the height of the axes. The lever comes from the deepest pixel,
+  // whose arc angle is off by at most half a row (0.6 / 32 rad): cos(phi) within 0.2 % at
+  // the contact angles here, so the predicted rate is within 0.5 % of the world's.
+  sim::WorldConfig config;
+  config.encoder_noise_sigma = 0.0;
+  const robot::GripperModel model;
+  for (const geometry::TriangleMesh& mesh :
+       {testing::sphereMesh(0.018, 4), testing::boxMesh(Eigen::Vector3d(0.03, 0.04, 0.035))}) {
+    sim::KinematicWorld world(config, mesh, Eigen::Quaterniond::Identity());
+    const std::optional<double> lever = measuredHalfSeparation(model, world.grasper().step(0.01));
+    ASSERT_TRUE(lever.has_value());
+    const double predicted_gain = model.roller_radius / (2.0 * *lever);
+    EXPECT_NEAR(worldRollingGain(world), predicted_gain, 0.005 * predicted_gain)
+        << "lever " << *lever;
+  }
+}
+
+TEST(GraspWidth, NoContactOnARollerMeasuresNoLever) {
+  const robot::GripperModel model;
+  robot::SensorFrame frame;
+  EXPECT_FALSE(measuredHalfSeparation(model, frame).has_value());  // no maps at all
+  frame.tactile[0].resize(model.sensor.rows, model.sensor.cols);
+  frame.tactile[1].resize(model.sensor.rows, model.sensor.cols);
+  EXPECT_FALSE(measuredHalfSeparation(model, frame).has_value());  // maps without contact
 }
 
 }  // namespace

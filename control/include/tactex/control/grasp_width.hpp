@@ -1,11 +1,15 @@
 // The contact half-separation d of the rolling kinematics (object rotation = roll angle x r / d),
-// predicted from the object's predicted surface before the rollers reach it: the reorientation
-// planner and the velocity controller take it from here instead of from the simulator.
+// predicted from the object's predicted surface before the rollers reach it, or measured from
+// the tactile maps while the rollers hold it: the reorientation planner, the plan execution
+// and the velocity controller take it from here instead of from the simulator.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 
 #include "tactex/geometry/triangle_mesh.hpp"
+#include "tactex/robot/gripper_model.hpp"
+#include "tactex/robot/sensor_frame.hpp"
 
 namespace tactex::control {
 
@@ -14,5 +18,16 @@ namespace tactex::control {
 // points. Throws std::invalid_argument for an empty or non-finite mesh.
 [[nodiscard]] double predictedHalfSeparation(const geometry::TriangleMesh& object_mesh,
                                              const Eigen::Isometry3d& hand_from_object);
+
+// The lever the rolling kinematics divides by, from one reading. Each roller axis sits at
+// finger_offset + finger on the grasp axis; the contact is the gel's deepest pixel, at arc
+// angle phi on the roller circle and roller_radius - depth from the axis. With no slip at both
+// contacts and the fingers free along the grasp axis only the roller surface speed across
+// that axis, r w cos(phi), turns the object, at r (w_L cos phi_L + w_R cos phi_R) / (d_L + d_R)
+// with d the contacts' distances from the grasp centre along the axis: for equal roll rates
+// the lever is sum(d) / sum(cos phi). Empty when a roller has no contact pixel or the result
+// is not positive.
+[[nodiscard]] std::optional<double> measuredHalfSeparation(const robot::GripperModel& model,
+                                                           const robot::SensorFrame& frame);
 
 }  // namespace tactex::control
