@@ -205,8 +205,15 @@ double smoothAbsCurvature(double value, double smoothing) {
 std::array<int, 9> defectColumns(const ShootingProblem& problem, int k) {
   const int a = problem.knotOffset(k);
   const int b = problem.knotOffset(k + 1);
-  const int c = problem.controlOffset(k);
-  return {a, a + 1, a + 2, b, b + 1, b + 2, c, c + 1, problem.intervalIndex()};
+  return {a,
+          a + 1,
+          a + 2,
+          b,
+          b + 1,
+          b + 2,
+          problem.pitchIndex(problem.segment_of[k]),
+          problem.rollIndex(k),
+          problem.intervalIndex()};
 }
 
 std::array<int, 4> terminalColumns(const ShootingProblem& problem) {
@@ -215,6 +222,13 @@ std::array<int, 4> terminalColumns(const ShootingProblem& problem) {
 }
 
 }  // namespace
+
+std::vector<int> ShootingProblem::segmentStarts() const {
+  std::vector<int> starts(static_cast<std::size_t>(segments) + 1, intervals);
+  for (int k = intervals - 1; k >= 0; --k)
+    starts[static_cast<std::size_t>(segment_of[k])] = k;
+  return starts;
+}
 
 std::vector<Eigen::Matrix3d> integrateHandOrientations(const ShootingProblem& problem,
                                                        const Eigen::Matrix3d& start_in_hand,
@@ -245,10 +259,12 @@ void ReorientationNlp::buildHessianStructure() {
       for (int j = 0; j <= i; ++j)
         add(columns[i], columns[j]);
     }
-    const int c = problem_.controlOffset(k);
-    add(c + 2, c + 2);
-    add(c + 2, h);
-    if (k > 0) add(c, problem_.controlOffset(k - 1));
+    add(problem_.wristRateIndex(k), problem_.wristRateIndex(k));
+    add(problem_.wristRateIndex(k), h);
+  }
+  for (int segment = 1; segment < problem_.segments; ++segment) {
+    add(problem_.pitchIndex(segment), problem_.pitchIndex(segment - 1));
+    add(problem_.pitchIndex(segment - 1), problem_.pitchIndex(segment - 1));
   }
   const std::array<int, 4> terminal = terminalColumns(problem_);
   for (int i = 0; i < 4; ++i) {
@@ -268,19 +284,21 @@ void ReorientationNlp::buildHessianStructure() {
       for (int j = 0; j <= i; ++j)
         defect_slots_.push_back(hessianSlot(columns[i], columns[j]));
     }
-    const int c = problem_.controlOffset(k);
     IntervalSlots slots;
-    slots.roll_roll = hessianSlot(c + 1, c + 1);
-    slots.roll_h = hessianSlot(c + 1, h);
-    slots.wrist_wrist = hessianSlot(c + 2, c + 2);
-    slots.wrist_h = hessianSlot(c + 2, h);
-    slots.pitch_pitch = hessianSlot(c, c);
-    if (k > 0) {
-      const int before = problem_.controlOffset(k - 1);
-      slots.previous_previous = hessianSlot(before, before);
-      slots.pitch_previous = hessianSlot(c, before);
-    }
+    slots.roll_roll = hessianSlot(problem_.rollIndex(k), problem_.rollIndex(k));
+    slots.roll_h = hessianSlot(problem_.rollIndex(k), h);
+    slots.wrist_wrist = hessianSlot(problem_.wristRateIndex(k), problem_.wristRateIndex(k));
+    slots.wrist_h = hessianSlot(problem_.wristRateIndex(k), h);
     interval_slots_.push_back(slots);
+  }
+  press_slots_.assign(static_cast<std::size_t>(problem_.segments), PressSlots{});
+  for (int segment = 1; segment < problem_.segments; ++segment) {
+    const int pitch = problem_.pitchIndex(segment);
+    const int before = problem_.pitchIndex(segment - 1);
+    PressSlots& slots = press_slots_[static_cast<std::size_t>(segment)];
+    slots.pitch_pitch = hessianSlot(pitch, pitch);
+    slots.previous_previous = hessianSlot(before, before);
+    slots.pitch_previous = hessianSlot(pitch, before);
   }
   terminal_slots_.clear();
   for (int i = 0; i < 4; ++i) {
@@ -299,7 +317,8 @@ bool ReorientationNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Ind
                                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   n = problem_.variableCount();
   m = problem_.constraintCount();
-  nnz_jac_g = problem_.intervals * 3 * 9 + (problem_.intervals + 2) + 3 * 4;
+  nnz_jac_g =
+      problem_.intervals * 3 * 9 + (problem_.intervals + 2) + 3 * 4 + 2 * (problem_.segments - 1);
   nnz_h_lag = static_cast<Ipopt::Index>(hessian_entries_.size());
   index_style = C_STYLE;
   return true;
@@ -322,18 +341,29 @@ bool ReorientationNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt
     }
   }
   for (int k = 0; k < problem_.intervals; ++k) {
-    const int c = problem_.controlOffset(k);
-    x_l[c] = problem_.pitch_min;
-    x_u[c] = problem_.pitch_max;
-    x_l[c + 1] = -problem_.roll_sum_max;
-    x_u[c + 1] = problem_.roll_sum_max;
-    x_l[c + 2] = -problem_.wrist_rate_max;
-    x_u[c + 2] = problem_.wrist_rate_max;
+    x_l[problem_.rollIndex(k)] = -problem_.roll_sum_max;
+    x_u[problem_.rollIndex(k)] = problem_.roll_sum_max;
+    x_l[problem_.wristRateIndex(k)] = -problem_.wrist_rate_max;
+    x_u[problem_.wristRateIndex(k)] = problem_.wrist_rate_max;
+  }
+  // Segment 0 is at the pitch the rollers have; the others anywhere within the limits.
+  x_l[problem_.pitchIndex(0)] = x_u[problem_.pitchIndex(0)] = problem_.initial_pitch;
+  for (int segment = 1; segment < problem_.segments; ++segment) {
+    x_l[problem_.pitchIndex(segment)] = problem_.pitch_min;
+    x_u[problem_.pitchIndex(segment)] = problem_.pitch_max;
   }
   x_l[problem_.intervalIndex()] = problem_.interval_min;
   x_u[problem_.intervalIndex()] = problem_.interval_max;
   for (int j = 0; j < m; ++j)
     g_l[j] = g_u[j] = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    g_l[problem_.terminalRow() + i] = -problem_.terminal_box;
+    g_u[problem_.terminalRow() + i] = problem_.terminal_box;
+  }
+  for (int segment = 1; segment < problem_.segments; ++segment) {
+    g_l[problem_.pressRow(segment)] = problem_.min_press_change;
+    g_u[problem_.pressRow(segment)] = kFree;
+  }
   return true;
 }
 
@@ -348,11 +378,12 @@ bool ReorientationNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Nu
   double wrist = problem_.initial_wrist;
   for (int k = 0; k < problem_.intervals; ++k) {
     wrist += guess_.interval * guess_.wrist_rate[k];
-    const int c = problem_.controlOffset(k);
-    x[c] = guess_.pitch[k];
-    x[c + 1] = guess_.roll_sum[k];
-    x[c + 2] = guess_.wrist_rate[k];
+    x[problem_.rollIndex(k)] = guess_.roll_sum[k];
+    x[problem_.wristRateIndex(k)] = guess_.wrist_rate[k];
   }
+  const std::vector<int> starts = problem_.segmentStarts();
+  for (int segment = 0; segment < problem_.segments; ++segment)
+    x[problem_.pitchIndex(segment)] = guess_.pitch[starts[static_cast<std::size_t>(segment)]];
   x[problem_.finalWristIndex()] = wrist;
   x[problem_.intervalIndex()] = guess_.interval;
   return true;
@@ -362,15 +393,15 @@ bool ReorientationNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool,
                               Ipopt::Number& obj_value) {
   const double h = x[problem_.intervalIndex()];
   double effort = 0.0;
-  double pitch_travel = 0.0;
-  double previous_pitch = problem_.initial_pitch;
   for (int k = 0; k < problem_.intervals; ++k) {
-    const int c = problem_.controlOffset(k);
-    const double roll = x[c + 1] / problem_.roll_sum_max;
-    const double wrist = x[c + 2] / problem_.wrist_rate_max;
+    const double roll = x[problem_.rollIndex(k)] / problem_.roll_sum_max;
+    const double wrist = x[problem_.wristRateIndex(k)] / problem_.wrist_rate_max;
     effort += roll * roll + wrist * wrist;
-    pitch_travel += smoothAbs(x[c] - previous_pitch, problem_.pitch_smoothing);
-    previous_pitch = x[c];
+  }
+  double pitch_travel = 0.0;
+  for (int segment = 1; segment < problem_.segments; ++segment) {
+    pitch_travel += smoothAbs(x[problem_.pitchIndex(segment)] - x[problem_.pitchIndex(segment - 1)],
+                              problem_.pitch_smoothing);
   }
   obj_value = problem_.time_weight * problem_.intervals * h + problem_.effort_weight * h * effort +
               (problem_.time_weight / problem_.pitch_rate_max + problem_.pitch_change_weight) *
@@ -385,21 +416,24 @@ bool ReorientationNlp::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool,
   const double h = x[problem_.intervalIndex()];
   const double pitch_weight =
       problem_.time_weight / problem_.pitch_rate_max + problem_.pitch_change_weight;
+  const double roll_scale = 1.0 / (problem_.roll_sum_max * problem_.roll_sum_max);
+  const double wrist_scale = 1.0 / (problem_.wrist_rate_max * problem_.wrist_rate_max);
   double effort = 0.0;
-  double previous_pitch = problem_.initial_pitch;
   for (int k = 0; k < problem_.intervals; ++k) {
-    const int c = problem_.controlOffset(k);
-    const double roll_scale = 1.0 / (problem_.roll_sum_max * problem_.roll_sum_max);
-    const double wrist_scale = 1.0 / (problem_.wrist_rate_max * problem_.wrist_rate_max);
-    effort += x[c + 1] * x[c + 1] * roll_scale + x[c + 2] * x[c + 2] * wrist_scale;
-    grad_f[c + 1] = 2.0 * problem_.effort_weight * h * x[c + 1] * roll_scale;
-    grad_f[c + 2] = 2.0 * problem_.effort_weight * h * x[c + 2] * wrist_scale;
-    // Change k = p_k - p_{k-1} pulls on both its ends.
+    const double roll = x[problem_.rollIndex(k)];
+    const double wrist = x[problem_.wristRateIndex(k)];
+    effort += roll * roll * roll_scale + wrist * wrist * wrist_scale;
+    grad_f[problem_.rollIndex(k)] = 2.0 * problem_.effort_weight * h * roll * roll_scale;
+    grad_f[problem_.wristRateIndex(k)] = 2.0 * problem_.effort_weight * h * wrist * wrist_scale;
+  }
+  // The change p_s - p_{s-1} pulls on both its ends.
+  for (int segment = 1; segment < problem_.segments; ++segment) {
+    const int pitch = problem_.pitchIndex(segment);
+    const int before = problem_.pitchIndex(segment - 1);
     const double slope =
-        pitch_weight * smoothAbsSlope(x[c] - previous_pitch, problem_.pitch_smoothing);
-    grad_f[c] += slope;
-    if (k > 0) grad_f[problem_.controlOffset(k - 1)] -= slope;
-    previous_pitch = x[c];
+        pitch_weight * smoothAbsSlope(x[pitch] - x[before], problem_.pitch_smoothing);
+    grad_f[pitch] += slope;
+    grad_f[before] -= slope;
   }
   grad_f[problem_.intervalIndex()] =
       problem_.time_weight * problem_.intervals + problem_.effort_weight * effort;
@@ -419,7 +453,7 @@ bool ReorientationNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
     rollingDefect<double>(problem_, k, local, defect, nullptr);
     for (int i = 0; i < 3; ++i)
       g[problem_.defectRow(k) + i] = defect[i];
-    wrist_rate_sum += x[problem_.controlOffset(k) + 2];
+    wrist_rate_sum += x[problem_.wristRateIndex(k)];
   }
   g[problem_.wristRow()] =
       x[problem_.finalWristIndex()] - problem_.initial_wrist - h * wrist_rate_sum;
@@ -431,6 +465,11 @@ bool ReorientationNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
   terminalError<double>(problem_, terminal_local, terminal, nullptr);
   for (int i = 0; i < 3; ++i)
     g[problem_.terminalRow() + i] = terminal[i];
+  for (int segment = 1; segment < problem_.segments; ++segment) {
+    g[problem_.pressRow(segment)] =
+        problem_.press_direction[static_cast<std::size_t>(segment)] *
+        (x[problem_.pitchIndex(segment)] - x[problem_.pitchIndex(segment - 1)]);
+  }
   return true;
 }
 
@@ -468,7 +507,7 @@ bool ReorientationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
     jCol[entry++] = problem_.finalWristIndex();
     for (int k = 0; k < problem_.intervals; ++k) {
       iRow[entry] = problem_.wristRow();
-      jCol[entry++] = problem_.controlOffset(k) + 2;
+      jCol[entry++] = problem_.wristRateIndex(k);
     }
     iRow[entry] = problem_.wristRow();
     jCol[entry++] = h_index;
@@ -478,7 +517,7 @@ bool ReorientationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
     values[entry++] = 1.0;
     for (int k = 0; k < problem_.intervals; ++k) {
       values[entry++] = -h;
-      wrist_rate_sum += x[problem_.controlOffset(k) + 2];
+      wrist_rate_sum += x[problem_.wristRateIndex(k)];
     }
     values[entry++] = -wrist_rate_sum;
   }
@@ -491,6 +530,12 @@ bool ReorientationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
         jCol[entry++] = col;
       }
     }
+    for (int segment = 1; segment < problem_.segments; ++segment) {
+      iRow[entry] = problem_.pressRow(segment);
+      jCol[entry++] = problem_.pitchIndex(segment);
+      iRow[entry] = problem_.pressRow(segment);
+      jCol[entry++] = problem_.pitchIndex(segment - 1);
+    }
     return true;
   }
   double local[4];
@@ -502,6 +547,11 @@ bool ReorientationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ip
   for (int i = 0; i < 3; ++i) {
     for (int v = 0; v < 4; ++v)
       values[entry++] = jacobian(i, v);
+  }
+  for (int segment = 1; segment < problem_.segments; ++segment) {
+    const double direction = problem_.press_direction[static_cast<std::size_t>(segment)];
+    values[entry++] = direction;
+    values[entry++] = -direction;
   }
   return true;
 }
@@ -563,22 +613,21 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
   const double pitch_weight =
       problem_.time_weight / problem_.pitch_rate_max + problem_.pitch_change_weight;
   const double effort = obj_factor * problem_.effort_weight;
-  double previous_pitch = problem_.initial_pitch;
   for (int k = 0; k < problem_.intervals; ++k) {
-    const int c = problem_.controlOffset(k);
     const IntervalSlots& slots = interval_slots_[k];
     values[slots.roll_roll] += 2.0 * effort * h * roll_scale;
-    values[slots.roll_h] += 2.0 * effort * x[c + 1] * roll_scale;
+    values[slots.roll_h] += 2.0 * effort * x[problem_.rollIndex(k)] * roll_scale;
     values[slots.wrist_wrist] += 2.0 * effort * h * wrist_scale;
-    values[slots.wrist_h] += 2.0 * effort * x[c + 2] * wrist_scale;
-    const double curvature = obj_factor * pitch_weight *
-                             smoothAbsCurvature(x[c] - previous_pitch, problem_.pitch_smoothing);
+    values[slots.wrist_h] += 2.0 * effort * x[problem_.wristRateIndex(k)] * wrist_scale;
+  }
+  for (int segment = 1; segment < problem_.segments; ++segment) {
+    const PressSlots& slots = press_slots_[static_cast<std::size_t>(segment)];
+    const double change = x[problem_.pitchIndex(segment)] - x[problem_.pitchIndex(segment - 1)];
+    const double curvature =
+        obj_factor * pitch_weight * smoothAbsCurvature(change, problem_.pitch_smoothing);
     values[slots.pitch_pitch] += curvature;
-    if (k > 0) {
-      values[slots.previous_previous] += curvature;
-      values[slots.pitch_previous] -= curvature;
-    }
-    previous_pitch = x[c];
+    values[slots.previous_previous] += curvature;
+    values[slots.pitch_previous] -= curvature;
   }
   return true;
 }
@@ -591,10 +640,9 @@ void ReorientationNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index, cons
   solution_ = ShootingControls{};
   solution_.interval = x[problem_.intervalIndex()];
   for (int k = 0; k < problem_.intervals; ++k) {
-    const int c = problem_.controlOffset(k);
-    solution_.pitch.push_back(x[c]);
-    solution_.roll_sum.push_back(x[c + 1]);
-    solution_.wrist_rate.push_back(x[c + 2]);
+    solution_.pitch.push_back(x[problem_.pitchIndex(problem_.segment_of[k])]);
+    solution_.roll_sum.push_back(x[problem_.rollIndex(k)]);
+    solution_.wrist_rate.push_back(x[problem_.wristRateIndex(k)]);
   }
   objective_ = obj_value;
   iterations_ = ip_data != nullptr ? ip_data->iter_count() : 0;

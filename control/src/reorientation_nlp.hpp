@@ -1,10 +1,15 @@
 // Private to tactex::control: the multiple-shooting problem of reorientation_planner.hpp as
-// an Ipopt TNLP. Variable layout: knot k = 0..N holds the chart coordinates phi_k (3); interval
-// k holds [pitch_k, roll_sum_k, wrist_rate_k] after the knots; then the final wrist angle and
-// the interval length h. The wrist angle enters only the terminal error, and it is linear in
-// the controls, so one constraint wrist_N = wrist_0 + h * sum(w_k) replaces a wrist state per
-// knot (a smaller KKT system for the same problem). Constraints: the 3 N rotation defects, the
-// wrist sum, the terminal error.
+// an Ipopt TNLP, for one pitch structure: the N intervals fall into S consecutive segments of
+// one roller pitch each, segment 0 at the pitch the rollers have now, and each later segment
+// begins with a pitch change under surface press. Variable layout: knot k = 0..N holds the
+// chart coordinates phi_k (3); interval k holds [roll_sum_k, wrist_rate_k] after the knots;
+// then the S segment pitches, the final wrist angle and the interval length h. The wrist angle
+// enters only the terminal error, and it is linear in the controls, so one constraint
+// wrist_N = wrist_0 + h * sum(w_k) replaces a wrist state per knot (a smaller KKT system for
+// the same problem). Constraints: the 3 N rotation defects, the wrist sum, the terminal error
+// (zero, or within a box when the request allows a final error), and one linear row per press
+// that keeps its pitch change at least min_press_change in the direction it was seeded with,
+// so every planned press is a real one.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,6 +19,7 @@
 
 namespace tactex::control::detail {
 
+// Per-interval controls (a seed or a solution); pitch is constant within each segment.
 struct ShootingControls {
   std::vector<double> pitch;
   std::vector<double> roll_sum;
@@ -33,16 +39,30 @@ struct ShootingProblem {
   double interval_min = 0.0, interval_max = 0.0;
   double time_weight = 0.0, effort_weight = 0.0, pitch_change_weight = 0.0;
   double pitch_smoothing = 0.0;
+  // Pitch structure: segment_of[k] for each interval (non-decreasing, from 0 to segments - 1,
+  // every segment non-empty); press_direction[s] = +1 or -1 for s >= 1 (entry 0 unused).
+  int segments = 1;
+  std::vector<int> segment_of;
+  std::vector<double> press_direction;
+  double min_press_change = 0.0;  // rad
+  double terminal_box = 0.0;      // rad, per component of the terminal error; 0: exact
 
   [[nodiscard]] int knotOffset(int k) const { return 3 * k; }
-  [[nodiscard]] int controlOffset(int k) const { return 3 * (intervals + 1) + 3 * k; }
-  [[nodiscard]] int finalWristIndex() const { return 3 * (intervals + 1) + 3 * intervals; }
+  [[nodiscard]] int rollIndex(int k) const { return 3 * (intervals + 1) + 2 * k; }
+  [[nodiscard]] int wristRateIndex(int k) const { return rollIndex(k) + 1; }
+  [[nodiscard]] int pitchIndex(int segment) const {
+    return 3 * (intervals + 1) + 2 * intervals + segment;
+  }
+  [[nodiscard]] int finalWristIndex() const { return pitchIndex(segments); }
   [[nodiscard]] int intervalIndex() const { return finalWristIndex() + 1; }
   [[nodiscard]] int variableCount() const { return intervalIndex() + 1; }
   [[nodiscard]] int defectRow(int k) const { return 3 * k; }
   [[nodiscard]] int wristRow() const { return 3 * intervals; }
   [[nodiscard]] int terminalRow() const { return 3 * intervals + 1; }
-  [[nodiscard]] int constraintCount() const { return 3 * intervals + 4; }
+  [[nodiscard]] int pressRow(int segment) const { return 3 * intervals + 3 + segment; }
+  [[nodiscard]] int constraintCount() const { return 3 * intervals + 3 + segments; }
+  // The first interval of each segment, and one past the last for segments.
+  [[nodiscard]] std::vector<int> segmentStarts() const;
 };
 
 // Hand <- object orientations at the knots when `controls` are applied from `start`.
@@ -89,10 +109,12 @@ class ReorientationNlp : public Ipopt::TNLP {
   int hessianSlot(int row, int col) const;
   void buildHessianStructure();
 
-  // Hessian value slots of the objective terms of one interval.
+  // Hessian value slots of the objective terms of one interval and of one press (s >= 1).
   struct IntervalSlots {
-    int roll_roll = -1, roll_h = -1, wrist_wrist = -1, wrist_h = -1, pitch_pitch = -1;
-    int previous_previous = -1, pitch_previous = -1;  // with the previous pitch; k > 0
+    int roll_roll = -1, roll_h = -1, wrist_wrist = -1, wrist_h = -1;
+  };
+  struct PressSlots {
+    int pitch_pitch = -1, previous_previous = -1, pitch_previous = -1;
   };
 
   ShootingProblem problem_;
@@ -100,7 +122,8 @@ class ReorientationNlp : public Ipopt::TNLP {
   std::vector<std::pair<int, int>> hessian_entries_;  // (row, col), row >= col, sorted
   std::vector<int> defect_slots_;                     // 45 per interval, lower triangle 9 x 9
   std::vector<IntervalSlots> interval_slots_;
-  std::vector<int> terminal_slots_;  // 10, lower triangle 4 x 4
+  std::vector<PressSlots> press_slots_;  // entry s for the press before segment s; 0 unused
+  std::vector<int> terminal_slots_;      // 10, lower triangle 4 x 4
 
   ShootingControls solution_;
   double objective_ = 0.0;

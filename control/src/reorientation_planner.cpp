@@ -5,17 +5,22 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "reorientation_nlp.hpp"
+#include "reorientation_seed.hpp"
 #include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
+// A planned pitch change is a press only when it exceeds the plan's press tolerance; planned
+// changes keep a margin above it.
+constexpr double kMinPressChange = 1.2 * ReorientationPlan::kPressTolerance;
 
 std::string statusName(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
@@ -61,10 +66,6 @@ std::string statusName(Ipopt::ApplicationReturnStatus status) {
   return "Unknown_Ipopt_Status";
 }
 
-double wrapAngle(double angle) {
-  return std::remainder(angle, 2.0 * M_PI);
-}
-
 void validateRequest(const ReorientationRequest& request) {
   if (!request.start.coeffs().allFinite() || request.start.norm() < 0.5) {
     throw std::invalid_argument("ReorientationRequest::start is not a finite unit quaternion");
@@ -81,101 +82,61 @@ void validateRequest(const ReorientationRequest& request) {
             << request.half_separation;
     throw std::invalid_argument(message.str());
   }
+  if (!std::isfinite(request.tolerance) || request.tolerance < 0.0 ||
+      request.tolerance >= M_PI / 2) {
+    std::ostringstream message;
+    message << "ReorientationRequest::tolerance = " << request.tolerance
+            << " rad, expected in [0, pi/2)";
+    throw std::invalid_argument(message.str());
+  }
 }
 
-// One rolling axis and one wrist turn reach any target: the target is Rz(wrist) * Exp(beta *
-// a(p)) * start-in-hand exactly when Rz(-wrist) * M turns about an axis with no grasp-axis
-// part, which fixes the wrist angle up to two roots. The cheapest valid root seeds Ipopt.
-detail::ShootingControls analyticSeed(const detail::ShootingProblem& problem,
-                                      const Eigen::Matrix3d& start_in_flange,
-                                      const TrajectoryOptions& options) {
-  const double wrist0 = problem.initial_wrist;
-  const Eigen::Matrix3d m =
-      problem.target * start_in_flange.transpose() * geometry::rotationAboutZ(wrist0);
-  const double a = m(1, 2);
-  const double b = -m(0, 2);
-  const double c = m(2, 1);
-  const double rho = std::hypot(a, b);
-  std::vector<double> wrist_candidates;
-  if (rho > 1e-9) {
-    const double centre = std::atan2(b, a);
-    const double spread = std::acos(std::clamp(c / rho, -1.0, 1.0));
-    wrist_candidates = {centre + spread, centre - spread};
-  } else {
-    // M keeps z (up to sign): any wrist angle works; sample a few.
-    for (int i = 0; i < 8; ++i)
-      wrist_candidates.push_back(2.0 * M_PI * i / 8.0);
-  }
-
-  double best_cost = std::numeric_limits<double>::infinity();
-  double best_turn = 0.0, best_pitch = problem.initial_pitch, best_wrist = 0.0;
-  const double roll_speed = std::abs(problem.rolling_gain) * problem.roll_sum_max;
-  for (double candidate : wrist_candidates) {
-    const double wrist_turn = wrapAngle(candidate - wrist0);
-    const Eigen::Vector3d rotation = geometry::logMap<double>(
-        Eigen::Matrix3d(geometry::rotationAboutZ(-(wrist0 + wrist_turn)) * m));
-    double turn = rotation.norm();
-    double pitch = std::clamp(problem.initial_pitch, problem.pitch_min, problem.pitch_max);
-    if (turn > 1e-9) {
-      Eigen::Vector3d axis = rotation / turn;
-      if (std::abs(axis.x()) > 1e-6) continue;  // not a root after all (clamped acos)
-      if (axis.y() < 0.0) {
-        axis = -axis;
-        turn = -turn;
-      }
-      pitch = std::atan2(axis.z(), axis.y());
-      if (pitch > problem.pitch_max + 1e-9) {
-        pitch -= M_PI;
-        turn = -turn;
-      }
-      if (pitch < problem.pitch_min - 1e-9 || pitch > problem.pitch_max + 1e-9) continue;
-    }
-    const double pitch_move = std::abs(pitch - problem.initial_pitch);
-    const double motion_time =
-        std::max(std::abs(turn) / roll_speed, std::abs(wrist_turn) / problem.wrist_rate_max);
-    const double cost = options.time_weight * (motion_time + pitch_move / problem.pitch_rate_max) +
-                        options.pitch_change_weight * pitch_move;
-    if (cost < best_cost) {
-      best_cost = cost;
-      best_turn = turn;
-      best_pitch = pitch;
-      best_wrist = wrist_turn;
-    }
-  }
-
-  detail::ShootingControls seed;
-  const int n = problem.intervals;
-  const double motion_time =
-      std::max(std::abs(best_turn) / roll_speed, std::abs(best_wrist) / problem.wrist_rate_max);
-  seed.interval = std::clamp(1.02 * motion_time / n, problem.interval_min, problem.interval_max);
-  // A seed that reaches the target needs the object's own rotation sign: object angle per
-  // roll-sum radian is rolling_gain.
-  const double roll_sum = best_turn / (problem.rolling_gain * n * seed.interval);
-  seed.pitch.assign(n, best_pitch);
-  seed.roll_sum.assign(n, std::clamp(roll_sum, -problem.roll_sum_max, problem.roll_sum_max));
-  seed.wrist_rate.assign(n, std::clamp(best_wrist / (n * seed.interval), -problem.wrist_rate_max,
-                                       problem.wrist_rate_max));
-  return seed;
+// The segment of each interval, from the intervals each segment gets.
+std::vector<int> segmentOf(const std::vector<int>& counts) {
+  std::vector<int> segment_of;
+  for (std::size_t s = 0; s < counts.size(); ++s)
+    segment_of.insert(segment_of.end(), static_cast<std::size_t>(counts[s]), static_cast<int>(s));
+  return segment_of;
 }
 
-detail::ShootingControls warmSeed(const detail::ShootingProblem& problem,
-                                  const ReorientationPlan& previous) {
+// A previous plan as the seed of the structure it had: its segments (runs of one pitch) and
+// controls, the first segment moved to the pitch the rollers have now.
+struct WarmStructure {
+  int presses = 0;
+  std::vector<int> segment_of;
+  std::vector<double> press_direction;
+  detail::ShootingControls controls;
+};
+WarmStructure warmStructure(const detail::ShootingProblem& problem,
+                            const ReorientationPlan& previous) {
   if (previous.intervalCount() != problem.intervals) {
     std::ostringstream message;
     message << "warm start has " << previous.intervalCount() << " intervals, the planner uses "
             << problem.intervals;
     throw std::invalid_argument(message.str());
   }
-  detail::ShootingControls seed;
-  seed.interval = std::clamp(previous.interval, problem.interval_min, problem.interval_max);
+  WarmStructure warm;
+  warm.press_direction.push_back(0.0);
+  int segment = 0;
   for (int k = 0; k < problem.intervals; ++k) {
-    seed.pitch.push_back(std::clamp(previous.pitch[k], problem.pitch_min, problem.pitch_max));
-    seed.roll_sum.push_back(
+    if (k > 0 && previous.pitch[k] != previous.pitch[k - 1]) {
+      ++segment;
+      warm.press_direction.push_back(previous.pitch[k] > previous.pitch[k - 1] ? 1.0 : -1.0);
+    }
+    warm.segment_of.push_back(segment);
+  }
+  warm.presses = segment;
+  warm.controls.interval =
+      std::clamp(previous.interval, problem.interval_min, problem.interval_max);
+  for (int k = 0; k < problem.intervals; ++k) {
+    const double pitch = warm.segment_of[k] == 0 ? problem.initial_pitch : previous.pitch[k];
+    warm.controls.pitch.push_back(std::clamp(pitch, problem.pitch_min, problem.pitch_max));
+    warm.controls.roll_sum.push_back(
         std::clamp(previous.roll_sum_rate[k], -problem.roll_sum_max, problem.roll_sum_max));
-    seed.wrist_rate.push_back(
+    warm.controls.wrist_rate.push_back(
         std::clamp(previous.wrist_rate[k], -problem.wrist_rate_max, problem.wrist_rate_max));
   }
-  return seed;
+  return warm;
 }
 
 // Solver settings; README "Control notes" gives what each choice measured on the pairs of
@@ -251,8 +212,28 @@ const robot::ParameterList<TrajectoryOptions>& TrajectoryOptions::parameters() {
   return list;
 }
 
+const robot::ParameterList<PressPlanningOptions>& PressPlanningOptions::parameters() {
+  using robot::ValueRange;
+  using O = PressPlanningOptions;
+  static const robot::ParameterList<O> list = [] {
+    robot::ParameterList<O> built("PressPlanningOptions");
+    built
+        .integer("max_presses", &O::max_presses, "", ValueRange::closed(0, 2),
+                 "surface presses (pitch changes) one plan may make")
+        .real("press_seconds", &O::press_seconds, "s", ValueRange::nonNegative(),
+              "time one surface press takes, charged per planned press");
+    return built;
+  }();
+  return list;
+}
+
+void PressPlanningOptions::validate() const {
+  parameters().validate(*this);
+}
+
 void TrajectoryOptions::validate() const {
   parameters().validate(*this);
+  presses.validate();
   if (min_interval * intervals >= max_duration) {
     std::ostringstream message;
     message << "TrajectoryOptions.min_interval = " << min_interval
@@ -266,6 +247,88 @@ ReorientationPlanner::ReorientationPlanner(robot::GripperModel model, Trajectory
   model_.validate();
   options_.validate();
 }
+
+namespace {
+
+// One pitch structure solved by Ipopt.
+struct StructureSolve {
+  int presses = 0;
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  std::string status_text;
+  int iterations = 0;
+  double seconds = 0.0;
+  double objective = 0.0;
+  detail::ShootingControls controls;
+  double terminal_error = std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Quaterniond> object_in_flange;  // N + 1 knots, rebuilt from the controls
+  [[nodiscard]] bool converged() const {
+    return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  }
+  [[nodiscard]] bool infeasible() const {
+    return status == Ipopt::Infeasible_Problem_Detected || status == Ipopt::Restoration_Failed ||
+           converged();
+  }
+};
+
+StructureSolve solveStructure(const TrajectoryOptions& options, detail::ShootingProblem problem,
+                              const detail::ShootingControls& seed,
+                              const Eigen::Matrix3d& start_in_hand, int presses) {
+  problem.reference = detail::integrateHandOrientations(problem, start_in_hand, seed);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  configureSolver(*app, options);
+  // No options file: an ipopt.opt lying in the working directory must not change the plans.
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("ReorientationPlanner: Ipopt failed to initialise");
+  }
+  Ipopt::SmartPtr<detail::ReorientationNlp> nlp = new detail::ReorientationNlp(problem, seed);
+  const auto clock_start = std::chrono::steady_clock::now();
+  StructureSolve solve;
+  solve.presses = presses;
+  solve.status = app->OptimizeTNLP(nlp);
+  solve.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+  solve.status_text = statusName(solve.status);
+  solve.iterations = nlp->iterations();
+  solve.objective = nlp->objective();
+  solve.controls = nlp->solution();
+  // The knots are rebuilt from the solved controls by exact integration, so the terminal
+  // error does not depend on the solver's chart coordinates.
+  if (solve.controls.pitch.empty()) return solve;
+  const std::vector<Eigen::Matrix3d> in_hand =
+      detail::integrateHandOrientations(problem, start_in_hand, solve.controls);
+  double wrist = problem.initial_wrist;
+  for (std::size_t k = 0; k < in_hand.size(); ++k) {
+    solve.object_in_flange.emplace_back(geometry::rotationAboutZ(wrist) * in_hand[k]);
+    if (k < solve.controls.wrist_rate.size()) {
+      wrist += solve.controls.interval * solve.controls.wrist_rate[k];
+    }
+  }
+  solve.terminal_error =
+      geometry::angularDistance(solve.object_in_flange.back().toRotationMatrix(), problem.target);
+  return solve;
+}
+
+ReorientationPlan planFrom(const StructureSolve& solve, const detail::ShootingProblem& problem,
+                           double half_separation, double roller_radius, double all_seconds) {
+  ReorientationPlan plan;
+  plan.interval = solve.controls.interval;
+  plan.initial_pitch = problem.initial_pitch;
+  plan.initial_wrist = problem.initial_wrist;
+  plan.half_separation = half_separation;
+  plan.roller_radius = roller_radius;
+  plan.pitch = solve.controls.pitch;
+  plan.roll_sum_rate = solve.controls.roll_sum;
+  plan.wrist_rate = solve.controls.wrist_rate;
+  plan.object_in_flange = solve.object_in_flange;
+  plan.solver_status = solve.status_text;
+  plan.iterations = solve.iterations;
+  plan.solve_seconds = all_seconds;
+  plan.objective = solve.objective;
+  plan.terminal_error = solve.terminal_error;
+  return plan;
+}
+
+}  // namespace
 
 ReorientationPlanOutcome ReorientationPlanner::plan(const ReorientationRequest& request,
                                                     const ReorientationPlan* warm_start) const {
@@ -292,80 +355,129 @@ ReorientationPlanOutcome ReorientationPlanner::plan(const ReorientationRequest& 
   problem.effort_weight = options_.effort_weight;
   problem.pitch_change_weight = options_.pitch_change_weight;
   problem.pitch_smoothing = options_.pitch_change_smoothing;
-
-  const detail::ShootingControls seed = warm_start != nullptr
-                                            ? warmSeed(problem, *warm_start)
-                                            : analyticSeed(problem, start, options_);
+  problem.min_press_change = kMinPressChange;
   const Eigen::Matrix3d start_in_hand = geometry::rotationAboutZ(-problem.initial_wrist) * start;
-  problem.reference = detail::integrateHandOrientations(problem, start_in_hand, seed);
+  const std::optional<WarmStructure> warm =
+      warm_start != nullptr ? std::optional<WarmStructure>(warmStructure(problem, *warm_start))
+                            : std::nullopt;
 
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  configureSolver(*app, options_);
-  // No options file: an ipopt.opt lying in the working directory must not change the plans.
-  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
-    throw std::runtime_error("ReorientationPlanner: Ipopt failed to initialise");
+  // Each structure (0, 1, ... presses) is its own smooth problem; the cheapest plan wins, a
+  // press costing press_seconds. A structure whose presses alone cost more than the best plan
+  // so far is not tried.
+  const int most_presses = std::min(options_.presses.max_presses, options_.intervals - 1);
+  const double press_cost = options_.time_weight * options_.presses.press_seconds;
+  std::vector<StructureSolve> solves;
+  std::optional<std::size_t> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  double all_seconds = 0.0;
+  std::ostringstream skipped;
+  auto attempt = [&](int presses, detail::ShootingProblem structured,
+                     const detail::ShootingControls& seed) {
+    solves.push_back(solveStructure(options_, std::move(structured), seed, start_in_hand, presses));
+    const StructureSolve& solve = solves.back();
+    all_seconds += solve.seconds;
+    const double allowed = (presses == 0 ? request.tolerance : 0.0) + options_.terminal_tolerance;
+    const bool planned = solve.converged() && solve.terminal_error <= allowed;
+    const double cost = solve.objective + presses * press_cost;
+    if (planned && cost < best_cost) {
+      best_cost = cost;
+      best = solves.size() - 1;
+    }
+  };
+  std::optional<detail::StructureSeed> deferred_straight;
+  for (int presses = 0; presses <= most_presses; ++presses) {
+    if (presses * press_cost >= best_cost) break;
+    detail::ShootingProblem structured = problem;
+    structured.segments = presses + 1;
+    // Only a plan without a press may stop short; with a press the target is reachable
+    // exactly. A box of half-width tolerance / sqrt(3) per component keeps the whole error
+    // within the tolerance.
+    if (presses == 0) structured.terminal_box = request.tolerance / std::sqrt(3.0);
+    if (warm && warm->presses == presses) {
+      structured.segment_of = warm->segment_of;
+      structured.press_direction = warm->press_direction;
+      attempt(presses, structured, warm->controls);
+      continue;
+    }
+    std::optional<detail::StructureSeed> seed;
+    if (presses == 0) {
+      seed = detail::seedWithoutPress(problem, start_in_hand);
+      // Rolling about the current axis and the wrist cannot get closer than this: leave it to
+      // the structures with presses, unless none of them finds a plan.
+      if (seed->error > request.tolerance + options_.terminal_tolerance && most_presses > 0) {
+        skipped << "; without a press the closest reach is " << seed->error * kRadToDeg << " deg";
+        deferred_straight = seed;
+        continue;
+      }
+    } else {
+      seed = detail::seedWithPresses(problem, start_in_hand, presses);
+      if (!seed) {
+        skipped << "; no seed with " << presses << " presses";
+        continue;
+      }
+    }
+    structured.segment_of = segmentOf(detail::allocateIntervals(problem, *seed));
+    structured.press_direction.assign(static_cast<std::size_t>(presses) + 1, 0.0);
+    for (int s = 1; s <= presses; ++s) {
+      structured.press_direction[static_cast<std::size_t>(s)] =
+          seed->pitch[static_cast<std::size_t>(s)] >= seed->pitch[static_cast<std::size_t>(s) - 1]
+              ? 1.0
+              : -1.0;
+    }
+    attempt(presses, structured, detail::layOut(structured, *seed));
   }
-  Ipopt::SmartPtr<detail::ReorientationNlp> nlp = new detail::ReorientationNlp(problem, seed);
-  const auto clock_start = std::chrono::steady_clock::now();
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
-  const std::string status_text = statusName(status);
-
-  // The plan is rebuilt from the solved controls by exact integration, so the reported
-  // terminal error does not depend on the solver's chart coordinates.
-  const detail::ShootingControls& solved = nlp->solution();
-  ReorientationPlan plan;
-  plan.interval = solved.interval;
-  plan.initial_pitch = problem.initial_pitch;
-  plan.initial_wrist = problem.initial_wrist;
-  plan.half_separation = request.half_separation;
-  plan.roller_radius = model_.roller_radius;
-  plan.pitch = solved.pitch;
-  plan.roll_sum_rate = solved.roll_sum;
-  plan.wrist_rate = solved.wrist_rate;
-  plan.solver_status = status_text;
-  plan.iterations = nlp->iterations();
-  plan.solve_seconds = seconds;
-  plan.objective = nlp->objective();
-  double wrist = problem.initial_wrist;
-  const std::vector<Eigen::Matrix3d> in_hand =
-      solved.pitch.empty() ? std::vector<Eigen::Matrix3d>{}
-                           : detail::integrateHandOrientations(problem, start_in_hand, solved);
-  for (std::size_t k = 0; k < in_hand.size(); ++k) {
-    plan.object_in_flange.emplace_back(geometry::rotationAboutZ(wrist) * in_hand[k]);
-    if (k < solved.wrist_rate.size()) wrist += solved.interval * solved.wrist_rate[k];
+  if (!best && solves.empty() && deferred_straight) {
+    detail::ShootingProblem structured = problem;
+    structured.segment_of.assign(static_cast<std::size_t>(problem.intervals), 0);
+    structured.press_direction = {0.0};
+    structured.terminal_box = request.tolerance / std::sqrt(3.0);
+    attempt(0, structured, detail::layOut(structured, *deferred_straight));
   }
-  plan.terminal_error =
-      in_hand.empty()
-          ? std::numeric_limits<double>::infinity()
-          : geometry::angularDistance(plan.object_in_flange.back().toRotationMatrix(), target);
 
   ReorientationPlanOutcome outcome;
-  outcome.solver_status = status_text;
-  outcome.iterations = plan.iterations;
-  outcome.solve_seconds = seconds;
-  outcome.terminal_error = plan.terminal_error;
-  const bool converged =
-      status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  outcome.structures_solved = static_cast<int>(solves.size());
+  outcome.solve_seconds = all_seconds;
   std::ostringstream reason;
-  if (converged && plan.terminal_error <= options_.terminal_tolerance) {
+  if (best) {
+    const StructureSolve& chosen = solves[*best];
+    ReorientationPlan plan =
+        planFrom(chosen, problem, request.half_separation, model_.roller_radius, all_seconds);
     outcome.result = ReorientationPlanResult::kPlanned;
+    outcome.solver_status = chosen.status_text;
+    outcome.iterations = chosen.iterations;
+    outcome.terminal_error = chosen.terminal_error;
     reason << "planned: " << plan.motionDuration() << " s of motion, " << plan.pitchChanges().size()
-           << " pitch changes, Ipopt " << status_text << " after " << plan.iterations
-           << " iterations";
+           << " pitch changes, Ipopt " << chosen.status_text << " after " << chosen.iterations
+           << " iterations (" << solves.size() << " pitch structures solved)";
     outcome.reason = reason.str();
     outcome.plan = std::move(plan);
     return outcome;
   }
-  const bool unreachable = status == Ipopt::Infeasible_Problem_Detected ||
-                           status == Ipopt::Restoration_Failed || converged;
+  if (solves.empty()) {
+    outcome.result = ReorientationPlanResult::kUnreachable;
+    outcome.terminal_error = std::numeric_limits<double>::infinity();
+    reason << "reorientation plan failed: no pitch structure could be seeded" << skipped.str()
+           << ": the target is not reachable within the joint and rate limits and "
+           << options_.max_duration << " s";
+    outcome.reason = reason.str();
+    return outcome;
+  }
+  // No plan: report the structure with the most presses that was solved (it can do what the
+  // others can). The target is unreachable only if every solved structure found it so.
+  const StructureSolve& last = solves.back();
+  bool unreachable = true;
+  for (const StructureSolve& solve : solves)
+    unreachable = unreachable && solve.infeasible();
   outcome.result =
       unreachable ? ReorientationPlanResult::kUnreachable : ReorientationPlanResult::kNotConverged;
-  reason << "reorientation plan failed: Ipopt " << status_text << " after " << plan.iterations
-         << " iterations; the best plan ends " << plan.terminal_error * kRadToDeg
-         << " deg from the target (tolerance " << options_.terminal_tolerance * kRadToDeg
-         << " deg)";
+  outcome.solver_status = last.status_text;
+  outcome.iterations = last.iterations;
+  outcome.terminal_error = last.terminal_error;
+  reason << "reorientation plan failed: Ipopt " << last.status_text << " after " << last.iterations
+         << " iterations with " << last.presses << " presses; the best plan ends "
+         << last.terminal_error * kRadToDeg << " deg from the target (tolerance "
+         << (request.tolerance + options_.terminal_tolerance) * kRadToDeg << " deg)"
+         << skipped.str();
   if (unreachable) {
     reason << ": the target is not reachable within the joint and rate limits and "
            << options_.max_duration << " s";
