@@ -1,13 +1,21 @@
 // Executing a ReorientationPlan on the grasper as one stepwise motion: PlanTracker turns the
 // plan and the caller's orientation estimate into roller and wrist rates each control period,
-// and the pitch changes it hands back are done by a SurfacePressMotion. The caller ticks it
-// once per control period with its newest estimate; halt() stops the rollers and the hand at
-// once.
+// with the rolling lever measured from the tactile maps of each reading (when a roller shows
+// no contact, the lever the estimate's recent motion shows, else the last measured one, else
+// the plan's), and the pitch changes it hands back are done by a SurfacePressMotion. While
+// rolling, the finger setpoints are kept grip.squeeze inside the fingers' readings: a
+// non-round object's width at the contacts changes as it turns, and a setpoint left where the
+// grasp began would let go of an object that has become narrower. When the plan's time is over the
+// feedback holds its final orientation until the error rolling and the wrist can remove has
+// settled. The caller ticks it once per control period with its newest estimate; halt() stops the
+// rollers and the hand at once. Every execution ends: presses end by their own bounds, settling by
+// its time limit, and the whole execution by ending.max_seconds.
 //
 // Orientations are flange <- object, as in the plan.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 
 #include "tactex/control/gripper_kinematics.hpp"
@@ -20,14 +28,37 @@
 
 namespace tactex::control {
 
+// How an execution ends.
+struct ReorientationEndOptions {
+  // rad: before a press and after the plan's time the feedback holds the planned orientation
+  // until the error rolling and the wrist can remove (all but its grasp-axis part) is below
+  // this
+  double settle_tolerance = 0.25 * M_PI / 180.0;
+  double max_settle_time = 2.0;  // s of one hold before going on anyway
+  double max_seconds = 120.0;    // s of grasper steps, presses included: then kTimedOut
+
+  static const robot::ParameterList<ReorientationEndOptions>& parameters();
+  void validate() const;  // throws robot::InvalidParameter naming the field
+};
+
+// The fingers while rolling.
+struct GripOptions {
+  double squeeze = 0.005;  // m of setpoint inside each finger's reading; 0 leaves them alone
+
+  static const robot::ParameterList<GripOptions>& parameters();
+  void validate() const;  // throws robot::InvalidParameter naming the field
+};
+
 struct ReorientationExecutionOptions {
   double period = 0.01;  // s per grasper step while rolling (presses step at press.period)
   PlanTrackerOptions tracking;
   SurfacePressOptions press;
+  ReorientationEndOptions ending;
+  GripOptions grip;
 
-  // period (tracking and press describe themselves).
+  // period (tracking, press, ending and grip describe themselves).
   static const robot::ParameterList<ReorientationExecutionOptions>& parameters();
-  // Throws robot::InvalidParameter naming the field, here or in tracking or press;
+  // Throws robot::InvalidParameter naming the field, here or in a nested struct;
   // press.pitch_tolerance must be below ReorientationPlan::kPressTolerance, or a settled
   // press could leave the pitch far enough off to ask for the same press again.
   void validate() const;
@@ -35,11 +66,12 @@ struct ReorientationExecutionOptions {
 
 enum class ReorientationExecutionResult {
   kRunning,
-  kCompleted,    // the plan's motion time has run out with the estimate within the replan
-                 // threshold of the planned orientation
+  kCompleted,    // the plan's motion time has run out and the hold at its end settled (or
+                 // ran out of time) with the estimate within the replan threshold
   kDrifted,      // the estimate left the plan by more than the replan threshold: replan
   kPressFailed,  // a surface press found no surface or did not settle (last_press says which)
   kHalted,       // stopped by halt()
+  kTimedOut,     // ending.max_seconds passed before the plan was done (checked between presses)
 };
 
 struct ReorientationExecutionReport {
@@ -50,6 +82,8 @@ struct ReorientationExecutionReport {
   int presses = 0;              // surface presses completed
   double seconds = 0.0;         // s of grasper steps, presses included
   double motion_seconds = 0.0;  // s of the plan's motion followed
+  double settle_seconds = 0.0;  // s of holding the plan's orientation before presses and at its end
+  int unmeasured_lever_ticks = 0;  // rolling ticks on which the tactile maps gave no lever
   SurfacePressReport last_press;
   [[nodiscard]] bool success() const { return result == ReorientationExecutionResult::kCompleted; }
 };
@@ -59,6 +93,9 @@ class ReorientationExecution {
   // Throws robot::InvalidParameter for bad options.
   explicit ReorientationExecution(GripperKinematics kinematics,
                                   ReorientationExecutionOptions options = {});
+  ~ReorientationExecution();
+  ReorientationExecution(ReorientationExecution&&) noexcept;
+  ReorientationExecution& operator=(ReorientationExecution&&) noexcept;
 
   // Starts following `plan` from its beginning: commands zero joint rates and flange twist
   // (no step). Throws std::invalid_argument for a plan without intervals or states; the
@@ -84,7 +121,14 @@ class ReorientationExecution {
   [[nodiscard]] bool pressing() const { return press_.status() == MotionStatus::kRunning; }
 
  private:
+  struct LeverState;
+
   void tickPress();
+  void stepRates(const robot::JointRates& rates);
+  // The lever for this tick (see the header comment), updating the motion fit with the last
+  // rolling period.
+  double currentLever(const Eigen::Quaterniond& estimate, const robot::SensorFrame& frame);
+  void keepGrip(const robot::SensorFrame& frame);
   void stopHand();
   void finish(ReorientationExecutionResult result, const std::string& reason);
 
@@ -97,6 +141,8 @@ class ReorientationExecution {
   double seconds_before_press_ = 0.0;
   double press_target_ = 0.0;
   int press_interval_ = 0;
+  double hold_seconds_ = 0.0;  // of the current hold before a press or at the end
+  std::unique_ptr<LeverState> lever_;
 };
 
 }  // namespace tactex::control
