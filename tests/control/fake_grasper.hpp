@@ -4,6 +4,7 @@
 // compliant fingers in proportion. No simulator involved.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -23,6 +24,9 @@ class FakeGrasper : public robot::RollerGrasper {
   // What the tests look at.
   double pitch_moved_while_free = 0.0;  // rad of pitch motion with the object not pressed
   double pitch_moved_while_pressed = 0.0;
+  // The last finger setpoints commanded (NaN: none yet).
+  std::array<double, 2> finger_setpoints{std::numeric_limits<double>::quiet_NaN(),
+                                         std::numeric_limits<double>::quiet_NaN()};
 
   FakeGrasper() {
     frame_.flange_pose.translation() << 0.0, 0.0, 0.1;
@@ -42,7 +46,9 @@ class FakeGrasper : public robot::RollerGrasper {
     if (!ok) throw std::invalid_argument("FakeGrasper: rate beyond the limits");
     rates_ = rates;
   }
-  void commandFingerSetpoint(robot::Side, double) override {}
+  void commandFingerSetpoint(robot::Side side, double position) override {
+    finger_setpoints[robot::index(side)] = position;
+  }
   void commandFlangeTwist(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) override {
     linear_ = linear;
     angular_ = angular;

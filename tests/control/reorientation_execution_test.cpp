@@ -183,6 +183,56 @@ TEST(ReorientationExecution, APressThatFindsNoSurfaceFailsTheExecutionWithItsRea
   EXPECT_EQ(scene.grasper.commandedLinear(), Eigen::Vector3d::Zero());
 }
 
+// Presses are bounded by their own limits; the time limit ends the execution at the first
+// tick after it, not in the middle of a press.
+TEST(ReorientationExecution, ATimeLimitEndsTheExecutionAsAnOutcome) {
+  FakeScene scene;
+  ReorientationExecutionOptions options;
+  options.ending.max_seconds = 0.5;
+  ReorientationExecution execution{GripperKinematics(scene.grasper.model()), options};
+  execution.start(scene.grasper, scene.plan);
+  while (!isFinished(execution.tick(plannedNow(execution)))) {
+  }
+  const ReorientationExecutionReport& report = execution.report();
+  EXPECT_EQ(execution.status(), MotionStatus::kFailed);
+  EXPECT_EQ(report.result, ReorientationExecutionResult::kTimedOut) << report.reason;
+  EXPECT_NE(report.reason.find("timed out"), std::string::npos) << report.reason;
+  EXPECT_EQ(report.presses, 1);  // the press under way when the limit passed was finished
+  EXPECT_GE(report.seconds, options.ending.max_seconds);
+  EXPECT_LT(report.seconds,
+            options.ending.max_seconds + report.last_press.seconds + options.period);
+  EXPECT_TRUE(allZero(scene.grasper.commandedRates()));
+  EXPECT_EQ(scene.grasper.commandedLinear(), Eigen::Vector3d::Zero());
+}
+
+TEST(ReorientationExecution, WhileRollingTheFingerSetpointsStayASqueezeInsideTheReadings) {
+  FakeScene scene;
+  const ReorientationExecutionOptions options;
+  ReorientationExecution execution{GripperKinematics(scene.grasper.model()), options};
+  execution.start(scene.grasper, scene.plan);
+  bool rolled = false;
+  while (!isFinished(execution.tick(plannedNow(execution)))) {
+    if (execution.pressing() || execution.report().motion_seconds == 0.0) continue;
+    rolled = true;
+    // Commanded before the step, from the reading before it (the fake's fingers do not move
+    // while free).
+    for (robot::Side side : robot::kBothSides) {
+      EXPECT_NEAR(scene.grasper.finger_setpoints[robot::index(side)],
+                  scene.grasper.latest().joints[robot::fingerJoint(side)] - options.grip.squeeze,
+                  1e-12);
+    }
+  }
+  EXPECT_TRUE(rolled);
+  ReorientationExecutionOptions leave_alone;
+  leave_alone.grip.squeeze = 0.0;
+  FakeScene untouched;
+  ReorientationExecution other{GripperKinematics(untouched.grasper.model()), leave_alone};
+  other.start(untouched.grasper, untouched.plan);
+  while (!isFinished(other.tick(plannedNow(other)))) {
+  }
+  EXPECT_TRUE(std::isnan(untouched.grasper.finger_setpoints[0]));
+}
+
 TEST(ReorientationExecution, MisuseAndBadInputThrow) {
   testing::FakeGrasper grasper;
   ReorientationExecution execution{GripperKinematics(grasper.model())};

@@ -127,6 +127,83 @@ TEST(ReorientationPlanner, PlansAreTimeEfficientAndPressSparingly) {
   EXPECT_NEAR(plan.motionDuration(), fastest, 0.05 * fastest);
 }
 
+// A random target needs a pitch change (without one, rolling about the current axis and the
+// wrist reach only a two-parameter family of orientations), and one or two presses reach any
+// target. Every planned change is a real press: more than the tolerance the executor presses
+// for, never a small free drag.
+TEST(ReorientationPlanner, PitchChangesAreFewAndEachIsAPress) {
+  const robot::GripperModel model;
+  const TrajectoryOptions options;
+  const ReorientationPlanner planner(model, options);
+  std::mt19937_64 rng(404);
+  std::uniform_real_distribution<double> pitch(-1.2, 1.2);
+  std::uniform_real_distribution<double> separation(0.01, 0.025);
+  int one_press = 0;
+  constexpr int kTrials = 20;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    ReorientationRequest request;
+    request.start = randomOrientation(rng);
+    request.target = randomOrientation(rng);
+    request.joints[robot::kLeftPitch] = request.joints[robot::kRightPitch] = pitch(rng);
+    request.half_separation = separation(rng);
+    const ReorientationPlan plan = planOrThrow(planner, request);
+    int changes = 0;
+    double previous = plan.initial_pitch;
+    for (int k = 0; k < plan.intervalCount(); ++k) {
+      const double change = std::abs(plan.pitch[k] - previous);
+      EXPECT_TRUE(change == 0.0 || change > ReorientationPlan::kPressTolerance)
+          << "trial " << trial << " interval " << k << " changes the pitch by " << change;
+      changes += change > 0.0 ? 1 : 0;
+      previous = plan.pitch[k];
+    }
+    EXPECT_EQ(static_cast<int>(plan.pitchChanges().size()), changes) << "trial " << trial;
+    EXPECT_GE(changes, 1) << "trial " << trial;
+    EXPECT_LE(changes, options.presses.max_presses) << "trial " << trial;
+    one_press += changes == 1 ? 1 : 0;
+    EXPECT_LT(geometry::angularDistance(replayWithForwardMap(model, plan, request.start),
+                                        request.target.toRotationMatrix()),
+              1.0 * kDeg)
+        << "trial " << trial;
+  }
+  std::cout << one_press << " of " << kTrials << " random targets planned with one press\n";
+}
+
+// 1 degree about the grasp axis x needs a press to remove exactly; allowed to stop 2 degrees
+// short, a plan without a press does (it need not move at all: the start is within reach).
+TEST(ReorientationPlanner, AToleranceLetsAPressFreePlanStopShort) {
+  const robot::GripperModel model;
+  const ReorientationPlanner planner(model);
+  ReorientationRequest request;
+  request.target = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()));
+  request.start = Eigen::Quaterniond(Eigen::AngleAxisd(1.0 * kDeg, Eigen::Vector3d::UnitX())) *
+                  Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()));
+  const ReorientationPlan exact = planOrThrow(planner, request);
+  EXPECT_EQ(exact.pitchChanges().size(), 1u);
+  EXPECT_LT(exact.terminal_error, planner.options().terminal_tolerance);
+  request.tolerance = 2.0 * kDeg;
+  const ReorientationPlan short_of = planOrThrow(planner, request);
+  EXPECT_TRUE(short_of.pitchChanges().empty());
+  EXPECT_LE(short_of.terminal_error, request.tolerance + planner.options().terminal_tolerance);
+  // It still rolls the 0.5 rad the target asks for about y.
+  EXPECT_LT(geometry::angularDistance(replayWithForwardMap(model, short_of, request.start),
+                                      request.target.toRotationMatrix()),
+            request.tolerance + 1e-6);
+}
+
+TEST(ReorientationPlanner, WithoutPressesAllowedATargetOffTheRollingFamilyIsUnreachable) {
+  TrajectoryOptions options;
+  options.presses.max_presses = 0;
+  const ReorientationPlanner planner(robot::GripperModel{}, options);
+  ReorientationRequest request;
+  request.target = Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()));
+  const ReorientationPlanOutcome outcome = planner.plan(request);
+  std::cout << outcome.reason << "\n";
+  EXPECT_EQ(outcome.result, ReorientationPlanResult::kUnreachable) << outcome.reason;
+  EXPECT_FALSE(outcome.plan.has_value());
+  request.tolerance = -0.1;
+  EXPECT_THROW((void)planner.plan(request), std::invalid_argument);
+}
+
 TEST(ReorientationPlanner, WarmStartReplansFromADriftedStart) {
   const robot::GripperModel model;
   const ReorientationPlanner planner(model);

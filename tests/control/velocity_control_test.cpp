@@ -134,6 +134,82 @@ TEST(PlanTracker, FollowsAPlanThroughSlipWithPressesAndReplans) {
   EXPECT_GT(replans, 0);
 }
 
+// Follows `plan` on `grasp` with the tracker given `lever` (m) each tick and the control
+// period, the clock advanced by the command's time scale, presses done at once. Returns the
+// largest tracking error while rolling, and how much plan time it took.
+struct TrackedRun {
+  double largest_error = 0.0;
+  double seconds = 0.0;
+  bool drifted = false;
+  bool stopped_before_each_press = true;
+};
+TrackedRun trackWithLever(const robot::GripperModel& model, const ReorientationPlan& plan,
+                          RollingGrasp& grasp, double lever) {
+  PlanTracker tracker{GripperKinematics(model)};
+  tracker.start(plan);
+  TrackedRun run;
+  constexpr double kPeriod = 0.01;
+  for (int tick = 0; tick < 5000; ++tick) {
+    const TrackingCommand command =
+        tracker.update(grasp.objectInFlange(), grasp.joints, lever, kPeriod);
+    if (command.finished) break;
+    if (command.replan) {
+      run.drifted = true;
+      break;
+    }
+    if (command.press_to_pitch) {
+      // The clock stopped where the press is due: at the start of the press's interval.
+      const double boundary = command.interval * plan.interval;
+      run.stopped_before_each_press =
+          run.stopped_before_each_press && std::abs(tracker.elapsed() - boundary) < 1e-9;
+      grasp.pressAndPitch(*command.press_to_pitch);
+      continue;
+    }
+    EXPECT_GE(command.time_scale, 0.0);
+    EXPECT_LE(command.time_scale, 1.0);
+    expectWithinRateLimits(command.rates, model.limits);
+    grasp.step(command.rates, kPeriod);
+    tracker.advance(kPeriod * command.time_scale);
+    run.seconds += kPeriod;
+    run.largest_error = std::max(run.largest_error, command.tracking_error);
+  }
+  EXPECT_LE(tracker.elapsed(), plan.motionDuration() + 1e-9);
+  return run;
+}
+
+// The object's lever is half again what the plan assumed (a non-round object turned to a
+// wider section). Fed the lever it has, the feedforward keeps the plan's path: the rolling it
+// asks for is 1.5 x the plan's, beyond the limits wherever the (time-optimal) plan rolls near
+// them, so the plan's clock runs slower than real time there. What is left is the tick that
+// straddles an interval boundary (one interval's rate for the whole period), which the
+// feedback removes again. Fed the plan's lever instead, the object turns two thirds as fast as
+// planned and drifts away.
+TEST(PlanTracker, TheMeasuredLeverKeepsThePlansPathAndSlowsItsClock) {
+  const robot::GripperModel model;
+  const ReorientationPlanner planner(model);
+  std::mt19937_64 rng(31);
+  for (int trial = 0; trial < 3; ++trial) {
+    RollingGrasp grasp;
+    grasp.half_separation = 0.03;
+    grasp.object_in_hand = randomOrientation(rng).toRotationMatrix();
+    ReorientationRequest request;
+    request.start = grasp.objectInFlange();
+    request.target = randomOrientation(rng);
+    request.half_separation = 0.02;
+    const ReorientationPlan plan = testing::planOrThrow(planner, request);
+    RollingGrasp blind = grasp;
+    const TrackedRun run = trackWithLever(model, plan, grasp, grasp.half_separation);
+    EXPECT_FALSE(run.drifted) << "trial " << trial;
+    EXPECT_TRUE(run.stopped_before_each_press) << "trial " << trial;
+    EXPECT_LT(run.largest_error, 1.0 * kDeg) << "trial " << trial;
+    EXPECT_GT(run.seconds, plan.motionDuration() + 0.01) << "trial " << trial;
+    EXPECT_LT(grasp.objectInFlange().angularDistance(request.target), 1.0 * kDeg)
+        << "trial " << trial;
+    const TrackedRun with_plan_lever = trackWithLever(model, plan, blind, plan.half_separation);
+    EXPECT_TRUE(with_plan_lever.drifted) << "trial " << trial;
+  }
+}
+
 TEST(PlanTracker, RejectsAnEmptyPlan) {
   PlanTracker tracker{GripperKinematics(robot::GripperModel{})};
   EXPECT_THROW(tracker.start(ReorientationPlan{}), std::invalid_argument);
