@@ -148,7 +148,9 @@ struct SurfacePressMotion::Impl {
     const double height = frame.flange_pose.translation().z();
     report.lowered = start_height - height;
     const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
-    if (recent_widening.full() && widening >= options.contact_widening) {
+    // The section under the contacts may be wider or narrower than the one above them: either
+    // way the opening changes once the surface pushes the object up.
+    if (recent_widening.full() && std::abs(widening) >= options.contact_widening) {
       report.widening_at_contact = widening;
       phase = Phase::kPitch;
       return;
@@ -168,7 +170,7 @@ struct SurfacePressMotion::Impl {
       std::ostringstream reason;
       reason << "surface press: no contact with the support surface after lowering "
              << report.lowered << " m in " << lowering_time << " s (fingers opened " << widening
-             << " m, contact needs " << options.contact_widening << " m)";
+             << " m, contact needs " << options.contact_widening << " m either way)";
       beginLift(report.lowered, SurfacePressResult::kNoContact, reason.str());
     }
   }
@@ -189,8 +191,9 @@ struct SurfacePressMotion::Impl {
   void tickPitch() {
     const robot::SensorFrame& frame = grasper.latest();
     const double widening = recent_widening.add(fingerOpening(frame) - rest_opening);
-    report.max_widening = std::max(report.max_widening, widening);
-    const double descent = widening < options.max_press_widening ? options.press_speed : 0.0;
+    report.max_widening = std::max(report.max_widening, std::abs(widening));
+    const double descent =
+        std::abs(widening) < options.max_press_widening ? options.press_speed : 0.0;
     grasper.commandFlangeTwist(Eigen::Vector3d(0, 0, -descent), Eigen::Vector3d::Zero());
     const double rate_cap = std::min(grasper.model().limits.pitch_rate_max, options.max_pitch_rate);
     robot::JointRates rates;

@@ -1,12 +1,14 @@
 // Pitch changes with a surface press (extrinsic dexterity): lower the hand until the object
 // rests lightly on the support surface, change the roller pitch while it is held there, lift.
 // Contact is detected from the finger compliance in the joint readings: when the surface
-// pushes the object up between the rollers the compliant fingers open a little. That needs an
-// object whose grasped width grows below the contacts (a taper, a rounded end held above its
-// widest section); a prism gripped on parallel faces slides up without opening the fingers
-// until the arm stops at its force limit, so a hand that stops descending (the flange going
-// down by less than half the commanded speed over contact_frames readings) is resting too.
-// Lowering ends within 2 max_lowering / lowering_speed seconds whatever the readings.
+// pushes the object up between the rollers the compliant fingers open a little (an object
+// whose grasped width grows below the contacts: a taper, a rounded end held above its widest
+// section) or close a little (one held below its widest section); either change of the
+// opening by contact_widening counts. A prism gripped on parallel faces slides up without
+// moving the fingers until the arm stops at its force limit, so a hand that stops descending
+// (the flange going down by less than half the commanded speed over contact_frames readings)
+// is resting too. Lowering ends within 2 max_lowering / lowering_speed seconds whatever the
+// readings.
 //
 // While the pitch changes the hand holds still by default. The sloping sides that let the
 // fingers feel the surface also keep the press: the finger springs push the object down onto
@@ -16,7 +18,8 @@
 // hand that must hold a press against a relaxing contact.
 //
 // Heights are world z of the flange; widenings are the summed opening of both fingers (m)
-// relative to their mean over the rest readings taken before lowering.
+// relative to their mean over the rest readings taken before lowering (negative when they
+// closed); max_widening and the caps compare its size.
 #pragma once
 
 #include <memory>
