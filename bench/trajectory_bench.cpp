@@ -1,19 +1,29 @@
 // Ipopt reorientation planning: solve time over 50 seeded random start/target pairs (with
 // random pitch, wrist and grasp width, as in the planner test), cold start from the analytic
-// seed and warm start from a previous plan. Each benchmark run solves every pair exactly once,
+// seeds and warm start from a previous plan. Each benchmark run solves every pair exactly once,
 // so the counters are the median and spread over the same 50 problems, not a mean dominated
 // by a few slow solves. Times are per solve, wall clock and thread CPU time, in milliseconds;
 // run on one core (taskset -c 0, OPENBLAS_NUM_THREADS=1) for the headline number.
+//
+// BM_ReorientKinematic is the whole motion: a canonical object held in a random orientation
+// in the kinematic world reoriented to a random target by ReorientationMotion (plan, execute,
+// replan; the estimate is the true orientation), one (object, held, target) triple per
+// iteration. Counters: simulated seconds of the motion, presses, plans, wall milliseconds
+// (planning and simulation) and the share of targets reached within 2 degrees.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <numeric>
 #include <random>
 #include <utility>
 #include <vector>
 
+#include "tactex/control/reorientation_motion.hpp"
 #include "tactex/control/reorientation_planner.hpp"
+#include "tactex/sim/canonical_objects.hpp"
+#include "tactex/sim/kinematic_world.hpp"
 
 namespace {
 
@@ -129,6 +139,57 @@ void BM_ReplanWarmStart(benchmark::State& state) {
   samples.report(state);
 }
 BENCHMARK(BM_ReplanWarmStart)->Iterations(kPairs)->Unit(benchmark::kMillisecond);
+
+// One whole reorientation per iteration, over 20 seeded (object, held, target) triples.
+void BM_ReorientKinematic(benchmark::State& state) {
+  const std::vector<tactex::sim::InsertionTask> tasks = tactex::sim::canonicalTasks();
+  std::mt19937_64 rng(77);
+  std::normal_distribution<double> normal;
+  std::uniform_int_distribution<std::size_t> pick(0, tasks.size() - 1);
+  auto randomRotation = [&] {
+    return Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
+  };
+  std::vector<double> seconds, presses, plans, wall_ms;
+  int reached = 0;
+  int runs = 0;
+  for (auto _ : state) {
+    const tactex::sim::InsertionTask& task = tasks[pick(rng)];
+    const Eigen::Quaterniond held = randomRotation();
+    const Eigen::Quaterniond target = randomRotation();
+    tactex::sim::WorldConfig config;
+    config.seed = static_cast<std::uint64_t>(runs) + 1;
+    tactex::sim::KinematicWorld world(config, task.mesh, held);
+    robot::RollerGrasper& grasper = world.grasper();
+    grasper.step(0.01);
+    auto truth = [&] {
+      return Eigen::Quaterniond(grasper.latest().flange_pose.linear().transpose() *
+                                world.oracle().objectPose().linear());
+    };
+    const auto wall_start = std::chrono::steady_clock::now();
+    tactex::control::ReorientationMotion motion(grasper.model());
+    motion.start(grasper, target, truth(), 0.02);
+    while (motion.tick(truth()) == tactex::control::MotionStatus::kRunning) {
+    }
+    wall_ms.push_back(
+        1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
+    const tactex::control::ReorientationMotionReport& report = motion.report();
+    seconds.push_back(report.seconds);
+    presses.push_back(report.presses);
+    plans.push_back(report.plans);
+    reached += report.success() ? 1 : 0;
+    ++runs;
+  }
+  state.counters["median_sim_s"] = quantile(seconds, 0.5);
+  state.counters["max_sim_s"] = quantile(seconds, 1.0);
+  state.counters["mean_presses"] =
+      std::accumulate(presses.begin(), presses.end(), 0.0) / static_cast<double>(runs);
+  state.counters["max_presses"] = quantile(presses, 1.0);
+  state.counters["mean_plans"] =
+      std::accumulate(plans.begin(), plans.end(), 0.0) / static_cast<double>(runs);
+  state.counters["median_wall_ms"] = quantile(wall_ms, 0.5);
+  state.counters["reached"] = static_cast<double>(reached) / runs;
+}
+BENCHMARK(BM_ReorientKinematic)->Iterations(20)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
