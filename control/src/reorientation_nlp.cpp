@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "tactex/geometry/so3.hpp"
@@ -239,7 +240,7 @@ std::vector<Eigen::Matrix3d> integrateHandOrientations(const ShootingProblem& pr
     const Eigen::Vector3d axis = robot::GripperModel::rollerAxis(controls.pitch[k]);
     const Eigen::Vector3d turn =
         controls.interval * controls.roll_sum[k] * problem.rolling_gain * axis;
-    knots.push_back(geometry::expMap<double>(turn) * knots.back());
+    knots.emplace_back(geometry::expMap<double>(turn) * knots.back());
   }
   return knots;
 }
@@ -577,7 +578,7 @@ bool ReorientationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt:
       local[v] = x[columns[v]];
     Eigen::Matrix<double, 9, 9> curvature;
     rollingDefectCurvature(problem_, k, local, lambda + problem_.defectRow(k), curvature);
-    const int* slot = defect_slots_.data() + 45 * k;
+    const int* slot = defect_slots_.data() + static_cast<std::ptrdiff_t>(45) * k;
     for (int i = 0; i < 9; ++i) {
       for (int j = 0; j <= i; ++j)
         values[*slot++] += 0.5 * (curvature(j, i) + curvature(i, j));
