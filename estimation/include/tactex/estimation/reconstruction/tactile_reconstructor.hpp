@@ -19,6 +19,10 @@
 
 namespace tactex::estimation {
 
+namespace detail {
+struct ReconstructorState;
+}  // namespace detail
+
 struct ReconstructorOptions {
   int min_contact_pixels = 20;          // fewer on a roller: that roller is not touching
   double keyframe_angle = 0.05;         // rad of odometric rotation between keyframes (~3 deg)
@@ -181,10 +185,9 @@ class TactileReconstructor {
   [[nodiscard]] bool fullTurnDetected() const;
 
  private:
-  struct State;
   robot::GripperModel model_;
   ReconstructorOptions options_;
-  std::unique_ptr<State> state_;
+  std::unique_ptr<detail::ReconstructorState> state_;
 };
 
 // The whole chain for recorded frames (what `tactex reconstruct --frames DIR` runs): every

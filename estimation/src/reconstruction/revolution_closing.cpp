@@ -1,0 +1,251 @@
+#include "revolution_closing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "pose_graph_edges.hpp"
+#include "tactex/estimation/reconstruction/rotation_centre.hpp"
+#include "tactex/geometry/se3.hpp"
+
+namespace tactex::estimation::detail {
+namespace {
+
+// Where each keyframe's patches lie on the object under `poses`.
+std::vector<KeyframeFootprint> footprintsAt(const std::vector<Keyframe>& keyframes,
+                                            const std::vector<Eigen::Isometry3d>& poses) {
+  std::vector<KeyframeFootprint> footprints(keyframes.size());
+  for (std::size_t k = 0; k < keyframes.size(); ++k) {
+    const Keyframe& keyframe = keyframes[k];
+    footprints[k].turned = keyframe.turned;
+    for (int s = 0; s < 2; ++s) {
+      footprints[k].touching[s] = keyframe.touching[s];
+      if (!keyframe.touching[s]) continue;
+      const TactilePatch& patch = keyframe.patches[s];
+      footprints[k].centre[s] = poses[k].inverse() * patch.contactPoint();
+      footprints[k].normal[s] =
+          (poses[k].linear().transpose() * patch.normalView().rowwise().sum()).normalized();
+    }
+  }
+  return footprints;
+}
+
+struct ClosureCandidates {
+  std::vector<LoopCandidate> candidates;  // footprint revisits first, then the full turns
+  std::size_t by_footprint = 0;           // how many are footprint revisits
+};
+
+// Closure detection for one pass. The first pass closes the full turns alone: before that the
+// poses can be tens of degrees off, and patches that only seem to overlap under them register
+// to false minima.
+ClosureCandidates closureCandidates(int pass, const std::vector<Keyframe>& keyframes,
+                                    const RevolutionClosure& closure,
+                                    const LoopClosureOptions& options) {
+  ClosureCandidates found;
+  if (pass > 0)
+    found.candidates = findLoopCandidates(footprintsAt(keyframes, closure.poses), options);
+  found.by_footprint = found.candidates.size();
+  found.candidates.insert(found.candidates.end(), closure.revolutions.begin(),
+                          closure.revolutions.end());
+  return found;
+}
+
+// The graph of the poses and the chain, before any closure.
+PoseGraph chainGraph(const RevolutionClosure& closure) {
+  PoseGraph graph;
+  for (const Eigen::Isometry3d& pose : closure.poses)
+    graph.addNode(pose);
+  for (const PoseGraphEdge& edge : closure.chain_edges)
+    graph.addEdge(edge);
+  return graph;
+}
+
+// ICP of the later keyframe of `candidate` onto a submap of the keyframes around the earlier
+// one (in the earlier keyframe's hand frame), from `seed`.
+RegistrationResult registerClosure(const LoopCandidate& candidate, const Eigen::Isometry3d& seed,
+                                   const std::vector<Keyframe>& keyframes,
+                                   const std::vector<Eigen::Isometry3d>& poses,
+                                   int submap_half_width, PatchRegistration& registration) {
+  const int count = static_cast<int>(keyframes.size());
+  const int e = candidate.earlier;
+  const int l = candidate.later;
+  Eigen::Matrix3Xd target(3, 0), target_normals(3, 0);
+  for (int m = std::max(0, e - submap_half_width); m <= std::min(count - 1, e + submap_half_width);
+       ++m) {
+    if (m == l) continue;
+    stackPatches(keyframes[m].patches, keyframes[m].touching, poses[e] * poses[m].inverse(), target,
+                 target_normals);
+  }
+  Eigen::Matrix3Xd source(3, 0), source_normals(3, 0);
+  stackPatches(keyframes[l].patches, keyframes[l].touching, Eigen::Isometry3d::Identity(), source,
+               source_normals);
+  registration.setTarget(target, target_normals);
+  return registration.align(source, source_normals, seed);
+}
+
+// Registers one candidate and adds it to `graph` when it stands. A full turn is detected by its
+// contacts and ICP only refines it: small patches often fail ICP's checks, and the hypothesis
+// (the same pose in the hand as one turn before) then stands alone (result holds the seed, no
+// information). A footprint revisit stands only when ICP accepts it.
+LoopClosureRecord addClosure(const LoopCandidate& candidate, bool full_turn,
+                             const ReconstructorOptions& options, ReconstructorState& state,
+                             const RevolutionClosure& closure, PoseGraph& graph) {
+  const int e = candidate.earlier;
+  const int l = candidate.later;
+  const std::vector<Eigen::Isometry3d>& poses = closure.poses;
+  const Eigen::Isometry3d seed =
+      full_turn ? Eigen::Isometry3d::Identity() : Eigen::Isometry3d(poses[e] * poses[l].inverse());
+  RegistrationResult result =
+      registerClosure(candidate, seed, state.keyframes, poses, options.loop_submap_half_width,
+                      full_turn ? state.loop : state.revisit);
+  const LoopClosureRecord record{
+      e,
+      l,
+      result.status,
+      geometry::rotationAngle(result.target_from_source * seed.inverse()),
+      result.rms_residual,
+      full_turn};
+  if (result.status == RegistrationStatus::kRejected && !full_turn) return record;
+  if (full_turn) {
+    result.information += revolutionInformation(state.keyframes[e].contacts.midpoint(), options);
+  }
+  graph.addEdge(registrationEdge(e, l, poses[e], result));
+  return record;
+}
+
+// Optimizes the graph and takes its poses; the summary keeps the first pass's initial cost.
+void optimizeGraph(int pass, PoseGraph& graph, RevolutionClosure& closure) {
+  const PoseGraphSummary optimized = graph.optimize();
+  if (pass == 0) closure.summary.graph_initial_cost = optimized.initial_cost;
+  closure.summary.graph_final_cost = optimized.final_cost;
+  closure.summary.graph_iterations += optimized.iterations;
+  for (std::size_t k = 0; k < closure.poses.size(); ++k)
+    closure.poses[k] = graph.pose(static_cast<int>(k));
+}
+
+// The fingers keep the object centred, so it turns about a point fixed in the hand: the poses
+// keep their rotations and take their translations from that point, whose height is the one
+// that makes the cloud most compact (rotation_centre.hpp).
+void turnAboutRotationCentre(const ReconstructorOptions& options, RevolutionClosure& closure) {
+  closure.summary.rotation_centre =
+      estimateRotationCentre(closure.poses, closure.hand_points, closure.centre_guess,
+                             Eigen::Vector3d::UnitZ(), options.rotation_centre);
+  closure.poses = aboutFixedCentre(closure.poses, closure.summary.rotation_centre);
+}
+
+// The fingers close on the object's two extremes along the grasp axis, which a lumpy object
+// does not have symmetric about the point it turns about: the hand shifts it along that axis
+// as it turns (up to ~7 mm on canonical object 0). Each pose moves along hand x to where the
+// cloud's extent is centred on its keyframe's contacts. The odometry edges of the chain were
+// derived under the fixed-centre model, which has no such shift; their translations are
+// re-derived from the centred poses, or the next optimization pulls the shift back out
+// through the rotations (final drift of objects 0/1/2 grew to 9.8/4.6/3.0 degrees that way).
+void centreBetweenContacts(const ReconstructorOptions& options, const ReconstructorState& state,
+                           RevolutionClosure& closure) {
+  const std::size_t count = state.keyframes.size();
+  std::vector<double> midpoints(count);
+  for (std::size_t k = 0; k < count; ++k)
+    midpoints[k] = state.keyframes[k].contacts.midpoint().x();
+  std::vector<Eigen::Isometry3d>& poses = closure.poses;
+  poses = centredBetweenContacts(poses, closure.hand_points, midpoints,
+                                 options.contact_centring_iterations, options.voxel_leaf);
+  for (std::size_t e = 0; e < closure.chain_edges.size(); ++e) {
+    if (!state.chain_from_odometry[e]) continue;
+    PoseGraphEdge& edge = closure.chain_edges[e];
+    edge.measured.translation() = (poses[edge.from].inverse() * poses[edge.to]).translation();
+  }
+}
+
+// A full turn is 2 pi of object rotation over the odometric angle between its keyframes: the
+// median of that share over the closures.
+double medianTransmission(const std::vector<LoopCandidate>& closures,
+                          const std::vector<ContactSignature>& signatures) {
+  std::vector<double> shares;
+  shares.reserve(closures.size());
+  for (const LoopCandidate& closure : closures) {
+    shares.push_back(2.0 * M_PI /
+                     (signatures[closure.later].turned - signatures[closure.earlier].turned));
+  }
+  const auto middle = shares.begin() + static_cast<std::ptrdiff_t>(shares.size() / 2);
+  std::nth_element(shares.begin(), middle, shares.end());
+  return *middle;
+}
+
+}  // namespace
+
+RevolutionClosure startRevolutionClosure(const ReconstructorState& state,
+                                         const ReconstructorOptions& options) {
+  const int count = static_cast<int>(state.keyframes.size());
+  RevolutionClosure closure;
+  closure.poses.resize(count);
+  for (int k = 0; k < count; ++k)
+    closure.poses[k] = state.keyframes[k].pose;
+  closure.revolutions = state.revolutions;
+  closure.new_revolutions =
+      findRevolutionCandidates(state.signatures, state.revolution_first, options.revolution_search);
+  closure.revolutions.insert(closure.revolutions.end(), closure.new_revolutions.begin(),
+                             closure.new_revolutions.end());
+  // The rotation-centre search starts at the mean contact midpoint and moves along the hand's
+  // z (the fingers centre the object along x; its height below the roller axes is unknown).
+  closure.hand_points.resize(count);
+  for (int k = 0; k < count; ++k) {
+    Eigen::Matrix3Xd normals(3, 0);
+    closure.hand_points[k].resize(3, 0);
+    stackPatches(state.keyframes[k].patches, state.keyframes[k].touching,
+                 Eigen::Isometry3d::Identity(), closure.hand_points[k], normals);
+    closure.centre_guess += state.keyframes[k].contacts.midpoint() / count;
+  }
+  closure.centre_known = state.centre_known;
+  closure.chain_edges = state.chain_edges;
+  closure.centre = state.centre;
+  return closure;
+}
+
+void runClosurePass(int pass, bool last_pass, const ReconstructorOptions& options,
+                    ReconstructorState& state, RevolutionClosure& closure) {
+  const ClosureCandidates found =
+      closureCandidates(pass, state.keyframes, closure, options.loop_search);
+  closure.summary.loop_candidates = static_cast<int>(found.candidates.size());
+  PoseGraph graph = chainGraph(closure);
+  closure.loops.clear();
+  for (std::size_t c = 0; c < found.candidates.size(); ++c) {
+    const bool full_turn = c >= found.by_footprint;
+    closure.loops.push_back(
+        addClosure(found.candidates[c], full_turn, options, state, closure, graph));
+  }
+  optimizeGraph(pass, graph, closure);
+  if (!options.fixed_rotation_centre) return;
+  turnAboutRotationCentre(options, closure);
+  if (last_pass && options.contact_centring_iterations > 0) {
+    centreBetweenContacts(options, state, closure);
+  }
+  closure.centre = closure.summary.rotation_centre;
+  closure.centre_known = true;
+}
+
+RevolutionSummary commitRevolutionClosure(RevolutionClosure closure, ReconstructorState& state) {
+  RevolutionSummary summary = closure.summary;
+  summary.loop_closures = 0;
+  for (const LoopClosureRecord& loop : closure.loops)
+    if (loop.status != RegistrationStatus::kRejected || loop.full_turn) ++summary.loop_closures;
+
+  const int count = static_cast<int>(state.keyframes.size());
+  const Eigen::Isometry3d since_last = state.tracked * state.keyframes.back().pose.inverse();
+  for (int k = 0; k < count; ++k)
+    state.keyframes[k].pose = closure.poses[k];
+  state.chain_edges = std::move(closure.chain_edges);
+  state.tracked = geometry::nearestRigid(since_last * closure.poses.back());
+  state.revolution_first = count;
+  if (!closure.new_revolutions.empty()) {
+    state.transmission = medianTransmission(closure.new_revolutions, state.signatures);
+    summary.transmission = state.transmission;
+  }
+  state.centre_known = closure.centre_known;
+  state.centre = closure.centre;
+  state.revolutions = std::move(closure.revolutions);
+  state.full_turn_detected = false;
+  state.loops.insert(state.loops.end(), closure.loops.begin(), closure.loops.end());
+  return summary;
+}
+
+}  // namespace tactex::estimation::detail
