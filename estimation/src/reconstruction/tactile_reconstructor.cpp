@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <memory>
-#include <stdexcept>
 #include <utility>
 
 #include "frame_tracking.hpp"
@@ -39,16 +38,10 @@ const char* toString(FrameUse use) {
 
 TactileReconstructor::TactileReconstructor(const robot::GripperModel& model,
                                            const ReconstructorOptions& options)
-    : model_(model),
-      options_(options),
-      state_(std::make_unique<detail::ReconstructorState>(options)) {
+    : model_(model), options_(options) {
   model_.validate();
-  if (!(options.keyframe_angle > 0.0) || !(options.keyframe_translation > 0.0) ||
-      !(options.voxel_leaf > 0.0) || options.min_contact_pixels < 1) {
-    throw std::invalid_argument(
-        "ReconstructorOptions: keyframe_angle, keyframe_translation, voxel_leaf must be > 0 and "
-        "min_contact_pixels >= 1");
-  }
+  ReconstructorOptions::parameters().validate(options_);
+  state_ = std::make_unique<detail::ReconstructorState>(options_);
 }
 
 TactileReconstructor::~TactileReconstructor() = default;

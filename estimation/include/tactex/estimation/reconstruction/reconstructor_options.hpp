@@ -1,0 +1,99 @@
+// Options of the tactile reconstruction (TactileReconstructor): keyframing, the odometry and
+// closure uncertainties, the three registrations (sequential, full turn, footprint revisit),
+// the closure searches and the rotation-centre model. They describe themselves
+// (robot::ParameterList): ReconstructorOptions::parameters() names, bounds and explains each.
+#pragma once
+
+#include "tactex/estimation/reconstruction/loop_closure.hpp"
+#include "tactex/estimation/reconstruction/patch_registration.hpp"
+#include "tactex/estimation/reconstruction/rotation_centre.hpp"
+#include "tactex/robot/parameter_list.hpp"
+
+namespace tactex::estimation {
+
+struct ReconstructorOptions {
+  int min_contact_pixels = 20;          // fewer on a roller: that roller is not touching
+  double keyframe_angle = 0.05;         // rad of odometric rotation between keyframes (~3 deg)
+  double keyframe_translation = 0.002;  // m
+  // Whether pitching the rollers turns the object (free in the grasp) or not (pressed on a
+  // support surface). The caller knows which phase it is in; see setPitchDragsObject().
+  bool pitch_drags_object = true;
+
+  // Odometry edge uncertainty: slip makes the turned angle uncertain in proportion to it.
+  double odometry_relative_sigma = 0.2;      // share of the keyframe-to-keyframe rotation
+  double odometry_rotation_sigma = 0.003;    // rad, floor and off-axis components
+  double odometry_translation_sigma = 5e-4;  // m
+
+  // ICP between neighbouring keyframes, seeded by odometry. Off by default: on the kinematic
+  // world's contacts (15-60 pixels at 0.8 mm gel indentation) it measures the slide along the
+  // track with a bias that the chain accumulates while its information claims a fraction of a
+  // degree per keyframe; the pose graph then trusts the biased chain against the loop
+  // closures. Measured on canonical objects 0-2 over three sections (final rotation drift
+  // after loop closure, before the slip and rotation-centre estimates): 10/7/22 deg with it,
+  // 4.6/2.7/3.5 deg without; accepting only fully constrained results, 10/4/13 deg. The
+  // full-turn closures (contact signatures) are what removes the slip drift. Large patches
+  // (the synthetic ellipsoid at 1.2 mm, ~500 pixels) register well; turn it on for such
+  // sensors.
+  bool sequential_icp = false;
+  // Neighbouring keyframes: odometry is off by the slip share of a few degrees at most, so a
+  // larger correction is a false minimum.
+  RegistrationOptions sequential = [] {
+    RegistrationOptions options;
+    options.max_correction_angle = 0.06;
+    options.max_correction_translation = 0.001;
+    return options;
+  }();
+  // Full-turn closures start from their hypothesis (the same pose in the hand), right to about
+  // the keyframe spacing (~3 degrees): a larger correction is a false minimum of the small
+  // patches (seen: 10-27 degrees where the truth was 0.3-0.9).
+  RegistrationOptions loop = [] {
+    RegistrationOptions options;
+    options.capture_distance = 0.003;
+    options.max_iterations = 40;
+    options.max_correction_angle = 0.08;
+    options.max_correction_translation = 0.002;
+    return options;
+  }();
+  // Footprint revisits are registered after the full turns have been closed, when the poses are
+  // within a few degrees: a larger correction is a false minimum of the small patches.
+  RegistrationOptions revisit = [] {
+    RegistrationOptions options;
+    options.capture_distance = 0.003;
+    options.max_iterations = 40;
+    options.max_correction_angle = 0.1;
+    options.max_correction_translation = 0.003;
+    return options;
+  }();
+  LoopClosureOptions loop_search;
+  // Full-turn closures found from the contacts in the hand (see ContactSignature). ICP pins
+  // down what the patches' shape constrains; along the directions it cannot see (sliding along
+  // the track) the closure keeps its hypothesis "same pose in the hand as one turn before",
+  // as uncertain as the keyframe spacing the match resolves.
+  RevolutionClosureOptions revolution_search;
+  int signature_min_pixels = 5;  // a side's contact enters the signature from this many pixels
+  double revolution_rotation_sigma = 0.03;      // rad, about the contact midpoint
+  double revolution_translation_sigma = 0.001;  // m
+  int loop_submap_half_width = 2;  // earlier keyframes on each side merged into the target
+  // Pass 0 closes the full turns; later passes add footprint revisits and re-register all loops
+  // from the optimized poses (better seeds).
+  int loop_passes = 3;
+  // The fingers keep the object centred, so it turns about a point fixed in the hand; after each
+  // optimization the poses keep their rotations and take their translations from that point,
+  // whose height is found by cloud compactness (rotation_centre.hpp). The odometry's own
+  // centre, the contact midpoint, wanders with the shape.
+  bool fixed_rotation_centre = true;
+  RotationCentreOptions rotation_centre;
+  // After the last pass, each pose also moves along the grasp axis until the cloud's extent is
+  // centred on its keyframe's contacts (centredBetweenContacts, this many rounds; 0: off), and
+  // the chain's odometry edges take their translations from the centred poses.
+  int contact_centring_iterations = 3;
+  double voxel_leaf = 0.001;  // m, merged cloud
+
+  // Every field above (the nested registration, loop-search, revolution-search and
+  // rotation-centre options with their group's prefix: loop_capture_distance,
+  // revolution_search_max_distance, rotation_centre_step, ...), with unit, range and
+  // description. TactileReconstructor validates its options through it.
+  static const robot::ParameterList<ReconstructorOptions>& parameters();
+};
+
+}  // namespace tactex::estimation
