@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include "reconstruction/synthetic_scene.hpp"
 #include "tactex/estimation/reconstruction/tactile_patch.hpp"
@@ -85,6 +87,28 @@ TEST(PatchRegistration, RecoversTheTurnAllAroundTheEllipsoid) {
     EXPECT_LT(geometry::rotationAngle(result.target_from_source * truth.inverse()), 0.1 * kDegree)
         << degrees;
   }
+}
+
+TEST(PatchRegistration, PatchesThatDoNotOverlapAreRejectedWithoutConsoleOutput) {
+  // The source lies 10 mm beside the target, beyond both correspondence distances: ICP finds no
+  // pairs. The result says so; PCL's own console message must not reach the user.
+  if (std::getenv("PCL_VERBOSITY_LEVEL") != nullptr) {
+    GTEST_SKIP() << "PCL_VERBOSITY_LEVEL asks for PCL's console messages";
+  }
+  const robot::GripperModel model;
+  const test::Ellipsoid object;
+  const StackedPatches target = scanAt(model, object, rotationAboutY(0.5), 0.0, 1);
+  Eigen::Matrix3Xd source = target.points;
+  source.row(2).array() += 0.01;
+  testing::internal::CaptureStderr();
+  PatchRegistration registration;
+  registration.setTarget(target.points, target.normals);
+  const RegistrationResult result =
+      registration.align(source, target.normals, Eigen::Isometry3d::Identity());
+  const std::string console = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(result.status, RegistrationStatus::kRejected);
+  EXPECT_STRNE(result.reason, "");
+  EXPECT_EQ(console, "");
 }
 
 }  // namespace

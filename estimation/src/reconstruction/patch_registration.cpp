@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "flann_point_search.hpp"
+#include "pcl_console.hpp"
 #include "tactex/geometry/se3.hpp"
 
 namespace tactex::estimation {
@@ -140,6 +141,7 @@ struct PatchRegistration::Impl {
 
 PatchRegistration::PatchRegistration(const RegistrationOptions& options)
     : options_(options), impl_(std::make_unique<Impl>()) {
+  detail::quietPclConsole();
   if (!(options.max_correspondence_distance > 0.0) || !(options.capture_distance > 0.0) ||
       options.max_iterations < 1 || options.source_stride < 1 || !(options.residual_sigma > 0.0) ||
       !(options.search_epsilon >= 0.0)) {

@@ -2,6 +2,10 @@
 // needs from it: the registered motion, how well the patches fit, and an information matrix
 // that is zero along directions the geometry does not constrain (a sphere turning about its
 // centre, a cylinder about its axis), where the seed is kept instead.
+//
+// Failures are results (RegistrationResult's status and reason), never console output: the
+// first PatchRegistration of a process turns PCL's own console messages off (unless
+// PCL_VERBOSITY_LEVEL is set in the environment, PCL's switch for debugging it).
 #pragma once
 
 #include <Eigen/Core>
