@@ -9,6 +9,7 @@
 #include "point_ply.hpp"
 #include "tactex/estimation/belief/belief_io.hpp"
 #include "tactex/estimation/belief/point_cloud_io.hpp"
+#include "tactex/estimation/linear_algebra_threads.hpp"
 #include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
 #include "tactex/executive/json.hpp"
 #include "tactex/robot/frame_log.hpp"
@@ -26,7 +27,8 @@ const char* const kReconstructHelp =
     "points with their std) and hyperparameters.json. With --frames, DIR/frames.bin (as\n"
     "`tactex sim roll` writes it) is first turned into an object-frame cloud by back-projection,\n"
     "rolling odometry, ICP, loop closure and pose-graph optimization; that cloud is also\n"
-    "written as reconstructed_cloud.ply. --seed seeds the hyperparameter restarts (default 1).\n";
+    "written as reconstructed_cloud.ply. --seed seeds the hyperparameter restarts (default 1).\n"
+    "The dense linear algebra runs on one thread (OPENBLAS_NUM_THREADS overrides it).\n";
 
 int runReconstruct(const std::vector<std::string>& args) {
   const ParsedArgs parsed = parseArgs(args, {"--out", "--frames", "--seed"}, {});
@@ -38,6 +40,8 @@ int runReconstruct(const std::vector<std::string>& args) {
   }
   if (parsed.positional.size() > 1) throw UsageError("expected one CLOUD file");
   std::filesystem::create_directories(*out);
+  // One worker: one BLAS thread (linear_algebra_threads.hpp).
+  estimation::useLinearAlgebraThreadPolicy();
 
   Eigen::Matrix3Xd cloud;
   std::string source;
