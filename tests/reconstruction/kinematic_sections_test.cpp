@@ -230,22 +230,11 @@ ObjectResult scanObject(int index) {
 
 class KinematicSections : public testing::TestWithParam<int> {};
 
-// Per section, cumulative since the first frame, odometry / ICP + loop closure in degrees,
-// then the Chamfer distance (last run, 2-3 s per object):
-//   object 0: 55/0.5, 112/6.0, 156/3.0; 1.76 mm
-//   object 1: 65/5.4, 121/4.0, 170/3.4; 1.09 mm
-//   object 2: 53/1.6, 107/2.9, 159/3.0; 1.30 mm
-// (before this work: 53/33, 104/34, 146/68, 8.9 mm; 62/52, 117/104, 165/84, 7.2 mm;
-// 52/19, 103/39, 154/40, 1.9 mm). What made the difference, in tactile_reconstructor.cpp:
-// full-turn closures found from the hand-frame contacts (independent of the drift), a
-// Levenberg-Marquardt pose graph, the slip estimated from the closures, the poses turning
-// about a point fixed in the hand rather than the contact midpoint, and then shifted along the
-// grasp axis to centre the cloud between each keyframe's contacts, with the odometry edges
-// re-derived to agree (without that last step object 0 failed: 5.2 deg, 2.13 mm, because the
-// hand shifts it by up to 7 mm along the axis as it turns). Sequential ICP on these small
-// contacts made the drift worse and is off (ReconstructorOptions::sequential_icp).
-// Objects 2-4 narrow past the placement squeeze as they turn and leave the grasp (the sim's
-// KinematicCanonicalRoll test), so the scan servoes each finger kSqueeze inside its reading.
+// Prints, per section, the rotation drift since the first frame of odometry alone and of
+// ICP + loop closure (degrees), then the Chamfer distance of the GP mean to the mesh; the
+// README's reconstruction text quotes a run. Objects 2-4 narrow past the placement squeeze as
+// they turn and leave the grasp (the sim's KinematicCanonicalRoll test), so the scan servoes
+// each finger kSqueeze inside its reading.
 TEST_P(KinematicSections, LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
   const ObjectResult result = scanObject(GetParam());
   for (std::size_t s = 0; s < result.sections.size(); ++s) {

@@ -63,9 +63,10 @@ RevolutionResult scanAndReconstruct(const test::Ellipsoid& object, const test::S
   return result;
 }
 
-// A full revolution with 10% slip. This once failed past ~90 degrees because the chain's
-// rotations left SO(3) (rounding amplified threefold per keyframe through Isometry3d's
-// transposing inverse) and sheared the ICP seeds; the poses are re-orthonormalized now.
+// A full revolution with 10% slip and sequential ICP. The chain composes over a hundred
+// keyframe steps, so it also checks that the poses stay on SO(3): Isometry3d's inverse
+// transposes the rotation, which amplifies rounding from keyframe to keyframe unless the
+// poses are re-orthonormalized, and sheared ICP seeds would then fail the registrations.
 TEST(TactileReconstructor, LoopClosureRemovesSlipDriftOnAnEllipsoid) {
   test::ScanSettings scan;
   scan.slip = 0.1;

@@ -50,9 +50,8 @@ TEST(FullTurnClosure, MatchesTheKeyframeOneTrueTurnBefore) {
     } else {
       // Just short of a full turn the scan's first keyframe is the closest one available (the
       // partner would lie before the scan began): accepted while the contacts are within
-      // max_distance, i.e. here within 0.1 rad of a turn. A stricter rule (the best keyframe
-      // must have a worse one before it) removed these and made object 1 of the kinematic
-      // section test worse (final drift 2.4 -> 9.1 deg), for reasons not found.
+      // max_distance, i.e. here within 0.1 rad of a turn (README: reconstruction, on why these
+      // closures are kept).
       EXPECT_NEAR(apart, 2.0 * M_PI, 0.1);
     }
   }

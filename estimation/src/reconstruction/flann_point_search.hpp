@@ -1,8 +1,8 @@
 // A k-d tree for PCL's registration that asks FLANN one query at a time. pcl::search::KdTree
 // goes through FLANN's batch knnSearch, which opens an OpenMP parallel region for every query
 // even on one thread; at a few hundred points per registration, libgomp's team set-up and its
-// futex wake-ups took about two thirds of an ICP between neighbouring maps. Same tree (FLANN's
-// single k-d tree, 15 points per leaf, as PCL builds it), same approximate search.
+// futex wake-ups dominate an ICP between neighbouring maps (README: Performance). Same tree
+// (FLANN's single k-d tree, 15 points per leaf, as PCL builds it), same approximate search.
 #pragma once
 
 #include <pcl/point_types.h>

@@ -1,14 +1,10 @@
 // PCL point-to-plane ICP on recentred patches, followed by a check of the result: the
 // point-to-plane Hessian at the solution tells which directions the geometry pins down.
 // The step is PCL's symmetric point-to-plane linear least squares (Rusinkiewicz 2019: residual
-// along the sum of both normals, rotation by half the angle on each side). It converges in a
-// few iterations where the Levenberg-Marquardt point-to-plane estimator (numerical
-// derivatives) took as many and cost ~0.4 ms per step; on the chained ellipsoid revolution it
-// also drifts less (2.2 vs 4.1 degrees after loop closure). An earlier note here said the linear
-// step ran away along the weak directions of nearly round patches; that failure was the chain's
-// rotations leaving SO(3) (see tactile_reconstructor.cpp), not the estimator. Whatever the
-// weak directions still pick up is dropped afterwards (the seed, i.e. odometry, stands there)
-// and gets zero information in the pose graph.
+// along the sum of both normals, rotation by half the angle on each side): closed form, no
+// numerical derivatives. Whatever the weak directions of nearly round patches pick up is
+// dropped afterwards (the seed, i.e. odometry, stands there) and gets zero information in the
+// pose graph.
 #include "tactex/estimation/reconstruction/patch_registration.hpp"
 
 #include <pcl/point_cloud.h>

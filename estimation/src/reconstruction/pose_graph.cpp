@@ -1,4 +1,4 @@
-// Sparse Gauss-Newton on SE(3). Each edge couples two 6-blocks; the normal equations are
+// Sparse Levenberg-Marquardt on SE(3). Each edge couples two 6-blocks; the normal equations are
 // assembled as triplets, their pattern analysed once per optimize() call, and factored with
 // Eigen::SimplicialLDLT each iteration.
 #include "tactex/estimation/reconstruction/pose_graph.hpp"

@@ -135,11 +135,10 @@ void turnAboutRotationCentre(const ReconstructorOptions& options, RevolutionClos
 
 // The fingers close on the object's two extremes along the grasp axis, which a lumpy object
 // does not have symmetric about the point it turns about: the hand shifts it along that axis
-// as it turns (up to ~7 mm on canonical object 0). Each pose moves along hand x to where the
-// cloud's extent is centred on its keyframe's contacts. The odometry edges of the chain were
-// derived under the fixed-centre model, which has no such shift; their translations are
-// re-derived from the centred poses, or the next optimization pulls the shift back out
-// through the rotations (final drift of objects 0/1/2 grew to 9.8/4.6/3.0 degrees that way).
+// as it turns. Each pose moves along hand x to where the cloud's extent is centred on its
+// keyframe's contacts. The odometry edges of the chain were derived under the fixed-centre
+// model, which has no such shift; their translations are re-derived from the centred poses,
+// or the next optimization pulls the shift back out through the rotations.
 void centreBetweenContacts(const ReconstructorOptions& options, const ReconstructorState& state,
                            RevolutionClosure& closure) {
   const std::size_t count = state.keyframes.size();

@@ -26,13 +26,12 @@ struct RegistrationOptions {
   // Every n-th source point enters ICP (the target keeps all), fewer when the source would
   // drop below min_points.
   int source_stride = 2;
-  // Per cloud, after striding. The kinematic world's contacts (0.8 mm gel indentation) are
-  // often 15-60 pixels; at 30 most of them went unregistered.
+  // Per cloud, after striding; low enough for small contacts (a few tens of pixels at 0.8 mm
+  // gel indentation).
   int min_points = 15;
   // Approximate nearest neighbours (FLANN's eps: a match within (1 + eps) times the nearest
   // distance). Point-to-plane measures along the matched normal, so a slightly farther match on
-  // the same smooth patch changes the residual little; the search prunes far more (about
-  // 0.4x the instructions per ICP at 0.5).
+  // the same smooth patch changes the residual little, and the search prunes far more.
   double search_epsilon = 0.5;
   double max_rms_residual = 3e-4;    // m, point-to-plane at the result; worse is rejected
   double min_inlier_fraction = 0.5;  // source points with a target within the distance

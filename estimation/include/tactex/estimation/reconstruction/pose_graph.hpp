@@ -2,11 +2,11 @@
 // edges are relative measurements (odometry, sequential ICP, loop-closure ICP) with their
 // information matrices. Node 0 is held fixed (it defines the object frame).
 //
-// Why Gauss-Newton with Eigen rather than PCL's LUM: LUM re-derives its constraints from
+// Why Levenberg-Marquardt with Eigen rather than PCL's LUM: LUM re-derives its constraints from
 // point correspondences of the stored clouds, so it cannot take the odometry edges or the
 // per-direction information of degenerate ICP results (zero along a sphere's rotations),
 // which is exactly what keeps the graph well posed here; and the graph is small and sparse
-// (a chain plus a few loops), so a sparse LDL^T per iteration solves it in a few ms.
+// (a chain plus a few loops), so one sparse LDL^T per damping attempt solves it.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -47,10 +47,10 @@ class PoseGraph {
   [[nodiscard]] geometry::Vector6d residual(const PoseGraphEdge& edge) const;
   [[nodiscard]] double cost() const;
 
-  // Gauss-Newton with right perturbations X <- X exp(delta), damped Levenberg-Marquardt style
-  // when a step would raise the cost; stops when the step is below `step_tolerance` (twist
-  // norm) or no damped step lowers the cost. Throws std::runtime_error when a
-  // node is not connected to node 0 (the system is singular there).
+  // Levenberg-Marquardt with right perturbations X <- X exp(delta): the Gauss-Newton step,
+  // damped toward the gradient while it would raise the cost; stops when the step is below
+  // `step_tolerance` (largest twist component) or no damped step lowers the cost. Throws
+  // std::runtime_error when a node is not connected to node 0 (the system is singular there).
   PoseGraphSummary optimize(int max_iterations = 20, double step_tolerance = 1e-9);
 
  private:

@@ -24,16 +24,13 @@ struct ReconstructorOptions {
   double odometry_rotation_sigma = 0.003;    // rad, floor and off-axis components
   double odometry_translation_sigma = 5e-4;  // m
 
-  // ICP between neighbouring keyframes, seeded by odometry. Off by default: on the kinematic
-  // world's contacts (15-60 pixels at 0.8 mm gel indentation) it measures the slide along the
-  // track with a bias that the chain accumulates while its information claims a fraction of a
-  // degree per keyframe; the pose graph then trusts the biased chain against the loop
-  // closures. Measured on canonical objects 0-2 over three sections (final rotation drift
-  // after loop closure, before the slip and rotation-centre estimates): 10/7/22 deg with it,
-  // 4.6/2.7/3.5 deg without; accepting only fully constrained results, 10/4/13 deg. The
-  // full-turn closures (contact signatures) are what removes the slip drift. Large patches
-  // (the synthetic ellipsoid at 1.2 mm, ~500 pixels) register well; turn it on for such
-  // sensors.
+  // ICP between neighbouring keyframes, seeded by odometry. Off by default: on small contacts
+  // (a few tens of pixels at 0.8 mm gel indentation, as in the kinematic world) it measures the
+  // slide along the track with a bias that the chain accumulates while its information claims
+  // a fraction of a degree per keyframe, and the pose graph then trusts the biased chain
+  // against the loop closures (README: reconstruction). The full-turn closures (contact
+  // signatures) are what removes the slip drift. Large patches (hundreds of pixels) register
+  // well; turn it on for such sensors.
   bool sequential_icp = false;
   // Neighbouring keyframes: odometry is off by the slip share of a few degrees at most, so a
   // larger correction is a false minimum.
@@ -44,8 +41,8 @@ struct ReconstructorOptions {
     return options;
   }();
   // Full-turn closures start from their hypothesis (the same pose in the hand), right to about
-  // the keyframe spacing (~3 degrees): a larger correction is a false minimum of the small
-  // patches (seen: 10-27 degrees where the truth was 0.3-0.9).
+  // the keyframe spacing (keyframe_angle): a larger correction is a false minimum of the small
+  // patches.
   RegistrationOptions loop = [] {
     RegistrationOptions options;
     options.capture_distance = 0.003;

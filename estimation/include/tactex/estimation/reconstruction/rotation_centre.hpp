@@ -1,8 +1,8 @@
 // The point the object turns about in the hand. The fingers keep the object centred between the
 // rollers, so it turns about a point fixed in the hand; the rolling odometry turns it about the
-// contact midpoint instead, which wanders with the shape (a lumpy object's contacts sit up to a
-// centimetre above or below its centre), and the poses drift in translation by up to ~20 mm
-// over a turn while their rotation is right to a few degrees. The height of that point is not
+// contact midpoint instead, which wanders with the shape (a lumpy object's contacts sit above
+// or below its centre), so the poses drift in translation far more than their rotations
+// would explain. The height of that point is not
 // known to the robot: it is the one that makes the tactile cloud most compact (the two rollers'
 // tracks, and each track one turn later, land on the same surface).
 #pragma once
