@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -147,7 +148,8 @@ void printSteps(const PaperModeResult& result) {
   }
 }
 
-// Runs every mission on `threads` workers; each worker builds its own scorer per task.
+// Runs every mission on `threads` workers. Each task's scoring model is built once, by the
+// first worker that needs it, and shared; each worker scores through its own PaperModeTask.
 std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::uint64_t>& seeds,
                             const std::vector<Mission>& missions) {
   std::vector<tactex::sim::InsertionTask> tasks;
@@ -159,6 +161,14 @@ std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::
                    1e3 * tactex::evaluation::bestCandidateError(tasks.back()));
     }
   }
+  std::vector<std::shared_ptr<const tactex::estimation::FitScorerModel>> models(tasks.size());
+  std::vector<std::once_flag> model_built(tasks.size());
+  const auto modelOf = [&](int task) {
+    const auto t = static_cast<std::size_t>(task);
+    std::call_once(model_built[t],
+                   [&] { models[t] = tactex::evaluation::paperModeScorerModel(tasks[t]); });
+    return models[t];
+  };
   const std::vector<ExploredSection> grasps = tactex::evaluation::initialGrasps();
   std::vector<Outcome> outcomes(missions.size());
   std::atomic<std::size_t> next{0};
@@ -168,8 +178,10 @@ std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::
     for (std::size_t m = next++; m < missions.size(); m = next++) {
       const Mission& mission = missions[m];
       auto it = built.find(mission.task);
-      if (it == built.end())
-        it = built.emplace(mission.task, PaperModeTask(tasks[mission.task])).first;
+      if (it == built.end()) {
+        it = built.emplace(mission.task, PaperModeTask(tasks[mission.task], modelOf(mission.task)))
+                 .first;
+      }
       PaperModeSettings settings;
       settings.acquisition = options.policies[mission.policy];
       // The same draws for every policy on one (task, grasp): a paired comparison.

@@ -133,6 +133,18 @@ void BM_ScorerConstruction(benchmark::State& state) {
 }
 BENCHMARK(BM_ScorerConstruction)->Unit(benchmark::kMillisecond);
 
+// What a further thread pays to score against a model that is already built: its buffers.
+void BM_ScorerOnSharedModel(benchmark::State& state) {
+  const Problem p = makeProblem(64, 1);
+  const auto model =
+      std::make_shared<const FitScorerModel>(p.hole, p.grid, OrientationGrid::tiltGrid());
+  for (auto _ : state) {
+    FitScorer scorer(model);
+    benchmark::DoNotOptimize(&scorer);
+  }
+}
+BENCHMARK(BM_ScorerOnSharedModel)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

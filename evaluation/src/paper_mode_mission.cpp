@@ -76,12 +76,21 @@ geometry::TriangleMesh meshAbout(const geometry::TriangleMesh& mesh,
 }  // namespace
 
 struct PaperModeTask::Impl {
-  Impl(sim::InsertionTask insertion_task, estimation::OrientationGrid orientations)
+  Impl(sim::InsertionTask insertion_task, std::shared_ptr<const estimation::FitScorerModel> model)
       : task(std::move(insertion_task)),
         oracle(task.mesh),
-        grid(std::make_shared<const estimation::DirectionGrid>(
-            estimation::DirectionGrid::latLong(64, 32))),
-        scorer(task.hole, grid, std::move(orientations)) {}
+        scorer(requireModelOf(task, std::move(model))) {}
+
+  static std::shared_ptr<const estimation::FitScorerModel> requireModelOf(
+      const sim::InsertionTask& task, std::shared_ptr<const estimation::FitScorerModel> model) {
+    if (!model) throw std::invalid_argument("PaperModeTask: no scoring model");
+    const Eigen::VectorXd hole = task.hole.resampleUniform(model->options().theta_bins);
+    if (hole != model->holeRadii()) {
+      throw std::invalid_argument(
+          "PaperModeTask: the scoring model was built against another hole than the task's");
+    }
+    return model;
+  }
 
   static void update(estimation::ShapeBelief& belief, const Eigen::Matrix3Xd& points,
                      const PaperModeSettings& settings, std::mt19937_64& rng) {
@@ -95,13 +104,15 @@ struct PaperModeTask::Impl {
 
   sim::InsertionTask task;
   ObjectFrameOracle oracle;
-  std::shared_ptr<const estimation::DirectionGrid> grid;
   estimation::FitScorer scorer;
   estimation::OrientationScores scores;
 };
 
 PaperModeTask::PaperModeTask(sim::InsertionTask task, estimation::OrientationGrid orientations)
-    : impl_(std::make_unique<Impl>(std::move(task), std::move(orientations))) {}
+    : PaperModeTask(task, paperModeScorerModel(task, std::move(orientations))) {}
+PaperModeTask::PaperModeTask(sim::InsertionTask task,
+                             std::shared_ptr<const estimation::FitScorerModel> model)
+    : impl_(std::make_unique<Impl>(std::move(task), std::move(model))) {}
 PaperModeTask::~PaperModeTask() = default;
 PaperModeTask::PaperModeTask(PaperModeTask&&) noexcept = default;
 PaperModeTask& PaperModeTask::operator=(PaperModeTask&&) noexcept = default;
@@ -111,6 +122,9 @@ const sim::InsertionTask& PaperModeTask::task() const {
 }
 const estimation::FitScorer& PaperModeTask::scorer() const {
   return impl_->scorer;
+}
+const std::shared_ptr<const estimation::FitScorerModel>& PaperModeTask::model() const {
+  return impl_->scorer.sharedModel();
 }
 
 PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperModeSettings& settings,
@@ -136,7 +150,8 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
     }
     record.points = belief.pointCount();
 
-    estimation::SurfaceSamples samples = belief.sample(impl_->grid, settings.samples, rng);
+    estimation::SurfaceSamples samples =
+        belief.sample(impl_->scorer.model().sharedGrid(), settings.samples, rng);
     samples.holdRadiiAtLeast();
     impl_->scorer.scoreOrientations(samples, impl_->scores);
     record.best_orientation = estimation::bestOrientation(impl_->scores);
@@ -158,6 +173,14 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
     result.history.push_back(record);
   }
   return result;
+}
+
+std::shared_ptr<const estimation::FitScorerModel> paperModeScorerModel(
+    const sim::InsertionTask& task, estimation::OrientationGrid orientations) {
+  return std::make_shared<const estimation::FitScorerModel>(
+      task.hole,
+      std::make_shared<const estimation::DirectionGrid>(estimation::DirectionGrid::latLong(64, 32)),
+      std::move(orientations));
 }
 
 double bestCandidateError(const sim::InsertionTask& task,

@@ -66,6 +66,36 @@ TEST(PaperModeMission, IsDeterministicGivenTheSeed) {
   }
 }
 
+// Two tasks on one shared model run the same mission as a task with a model of its own.
+TEST(PaperModeMission, TasksOnASharedModelRunTheSameMissions) {
+  const sim::InsertionTask insertion = sim::canonicalTask(0);
+  const auto model = paperModeScorerModel(insertion);
+  PaperModeTask first(insertion, model);
+  PaperModeTask second(insertion, model);
+  EXPECT_EQ(first.model(), second.model());
+  const PaperModeSettings settings = shortMission();
+  std::mt19937_64 own_rng(5);
+  std::mt19937_64 first_rng(5);
+  std::mt19937_64 second_rng(5);
+  const PaperModeResult own = canonicalTaskZero().run(initialGrasps().at(3), settings, own_rng);
+  const PaperModeResult a = first.run(initialGrasps().at(3), settings, first_rng);
+  const PaperModeResult b = second.run(initialGrasps().at(3), settings, second_rng);
+  ASSERT_EQ(a.steps, own.steps);
+  ASSERT_EQ(b.steps, own.steps);
+  for (int k = 0; k < own.steps; ++k) {
+    EXPECT_EQ(a.history[k].best_orientation, own.history[k].best_orientation);
+    EXPECT_EQ(a.history[k].best_true_error, own.history[k].best_true_error);
+    EXPECT_EQ(b.history[k].best_true_error, own.history[k].best_true_error);
+  }
+}
+
+TEST(PaperModeMission, RefusesAModelOfAnotherHole) {
+  const auto other =
+      paperModeScorerModel(sim::canonicalTask(1), estimation::OrientationGrid::tiltGrid(30, 30));
+  EXPECT_THROW(PaperModeTask(sim::canonicalTask(0), other), std::invalid_argument);
+  EXPECT_THROW(PaperModeTask(sim::canonicalTask(0), nullptr), std::invalid_argument);
+}
+
 TEST(PaperModeMission, RefusesUnusableSettings) {
   std::mt19937_64 rng(1);
   PaperModeSettings settings;

@@ -63,13 +63,19 @@ struct PaperModeResult {
 };
 
 // One insertion task with everything that does not change between its missions: the true
-// mesh, the scorer against its hole (building one takes ~0.15 s) and the sample grid.
-// Not thread-safe (the scorer reuses buffers): one per thread.
+// mesh, the scoring model against its hole and the sample grid. The model may be shared by
+// tasks on several threads (paperModeScorerModel builds one); a task itself holds the buffers
+// of its scorer, so each thread runs missions through its own PaperModeTask.
 class PaperModeTask {
  public:
-  // Throws std::invalid_argument when the task's mesh is not a closed manifold.
+  // Builds its own model over `orientations`. Throws std::invalid_argument when the task's
+  // mesh is not a closed manifold.
   explicit PaperModeTask(sim::InsertionTask task, estimation::OrientationGrid orientations =
                                                       estimation::OrientationGrid::tiltGrid());
+  // Scores against `model`, which must have been built against this task's hole (checked on
+  // the resampled hole radii): throws std::invalid_argument otherwise, for a null model, or
+  // for a mesh that is not a closed manifold.
+  PaperModeTask(sim::InsertionTask task, std::shared_ptr<const estimation::FitScorerModel> model);
   ~PaperModeTask();
   PaperModeTask(PaperModeTask&&) noexcept;
   PaperModeTask& operator=(PaperModeTask&&) noexcept;
@@ -83,11 +89,18 @@ class PaperModeTask {
 
   [[nodiscard]] const sim::InsertionTask& task() const;
   [[nodiscard]] const estimation::FitScorer& scorer() const;
+  [[nodiscard]] const std::shared_ptr<const estimation::FitScorerModel>& model() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The scoring model paper mode uses for `task`: its hole, the 64 x 32 latitude-longitude
+// direction grid, `orientations` and the default scoring options.
+[[nodiscard]] std::shared_ptr<const estimation::FitScorerModel> paperModeScorerModel(
+    const sim::InsertionTask& task,
+    estimation::OrientationGrid orientations = estimation::OrientationGrid::tiltGrid());
 
 // The smallest true insertion error of `task` over the candidate orientations, the object's
 // true centroid on the hole axis: what a mission can reach at best, since it inserts in a

@@ -15,25 +15,22 @@
 // Speed: a rotation about the insertion axis only turns every contour, so outlines are built
 // once per tilt (and once per pair of upside-down twins, whose contours are mirror images) and
 // compared against the hole for every axial rotation by cyclic shifts of whole bins.
+//
+// What depends on the hole alone lives in an immutable FitScorerModel, which threads share; a
+// FitScorer adds the buffers of one scoring pass, so each thread scores through its own.
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
-#include <vector>
 
 #include "tactex/estimation/belief/direction_grid.hpp"
 #include "tactex/estimation/belief/surface_samples.hpp"
+#include "tactex/estimation/scoring/fit_scorer_model.hpp"
 #include "tactex/estimation/scoring/orientation_grid.hpp"
-#include "tactex/estimation/scoring/section_contour.hpp"
+#include "tactex/estimation/scoring/scoring_options.hpp"
 #include "tactex/robot/hole_contour.hpp"
 
 namespace tactex::estimation {
-
-struct ScoringOptions {
-  int theta_bins = 360;          // polar-angle bins; a multiple of the axial rotation count
-  double slab_width = 0.005;     // section width along the insertion axis (m)
-  double success_error = 0.003;  // insertion error that counts as a fit (m)
-};
 
 struct OrientationScores {
   Eigen::VectorXd mean;             // mu(S_ori) per orientation (m)
@@ -44,23 +41,11 @@ struct OrientationScores {
   [[nodiscard]] int size() const { return static_cast<int>(mean.size()); }
 };
 
-struct SectionScores {
-  int orientation = -1;
-  double slab_width = 0.0;
-  double first_slab_bottom = 0.0;  // world z of slab 0's lower plane (m)
-  Eigen::VectorXd height;          // world z of each slab's centre, relative to the centre (m)
-  Eigen::VectorXd mean;            // mu(S_section) per slab (m)
-  Eigen::VectorXd stddev;          // sigma(S_section) per slab (m)
-  Eigen::MatrixXd per_sample;      // S_section, slabs x samples (m)
-
-  [[nodiscard]] int size() const { return static_cast<int>(mean.size()); }
-};
-
 class FitScorer {
  public:
-  // Precomputes, per tilt, where every grid direction projects. Throws std::invalid_argument
-  // when the grid is missing, theta_bins < 16 or not a multiple of the axial count, or the
-  // slab width or success error is not finite and positive.
+  // Scores against a shared model; throws std::invalid_argument for a null model.
+  explicit FitScorer(std::shared_ptr<const FitScorerModel> model);
+  // Builds its own model (see FitScorerModel for what it throws): the single-threaded path.
   FitScorer(const robot::HoleContour& hole, std::shared_ptr<const DirectionGrid> grid,
             OrientationGrid orientations, ScoringOptions options = {});
   ~FitScorer();
@@ -69,25 +54,26 @@ class FitScorer {
 
   // One scoring pass over every orientation. Throws std::invalid_argument when the samples are
   // empty, on a grid of another size, or hold a non-finite or non-positive radius; `out` is
-  // left untouched then. Reuses `out`'s and the scorer's buffers: not thread-safe.
+  // left untouched then. Reuses `out`'s and this scorer's buffers: one scorer per thread
+  // (several scorers may share one model).
   void scoreOrientations(const SurfaceSamples& samples, OrientationScores& out);
   [[nodiscard]] OrientationScores scoreOrientations(const SurfaceSamples& samples);
 
-  // Section scores of one orientation, from the exact clipped contours of every sample.
+  // Section scores of one orientation (FitScorerModel::scoreSections).
   [[nodiscard]] SectionScores scoreSections(const SurfaceSamples& samples, int orientation) const;
 
-  [[nodiscard]] const OrientationGrid& orientations() const;
-  [[nodiscard]] const ScoringOptions& options() const;
-  [[nodiscard]] const DirectionGrid& grid() const;
-  // r_hole at the bin centres theta_k = 2 pi k / theta_bins.
-  [[nodiscard]] const Eigen::VectorXd& holeRadii() const;
+  [[nodiscard]] const FitScorerModel& model() const { return *model_; }
+  [[nodiscard]] const std::shared_ptr<const FitScorerModel>& sharedModel() const { return model_; }
+  [[nodiscard]] const OrientationGrid& orientations() const { return model_->orientations(); }
+  [[nodiscard]] const ScoringOptions& options() const { return model_->options(); }
+  [[nodiscard]] const DirectionGrid& grid() const { return model_->grid(); }
+  // r_hole at the bin centres theta_k = 2 pi k / theta_bins (m).
+  [[nodiscard]] const Eigen::VectorXd& holeRadii() const { return model_->holeRadii(); }
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  struct Workspace;
+  std::shared_ptr<const FitScorerModel> model_;
+  std::unique_ptr<Workspace> workspace_;
 };
-
-// Throws std::invalid_argument naming the problem unless the samples are usable with `grid`.
-void requireUsableSamples(const SurfaceSamples& samples, const DirectionGrid& grid);
 
 }  // namespace tactex::estimation
