@@ -27,7 +27,6 @@
 namespace {
 
 using tactex::estimation::AcquisitionSettings;
-using tactex::estimation::Policy;
 using tactex::evaluation::ExploredSection;
 using tactex::evaluation::PaperModeResult;
 using tactex::evaluation::PaperModeSettings;
@@ -44,29 +43,29 @@ struct SweepOptions {
 };
 
 std::string label(const AcquisitionSettings& policy) {
-  if (policy.policy != Policy::kUcb) return tactex::estimation::policyName(policy.policy);
+  if (policy.policy != "ucb") return policy.policy;
   std::ostringstream out;
   out << "ucb:" << policy.lambda;
   return out.str();
 }
 
+// "NAME" or "ucb:LAMBDA"; NAME is any registered policy or alias.
 AcquisitionSettings parsePolicy(const std::string& text) {
-  AcquisitionSettings settings;
   const std::size_t colon = text.find(':');
-  settings.policy = tactex::estimation::policyFromName(text.substr(0, colon));
-  if (colon != std::string::npos) {
-    if (settings.policy != Policy::kUcb) {
-      throw std::invalid_argument("--policies: only ucb takes a lambda, got '" + text + "'");
+  try {
+    AcquisitionSettings settings;
+    settings.policy =
+        tactex::estimation::acquisitionPolicies().canonicalName(text.substr(0, colon));
+    if (colon != std::string::npos) {
+      if (settings.policy != "ucb") {
+        throw std::invalid_argument("only ucb takes a lambda, got '" + text + "'");
+      }
+      AcquisitionSettings::parameters().set(settings, "lambda", text.substr(colon + 1));
     }
-    std::size_t used = 0;
-    settings.lambda = std::stod(text.substr(colon + 1), &used);
-    if (used != text.size() - colon - 1 || !std::isfinite(settings.lambda) ||
-        settings.lambda < 0.0) {
-      throw std::invalid_argument("--policies: lambda in '" + text +
-                                  "' must be a finite number >= 0");
-    }
+    return settings;
+  } catch (const std::invalid_argument& refusal) {
+    throw std::invalid_argument(std::string("--policies: ") + refusal.what());
   }
-  return settings;
 }
 
 std::vector<AcquisitionSettings> parsePolicies(const std::string& list) {

@@ -116,7 +116,7 @@ void BM_Acquisition(benchmark::State& state) {
   FitScorer scorer(p.hole, p.grid, OrientationGrid::tiltGrid());
   const OrientationScores scores = scorer.scoreOrientations(p.samples);
   std::mt19937_64 rng(3);
-  const AcquisitionSettings settings{Policy::kUcb, 1.0};
+  const AcquisitionSettings settings{"ucb", 1.0};
   for (auto _ : state) {
     const SectionChoice choice = acquire(scorer, scores, p.samples, settings, rng);
     benchmark::DoNotOptimize(choice.section_height);

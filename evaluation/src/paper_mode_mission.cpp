@@ -47,10 +47,10 @@ void requireUsable(const PaperModeSettings& settings) {
   if (!(settings.success_error > 0.0) || !std::isfinite(settings.success_error)) {
     fail("success_error " + std::to_string(settings.success_error) + " m, expected finite and > 0");
   }
-  const double lambda = settings.acquisition.lambda;
-  if (settings.acquisition.policy == estimation::Policy::kUcb &&
-      (!std::isfinite(lambda) || lambda < 0.0)) {
-    fail("lambda " + std::to_string(lambda) + ", expected finite and >= 0");
+  try {
+    settings.acquisition.validate();
+  } catch (const robot::InvalidParameter& refusal) {
+    throw robot::InvalidParameter(std::string("PaperModeTask::run: ") + refusal.what());
   }
 }
 

@@ -48,10 +48,10 @@ SurfaceSamples uncertainCap(double spread, int count, std::mt19937_64& rng) {
   return s;
 }
 
-const AcquisitionSettings kUcb{Policy::kUcb, 1.0};
-const AcquisitionSettings kExploit{Policy::kExploitOnly, 0.0};
-const AcquisitionSettings kExplore{Policy::kExploreOnly, 0.0};
-const AcquisitionSettings kRandom{Policy::kRandom, 0.0};
+const AcquisitionSettings kUcb{"ucb", 1.0};
+const AcquisitionSettings kExploit{"exploit", 0.0};
+const AcquisitionSettings kExplore{"explore", 0.0};
+const AcquisitionSettings kRandom{"random", 0.0};
 
 TEST(Acquisition, WithZeroVarianceEveryPolicyButRandomAgrees) {
   std::mt19937_64 rng(5);
@@ -63,13 +63,13 @@ TEST(Acquisition, WithZeroVarianceEveryPolicyButRandomAgrees) {
   const SectionChoice exploit = acquire(scorer, scores, samples, kExploit, rng);
   const SectionChoice explore = acquire(scorer, scores, samples, kExplore, rng);
   const SectionChoice big_lambda =
-      acquire(scorer, scores, samples, AcquisitionSettings{Policy::kUcb, 1e6}, rng);
+      acquire(scorer, scores, samples, AcquisitionSettings{"ucb", 1e6}, rng);
   // The best orientation is upright, with the full clearance.
   EXPECT_NEAR(ucb.orientation_mean, 0.001, 1e-7);
   EXPECT_NEAR(ucb.angles.tilt_polar, 0.0, 1e-9);
   for (const SectionChoice& c : {exploit, explore, big_lambda}) {
-    EXPECT_EQ(c.orientation_index, ucb.orientation_index) << policyName(c.policy);
-    EXPECT_EQ(c.section_index, ucb.section_index) << policyName(c.policy);
+    EXPECT_EQ(c.orientation_index, ucb.orientation_index) << c.policy;
+    EXPECT_EQ(c.section_index, ucb.section_index) << c.policy;
   }
   // Random spreads over orientations and sections.
   std::set<int> random_orientations;
@@ -143,13 +143,13 @@ TEST(Acquisition, UcbTradesMeanAgainstSpread) {
   std::mt19937_64 rng(1);
   const Eigen::VectorXd mean = (Eigen::VectorXd(3) << 0.002, 0.001, -0.004).finished();
   const Eigen::VectorXd stddev = (Eigen::VectorXd(3) << 0.0, 0.0015, 0.003).finished();
-  EXPECT_EQ(chooseOrientation(mean, stddev, {Policy::kUcb, 0.0}, rng), 0);
-  EXPECT_EQ(chooseOrientation(mean, stddev, {Policy::kUcb, 1.0}, rng), 1);  // 2.5 mm > 2 mm
-  EXPECT_EQ(chooseOrientation(mean, stddev, {Policy::kUcb, 4.0}, rng), 2);  // 8 mm > 7 mm
-  EXPECT_EQ(chooseOrientation(mean, stddev, {Policy::kExploreOnly, 0.0}, rng), 2);
+  EXPECT_EQ(chooseOrientation(mean, stddev, {"ucb", 0.0}, rng), 0);
+  EXPECT_EQ(chooseOrientation(mean, stddev, {"ucb", 1.0}, rng), 1);  // 2.5 mm > 2 mm
+  EXPECT_EQ(chooseOrientation(mean, stddev, {"ucb", 4.0}, rng), 2);  // 8 mm > 7 mm
+  EXPECT_EQ(chooseOrientation(mean, stddev, {"explore", 0.0}, rng), 2);
   // Sections: eq. 6 seeks the most likely interference (lowest mean) plus spread.
-  EXPECT_EQ(chooseSection(mean, stddev, {Policy::kExploitOnly, 0.0}, rng), 2);
-  EXPECT_EQ(chooseSection(-mean, stddev, {Policy::kUcb, 0.1}, rng), 0);
+  EXPECT_EQ(chooseSection(mean, stddev, {"exploit", 0.0}, rng), 2);
+  EXPECT_EQ(chooseSection(-mean, stddev, {"ucb", 0.1}, rng), 0);
 }
 
 TEST(Acquisition, RandomIsUniformAndSeeded) {
@@ -199,18 +199,19 @@ TEST(Acquisition, BadInputGivesClearErrors) {
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_NE(message({Policy::kUcb, nan}, three, three).find("lambda nan"), std::string::npos);
-  EXPECT_NE(message({Policy::kUcb, inf}, three, three).find("lambda inf"), std::string::npos);
-  EXPECT_NE(message({Policy::kUcb, -1.0}, three, three).find("expected a finite value >= 0"),
+  EXPECT_NE(message({"ucb", nan}, three, three).find("lambda nan"), std::string::npos);
+  EXPECT_NE(message({"ucb", inf}, three, three).find("lambda inf"), std::string::npos);
+  EXPECT_NE(message({"ucb", -1.0}, three, three).find("expected a finite value >= 0"),
             std::string::npos);
   EXPECT_NE(message(kUcb, Eigen::VectorXd(), Eigen::VectorXd()).find("no orientation scores"),
             std::string::npos);
   EXPECT_NE(message(kUcb, three, Eigen::VectorXd::Zero(2)).find("differ in size"),
             std::string::npos);
-  EXPECT_THROW((void)policyFromName("greedy"), std::invalid_argument);
-  EXPECT_EQ(policyFromName("bo"), Policy::kUcb);
-  for (Policy p : {Policy::kUcb, Policy::kExploitOnly, Policy::kExploreOnly, Policy::kRandom}) {
-    EXPECT_EQ(policyFromName(policyName(p)), p);
+  const PolicyRegistry& policies = acquisitionPolicies();
+  EXPECT_THROW((void)policies.canonicalName("greedy"), std::invalid_argument);
+  EXPECT_EQ(policies.canonicalName("bo"), "ucb");
+  for (const std::string p : {"ucb", "exploit", "explore", "random"}) {
+    EXPECT_EQ(policies.canonicalName(p), p);
   }
 }
 

@@ -116,11 +116,10 @@ TEST_P(ReferenceAgreement, FastScorerMatchesDenseReference) {
   const Stats ref = statistics(reference_ori);
   int decisive = 0;
   for (const AcquisitionSettings settings :
-       {AcquisitionSettings{Policy::kUcb, 0.5}, AcquisitionSettings{Policy::kUcb, 2.0},
-        AcquisitionSettings{Policy::kExploitOnly, 0.0},
-        AcquisitionSettings{Policy::kExploreOnly, 0.0}}) {
-    const double lambda = settings.policy == Policy::kUcb ? settings.lambda : 0.0;
-    const bool explore = settings.policy == Policy::kExploreOnly;
+       {AcquisitionSettings{"ucb", 0.5}, AcquisitionSettings{"ucb", 2.0},
+        AcquisitionSettings{"exploit", 0.0}, AcquisitionSettings{"explore", 0.0}}) {
+    const double lambda = settings.policy == "ucb" ? settings.lambda : 0.0;
+    const bool explore = settings.policy == "explore";
     const Eigen::VectorXd value =
         explore ? ref.stddev : Eigen::VectorXd(ref.mean + lambda * ref.stddev);
     const double bound = 2.0 * disagreement * (explore ? 2.0 : 1.0 + 2.0 * lambda);
@@ -129,7 +128,7 @@ TEST_P(ReferenceAgreement, FastScorerMatchesDenseReference) {
     const int ref_o = chooseOrientation(ref.mean, ref.stddev, settings, unused);
     if (winnerMargin(value) > bound) {
       ++decisive;
-      EXPECT_EQ(fast_o, ref_o) << policyName(settings.policy) << " lambda " << settings.lambda;
+      EXPECT_EQ(fast_o, ref_o) << settings.policy << " lambda " << settings.lambda;
     }
     const SectionScores fast_sections = scorer.scoreSections(samples, ref_o);
     const Stats ref_sections = statistics(reference_sections[ref_o]);
@@ -139,7 +138,7 @@ TEST_P(ReferenceAgreement, FastScorerMatchesDenseReference) {
     if (winnerMargin(section_value) > bound) {
       EXPECT_EQ(chooseSection(fast_sections.mean, fast_sections.stddev, settings, unused),
                 chooseSection(ref_sections.mean, ref_sections.stddev, settings, unused))
-          << policyName(settings.policy);
+          << settings.policy;
     }
   }
   EXPECT_GE(decisive, 1) << "only near ties: no choice was compared";

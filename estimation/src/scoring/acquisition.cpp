@@ -1,6 +1,7 @@
 #include "tactex/estimation/scoring/acquisition.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -19,133 +20,99 @@ void requireStatistics(const Eigen::VectorXd& mean, const Eigen::VectorXd& stdde
   }
 }
 
+// Every policy refuses a bad lambda, whether it reads it or not. The range is the settings'
+// own; the words are the acquisition's.
 void requireLambda(const AcquisitionSettings& settings) {
-  if (!std::isfinite(settings.lambda) || settings.lambda < 0.0) {
+  static const robot::ValueRange range = AcquisitionSettings::parameters().info("lambda").range;
+  if (!range.contains(settings.lambda)) {
     throw std::invalid_argument("acquisition: lambda " + std::to_string(settings.lambda) +
                                 ", expected a finite value >= 0");
   }
 }
 
-// Index of the largest (primary, secondary) pair in lexicographic order; first on full ties.
-template <typename Primary, typename Secondary>
-int argmaxLexicographic(Eigen::Index n, Primary primary, Secondary secondary) {
-  int best = 0;
-  for (int i = 1; i < n; ++i) {
-    const double p = primary(i);
-    const double q = primary(best);
-    if (p > q || (p == q && secondary(i) > secondary(best))) best = i;
+void requireWithin(const PolicyChoice& choice, Eigen::Index n, const AcquisitionSettings& settings,
+                   const char* what) {
+  if (choice.index < 0 || choice.index >= n) {
+    throw std::logic_error("acquisition: policy '" + settings.policy + "' chose " + what + " " +
+                           std::to_string(choice.index) + " of " + std::to_string(n));
   }
-  return best;
 }
 
-// `sign` is +1 for orientations (high mean is good) and -1 for sections (eq. 6 seeks the
-// section most likely to interfere).
-int choose(const Eigen::VectorXd& mean, const Eigen::VectorXd& stddev,
-           const AcquisitionSettings& settings, std::mt19937_64& rng, double sign) {
+PolicyChoice orientationChoice(const AcquisitionPolicy& policy, const Eigen::VectorXd& mean,
+                               const Eigen::VectorXd& stddev, const AcquisitionSettings& settings,
+                               std::mt19937_64& rng) {
+  const PolicyChoice choice = policy.chooseOrientation(mean, stddev, rng);
+  requireWithin(choice, mean.size(), settings, "orientation");
+  return choice;
+}
+
+PolicyChoice sectionChoice(const AcquisitionPolicy& policy, const Eigen::VectorXd& mean,
+                           const Eigen::VectorXd& stddev, const AcquisitionSettings& settings,
+                           std::mt19937_64& rng) {
+  requireStatistics(mean, stddev, "section");
+  const PolicyChoice choice = policy.chooseSection(mean, stddev, rng);
+  requireWithin(choice, mean.size(), settings, "section");
+  return choice;
+}
+
+// The policy the settings name, once they are known to be usable.
+std::unique_ptr<AcquisitionPolicy> policyFor(const AcquisitionSettings& settings) {
   requireLambda(settings);
-  const Eigen::Index n = mean.size();
-  const auto exploit = [&](Eigen::Index i) { return sign * mean[i]; };
-  const auto explore = [&](Eigen::Index i) { return stddev[i]; };
-  switch (settings.policy) {
-    case Policy::kUcb: {
-      const double lambda = settings.lambda;
-      return argmaxLexicographic(
-          n, [&](Eigen::Index i) { return exploit(i) + lambda * explore(i); }, explore);
-    }
-    case Policy::kExploitOnly:
-      return argmaxLexicographic(n, exploit, explore);
-    case Policy::kExploreOnly:
-      return argmaxLexicographic(n, explore, exploit);
-    case Policy::kRandom:
-      return static_cast<int>(std::uniform_int_distribution<Eigen::Index>(0, n - 1)(rng));
-  }
-  throw std::invalid_argument("acquisition: unknown policy");
-}
-
-double acquisitionValue(const AcquisitionSettings& settings, double mean, double stddev,
-                        double sign) {
-  switch (settings.policy) {
-    case Policy::kUcb:
-      return sign * mean + settings.lambda * stddev;
-    case Policy::kExploitOnly:
-      return sign * mean;
-    case Policy::kExploreOnly:
-      return stddev;
-    case Policy::kRandom:
-      return 0.0;
-  }
-  return 0.0;
+  return acquisitionPolicies().create(settings);
 }
 
 }  // namespace
 
-Policy policyFromName(const std::string& name) {
-  if (name == "ucb" || name == "bo") return Policy::kUcb;
-  if (name == "exploit") return Policy::kExploitOnly;
-  if (name == "explore") return Policy::kExploreOnly;
-  if (name == "random") return Policy::kRandom;
-  throw std::invalid_argument("acquisition: unknown policy '" + name +
-                              "', expected one of ucb (or bo), exploit, explore, random");
-}
-
-std::string policyName(Policy policy) {
-  switch (policy) {
-    case Policy::kUcb:
-      return "ucb";
-    case Policy::kExploitOnly:
-      return "exploit";
-    case Policy::kExploreOnly:
-      return "explore";
-    case Policy::kRandom:
-      return "random";
-  }
-  return "unknown";
-}
-
 int chooseOrientation(const Eigen::VectorXd& mean, const Eigen::VectorXd& stddev,
                       const AcquisitionSettings& settings, std::mt19937_64& rng) {
   requireStatistics(mean, stddev, "orientation");
-  return choose(mean, stddev, settings, rng, 1.0);
+  return orientationChoice(*policyFor(settings), mean, stddev, settings, rng).index;
 }
 
 int chooseSection(const Eigen::VectorXd& mean, const Eigen::VectorXd& stddev,
                   const AcquisitionSettings& settings, std::mt19937_64& rng) {
   requireStatistics(mean, stddev, "section");
-  return choose(mean, stddev, settings, rng, -1.0);
+  return sectionChoice(*policyFor(settings), mean, stddev, settings, rng).index;
+}
+
+SectionChoice acquire(const FitScorerModel& model, const OrientationScores& scores,
+                      const SurfaceSamples& samples, const AcquisitionSettings& settings,
+                      std::mt19937_64& rng) {
+  const OrientationGrid& grid = model.orientations();
+  if (scores.size() != grid.size()) {
+    throw std::invalid_argument("acquisition: " + std::to_string(scores.size()) +
+                                " orientation scores for a grid of " + std::to_string(grid.size()));
+  }
+  requireStatistics(scores.mean, scores.stddev, "orientation");
+  const std::unique_ptr<AcquisitionPolicy> policy = policyFor(settings);
+  SectionChoice choice;
+  choice.policy = acquisitionPolicies().canonicalName(settings.policy);
+  choice.lambda = settings.lambda;
+  const PolicyChoice o = orientationChoice(*policy, scores.mean, scores.stddev, settings, rng);
+  const SectionScores sections = model.scoreSections(samples, o.index);
+  const PolicyChoice l = sectionChoice(*policy, sections.mean, sections.stddev, settings, rng);
+  choice.orientation_index = o.index;
+  choice.tilt_index = grid.tiltOf(o.index);
+  choice.axial_index = grid.axialOf(o.index);
+  choice.orientation = grid.quaternion(o.index);
+  choice.angles = grid.angles(o.index);
+  choice.section_index = l.index;
+  choice.section_height = sections.height[l.index];
+  choice.section_width = sections.slab_width;
+  choice.orientation_mean = scores.mean[o.index];
+  choice.orientation_stddev = scores.stddev[o.index];
+  choice.orientation_fit_probability = scores.fit_probability[o.index];
+  choice.orientation_acquisition = o.value;
+  choice.section_mean = sections.mean[l.index];
+  choice.section_stddev = sections.stddev[l.index];
+  choice.section_acquisition = l.value;
+  return choice;
 }
 
 SectionChoice acquire(const FitScorer& scorer, const OrientationScores& scores,
                       const SurfaceSamples& samples, const AcquisitionSettings& settings,
                       std::mt19937_64& rng) {
-  const OrientationGrid& grid = scorer.orientations();
-  if (scores.size() != grid.size()) {
-    throw std::invalid_argument("acquisition: " + std::to_string(scores.size()) +
-                                " orientation scores for a grid of " + std::to_string(grid.size()));
-  }
-  SectionChoice choice;
-  choice.policy = settings.policy;
-  choice.lambda = settings.lambda;
-  const int o = chooseOrientation(scores.mean, scores.stddev, settings, rng);
-  const SectionScores sections = scorer.scoreSections(samples, o);
-  const int l = chooseSection(sections.mean, sections.stddev, settings, rng);
-  choice.orientation_index = o;
-  choice.tilt_index = grid.tiltOf(o);
-  choice.axial_index = grid.axialOf(o);
-  choice.orientation = grid.quaternion(o);
-  choice.angles = grid.angles(o);
-  choice.section_index = l;
-  choice.section_height = sections.height[l];
-  choice.section_width = sections.slab_width;
-  choice.orientation_mean = scores.mean[o];
-  choice.orientation_stddev = scores.stddev[o];
-  choice.orientation_fit_probability = scores.fit_probability[o];
-  choice.orientation_acquisition =
-      acquisitionValue(settings, scores.mean[o], scores.stddev[o], 1.0);
-  choice.section_mean = sections.mean[l];
-  choice.section_stddev = sections.stddev[l];
-  choice.section_acquisition =
-      acquisitionValue(settings, sections.mean[l], sections.stddev[l], -1.0);
-  return choice;
+  return acquire(scorer.model(), scores, samples, settings, rng);
 }
 
 int bestOrientation(const OrientationScores& scores) {

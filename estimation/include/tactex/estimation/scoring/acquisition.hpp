@@ -1,14 +1,6 @@
-// Which section to explore next (paper eq. 5 and 6) and the baselines it is compared with.
-//
-//   orientation* = argmax_o  mu(S_ori)(o) + lambda sigma(S_ori)(o)              (eq. 5)
-//   section*     = argmax_l -mu(S_section)(o*, l) + lambda sigma(S_section)(o*, l) (eq. 6)
-// Scores are in metres, so lambda is dimensionless here (the paper's 500 was in its own
-// units). The default 1 needed the fewest steps of lambda 0.25-4 on 24 held-out tasks in
-// paper mode (bench/lambda_sweep.cpp; README "Tuning and comparing exploration policies").
-// Baselines: exploit-only is lambda = 0 (ties broken by sigma: the lambda -> 0+ limit);
-// explore-only takes the largest sigma (ties broken by the UCB term: the lambda -> infinity
-// limit), so with zero variance it agrees with the others; random draws uniformly from the
-// caller's generator.
+// Which section to explore next (paper eq. 5 and 6, and the baselines it is compared with):
+// the policy AcquisitionSettings names (acquisition_policy.hpp) picks an orientation from its
+// fit scores, then a section from that orientation's section scores.
 #pragma once
 
 #include <Eigen/Core>
@@ -18,26 +10,18 @@
 #include <vector>
 
 #include "tactex/estimation/belief/surface_samples.hpp"
+#include "tactex/estimation/scoring/acquisition_policy.hpp"
+#include "tactex/estimation/scoring/acquisition_settings.hpp"
 #include "tactex/estimation/scoring/fit_scorer.hpp"
+#include "tactex/estimation/scoring/fit_scorer_model.hpp"
 #include "tactex/estimation/scoring/orientation_grid.hpp"
 
 namespace tactex::estimation {
 
-enum class Policy { kUcb, kExploitOnly, kExploreOnly, kRandom };
-
-// "ucb" (also "bo"), "exploit", "explore", "random"; throws std::invalid_argument otherwise.
-[[nodiscard]] Policy policyFromName(const std::string& name);
-[[nodiscard]] std::string policyName(Policy policy);
-
-struct AcquisitionSettings {
-  Policy policy = Policy::kUcb;
-  double lambda = 1.0;  // only used by kUcb; finite and >= 0 (1: tuned, see above)
-};
-
 // What the acquisition chose and why: a plain value (no references into the scorer), so a
 // behaviour-tree node can put it on the blackboard.
 struct SectionChoice {
-  Policy policy = Policy::kUcb;
+  std::string policy = "ucb";  // the registered name of the policy that chose (aliases resolved)
   double lambda = 0.0;
   int orientation_index = -1;
   int tilt_index = -1;
@@ -57,15 +41,20 @@ struct SectionChoice {
   double section_acquisition = 0.0;
 };
 
-// Index choices on score statistics alone. Throw std::invalid_argument for empty scores, a
-// non-finite or negative lambda (kUcb), or statistics of mismatched sizes.
+// Index choices on score statistics alone. Throw std::invalid_argument for empty scores,
+// statistics of mismatched sizes or a lambda that is not finite and >= 0 (whichever the
+// policy), and robot::InvalidParameter for an unregistered policy.
 [[nodiscard]] int chooseOrientation(const Eigen::VectorXd& mean, const Eigen::VectorXd& stddev,
                                     const AcquisitionSettings& settings, std::mt19937_64& rng);
 [[nodiscard]] int chooseSection(const Eigen::VectorXd& mean, const Eigen::VectorXd& stddev,
                                 const AcquisitionSettings& settings, std::mt19937_64& rng);
 
 // The full step: orientation from `scores`, then that orientation's section scores from the
-// samples, then the section.
+// samples, then the section. Throws as the choices above, and std::invalid_argument for
+// scores of another orientation grid than the model's.
+[[nodiscard]] SectionChoice acquire(const FitScorerModel& model, const OrientationScores& scores,
+                                    const SurfaceSamples& samples,
+                                    const AcquisitionSettings& settings, std::mt19937_64& rng);
 [[nodiscard]] SectionChoice acquire(const FitScorer& scorer, const OrientationScores& scores,
                                     const SurfaceSamples& samples,
                                     const AcquisitionSettings& settings, std::mt19937_64& rng);
