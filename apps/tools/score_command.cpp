@@ -10,6 +10,7 @@
 #include <numeric>
 #include <random>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,10 +20,12 @@
 #include "tactex/estimation/belief/direction_grid.hpp"
 #include "tactex/estimation/belief/point_cloud_io.hpp"
 #include "tactex/estimation/belief/shape_belief.hpp"
+#include "tactex/estimation/scoring/acquisition.hpp"
 #include "tactex/estimation/scoring/fit_scorer.hpp"
 #include "tactex/estimation/scoring/orientation_grid.hpp"
 #include "tactex/executive/json.hpp"
 #include "tactex/robot/hole_contour.hpp"
+#include "tactex/robot/parameter_list.hpp"
 #include "tool_commands.hpp"
 
 namespace tactex::cli {
@@ -34,15 +37,22 @@ const char* const kScoreHelp =
     "writes them) with its stored hyperparameters, draws joint samples of the surface, and\n"
     "scores every candidate orientation against the hole (tactex-hole file). Prints the best\n"
     "orientations with their mean score, its standard deviation and the probability that the\n"
-    "insertion error is below 3 mm, one JSON line each, and writes score_map.png: per tilt of\n"
-    "the insertion axis (azimuth across, polar angle down), the best mean score over the\n"
-    "rotations about the axis (left) and its standard deviation (right).\n"
+    "insertion error is below the success error (3 mm), one JSON line each, and writes\n"
+    "score_map.png: per tilt of the insertion axis (azimuth across, polar angle down), the\n"
+    "best mean score over the rotations about the axis (left) and its standard deviation\n"
+    "(right).\n"
     "  --samples N       joint samples (default 64)\n"
     "  --top N           orientations to print (default 5)\n"
     "  --tilt-step DEG   tilt grid spacing (default 9)\n"
     "  --axial-step DEG  rotation about the insertion axis (default 5)\n"
     "  --out DIR         where score_map.png goes (default: the belief DIR)\n"
-    "  --seed S          seed of the samples (default 1)\n";
+    "  --seed S          seed of the samples (default 1)\n"
+    "  --theta-bins N  --slab-width M  --success-error M\n"
+    "                    scoring options (ScoringOptions); a value out of range is refused\n"
+    "                    with its unit and range\n"
+    "  --policy NAME     also print, as one JSON line, the section the acquisition policy\n"
+    "                    NAME (ucb, exploit, explore, random) would explore next\n"
+    "  --lambda L        UCB's weight on the spread (default 1; implies --policy ucb)\n";
 
 namespace {
 
@@ -79,6 +89,45 @@ double parseDegrees(const ParsedArgs& parsed, const std::string& flag, double fa
     throw UsageError(flag + " expects a positive number of degrees, got '" + *text + "'");
   }
   return value;
+}
+
+// "--slab-width" for the parameter slab_width.
+std::string flagOf(const std::string& parameter) {
+  std::string flag = "--" + parameter;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
+
+template <typename Options>
+void addFlags(const robot::ParameterList<Options>& list, std::set<std::string>& flags) {
+  for (const std::string& name : list.names())
+    flags.insert(flagOf(name));
+}
+
+// Options with every flag given on the command line set through the options' parameter list.
+template <typename Options>
+Options optionsFrom(const ParsedArgs& parsed, const robot::ParameterList<Options>& list) {
+  Options options;
+  for (const std::string& name : list.names()) {
+    if (const auto text = parsed.value(flagOf(name))) {
+      try {
+        list.set(options, name, *text);
+      } catch (const robot::InvalidParameter& refusal) {
+        throw UsageError(flagOf(name) + ": " + refusal.what());
+      }
+    }
+  }
+  return options;
+}
+
+void printNextSection(const estimation::SectionChoice& next) {
+  std::cout << std::setprecision(6)
+            << "{\"next_section\": {\"policy\": " << bt::jsonQuote(next.policy)
+            << ", \"lambda\": " << next.lambda << ", \"orientation\": " << next.orientation_index
+            << ", \"section_height_m\": " << next.section_height
+            << ", \"section_width_m\": " << next.section_width
+            << ", \"section_mean_score_m\": " << next.section_mean
+            << ", \"section_std_score_m\": " << next.section_stddev << "}}\n";
 }
 
 // Best axial rotation per tilt: the map a person reads to see which way up the object fits.
@@ -120,10 +169,11 @@ void drawScoreMap(const estimation::OrientationGrid& grid,
 }  // namespace
 
 int runScore(const std::vector<std::string>& args) {
-  const ParsedArgs parsed = parseArgs(args,
-                                      {"--belief", "--hole", "--samples", "--top", "--tilt-step",
-                                       "--axial-step", "--out", "--seed"},
-                                      {});
+  std::set<std::string> flags{"--belief",    "--hole",       "--samples", "--top",
+                              "--tilt-step", "--axial-step", "--out",     "--seed"};
+  addFlags(estimation::ScoringOptions::parameters(), flags);
+  addFlags(estimation::AcquisitionSettings::parameters(), flags);
+  const ParsedArgs parsed = parseArgs(args, flags, {});
   if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
   const auto belief_dir = parsed.value("--belief");
   const auto hole_file = parsed.value("--hole");
@@ -131,6 +181,9 @@ int runScore(const std::vector<std::string>& args) {
   const auto samples = static_cast<int>(parsed.count("--samples", 64));
   if (samples < 1) throw UsageError("--samples expects at least 1");
   const auto top = static_cast<int>(parsed.count("--top", 5));
+  const auto scoring = optionsFrom(parsed, estimation::ScoringOptions::parameters());
+  const auto acquisition = optionsFrom(parsed, estimation::AcquisitionSettings::parameters());
+  const bool print_next = parsed.has("--policy") || parsed.has("--lambda");
 
   const robot::HoleContour hole = robot::readHoleFile(*hole_file);
   const std::filesystem::path dir(*belief_dir);
@@ -146,7 +199,8 @@ int runScore(const std::vector<std::string>& args) {
   estimation::FitScorer scorer(
       hole, grid,
       estimation::OrientationGrid::tiltGrid(parseDegrees(parsed, "--tilt-step", 9.0),
-                                            parseDegrees(parsed, "--axial-step", 5.0)));
+                                            parseDegrees(parsed, "--axial-step", 5.0)),
+      scoring);
   const estimation::OrientationScores scores = scorer.scoreOrientations(surface);
 
   std::vector<int> order(static_cast<std::size_t>(scores.size()));
@@ -166,6 +220,7 @@ int runScore(const std::vector<std::string>& args) {
               << ", \"std_score_m\": " << scores.stddev[o]
               << ", \"fit_probability\": " << scores.fit_probability[o] << "}\n";
   }
+  if (print_next) printNextSection(estimation::acquire(scorer, scores, surface, acquisition, rng));
   const std::filesystem::path out = parsed.value("--out").value_or(*belief_dir);
   std::filesystem::create_directories(out);
   drawScoreMap(scorer.orientations(), scores, (out / "score_map.png").string());

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "../options_check.hpp"
 #include "tactex/estimation/belief/gp_likelihood.hpp"
 
 namespace tactex::estimation {
@@ -338,10 +339,43 @@ GpFitResult finish(const RunResult& best_run, GpFitResult result) {
 
 }  // namespace
 
+const robot::ParameterList<GpFitOptions>& GpFitOptions::parameters() {
+  using robot::ValueRange;
+  static const robot::ParameterList<GpFitOptions> list = [] {
+    robot::ParameterList<GpFitOptions> built("GpFitOptions");
+    built
+        .integer("restarts", &GpFitOptions::restarts, "", ValueRange::atLeast(0),
+                 "random starts besides the warm or default start")
+        .integer("subset_size", &GpFitOptions::subset_size, "", ValueRange::atLeast(8),
+                 "points above which the search runs on a random subset of this size first")
+        .integer("max_iterations", &GpFitOptions::max_iterations, "", ValueRange::atLeast(1),
+                 "Ipopt iterations per run")
+        .integer("final_max_iterations", &GpFitOptions::final_max_iterations, "",
+                 ValueRange::atLeast(1), "Ipopt iterations of the polish on all points")
+        .real("tolerance", &GpFitOptions::tolerance, "", ValueRange::positive(),
+              "Ipopt's relative convergence tolerance for runs on all points")
+        .real("restart_tolerance", &GpFitOptions::restart_tolerance, "", ValueRange::positive(),
+              "convergence tolerance of the restarts on half the subset")
+        .integer("restart_max_iterations", &GpFitOptions::restart_max_iterations, "",
+                 ValueRange::atLeast(1), "Ipopt iterations per restart on half the subset")
+        .real("subset_tolerance", &GpFitOptions::subset_tolerance, "", ValueRange::positive(),
+              "convergence tolerance on the whole subset")
+        .real("final_tolerance", &GpFitOptions::final_tolerance, "", ValueRange::positive(),
+              "convergence tolerance of the polish on all points, in whitened coordinates");
+    return built;
+  }();
+  return list;
+}
+
+void GpFitOptions::validate() const {
+  parameters().validate(*this);
+}
+
 GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
                                  const GpHyperparameterBounds& bounds,
                                  const std::optional<GpHyperparameters>& warm_start,
                                  const GpFitOptions& options, std::mt19937_64& rng) {
+  detail::requireValidOptions("fitGpHyperparameters", options);
   requireInput(directions, radii);
   std::vector<GpHyperparameters> starts{warm_start ? bounds.clamp(*warm_start)
                                                    : defaultStart(radii, bounds)};

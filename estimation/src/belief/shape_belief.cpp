@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "../options_check.hpp"
 #include "gp_lapack.hpp"
 #include "tactex/estimation/belief/gp_likelihood.hpp"
 
@@ -115,7 +116,46 @@ double logLikelihoodFromFactor(const Eigen::Ref<const Eigen::MatrixXd>& factor,
 
 }  // namespace
 
-ShapeBelief::ShapeBelief(ShapeBeliefOptions options) : options_(std::move(options)) {}
+const robot::ParameterList<ShapeBeliefOptions>& ShapeBeliefOptions::parameters() {
+  using robot::ValueRange;
+  static const robot::ParameterList<ShapeBeliefOptions> list = [] {
+    robot::ParameterList<ShapeBeliefOptions> built("ShapeBeliefOptions");
+    built
+        .boolean("profile_mean_and_scale_on_update",
+                 &ShapeBeliefOptions::profile_mean_and_scale_on_update,
+                 "re-fit the mean and the variance scale in closed form after added points")
+        .integer("exact_sample_limit", &ShapeBeliefOptions::exact_sample_limit, "",
+                 ValueRange::atLeast(0),
+                 "largest grid sampled exactly (Cholesky); larger grids are sampled pathwise")
+        .integer("fourier_features", &ShapeBeliefOptions::fourier_features, "",
+                 ValueRange::atLeast(2), "random Fourier features of pathwise samples, even")
+        .real("sample_jitter", &ShapeBeliefOptions::sample_jitter, "", ValueRange::nonNegative(),
+              "diagonal jitter before sampling, relative to the signal variance");
+    return built;
+  }();
+  return list;
+}
+
+void ShapeBeliefOptions::validate() const {
+  parameters().validate(*this);
+  if (fourier_features % 2 != 0) {
+    throw robot::InvalidParameter(
+        "ShapeBeliefOptions.fourier_features = " + std::to_string(fourier_features) +
+        ", expected an even count (sine-cosine pairs)");
+  }
+  if (centre && !centre->allFinite()) {
+    std::ostringstream message;
+    message << "ShapeBeliefOptions.centre = (" << centre->transpose()
+            << ") m, expected finite coordinates";
+    throw robot::InvalidParameter(message.str());
+  }
+  fit.validate();
+}
+
+ShapeBelief::ShapeBelief(ShapeBeliefOptions options) : options_(std::move(options)) {
+  detail::requireValidOptions("ShapeBelief", options_.fit);
+  detail::requireValidOptions("ShapeBelief", options_);
+}
 
 void ShapeBelief::requireFitted(const char* what) const {
   if (empty()) throw std::logic_error(std::string(what) + ": the belief has no points yet");

@@ -7,17 +7,11 @@
 #include <string>
 #include <utility>
 
+#include "../options_check.hpp"
 #include "fit_scorer_tables.hpp"
 
 namespace tactex::estimation {
 namespace {
-
-void requirePositiveFinite(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("FitScorerModel: ") + what + " " +
-                                std::to_string(value) + ", expected a finite value > 0");
-  }
-}
 
 bool sameGrid(const DirectionGrid& a, const DirectionGrid& b) {
   if (&a == &b) return true;
@@ -49,6 +43,7 @@ std::unique_ptr<const detail::FitScorerTables> buildTables(
     const robot::HoleContour& hole, std::shared_ptr<const DirectionGrid> grid,
     OrientationGrid orientations, const ScoringOptions& options) {
   if (!grid) throw std::invalid_argument("FitScorerModel: no direction grid");
+  detail::requireValidOptions("FitScorerModel", options);
   auto tables = std::make_unique<detail::FitScorerTables>(grid, std::move(orientations), options);
   const OrientationGrid& grid_of_orientations = tables->orientations;
   if (options.theta_bins % grid_of_orientations.axialCount() != 0) {
@@ -56,8 +51,6 @@ std::unique_ptr<const detail::FitScorerTables> buildTables(
                                 " theta bins are not a whole number per axial rotation (" +
                                 std::to_string(grid_of_orientations.axialCount()) + " rotations)");
   }
-  requirePositiveFinite(options.slab_width, "slab width (m)");
-  requirePositiveFinite(options.success_error, "success error (m)");
   tables->hole_radii = hole.resampleUniform(options.theta_bins);
   tables->geometry =
       detail::makeOutlineGeometry(uniqueEdges(grid->triangles()), options.theta_bins);

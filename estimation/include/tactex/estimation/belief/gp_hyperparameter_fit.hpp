@@ -10,6 +10,7 @@
 #include <random>
 
 #include "tactex/estimation/belief/gp_hyperparameters.hpp"
+#include "tactex/robot/parameter_list.hpp"
 
 namespace tactex::estimation {
 
@@ -22,13 +23,18 @@ struct GpFitOptions {
   // The restarts on half the subset only choose a basin, and the subset's optimum only starts
   // the polish: both loosely converged.
   double restart_tolerance = 1e-2;
-  // Each Ipopt iteration costs about 1.5 ms of its own here (MUMPS and timing calls), ten
-  // times a likelihood evaluation on half the subset; a few iterations tell the basins apart.
+  // An Ipopt iteration costs several likelihood evaluations on half the subset (MUMPS and its
+  // timing calls); a few iterations tell the basins apart.
   int restart_max_iterations = 6;
   double subset_tolerance = 1e-4;
   // The polish runs in coordinates whitened by the curvature measured on the subset, where
   // Ipopt's gradient g predicts the remaining gain as about |g|^2 / 2: 1e-3 leaves ~1e-6.
   double final_tolerance = 1e-3;
+
+  // Every field above with its range and meaning.
+  static const robot::ParameterList<GpFitOptions>& parameters();
+  // Throws robot::InvalidParameter for the first field out of its range.
+  void validate() const;
 };
 
 struct GpFitResult {
@@ -46,8 +52,9 @@ struct GpFitResult {
 // on both extrapolates to all points, and one Ipopt run on all points in coordinates whitened
 // by that curvature polishes the result (a single warm start skips straight to the polish;
 // beyond 4 x subset_size points a middle level of sqrt(subset_size x N) points comes first).
-// Throws std::invalid_argument for fewer than 4 points or bad input, and std::runtime_error
-// when no start yields a positive-definite covariance.
+// Throws std::invalid_argument for fewer than 4 points or bad input (robot::InvalidParameter
+// for options that do not validate), and std::runtime_error when no start yields a
+// positive-definite covariance.
 GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
                                  const GpHyperparameterBounds& bounds,
                                  const std::optional<GpHyperparameters>& warm_start,

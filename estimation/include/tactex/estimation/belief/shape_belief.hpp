@@ -15,12 +15,13 @@
 #include "tactex/estimation/belief/gp_hyperparameters.hpp"
 #include "tactex/estimation/belief/surface_samples.hpp"
 #include "tactex/geometry/triangle_mesh.hpp"
+#include "tactex/robot/parameter_list.hpp"
 
 namespace tactex::estimation {
 
 struct ShapeBeliefOptions {
   GpFitOptions fit;
-  // The centre the radii are measured from. Unset: the centroid of the first fitted cloud,
+  // The centre the radii are measured from (m). Unset: the centroid of the first fitted cloud,
   // which lies inside any object whose surface the cloud samples evenly enough.
   std::optional<Eigen::Vector3d> centre;
   // After addPoints, re-optimize the mean and the overall variance scale (signal and noise
@@ -28,11 +29,17 @@ struct ShapeBeliefOptions {
   bool profile_mean_and_scale_on_update = true;
   int exact_sample_limit = 1500;  // grids up to this size are sampled through a Cholesky
   // Random Fourier features of pathwise samples (sine-cosine pairs, so even). The kernel they
-  // imply errs by at most ~s^2 / sqrt(features) (3% of the signal variance at 1024), well
-  // inside the spread of the 64-sample covariance the scorer sees (~s^2 sqrt(2 / 64), 18%),
-  // and the cost grows with the count: 24 / 45 / 76 ms per 64 samples at 512 / 2048 / 4096.
+  // imply errs by at most about s^2 / sqrt(features) for signal variance s^2, against a spread
+  // of about s^2 sqrt(2 / n) in the covariance of n joint samples; the cost grows with the
+  // count (bench/sampling_bench.cpp).
   int fourier_features = 1024;
   double sample_jitter = 1e-10;  // relative to the signal variance, added before sampling
+
+  // The scalar fields above (not `fit`, which has its own list, nor `centre`).
+  static const robot::ParameterList<ShapeBeliefOptions>& parameters();
+  // Throws robot::InvalidParameter for a field out of its range, an odd feature count, a
+  // centre that is not finite, or fit options that do not validate.
+  void validate() const;
 };
 
 struct BeliefUpdateReport {
@@ -43,6 +50,7 @@ struct BeliefUpdateReport {
 
 class ShapeBelief {
  public:
+  // Throws robot::InvalidParameter for options that do not validate.
   explicit ShapeBelief(ShapeBeliefOptions options = {});
 
   // Estimates the centre (unless given), fits the hyperparameters (restarts drawn from rng,

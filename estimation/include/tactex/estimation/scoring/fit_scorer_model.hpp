@@ -43,8 +43,8 @@ struct SectionScores {
 class FitScorerModel {
  public:
   // Precomputes, per tilt, where every grid direction projects. Throws std::invalid_argument
-  // when the grid is missing, theta_bins < 16 or not a multiple of the axial count, or the
-  // slab width or success error is not finite and positive.
+  // when the grid is missing or theta_bins is not a multiple of the axial count, and
+  // robot::InvalidParameter for options that do not validate (ScoringOptions::validate).
   FitScorerModel(const robot::HoleContour& hole, std::shared_ptr<const DirectionGrid> grid,
                  OrientationGrid orientations, ScoringOptions options = {});
   ~FitScorerModel();
