@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <new>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -50,6 +52,22 @@ void orientationStatistics(OrientationScores& out, double success_error) {
     out.fit_probability[o] /= static_cast<double>(n);
   }
 }
+
+// Storage starting on a cache line, so that whole-vector loads of a lane row never straddle
+// two lines.
+template <typename T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlignment{64};
+  CacheLineAllocator() = default;
+  template <typename U>
+  explicit CacheLineAllocator(const CacheLineAllocator<U>& /*other*/) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlignment)); }
+  void deallocate(T* p, std::size_t /*n*/) { ::operator delete(p, kAlignment); }
+  friend bool operator==(const CacheLineAllocator&, const CacheLineAllocator&) { return true; }
+  friend bool operator!=(const CacheLineAllocator&, const CacheLineAllocator&) { return false; }
+};
+using LaneBuffer = std::vector<float, CacheLineAllocator<float>>;
 
 // Vectors in the group of samples starting at `first` (the last group may be partial).
 int groupVectors(int samples, int first) {
@@ -106,7 +124,7 @@ struct FitScorer::Workspace {
     }
   }
 
-  std::vector<float> inv_radius, inv_contour, contour, mirrored, shift_scores;
+  LaneBuffer inv_radius, inv_contour, contour, mirrored, shift_scores;
   detail::ShiftScratch shift_scratch;
   detail::RadiusBounds bounds;
   detail::PruneScratch prune;
