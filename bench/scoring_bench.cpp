@@ -6,10 +6,14 @@
 // show how the time grows with the direction-grid size (first argument: latLong(a, a / 2)) and with
 // the sample count (second).
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cmath>
 #include <memory>
 #include <random>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "tactex/estimation/scoring/acquisition.hpp"
 #include "tactex/estimation/scoring/fit_scorer.hpp"
@@ -42,6 +46,19 @@ class StarShape {
   Eigen::Vector3d axes_[8];
   double phases_[8], amplitudes_[8];
 };
+
+long minorFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+// Returns the heap's free pages to the system, so the next allocations fault them in again.
+void releaseFreedMemory() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
 
 struct Problem {
   std::shared_ptr<const DirectionGrid> grid;
@@ -124,12 +141,30 @@ void BM_Acquisition(benchmark::State& state) {
 }
 BENCHMARK(BM_Acquisition)->Unit(benchmark::kMillisecond);
 
-void BM_ScorerConstruction(benchmark::State& state) {
+// Building the model and a scorer, `fresh_memory`: with the freed memory handed back to the
+// system before every build, as a process's first build finds it, so that the page faults of
+// fresh memory are part of the cost. Counter minor_faults: page faults per build.
+void constructScorers(benchmark::State& state, bool fresh_memory) {
   const Problem p = makeProblem(64, 1);
+  long faults = 0;
   for (auto _ : state) {
+    if (fresh_memory) {
+      state.PauseTiming();
+      releaseFreedMemory();
+      state.ResumeTiming();
+    }
+    const long before = minorFaults();
     FitScorer scorer(p.hole, p.grid, OrientationGrid::tiltGrid());
     benchmark::DoNotOptimize(&scorer);
+    faults += minorFaults() - before;
   }
+  state.counters["minor_faults"] =
+      benchmark::Counter(static_cast<double>(faults), benchmark::Counter::kAvgIterations);
+}
+
+// Rebuilding in memory the process already holds.
+void BM_ScorerConstruction(benchmark::State& state) {
+  constructScorers(state, false);
 }
 BENCHMARK(BM_ScorerConstruction)->Unit(benchmark::kMillisecond);
 
@@ -138,12 +173,23 @@ void BM_ScorerOnSharedModel(benchmark::State& state) {
   const Problem p = makeProblem(64, 1);
   const auto model =
       std::make_shared<const FitScorerModel>(p.hole, p.grid, OrientationGrid::tiltGrid());
+  long faults = 0;
   for (auto _ : state) {
+    const long before = minorFaults();
     FitScorer scorer(model);
     benchmark::DoNotOptimize(&scorer);
+    faults += minorFaults() - before;
   }
+  state.counters["minor_faults"] =
+      benchmark::Counter(static_cast<double>(faults), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_ScorerOnSharedModel)->Unit(benchmark::kMicrosecond);
+
+// A process's first build. Last, since it leaves the heap trimmed for whatever runs next.
+void BM_ScorerConstructionInFreshMemory(benchmark::State& state) {
+  constructScorers(state, true);
+}
+BENCHMARK(BM_ScorerConstructionInFreshMemory)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

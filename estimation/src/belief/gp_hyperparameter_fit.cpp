@@ -423,8 +423,9 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
         polish_start = run.best;
       }
     }
-    // Curvature grows sublinearly with the count (exponents of 0.3 to 0.5 measured on scanned
-    // spheres, see extrapolatedCurvature): sqrt(2) for twice the points.
+    // Curvature grows sublinearly with the count (extrapolatedCurvature estimates the
+    // exponent; README "Performance" for what it is on scanned spheres): sqrt(2) for twice the
+    // points.
     const auto half_curvature = curvatureAt(halved, bounds, polish_start, std::sqrt(2.0));
     result.subset_evaluations += 3;
     const RunResult refined = runIpopt(*app, partial, bounds, polish_start, options.max_iterations,

@@ -34,8 +34,7 @@ struct PaperModeSettings {
   // centroid), as in the paper, whose GP lived in the object frame. false: from the centroid
   // of the first section's points, as a robot without that knowledge must; the hole then
   // receives the object off its axis by the estimate's error, which the 1 mm clearance rarely
-  // absorbs (measured on 8 held-out tasks x 3 grasps, UCB lambda 1: 100% success in 2.75 steps
-  // with the known centre, 75% in 4.58 without).
+  // absorbs (README "Tuning and comparing exploration policies" for what that costs).
   bool known_object_centre = true;
 };
 
