@@ -81,6 +81,12 @@ struct PaperModeTask::Impl {
         oracle(task.mesh),
         scorer(requireModelOf(task, std::move(model))) {}
 
+  static std::unique_ptr<Impl> withOwnModel(sim::InsertionTask task,
+                                            estimation::OrientationGrid orientations) {
+    auto model = paperModeScorerModel(task, std::move(orientations));
+    return std::make_unique<Impl>(std::move(task), std::move(model));
+  }
+
   static std::shared_ptr<const estimation::FitScorerModel> requireModelOf(
       const sim::InsertionTask& task, std::shared_ptr<const estimation::FitScorerModel> model) {
     if (!model) throw std::invalid_argument("PaperModeTask: no scoring model");
@@ -109,7 +115,7 @@ struct PaperModeTask::Impl {
 };
 
 PaperModeTask::PaperModeTask(sim::InsertionTask task, estimation::OrientationGrid orientations)
-    : PaperModeTask(task, paperModeScorerModel(task, std::move(orientations))) {}
+    : impl_(Impl::withOwnModel(std::move(task), std::move(orientations))) {}
 PaperModeTask::PaperModeTask(sim::InsertionTask task,
                              std::shared_ptr<const estimation::FitScorerModel> model)
     : impl_(std::make_unique<Impl>(std::move(task), std::move(model))) {}

@@ -65,6 +65,7 @@ TEST(FitScorerModel, FourThreadsOnOneModelScoreBitIdenticallyToOneThread) {
                                                      std::vector<OrientationScores>(passes));
   std::vector<std::vector<SectionScores>> sectioned(kThreads, std::vector<SectionScores>(passes));
   std::vector<std::thread> workers;
+  workers.reserve(kThreads);
   for (int t = 0; t < kThreads; ++t) {
     workers.emplace_back([&, t] {
       FitScorer scorer(model);

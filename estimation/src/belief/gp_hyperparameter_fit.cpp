@@ -230,14 +230,16 @@ double variance(const Eigen::VectorXd& v) {
 }
 
 GpHyperparameters defaultStart(const Eigen::VectorXd& radii, const GpHyperparameterBounds& b) {
-  const double spread = std::max(variance(radii), 1e-6 * radii.squaredNorm() / radii.size());
+  const double spread =
+      std::max(variance(radii), 1e-6 * radii.squaredNorm() / static_cast<double>(radii.size()));
   return b.clamp({0.5, spread, 0.1 * spread, mean(radii)});
 }
 
 // Restart box: a data-scaled region inside the bounds, so random starts are plausible shapes.
 GpHyperparameters randomStart(const Eigen::VectorXd& radii, const GpHyperparameterBounds& b,
                               std::mt19937_64& rng) {
-  const double spread = std::max(variance(radii), 1e-6 * radii.squaredNorm() / radii.size());
+  const double spread =
+      std::max(variance(radii), 1e-6 * radii.squaredNorm() / static_cast<double>(radii.size()));
   GpHyperparameters h;
   h.length_scale =
       logUniform(std::max(b.min_length_scale, 0.1), std::min(b.max_length_scale, 2.0), rng);
@@ -436,7 +438,7 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
   auto curvature =
       extrapolatedCurvature(partial, halved, bounds, polish_start, static_cast<double>(n));
   result.subset_evaluations += 6;
-  if (n > kMaxLevelRatio * options.subset_size) {
+  if (n > static_cast<Eigen::Index>(kMaxLevelRatio) * options.subset_size) {
     // Far more points than the subset: its optimum may lie far from theirs. A middle level of
     // sqrt(subset x n) random points, polished the same way, brings the start closer for a
     // small fraction of a full factorization per step.

@@ -128,7 +128,7 @@ std::vector<InitialSection> initialSections(int azimuths, int polar_angles) {
                                 std::to_string(polar_angles) + " grasps, expected >= 1 each");
   }
   std::vector<InitialSection> out;
-  out.reserve(static_cast<std::size_t>(azimuths * polar_angles));
+  out.reserve(static_cast<std::size_t>(azimuths) * static_cast<std::size_t>(polar_angles));
   for (int j = 0; j < polar_angles; ++j) {
     const double polar = M_PI * (j + 0.5) / polar_angles;
     for (int k = 0; k < azimuths; ++k) {

@@ -40,7 +40,7 @@ std::pair<double, double> meanAndStddev(const Row& values) {
 }
 
 std::unique_ptr<const detail::FitScorerTables> buildTables(
-    const robot::HoleContour& hole, std::shared_ptr<const DirectionGrid> grid,
+    const robot::HoleContour& hole, const std::shared_ptr<const DirectionGrid>& grid,
     OrientationGrid orientations, const ScoringOptions& options) {
   if (!grid) throw std::invalid_argument("FitScorerModel: no direction grid");
   detail::requireValidOptions("FitScorerModel", options);
@@ -99,7 +99,7 @@ void requireUsableSamples(const SurfaceSamples& samples, const DirectionGrid& gr
 FitScorerModel::FitScorerModel(const robot::HoleContour& hole,
                                std::shared_ptr<const DirectionGrid> grid,
                                OrientationGrid orientations, ScoringOptions options)
-    : tables_(buildTables(hole, std::move(grid), std::move(orientations), options)) {}
+    : tables_(buildTables(hole, grid, std::move(orientations), options)) {}
 
 FitScorerModel::~FitScorerModel() = default;
 
