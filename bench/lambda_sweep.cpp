@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -26,7 +27,6 @@
 namespace {
 
 using tactex::estimation::AcquisitionSettings;
-using tactex::estimation::Policy;
 using tactex::evaluation::ExploredSection;
 using tactex::evaluation::PaperModeResult;
 using tactex::evaluation::PaperModeSettings;
@@ -43,29 +43,29 @@ struct SweepOptions {
 };
 
 std::string label(const AcquisitionSettings& policy) {
-  if (policy.policy != Policy::kUcb) return tactex::estimation::policyName(policy.policy);
+  if (policy.policy != "ucb") return policy.policy;
   std::ostringstream out;
   out << "ucb:" << policy.lambda;
   return out.str();
 }
 
+// "NAME" or "ucb:LAMBDA"; NAME is any registered policy or alias.
 AcquisitionSettings parsePolicy(const std::string& text) {
-  AcquisitionSettings settings;
   const std::size_t colon = text.find(':');
-  settings.policy = tactex::estimation::policyFromName(text.substr(0, colon));
-  if (colon != std::string::npos) {
-    if (settings.policy != Policy::kUcb) {
-      throw std::invalid_argument("--policies: only ucb takes a lambda, got '" + text + "'");
+  try {
+    AcquisitionSettings settings;
+    settings.policy =
+        tactex::estimation::acquisitionPolicies().canonicalName(text.substr(0, colon));
+    if (colon != std::string::npos) {
+      if (settings.policy != "ucb") {
+        throw std::invalid_argument("only ucb takes a lambda, got '" + text + "'");
+      }
+      AcquisitionSettings::parameters().set(settings, "lambda", text.substr(colon + 1));
     }
-    std::size_t used = 0;
-    settings.lambda = std::stod(text.substr(colon + 1), &used);
-    if (used != text.size() - colon - 1 || !std::isfinite(settings.lambda) ||
-        settings.lambda < 0.0) {
-      throw std::invalid_argument("--policies: lambda in '" + text +
-                                  "' must be a finite number >= 0");
-    }
+    return settings;
+  } catch (const std::invalid_argument& refusal) {
+    throw std::invalid_argument(std::string("--policies: ") + refusal.what());
   }
-  return settings;
 }
 
 std::vector<AcquisitionSettings> parsePolicies(const std::string& list) {
@@ -147,7 +147,8 @@ void printSteps(const PaperModeResult& result) {
   }
 }
 
-// Runs every mission on `threads` workers; each worker builds its own scorer per task.
+// Runs every mission on `threads` workers. Each task's scoring model is built once, by the
+// first worker that needs it, and shared; each worker scores through its own PaperModeTask.
 std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::uint64_t>& seeds,
                             const std::vector<Mission>& missions) {
   std::vector<tactex::sim::InsertionTask> tasks;
@@ -159,6 +160,14 @@ std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::
                    1e3 * tactex::evaluation::bestCandidateError(tasks.back()));
     }
   }
+  std::vector<std::shared_ptr<const tactex::estimation::FitScorerModel>> models(tasks.size());
+  std::vector<std::once_flag> model_built(tasks.size());
+  const auto modelOf = [&](int task) {
+    const auto t = static_cast<std::size_t>(task);
+    std::call_once(model_built[t],
+                   [&] { models[t] = tactex::evaluation::paperModeScorerModel(tasks[t]); });
+    return models[t];
+  };
   const std::vector<ExploredSection> grasps = tactex::evaluation::initialGrasps();
   std::vector<Outcome> outcomes(missions.size());
   std::atomic<std::size_t> next{0};
@@ -168,8 +177,10 @@ std::vector<Outcome> runAll(const SweepOptions& options, const std::vector<std::
     for (std::size_t m = next++; m < missions.size(); m = next++) {
       const Mission& mission = missions[m];
       auto it = built.find(mission.task);
-      if (it == built.end())
-        it = built.emplace(mission.task, PaperModeTask(tasks[mission.task])).first;
+      if (it == built.end()) {
+        it = built.emplace(mission.task, PaperModeTask(tasks[mission.task], modelOf(mission.task)))
+                 .first;
+      }
       PaperModeSettings settings;
       settings.acquisition = options.policies[mission.policy];
       // The same draws for every policy on one (task, grasp): a paired comparison.

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "../options_check.hpp"
 #include "tactex/estimation/belief/gp_likelihood.hpp"
 
 namespace tactex::estimation {
@@ -229,14 +230,16 @@ double variance(const Eigen::VectorXd& v) {
 }
 
 GpHyperparameters defaultStart(const Eigen::VectorXd& radii, const GpHyperparameterBounds& b) {
-  const double spread = std::max(variance(radii), 1e-6 * radii.squaredNorm() / radii.size());
+  const double spread =
+      std::max(variance(radii), 1e-6 * radii.squaredNorm() / static_cast<double>(radii.size()));
   return b.clamp({0.5, spread, 0.1 * spread, mean(radii)});
 }
 
 // Restart box: a data-scaled region inside the bounds, so random starts are plausible shapes.
 GpHyperparameters randomStart(const Eigen::VectorXd& radii, const GpHyperparameterBounds& b,
                               std::mt19937_64& rng) {
-  const double spread = std::max(variance(radii), 1e-6 * radii.squaredNorm() / radii.size());
+  const double spread =
+      std::max(variance(radii), 1e-6 * radii.squaredNorm() / static_cast<double>(radii.size()));
   GpHyperparameters h;
   h.length_scale =
       logUniform(std::max(b.min_length_scale, 0.1), std::min(b.max_length_scale, 2.0), rng);
@@ -338,10 +341,43 @@ GpFitResult finish(const RunResult& best_run, GpFitResult result) {
 
 }  // namespace
 
+const robot::ParameterList<GpFitOptions>& GpFitOptions::parameters() {
+  using robot::ValueRange;
+  static const robot::ParameterList<GpFitOptions> list = [] {
+    robot::ParameterList<GpFitOptions> built("GpFitOptions");
+    built
+        .integer("restarts", &GpFitOptions::restarts, "", ValueRange::atLeast(0),
+                 "random starts besides the warm or default start")
+        .integer("subset_size", &GpFitOptions::subset_size, "", ValueRange::atLeast(8),
+                 "points above which the search runs on a random subset of this size first")
+        .integer("max_iterations", &GpFitOptions::max_iterations, "", ValueRange::atLeast(1),
+                 "Ipopt iterations per run")
+        .integer("final_max_iterations", &GpFitOptions::final_max_iterations, "",
+                 ValueRange::atLeast(1), "Ipopt iterations of the polish on all points")
+        .real("tolerance", &GpFitOptions::tolerance, "", ValueRange::positive(),
+              "Ipopt's relative convergence tolerance for runs on all points")
+        .real("restart_tolerance", &GpFitOptions::restart_tolerance, "", ValueRange::positive(),
+              "convergence tolerance of the restarts on half the subset")
+        .integer("restart_max_iterations", &GpFitOptions::restart_max_iterations, "",
+                 ValueRange::atLeast(1), "Ipopt iterations per restart on half the subset")
+        .real("subset_tolerance", &GpFitOptions::subset_tolerance, "", ValueRange::positive(),
+              "convergence tolerance on the whole subset")
+        .real("final_tolerance", &GpFitOptions::final_tolerance, "", ValueRange::positive(),
+              "convergence tolerance of the polish on all points, in whitened coordinates");
+    return built;
+  }();
+  return list;
+}
+
+void GpFitOptions::validate() const {
+  parameters().validate(*this);
+}
+
 GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
                                  const GpHyperparameterBounds& bounds,
                                  const std::optional<GpHyperparameters>& warm_start,
                                  const GpFitOptions& options, std::mt19937_64& rng) {
+  detail::requireValidOptions("fitGpHyperparameters", options);
   requireInput(directions, radii);
   std::vector<GpHyperparameters> starts{warm_start ? bounds.clamp(*warm_start)
                                                    : defaultStart(radii, bounds)};
@@ -389,8 +425,9 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
         polish_start = run.best;
       }
     }
-    // Curvature grows sublinearly with the count (exponents of 0.3 to 0.5 measured on scanned
-    // spheres, see extrapolatedCurvature): sqrt(2) for twice the points.
+    // Curvature grows sublinearly with the count (extrapolatedCurvature estimates the
+    // exponent; README "Performance" for what it is on scanned spheres): sqrt(2) for twice the
+    // points.
     const auto half_curvature = curvatureAt(halved, bounds, polish_start, std::sqrt(2.0));
     result.subset_evaluations += 3;
     const RunResult refined = runIpopt(*app, partial, bounds, polish_start, options.max_iterations,
@@ -401,7 +438,7 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
   auto curvature =
       extrapolatedCurvature(partial, halved, bounds, polish_start, static_cast<double>(n));
   result.subset_evaluations += 6;
-  if (n > kMaxLevelRatio * options.subset_size) {
+  if (n > static_cast<Eigen::Index>(kMaxLevelRatio) * options.subset_size) {
     // Far more points than the subset: its optimum may lie far from theirs. A middle level of
     // sqrt(subset x n) random points, polished the same way, brings the start closer for a
     // small fraction of a full factorization per step.
