@@ -20,7 +20,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   blackboard->set("x", tactex::bt::Value(3));
   blackboard->set("s", tactex::bt::Value("text"));
   try {
-    script.run(*blackboard);
+    // The limits every tree gets by default, so what the fuzzer finds is what a tree would do
+    // (a ScriptLimitError is a RuntimeError).
+    script.run(*blackboard, nullptr, tactex::bt::ScriptLimits{});
   } catch (const tactex::bt::RuntimeError&) {
   }
   return 0;

@@ -15,6 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     factory.registerTreesFromText(text, "<fuzz>");
     tactex::bt::Tree tree = factory.createMainTree();
     // A few ticks exercise the built nodes too; a script error is a RuntimeError, not a bug.
+    // The scripts run with the factory's default ScriptLimits, as in any tree.
     for (int i = 0; i < 3 && tree.tickExactlyOnce() == tactex::bt::NodeStatus::kRunning; ++i) {
     }
   } catch (const tactex::bt::Error&) {

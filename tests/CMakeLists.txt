@@ -12,6 +12,7 @@ tactex_add_test_suite(tactex_executive_tests LABEL executive
     executive/value_test.cpp
     executive/blackboard_test.cpp
     executive/script_test.cpp
+    executive/script_limits_test.cpp
     executive/sequence_fallback_test.cpp
     executive/parallel_test.cpp
     executive/conditional_controls_test.cpp

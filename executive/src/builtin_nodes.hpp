@@ -48,7 +48,7 @@ class PortScript {
     return script_;
   }
   Value run(const TreeNode& node) {
-    return get(node).run(*node.config().blackboard, node.config().enums);
+    return get(node).run(*node.config().blackboard, node.config().enums, node.scriptLimits());
   }
 
  private:

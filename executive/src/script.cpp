@@ -35,6 +35,12 @@ class EvalError : public std::runtime_error {
   int column_;
 };
 
+// A run that went past one of its ScriptLimits.
+class LimitError : public EvalError {
+ public:
+  using EvalError::EvalError;
+};
+
 // Failures are rare: cold and out of line, their message building stays off the hot path.
 [[noreturn, gnu::cold, gnu::noinline]] void fail(int column, const std::string& message) {
   throw EvalError(column, message);
@@ -77,6 +83,21 @@ std::string textOf(const Value& value) {
 
 std::string textOf(const Number& number) {
   return textOf(number.toValue());
+}
+
+// The text of left followed by that of right ('..', '+' of strings, string '+='), counted
+// against the run's limits before it is built, so a runaway script never allocates it.
+std::string joinText(EvalContext& context, int column, const Value& left, const Value& right) {
+  const std::string left_number = left.isString() ? std::string() : textOf(left);
+  const std::string right_number = right.isString() ? std::string() : textOf(right);
+  const std::string& left_text = left.isString() ? left.asStringUnchecked() : left_number;
+  const std::string& right_text = right.isString() ? right.asStringUnchecked() : right_number;
+  context.build(column, left_text.size() + right_text.size());
+  std::string joined;
+  joined.reserve(left_text.size() + right_text.size());
+  joined += left_text;
+  joined += right_text;
+  return joined;
 }
 
 [[noreturn]] void failNotPermitted(int column, const char* symbol, const Value& left,
@@ -213,9 +234,11 @@ bool isPresent(const Blackboard::Entry& entry) {
 
 enum class ReadResult : std::uint8_t { kNumber, kOther, kAbsent };
 
-// Reads the entry under its lock, numbers straight into number, anything else into other.
-// kAbsent when the entry was unset since it was cached.
-ReadResult readEntry(const Blackboard::Entry& entry, Number& number, Value& other) {
+// Reads the entry under its lock, numbers straight into number, anything else into other (a
+// string's copy counted against the run's allocation limit). kAbsent when the entry was unset
+// since it was cached.
+ReadResult readEntry(EvalContext& context, int column, const Blackboard::Entry& entry,
+                     Number& number, Value& other) {
   std::lock_guard<std::mutex> lock(entry.mutex);
   if (!entry.present) return ReadResult::kAbsent;
   const Value& value = entry.value;
@@ -229,10 +252,21 @@ ReadResult readEntry(const Blackboard::Entry& entry, Number& number, Value& othe
     case Value::Kind::kBool:
       number = Number::fromBool(value.asBoolUnchecked());
       return ReadResult::kNumber;
+    case Value::Kind::kString:
+      context.allocate(column, value.asStringUnchecked().size());
+      other = value;
+      return ReadResult::kOther;
     default:
       other = value;
       return ReadResult::kOther;
   }
+}
+
+// A copy of the entry's value, counted like readEntry's.
+Value readValue(EvalContext& context, int column, const Blackboard::Entry& entry) {
+  std::lock_guard<std::mutex> lock(entry.mutex);
+  if (entry.value.isString()) context.allocate(column, entry.value.asStringUnchecked().size());
+  return entry.value;
 }
 
 int tallest(const std::vector<const Expr*>& nodes) {
@@ -243,6 +277,10 @@ int tallest(const std::vector<const Expr*>& nodes) {
 }
 
 }  // namespace
+
+void failLimit(int column, const std::string& message) {
+  throw LimitError(column, "script limit reached: " + message);
+}
 
 const char* symbolOf(UnaryOp op) {
   switch (op) {
@@ -348,28 +386,29 @@ LiteralExpr::LiteralExpr(int column, Value value) : Expr(column, 1), value_(std:
   if (is_number_) number_ = numberOf(value_);
 }
 
-bool LiteralExpr::evaluate(EvalContext& /*context*/, Number& number, Value& other) const {
+bool LiteralExpr::evaluateNode(EvalContext& context, Number& number, Value& other) const {
   if (is_number_) {
     number = number_;
     return true;
   }
+  if (value_.isString()) context.allocate(column(), value_.asStringUnchecked().size());
   other = value_;
   return false;
 }
 
-bool NameExpr::evaluate(EvalContext& context, Number& number, Value& other) const {
+bool NameExpr::evaluateNode(EvalContext& context, Number& number, Value& other) const {
   // Enum names win over blackboard entries, as in BehaviorTree.CPP.
   if (const std::int64_t* constant = variable_->enumValue(context.enums)) {
     number = Number::fromReal(static_cast<double>(*constant));
     return true;
   }
   if (const Blackboard::Entry* entry = variable_->cached(context.board)) {
-    const ReadResult result = readEntry(*entry, number, other);
+    const ReadResult result = readEntry(context, column(), *entry, number, other);
     if (result != ReadResult::kAbsent) return result == ReadResult::kNumber;
   }
   const Blackboard::Entry* entry = variable_->find(context.board);
   if (entry == nullptr) failUndefined();
-  const ReadResult result = readEntry(*entry, number, other);
+  const ReadResult result = readEntry(context, column(), *entry, number, other);
   if (result == ReadResult::kAbsent) other = Value();  // unset meanwhile: reads as empty
   return result == ReadResult::kNumber;
 }
@@ -380,7 +419,7 @@ void NameExpr::failUndefined() const {
 
 // ---- Operators ---------------------------------------------------------------------------
 
-bool UnaryExpr::evaluate(EvalContext& context, Number& number, Value& /*other*/) const {
+bool UnaryExpr::evaluateNode(EvalContext& context, Number& number, Value& /*other*/) const {
   if (operand_->evaluate(context, number, operand_other_)) {
     number = apply(number);
     return true;
@@ -416,7 +455,7 @@ Number UnaryExpr::apply(const Number& operand) const {
   return operand;
 }
 
-bool BinaryExpr::evaluate(EvalContext& context, Number& number, Value& other) const {
+bool BinaryExpr::evaluateNode(EvalContext& context, Number& number, Value& other) const {
   // Both sides first, always: && and || do not short-circuit in BehaviorTree.CPP.
   Number left;
   Number right;
@@ -429,7 +468,7 @@ bool BinaryExpr::evaluate(EvalContext& context, Number& number, Value& other) co
   // Taken out of the members, which then hold nothing (no strings, no user data) between runs.
   Value left_value = std::exchange(left_other_, Value());
   Value right_value = std::exchange(right_other_, Value());
-  other = applyToValues(asValue(left_is_number, left, left_value),
+  other = applyToValues(context, asValue(left_is_number, left, left_value),
                         asValue(right_is_number, right, right_value));
   return false;
 }
@@ -469,18 +508,18 @@ Number BinaryExpr::applyToNumbers(const Number& left, const Number& right) const
   failNotPermitted(column(), symbolOf(op_), left.toValue(), right.toValue());
 }
 
-Value BinaryExpr::applyToValues(const Value& left, const Value& right) const {
+Value BinaryExpr::applyToValues(EvalContext& context, const Value& left, const Value& right) const {
   const char* symbol = symbolOf(op_);
   requireInitialized(column(), symbol, left, right);
   if (isNumeric(left) && isNumeric(right) && op_ != BinaryOp::kConcat) {
     return applyToNumbers(numberOf(left), numberOf(right)).toValue();
   }
   if (op_ == BinaryOp::kAdd && left.isString() && right.isString()) {
-    return Value(left.asStringUnchecked() + right.asStringUnchecked());
+    return Value(joinText(context, column(), left, right));
   }
   if (op_ == BinaryOp::kConcat && (left.isString() || right.isString()) && canConcatenate(left) &&
       canConcatenate(right)) {
-    return Value(textOf(left) + textOf(right));
+    return Value(joinText(context, column(), left, right));
   }
   failNotPermitted(column(), symbol, left, right);
 }
@@ -492,7 +531,7 @@ ComparisonExpr::ComparisonExpr(int column, std::vector<const Expr*> operands,
       ops_(std::move(ops)),
       op_columns_(std::move(op_columns)) {}
 
-bool ComparisonExpr::evaluate(EvalContext& context, Number& number, Value& /*other*/) const {
+bool ComparisonExpr::evaluateNode(EvalContext& context, Number& number, Value& /*other*/) const {
   number = Number::truth(holds(context));
   return true;
 }
@@ -523,7 +562,7 @@ bool ComparisonExpr::holds(EvalContext& context) const {
   return true;
 }
 
-bool TernaryExpr::evaluate(EvalContext& context, Number& number, Value& other) const {
+bool TernaryExpr::evaluateNode(EvalContext& context, Number& number, Value& other) const {
   // Only the chosen branch runs.
   return (conditionHolds(context) ? if_true_ : if_false_)->evaluate(context, number, other);
 }
@@ -548,7 +587,7 @@ bool TernaryExpr::conditionHolds(EvalContext& context) const {
 
 // ---- Assignment --------------------------------------------------------------------------
 
-bool AssignExpr::evaluate(EvalContext& context, Number& /*number*/, Value& other) const {
+bool AssignExpr::evaluateNode(EvalContext& context, Number& /*number*/, Value& other) const {
   // The entry first, then the value: 'x := x' on a new x sees an empty x, as upstream does.
   Blackboard::Entry& entry = targetEntry(context);
   Value operand = value_->value(context);
@@ -558,9 +597,9 @@ bool AssignExpr::evaluate(EvalContext& context, Number& /*number*/, Value& other
   if (op_ == AssignOp::kCreate || op_ == AssignOp::kAssign) {
     store(entry, std::move(operand));
   } else {
-    store(entry, combine(entry, operand));
+    store(entry, combine(context, entry, operand));
   }
-  other = Blackboard::read(entry);  // the value as stored, after any conversion
+  other = readValue(context, column(), entry);  // the value as stored, after any conversion
   return false;
 }
 
@@ -575,9 +614,10 @@ Blackboard::Entry& AssignExpr::targetEntry(EvalContext& context) const {
 }
 
 // The new value of a compound assignment, before it is stored with the entry's kind.
-Value AssignExpr::combine(const Blackboard::Entry& entry, const Value& operand) const {
+Value AssignExpr::combine(EvalContext& context, const Blackboard::Entry& entry,
+                          const Value& operand) const {
   const char* symbol = symbolOf(op_);
-  const Value current = Blackboard::read(entry);
+  const Value current = readValue(context, column(), entry);
   if (current.empty()) {
     fail(column(), std::string("the left operand of ") + symbol + " is not initialized");
   }
@@ -600,7 +640,7 @@ Value AssignExpr::combine(const Blackboard::Entry& entry, const Value& operand) 
     }
   }
   if (operand.isString() && op_ == AssignOp::kAdd && canConcatenate(current)) {
-    return Value(textOf(current) + operand.asStringUnchecked());
+    return Value(joinText(context, column(), current, operand));
   }
   failNotPermitted(column(), symbol, current, operand);
 }
@@ -625,8 +665,9 @@ Variable* ScriptProgram::variable(std::string_view name) {
   return variable;
 }
 
-Value ScriptProgram::run(Blackboard& board, const EnumTable* enums) const {
-  EvalContext context{board, enums};
+Value ScriptProgram::run(Blackboard& board, const EnumTable* enums,
+                         const ScriptLimits& limits) const {
+  EvalContext context{board, enums, limits};
   Number discarded_number;
   for (std::size_t i = 0; i + 1 < statements_.size(); ++i) {
     statements_[i]->evaluate(context, discarded_number, discarded_);
@@ -645,12 +686,16 @@ Script Script::compile(std::string_view code) {
   return script;
 }
 
-Value Script::run(Blackboard& blackboard, const EnumTable* enums) const {
+Value Script::run(Blackboard& blackboard, const EnumTable* enums,
+                  const ScriptLimits& limits) const {
   if (program_ == nullptr) return {};
   try {
-    return program_->run(blackboard, enums);
+    return program_->run(blackboard, enums, limits);
   } catch (const std::bad_alloc&) {
     throw;
+  } catch (const detail::LimitError& error) {
+    throw ScriptLimitError("script '" + program_->source() + "': column " +
+                           std::to_string(error.column()) + ": " + error.what());
   } catch (const detail::EvalError& error) {
     throw RuntimeError("script '" + program_->source() + "': column " +
                        std::to_string(error.column()) + ": " + error.what());

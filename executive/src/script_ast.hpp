@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "tactex/executive/blackboard.hpp"
 #include "tactex/executive/convert.hpp"
+#include "tactex/executive/script.hpp"
 #include "tactex/executive/value.hpp"
 
 namespace tactex::bt::detail {
@@ -45,9 +47,41 @@ const char* symbolOf(BinaryOp op);
 const char* symbolOf(CompareOp op);
 const char* symbolOf(AssignOp op);
 
+// Throws the error Script::run reports as ScriptLimitError.
+[[noreturn]] void failLimit(int column, const std::string& message);
+
+// One run of a program: where it reads and writes, and what it has used of its limits.
 struct EvalContext {
   Blackboard& board;
   const EnumTable* enums;
+  const ScriptLimits& limits;
+  std::uint64_t steps = 0;
+  std::size_t allocated_bytes = 0;
+
+  void countStep(int column) {
+    if (++steps > limits.max_steps) {
+      failLimit(column,
+                "more than max_steps = " + std::to_string(limits.max_steps) + " evaluation steps");
+    }
+  }
+  // Accounts for a string of this many bytes before it is created or copied.
+  void allocate(int column, std::size_t bytes) {
+    if (bytes >
+        limits.max_allocated_bytes - std::min(allocated_bytes, limits.max_allocated_bytes)) {
+      failLimit(column, "a string of " + std::to_string(bytes) + " bytes would take the run past" +
+                            " max_allocated_bytes = " + std::to_string(limits.max_allocated_bytes));
+    }
+    allocated_bytes += bytes;
+  }
+  // Accounts for a string the script builds (concatenation), checked before it exists.
+  void build(int column, std::size_t length) {
+    if (length > limits.max_string_length) {
+      failLimit(column, "a string of " + std::to_string(length) +
+                            " bytes would exceed max_string_length = " +
+                            std::to_string(limits.max_string_length));
+    }
+    allocate(column, length);
+  }
 };
 
 // A name used by the script. Every mention of the same name shares one Variable, so the
@@ -124,9 +158,13 @@ class Expr {
   Expr& operator=(const Expr&) = delete;
   virtual ~Expr() = default;
 
-  // Evaluates the node once. Returns true with the result in number, or false with it in
-  // other (which may be any value, a number included, when the node has no numeric path).
-  virtual bool evaluate(EvalContext& context, Number& number, Value& other) const = 0;
+  // Evaluates the node once, a step against ScriptLimits::max_steps. Returns true with the
+  // result in number, or false with it in other (which may be any value, a number included,
+  // when the node has no numeric path).
+  bool evaluate(EvalContext& context, Number& number, Value& other) const {
+    context.countStep(column_);
+    return evaluateNode(context, number, other);
+  }
   // The result as a Value.
   Value value(EvalContext& context) const {
     Number number;
@@ -141,6 +179,8 @@ class Expr {
   [[nodiscard]] int height() const { return height_; }
 
  private:
+  virtual bool evaluateNode(EvalContext& context, Number& number, Value& other) const = 0;
+
   int column_;
   int height_;
 };
@@ -148,9 +188,9 @@ class Expr {
 class LiteralExpr final : public Expr {
  public:
   LiteralExpr(int column, Value value);
-  bool evaluate(EvalContext& context, Number& number, Value& other) const override;
 
  private:
+  bool evaluateNode(EvalContext& context, Number& number, Value& other) const override;
   Value value_;
   bool is_number_ = false;
   Number number_;
@@ -159,10 +199,10 @@ class LiteralExpr final : public Expr {
 class NameExpr final : public Expr {
  public:
   NameExpr(int column, Variable* variable) : Expr(column, 1), variable_(variable) {}
-  bool evaluate(EvalContext& context, Number& number, Value& other) const override;
   [[nodiscard]] Variable* variable() const { return variable_; }
 
  private:
+  bool evaluateNode(EvalContext& context, Number& number, Value& other) const override;
   [[noreturn]] void failUndefined() const;
 
   Variable* variable_;
@@ -172,9 +212,9 @@ class UnaryExpr final : public Expr {
  public:
   UnaryExpr(int column, UnaryOp op, const Expr* operand)
       : Expr(column, operand->height() + 1), op_(op), operand_(operand) {}
-  bool evaluate(EvalContext& context, Number& number, Value& other) const override;
 
  private:
+  bool evaluateNode(EvalContext& context, Number& number, Value& other) const override;
   Number apply(const Number& operand) const;
 
   UnaryOp op_;
@@ -189,11 +229,11 @@ class BinaryExpr final : public Expr {
         op_(op),
         left_(left),
         right_(right) {}
-  bool evaluate(EvalContext& context, Number& number, Value& other) const override;
 
  private:
+  bool evaluateNode(EvalContext& context, Number& number, Value& other) const override;
   Number applyToNumbers(const Number& left, const Number& right) const;
-  Value applyToValues(const Value& left, const Value& right) const;
+  Value applyToValues(EvalContext& context, const Value& left, const Value& right) const;
 
   BinaryOp op_;
   const Expr* left_;
@@ -210,9 +250,9 @@ class ComparisonExpr final : public Expr {
  public:
   ComparisonExpr(int column, std::vector<const Expr*> operands, std::vector<CompareOp> ops,
                  std::vector<int> op_columns);
-  bool evaluate(EvalContext& context, Number& number, Value& other) const override;
 
  private:
+  bool evaluateNode(EvalContext& context, Number& number, Value& other) const override;
   bool holds(EvalContext& context) const;
 
   std::vector<const Expr*> operands_;
@@ -229,9 +269,9 @@ class TernaryExpr final : public Expr {
         condition_(condition),
         if_true_(if_true),
         if_false_(if_false) {}
-  bool evaluate(EvalContext& context, Number& number, Value& other) const override;
 
  private:
+  bool evaluateNode(EvalContext& context, Number& number, Value& other) const override;
   bool conditionHolds(EvalContext& context) const;
 
   const Expr* condition_;
@@ -244,11 +284,11 @@ class AssignExpr final : public Expr {
  public:
   AssignExpr(int column, AssignOp op, Variable* target, const Expr* value)
       : Expr(column, value->height() + 1), op_(op), target_(target), value_(value) {}
-  bool evaluate(EvalContext& context, Number& number, Value& other) const override;
 
  private:
+  bool evaluateNode(EvalContext& context, Number& number, Value& other) const override;
   Blackboard::Entry& targetEntry(EvalContext& context) const;
-  Value combine(const Blackboard::Entry& entry, const Value& operand) const;
+  Value combine(EvalContext& context, const Blackboard::Entry& entry, const Value& operand) const;
   void store(Blackboard::Entry& entry, Value value) const;
 
   AssignOp op_;
@@ -278,7 +318,7 @@ class ScriptProgram {
 
   // Evaluates the statements in order; the value of the last one. Throws std::exception
   // subclasses; Script::run turns them into RuntimeError.
-  Value run(Blackboard& board, const EnumTable* enums) const;
+  Value run(Blackboard& board, const EnumTable* enums, const ScriptLimits& limits) const;
 
  private:
   std::string source_;

@@ -93,6 +93,7 @@ Tree TreeBuilder::build(const std::string& tree_id, Blackboard::Ptr root_blackbo
   }
   tree_ = Tree();
   tree_.enums_ = factory_.enums_;
+  tree_.context_->setScriptLimits(factory_.script_limits_);
   tree_.source_xml_ = library.combinedXml();
   if (!root_blackboard) root_blackboard = Blackboard::create();
   tree_.subtrees_.push_back(SubtreeInstance{tree_id, tree_id, root_blackboard});

@@ -78,7 +78,7 @@ std::optional<NodeStatus> TreeNode::checkPreConditions() {
   const NodeStatus current = status();
   auto holds = [this](const Script& script) {
     try {
-      return Script::truthy(script.run(*config_.blackboard, config_.enums));
+      return Script::truthy(script.run(*config_.blackboard, config_.enums, scriptLimits()));
     } catch (const std::exception& e) {
       throw NodeExecutionError("node " + describe() + ": " + e.what());
     }
@@ -106,7 +106,7 @@ std::optional<NodeStatus> TreeNode::checkPreConditions() {
 void TreeNode::runScript(const Script& script) {
   if (script.empty()) return;
   try {
-    script.run(*config_.blackboard, config_.enums);
+    script.run(*config_.blackboard, config_.enums, scriptLimits());
   } catch (const std::exception& e) {
     throw NodeExecutionError("node " + describe() + ": " + e.what());
   }
@@ -197,6 +197,11 @@ void TreeNode::waitUntil(std::chrono::steady_clock::time_point deadline) const {
 
 void TreeNode::waitForWakeUp() const {
   if (config_.context != nullptr) config_.context->requestWaitForWakeUp();
+}
+
+const ScriptLimits& TreeNode::scriptLimits() const {
+  static const ScriptLimits kDefaults;
+  return config_.context != nullptr ? config_.context->scriptLimits() : kDefaults;
 }
 
 void TreeNode::visitChildren(const std::function<void(TreeNode&)>& /*visitor*/) {}

@@ -37,6 +37,12 @@ class RuntimeError : public Error {
   using Error::Error;
 };
 
+// A script run went past one of its ScriptLimits; the message names the limit and its value.
+class ScriptLimitError : public RuntimeError {
+ public:
+  using RuntimeError::RuntimeError;
+};
+
 // An exception raised while a node ticked, with the node named (innermost node only: outer
 // nodes pass it through unchanged).
 class NodeExecutionError : public RuntimeError {

@@ -75,6 +75,11 @@ class Factory {
   // A name that scripts and enum-typed ports understand as an integer.
   void registerScriptingEnum(const std::string& name, std::int64_t value);
 
+  // The limits of one script run (string length, bytes, steps) in every tree built from now
+  // on; a tree's own can be changed afterwards through Tree::context().
+  void setScriptLimits(const ScriptLimits& limits) { script_limits_ = limits; }
+  [[nodiscard]] const ScriptLimits& scriptLimits() const { return script_limits_; }
+
   // Reads every <BehaviorTree> of a file (and of the files it includes).
   void registerTreesFromFile(const std::string& path);
   void registerTreesFromText(const std::string& xml, const std::string& origin = "<text>");
@@ -99,6 +104,7 @@ class Factory {
   std::map<std::string, NodeManifest> manifests_;
   std::map<std::string, NodeBuilder> builders_;
   std::shared_ptr<EnumTable> enums_;
+  ScriptLimits script_limits_;
   std::unique_ptr<detail::TreeLibrary> library_;
   std::vector<void*> plugin_handles_;
 };

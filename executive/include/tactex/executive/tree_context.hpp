@@ -1,5 +1,5 @@
 // What all nodes of one tree share: the wake-up signal, the sleep requests that let the tick
-// loop wait instead of spin, and the status observers (loggers).
+// loop wait instead of spin, the status observers (loggers) and the limits of its scripts.
 #pragma once
 
 #include <atomic>
@@ -10,6 +10,7 @@
 #include <mutex>
 #include <vector>
 
+#include "tactex/executive/script.hpp"
 #include "tactex/executive/status.hpp"
 
 namespace tactex::bt {
@@ -50,6 +51,11 @@ class TreeContext {
   [[nodiscard]] bool hasObservers() const { return has_observers_.load(std::memory_order_acquire); }
   void notify(const Transition& transition);
 
+  // The limits of every script this tree's nodes run. The factory sets its own when it builds
+  // the tree; change them only while the tree is not ticking.
+  void setScriptLimits(const ScriptLimits& limits) { script_limits_ = limits; }
+  [[nodiscard]] const ScriptLimits& scriptLimits() const { return script_limits_; }
+
  private:
   std::atomic<bool> wake_up_{false};
   std::mutex wake_mutex_;
@@ -62,6 +68,8 @@ class TreeContext {
   std::mutex observers_mutex_;
   std::vector<std::pair<int, TransitionObserver>> observers_;
   int next_observer_id_ = 0;
+
+  ScriptLimits script_limits_;
 };
 
 }  // namespace tactex::bt

@@ -110,6 +110,8 @@ class TreeNode {
   // sleep until the deadline or a wake-up.
   void waitUntil(std::chrono::steady_clock::time_point deadline) const;
   void waitForWakeUp() const;
+  // The limits for scripts this node runs: its tree's, or the defaults outside a tree.
+  [[nodiscard]] const ScriptLimits& scriptLimits() const;
 
   virtual void visitChildren(const std::function<void(TreeNode&)>& visitor);
   [[nodiscard]] std::string describe() const;  // "'name' [ID] (file:line)"
