@@ -18,7 +18,7 @@ bool sameDeclaredType(const PortType& a, const PortType& b) {
 }
 
 // Stores value into an entry whose current value is non-empty, keeping the current kind.
-void writeKeepingKind(Blackboard::Entry& entry, Value value) {
+void writeKeepingKind(Blackboard::Entry& entry, Value value, const EnumTable* enums) {
   const Value& current = entry.value;
   if (current.kind() == value.kind()) {
     entry.value = std::move(value);
@@ -36,11 +36,20 @@ void writeKeepingKind(Blackboard::Entry& entry, Value value) {
     entry.value = Value(value.toBool());
     return;
   }
+  if (current.kind() == Value::Kind::kBool && value.isString()) {
+    bool flag = false;
+    if (!parseBool(value.asStringUnchecked(), flag)) {
+      throw RuntimeError("cannot store '" + value.asStringUnchecked() + "' in entry '" + entry.key +
+                         "', which holds a bool (true, false, 1 or 0)");
+    }
+    entry.value = Value(flag);
+    return;
+  }
   if (current.isNumber() && value.isString()) {
-    Value number = parseNumber(value.asStringUnchecked());
+    const Value number = numberFromText(value.asStringUnchecked(), enums);
     if (number.empty()) {
       throw RuntimeError("cannot store '" + value.asStringUnchecked() + "' in entry '" + entry.key +
-                         "', which holds a number");
+                         "', which holds a number (numeric text, true, false or an enum name)");
     }
     entry.value =
         current.kind() == Value::Kind::kInt ? Value(number.toInt()) : Value(number.toReal());
@@ -154,7 +163,7 @@ std::vector<std::string> Blackboard::keys() const {
   return out;
 }
 
-void Blackboard::write(Entry& entry, Value value) {
+void Blackboard::write(Entry& entry, Value value, const EnumTable* enums) {
   if (value.empty()) throw RuntimeError("cannot store an empty value in entry '" + entry.key + "'");
   std::lock_guard<std::mutex> lock(entry.mutex);
   if (entry.value.empty()) {
@@ -164,7 +173,7 @@ void Blackboard::write(Entry& entry, Value value) {
       entry.value = std::move(value);
     }
   } else {
-    writeKeepingKind(entry, std::move(value));
+    writeKeepingKind(entry, std::move(value), enums);
   }
   ++entry.sequence;
 }
@@ -180,7 +189,7 @@ void Blackboard::writeTyped(Entry& entry, Value value, const PortType& type) {
   } else if (entry.type.isString()) {
     entry.value = Value(value.toString());
   } else if (value.isNumber() && !entry.value.empty() && entry.value.isNumber()) {
-    writeKeepingKind(entry, std::move(value));
+    writeKeepingKind(entry, std::move(value), nullptr);
   } else {
     throwTypeConflict(entry, type);
   }

@@ -26,6 +26,18 @@ std::vector<std::string_view> splitOnSemicolons(std::string_view text) {
   return parts;
 }
 
+Value numberFromText(std::string_view text, const EnumTable* enums) {
+  Value number = parseNumber(text);
+  if (!number.empty()) return number;
+  if (text == "true") return Value(1);
+  if (text == "false") return Value(0);
+  if (enums != nullptr) {
+    const auto it = enums->find(std::string(text));
+    if (it != enums->end()) return Value(it->second);
+  }
+  return {};
+}
+
 bool parseBool(std::string_view text, bool& out) {
   if (text == "true" || text == "True" || text == "TRUE" || text == "1") {
     out = true;

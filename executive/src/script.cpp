@@ -151,18 +151,12 @@ bool logicOperand(int column, const char* symbol, const Number& number) {
   failLogicOperand(column, symbol, number);
 }
 
-// The number a string stands for when it is compared with a number: numeric text, true/false
-// or an enum name.
-double numberFromText(int column, const std::string& text, const EnumTable* enums) {
-  const Value number = parseNumber(text);
-  if (!number.empty()) return numberOf(number).real;
-  if (text == "true") return 1.0;
-  if (text == "false") return 0.0;
-  if (enums != nullptr) {
-    const auto it = enums->find(text);
-    if (it != enums->end()) return static_cast<double>(it->second);
-  }
-  fail(column, "cannot compare '" + text + "' with a number: it is not numeric");
+// The number a string stands for when it is compared with a number.
+double comparedNumber(int column, const std::string& text, const EnumTable* enums) {
+  const Value number = numberFromText(text, enums);
+  if (number.empty())
+    fail(column, "cannot compare '" + text + "' with a number: it is not numeric");
+  return numberOf(number).real;
 }
 
 bool compareNumbers(CompareOp op, double left, double right) {
@@ -216,12 +210,12 @@ bool compareValues(int column, CompareOp op, const Value& left, const Value& rig
     return compareStrings(op, left.asStringUnchecked(), right.asStringUnchecked());
   }
   if (left.isString() && right_numeric) {
-    return compareNumbers(op, numberFromText(column, left.asStringUnchecked(), enums),
+    return compareNumbers(op, comparedNumber(column, left.asStringUnchecked(), enums),
                           numberOf(right).real);
   }
   if (left_numeric && right.isString()) {
     return compareNumbers(op, numberOf(left).real,
-                          numberFromText(column, right.asStringUnchecked(), enums));
+                          comparedNumber(column, right.asStringUnchecked(), enums));
   }
   fail(column, std::string("cannot compare ") + left.typeName() + " " + symbolOf(op) + " " +
                    right.typeName());
@@ -595,9 +589,9 @@ bool AssignExpr::evaluateNode(EvalContext& context, Number& /*number*/, Value& o
     fail(column(), std::string("the right operand of ") + symbolOf(op_) + " is not initialized");
   }
   if (op_ == AssignOp::kCreate || op_ == AssignOp::kAssign) {
-    store(entry, std::move(operand));
+    store(context, entry, std::move(operand));
   } else {
-    store(entry, combine(context, entry, operand));
+    store(context, entry, combine(context, entry, operand));
   }
   other = readValue(context, column(), entry);  // the value as stored, after any conversion
   return false;
@@ -645,9 +639,9 @@ Value AssignExpr::combine(EvalContext& context, const Blackboard::Entry& entry,
   failNotPermitted(column(), symbol, current, operand);
 }
 
-void AssignExpr::store(Blackboard::Entry& entry, Value value) const {
+void AssignExpr::store(EvalContext& context, Blackboard::Entry& entry, Value value) const {
   try {
-    Blackboard::write(entry, std::move(value));
+    Blackboard::write(entry, std::move(value), context.enums);
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& error) {

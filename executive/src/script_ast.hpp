@@ -289,7 +289,7 @@ class AssignExpr final : public Expr {
   bool evaluateNode(EvalContext& context, Number& number, Value& other) const override;
   Blackboard::Entry& targetEntry(EvalContext& context) const;
   Value combine(EvalContext& context, const Blackboard::Entry& entry, const Value& operand) const;
-  void store(Blackboard::Entry& entry, Value value) const;
+  void store(EvalContext& context, Blackboard::Entry& entry, Value value) const;
 
   AssignOp op_;
   Variable* target_;

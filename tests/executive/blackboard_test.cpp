@@ -104,6 +104,32 @@ TEST(BlackboardWrites, NumericTextIntoANumberEntryIsParsed) {
   EXPECT_THROW(board->set("i", Value("msg")), std::exception);
 }
 
+TEST(BlackboardWrites, TrueFalseAndEnumNamesIntoANumberEntryAreNumbers) {
+  auto board = Blackboard::create();
+  board->set("i", Value(7));
+  board->set("i", Value("true"));
+  EXPECT_EQ(board->get("i"), Value(1));
+  board->set("d", Value(2.5));
+  board->set("d", Value("false"));
+  EXPECT_EQ(board->get("d"), Value(0.0));
+  const EnumTable enums{{"HIGH", 3}};
+  Blackboard::write(*board->find("i"), Value("HIGH"), &enums);
+  EXPECT_EQ(board->get("i"), Value(3));
+  EXPECT_THROW(board->set("i", Value("HIGH")), std::exception);  // no table, no names
+  EXPECT_EQ(board->get("i"), Value(3));
+}
+
+TEST(BlackboardWrites, TextIntoABoolEntryIsParsed) {
+  auto board = Blackboard::create();
+  board->set("b", Value(true));
+  board->set("b", Value("false"));
+  EXPECT_EQ(board->get("b"), Value(false));
+  board->set("b", Value("1"));
+  EXPECT_EQ(board->get("b"), Value(true));
+  EXPECT_THROW(board->set("b", Value("on")), std::exception);
+  EXPECT_EQ(board->get("b"), Value(true));
+}
+
 TEST(BlackboardWrites, StringEntryRejectsNumbers) {
   auto board = Blackboard::create();
   board->set("s", Value("hello"));

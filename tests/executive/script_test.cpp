@@ -268,6 +268,41 @@ TEST_F(ScriptTest, StringIntoNumberEntryIsParsed) {
   EXPECT_THROW(run("n = 'seven'"), RuntimeError);
 }
 
+TEST_F(ScriptTest, TrueAndFalseIntoNumberEntriesAreOneAndZero) {
+  EXPECT_EQ(run("x := 1; x = 'true'"), Value(1));
+  EXPECT_EQ(run("x = 'false'"), Value(0));
+  EXPECT_EQ(board_->get("x"), Value(0));
+  // 'true' is the real 1.0 in scripts, so b is a real entry.
+  EXPECT_EQ(run("b := true; b = 'false'"), Value(0.0));
+  EXPECT_EQ(run("b = 'true'"), Value(1.0));
+  const std::string message = runtimeErrorMessage("x = 'yes'");
+  EXPECT_NE(message.find("cannot store 'yes' in entry 'x', which holds a number"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(board_->get("x"), Value(0));
+}
+
+TEST_F(ScriptTest, TextIntoABoolEntryIsTrueFalseOneOrZero) {
+  board_->setTyped("flag", true);
+  EXPECT_EQ(run("flag = 'false'"), Value(false));
+  EXPECT_EQ(run("flag = 'TRUE'"), Value(true));
+  EXPECT_EQ(run("flag = '0'"), Value(false));
+  const std::string message = runtimeErrorMessage("flag = 'maybe'");
+  EXPECT_NE(message.find("cannot store 'maybe' in entry 'flag', which holds a bool"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(board_->get("flag"), Value(false));
+}
+
+TEST_F(ScriptTest, EnumNamesInTextIntoNumberEntriesAreTheirValues) {
+  const EnumTable enums{{"RED", 1}, {"GREEN", 2}};
+  EXPECT_EQ(run("c := 0; c = 'GREEN'", &enums), Value(2));
+  EXPECT_EQ(run("r := 0.5; r = 'RED'", &enums), Value(1.0));
+  EXPECT_THROW(run("c = 'BLUE'", &enums), RuntimeError);
+  EXPECT_THROW(run("c = 'GREEN'"), RuntimeError);  // without the table it is only text
+  EXPECT_EQ(board_->get("c"), Value(2));
+}
+
 TEST_F(ScriptTest, NumberIntoStringEntryFails) {
   EXPECT_THROW(run("s := 'hello'; s = 1.0"), RuntimeError);
   EXPECT_EQ(board_->get("s"), Value("hello"));

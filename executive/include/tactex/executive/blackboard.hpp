@@ -70,9 +70,10 @@ class Blackboard : public std::enable_shared_from_this<Blackboard> {
   [[nodiscard]] std::vector<std::string> keys() const;
 
   // Script semantics: a first write takes any type; later writes keep an entry's kind
-  // (numbers convert, a fractional real into an integer is an error, a string into a number is
-  // parsed).
-  static void write(Entry& entry, Value value);
+  // (numbers convert, a fractional real into an integer is an error, a string into a number
+  // entry is numeric text, true, false or one of enums' names, a string into a bool entry is
+  // true, false, 1 or 0).
+  static void write(Entry& entry, Value value, const EnumTable* enums = nullptr);
   // Typed-port semantics: an untyped entry takes the port's type; a typed one converts or
   // rejects the value.
   static void writeTyped(Entry& entry, Value value, const PortType& type);

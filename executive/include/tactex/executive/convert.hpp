@@ -27,6 +27,10 @@ template <typename T>
 using SharedQueue = std::shared_ptr<std::deque<T>>;
 
 std::vector<std::string_view> splitOnSemicolons(std::string_view text);
+// The number a string stands for where a script uses it as one (BehaviorTree.CPP's rules):
+// numeric text as parseNumber reads it, true and false as 1 and 0, or a registered enum name.
+// Empty when the text is none of these.
+Value numberFromText(std::string_view text, const EnumTable* enums);
 bool parseBool(std::string_view text, bool& out);
 NodeStatus parseNodeStatus(std::string_view text);
 
