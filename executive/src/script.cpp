@@ -115,6 +115,27 @@ void requireInitialized(int column, const char* symbol, const Value& left, const
   }
 }
 
+[[noreturn, gnu::cold, gnu::noinline]] void failInexact(int column, const char* what,
+                                                        std::int64_t integer) {
+  fail(column, std::string("loss of precision: ") + what + " " + std::to_string(integer) +
+                   " is not exact as a real (integers beyond 2^53), and arithmetic works in reals");
+}
+
+// The real a numeric operand stands for. An integer that a double cannot hold exactly is
+// refused, as BehaviorTree.CPP refuses it, rather than silently rounded.
+inline double realOf(int column, const Number& number) {
+  if (number.kind == Value::Kind::kInt && !isExactAsReal(number.integer)) {
+    failInexact(column, "the integer", number.integer);
+  }
+  return number.real;
+}
+
+// An integer result (bit operators, enum constants) as the real that scripts compute with.
+inline Number realFromInteger(int column, std::int64_t integer) {
+  if (!isExactAsReal(integer)) failInexact(column, "the integer result", integer);
+  return Number::fromReal(static_cast<double>(integer));
+}
+
 bool realFitsInt64(double real) {
   return real >= -9223372036854775808.0 && real < 9223372036854775808.0;  // false for NaN
 }
@@ -152,14 +173,15 @@ bool logicOperand(int column, const char* symbol, const Number& number) {
 }
 
 // The number a string stands for when it is compared with a number.
-double comparedNumber(int column, const std::string& text, const EnumTable* enums) {
+Number comparedNumber(int column, const std::string& text, const EnumTable* enums) {
   const Value number = numberFromText(text, enums);
-  if (number.empty())
+  if (number.empty()) {
     fail(column, "cannot compare '" + text + "' with a number: it is not numeric");
-  return numberOf(number).real;
+  }
+  return numberOf(number);
 }
 
-bool compareNumbers(CompareOp op, double left, double right) {
+bool compareReals(CompareOp op, double left, double right) {
   switch (op) {
     // FLT_EPSILON, not DBL_EPSILON: BehaviorTree.CPP's tolerance, so 0.1 + 0.2 == 0.3.
     case CompareOp::kEqual:
@@ -178,23 +200,36 @@ bool compareNumbers(CompareOp op, double left, double right) {
   return false;
 }
 
-bool compareStrings(CompareOp op, const std::string& left, const std::string& right) {
-  const int order = left.compare(right);
+template <typename T>
+bool compareExactly(CompareOp op, const T& left, const T& right) {
   switch (op) {
     case CompareOp::kEqual:
-      return order == 0;
+      return left == right;
     case CompareOp::kNotEqual:
-      return order != 0;
+      return left != right;
     case CompareOp::kLess:
-      return order < 0;
+      return left < right;
     case CompareOp::kLessEqual:
-      return order <= 0;
+      return left <= right;
     case CompareOp::kGreater:
-      return order > 0;
+      return left > right;
     case CompareOp::kGreaterEqual:
-      return order >= 0;
+      return left >= right;
   }
   return false;
+}
+
+// Two integers compare exactly, so that large ones (nanosecond stamps, identifiers) need no
+// conversion; for integers a double holds, that is the answer the tolerance gives too.
+bool compareNumbers(int column, CompareOp op, const Number& left, const Number& right) {
+  if (left.kind != Value::Kind::kReal && right.kind != Value::Kind::kReal) {
+    return compareExactly(op, left.integer, right.integer);
+  }
+  return compareReals(op, realOf(column, left), realOf(column, right));
+}
+
+bool compareStrings(CompareOp op, const std::string& left, const std::string& right) {
+  return compareExactly(op, left.compare(right), 0);
 }
 
 // The general comparison, for pairs that are not both numbers.
@@ -204,17 +239,17 @@ bool compareValues(int column, CompareOp op, const Value& left, const Value& rig
   const bool left_numeric = isNumeric(left);
   const bool right_numeric = isNumeric(right);
   if (left_numeric && right_numeric) {
-    return compareNumbers(op, numberOf(left).real, numberOf(right).real);
+    return compareNumbers(column, op, numberOf(left), numberOf(right));
   }
   if (left.isString() && right.isString()) {
     return compareStrings(op, left.asStringUnchecked(), right.asStringUnchecked());
   }
   if (left.isString() && right_numeric) {
-    return compareNumbers(op, comparedNumber(column, left.asStringUnchecked(), enums),
-                          numberOf(right).real);
+    return compareNumbers(column, op, comparedNumber(column, left.asStringUnchecked(), enums),
+                          numberOf(right));
   }
   if (left_numeric && right.isString()) {
-    return compareNumbers(op, numberOf(left).real,
+    return compareNumbers(column, op, numberOf(left),
                           comparedNumber(column, right.asStringUnchecked(), enums));
   }
   fail(column, std::string("cannot compare ") + left.typeName() + " " + symbolOf(op) + " " +
@@ -393,7 +428,7 @@ bool LiteralExpr::evaluateNode(EvalContext& context, Number& number, Value& othe
 bool NameExpr::evaluateNode(EvalContext& context, Number& number, Value& other) const {
   // Enum names win over blackboard entries, as in BehaviorTree.CPP.
   if (const std::int64_t* constant = variable_->enumValue(context.enums)) {
-    number = Number::fromReal(static_cast<double>(*constant));
+    number = realFromInteger(column(), *constant);
     return true;
   }
   if (const Blackboard::Entry* entry = variable_->cached(context.board)) {
@@ -433,18 +468,16 @@ bool UnaryExpr::evaluateNode(EvalContext& context, Number& number, Value& /*othe
 Number UnaryExpr::apply(const Number& operand) const {
   switch (op_) {
     case UnaryOp::kNegate:
-      return Number::fromReal(-operand.real);
+      return Number::fromReal(-realOf(column(), operand));
     case UnaryOp::kNot:
       return Number::truth(operand.real == 0.0);
     case UnaryOp::kComplement:
-      if (operand.kind != Value::Kind::kReal) {
-        return Number::fromReal(static_cast<double>(~operand.integer));
-      }
+      if (operand.kind != Value::Kind::kReal) return realFromInteger(column(), ~operand.integer);
       if (!realFitsInt64(operand.real)) {
         fail(column(), "number " + textOf(operand) + " is out of range for ~");
       }
       // The fraction is truncated first, like BehaviorTree.CPP: ~2.5 is ~2.
-      return Number::fromReal(static_cast<double>(~static_cast<std::int64_t>(operand.real)));
+      return realFromInteger(column(), ~static_cast<std::int64_t>(operand.real));
   }
   return operand;
 }
@@ -470,22 +503,22 @@ bool BinaryExpr::evaluateNode(EvalContext& context, Number& number, Value& other
 Number BinaryExpr::applyToNumbers(const Number& left, const Number& right) const {
   switch (op_) {
     case BinaryOp::kAdd:
-      return Number::fromReal(left.real + right.real);
+      return Number::fromReal(realOf(column(), left) + realOf(column(), right));
     case BinaryOp::kSubtract:
-      return Number::fromReal(left.real - right.real);
+      return Number::fromReal(realOf(column(), left) - realOf(column(), right));
     case BinaryOp::kMultiply:
-      return Number::fromReal(left.real * right.real);
-    case BinaryOp::kDivide:
-      return Number::fromReal(left.real / right.real);  // 1/0 is inf, no error
+      return Number::fromReal(realOf(column(), left) * realOf(column(), right));
+    case BinaryOp::kDivide:  // 1/0 is inf, no error
+      return Number::fromReal(realOf(column(), left) / realOf(column(), right));
     case BinaryOp::kBitAnd:
-      return Number::fromReal(
-          static_cast<double>(bitOperand(column(), "&", left) & bitOperand(column(), "&", right)));
+      return realFromInteger(column(),
+                             bitOperand(column(), "&", left) & bitOperand(column(), "&", right));
     case BinaryOp::kBitOr:
-      return Number::fromReal(
-          static_cast<double>(bitOperand(column(), "|", left) | bitOperand(column(), "|", right)));
+      return realFromInteger(column(),
+                             bitOperand(column(), "|", left) | bitOperand(column(), "|", right));
     case BinaryOp::kBitXor:
-      return Number::fromReal(
-          static_cast<double>(bitOperand(column(), "^", left) ^ bitOperand(column(), "^", right)));
+      return realFromInteger(column(),
+                             bitOperand(column(), "^", left) ^ bitOperand(column(), "^", right));
     case BinaryOp::kLogicAnd: {
       const bool a = logicOperand(column(), "&&", left);
       const bool b = logicOperand(column(), "&&", right);
@@ -538,7 +571,7 @@ bool ComparisonExpr::holds(EvalContext& context) const {
     const bool right_is_number = operands_[i + 1]->evaluate(context, right, right_other_);
     // The first false pair decides; later operands are not evaluated.
     if (left_is_number && right_is_number) {
-      if (!compareNumbers(ops_[i], left.real, right.real)) return false;
+      if (!compareNumbers(op_columns_[i], ops_[i], left, right)) return false;
       left = right;
       continue;
     }
@@ -620,8 +653,8 @@ Value AssignExpr::combine(EvalContext& context, const Blackboard::Entry& entry,
       fail(column(), std::string("operator ") + symbol + " needs a number in '" + target_->name() +
                          "', which holds " + current.typeName());
     }
-    const double a = numberOf(current).real;
-    const double b = numberOf(operand).real;
+    const double a = realOf(column(), numberOf(current));
+    const double b = realOf(column(), numberOf(operand));
     switch (op_) {
       case AssignOp::kAdd:
         return Value(a + b);

@@ -268,6 +268,32 @@ TEST_F(ScriptTest, StringIntoNumberEntryIsParsed) {
   EXPECT_THROW(run("n = 'seven'"), RuntimeError);
 }
 
+TEST_F(ScriptTest, IntegersADoubleCannotHoldAreRefusedNotRounded) {
+  const std::string message = runtimeErrorMessage("9007199254740993 + 0");
+  EXPECT_NE(message.find("column 18: loss of precision: the integer 9007199254740993"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(run("9007199254740992 + 0"), Value(9007199254740992.0));        // 2^53
+  EXPECT_EQ(run("4611686018427387904 * 1"), Value(4611686018427387904.0));  // 2^62 is exact
+  EXPECT_THROW(run("-9007199254740993"), RuntimeError);
+  EXPECT_THROW(run("9007199254740993 < 1.5"), RuntimeError);
+  EXPECT_THROW(run("0x7FFFFFFFFFFFFFFF & 0x7FFFFFFFFFFFFFFF"), RuntimeError);
+  EXPECT_THROW(run("~9007199254740992"), RuntimeError);  // -2^53 - 1
+  EXPECT_EQ(run("~9007199254740993"), Value(-9007199254740994.0));
+  EXPECT_THROW(run("r := 0.5; r = 9007199254740993"), RuntimeError);
+  EXPECT_EQ(board_->get("r"), Value(0.5));
+}
+
+TEST_F(ScriptTest, LargeIntegersAreStoredAndComparedExactly) {
+  EXPECT_EQ(run("x := 9007199254740993"), Value(std::int64_t{9007199254740993}));
+  EXPECT_EQ(run("x == 9007199254740993"), Value(1.0));
+  EXPECT_EQ(run("x == 9007199254740992"), Value(0.0));
+  EXPECT_EQ(run("9007199254740992 < x <= 9223372036854775807"), Value(1.0));
+  EXPECT_EQ(run("'9007199254740993' == x"), Value(1.0));
+  EXPECT_THROW(run("x += 1"), RuntimeError);
+  EXPECT_EQ(board_->get("x"), Value(std::int64_t{9007199254740993}));
+}
+
 TEST_F(ScriptTest, TrueAndFalseIntoNumberEntriesAreOneAndZero) {
   EXPECT_EQ(run("x := 1; x = 'true'"), Value(1));
   EXPECT_EQ(run("x = 'false'"), Value(0));

@@ -123,6 +123,25 @@ TEST(ValueConversions, IntToReal) {
   EXPECT_DOUBLE_EQ(Value(0.25).toReal(), 0.25);
 }
 
+TEST(ValueConversions, IntToRealRefusesLossOfPrecision) {
+  constexpr std::int64_t kTwoTo53 = std::int64_t{1} << 53;
+  EXPECT_DOUBLE_EQ(Value(kTwoTo53).toReal(), 9007199254740992.0);
+  EXPECT_DOUBLE_EQ(Value(-kTwoTo53).toReal(), -9007199254740992.0);
+  EXPECT_DOUBLE_EQ(Value(std::int64_t{1} << 62).toReal(), 4611686018427387904.0);
+  EXPECT_DOUBLE_EQ(Value(INT64_MIN).toReal(), -9223372036854775808.0);
+  try {
+    static_cast<void>(Value(kTwoTo53 + 1).toReal());
+    ADD_FAILURE() << "2^53 + 1 has no double";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("loss of precision"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("9007199254740993"), std::string::npos);
+  }
+  EXPECT_THROW(static_cast<void>(Value(INT64_MAX).toReal()), std::runtime_error);
+  EXPECT_THROW(static_cast<void>(Value(-kTwoTo53 - 1).toReal()), std::runtime_error);
+  EXPECT_TRUE(isExactAsReal(kTwoTo53 + 2));
+  EXPECT_FALSE(isExactAsReal(kTwoTo53 + 3));
+}
+
 TEST(ValueConversions, NumericStringsConvertToNumbers) {
   EXPECT_EQ(Value("42").toInt(), 42);
   EXPECT_DOUBLE_EQ(Value("2.5").toReal(), 2.5);

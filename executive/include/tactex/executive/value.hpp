@@ -64,7 +64,7 @@ class Value {
 
   // Conversions with BehaviorTree.CPP's rules; each throws std::runtime_error naming the value
   // and the wanted type when the conversion is not possible.
-  [[nodiscard]] double toReal() const;
+  [[nodiscard]] double toReal() const;       // an integer must be exact as a real (isExactAsReal)
   [[nodiscard]] std::int64_t toInt() const;  // a real must be integral
   [[nodiscard]] bool toBool() const;
   [[nodiscard]] std::string toString() const;  // reals as "%f" (2.500000), like std::to_string
@@ -85,6 +85,11 @@ class Value {
  private:
   std::variant<std::monostate, bool, std::int64_t, double, std::string, OpaqueValue> data_;
 };
+
+// Whether a double holds this integer exactly: every integer up to 2^53 in magnitude, beyond
+// that only some (2^60 is one, 2^53 + 1 is not). Conversions to a real refuse the others, as
+// BehaviorTree.CPP does, instead of rounding them.
+bool isExactAsReal(std::int64_t integer);
 
 // Parses a whole string as a number the way scripts and Switch cases do: integers (decimal or
 // 0x hex) stay integers, anything else with a decimal point or exponent becomes a real. Returns
