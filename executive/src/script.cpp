@@ -307,8 +307,21 @@ int tallest(const std::vector<const Expr*>& nodes) {
 
 }  // namespace
 
-void failLimit(int column, const std::string& message) {
-  throw LimitError(column, "script limit reached: " + message);
+void failStepLimit(int column, const ScriptLimits& limits) {
+  throw LimitError(column, "script limit reached: more than max_steps = " +
+                               std::to_string(limits.max_steps) + " evaluation steps");
+}
+
+void failAllocationLimit(int column, std::size_t bytes, const ScriptLimits& limits) {
+  throw LimitError(column, "script limit reached: a string of " + std::to_string(bytes) +
+                               " bytes would take the run past max_allocated_bytes = " +
+                               std::to_string(limits.max_allocated_bytes));
+}
+
+void failLengthLimit(int column, std::size_t length, const ScriptLimits& limits) {
+  throw LimitError(column, "script limit reached: a string of " + std::to_string(length) +
+                               " bytes would exceed max_string_length = " +
+                               std::to_string(limits.max_string_length));
 }
 
 const char* symbolOf(UnaryOp op) {

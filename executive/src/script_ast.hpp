@@ -47,8 +47,10 @@ const char* symbolOf(BinaryOp op);
 const char* symbolOf(CompareOp op);
 const char* symbolOf(AssignOp op);
 
-// Throws the error Script::run reports as ScriptLimitError.
-[[noreturn]] void failLimit(int column, const std::string& message);
+// The errors Script::run reports as ScriptLimitError; out of line, off the hot path.
+[[noreturn]] void failStepLimit(int column, const ScriptLimits& limits);
+[[noreturn]] void failAllocationLimit(int column, std::size_t bytes, const ScriptLimits& limits);
+[[noreturn]] void failLengthLimit(int column, std::size_t length, const ScriptLimits& limits);
 
 // One run of a program: where it reads and writes, and what it has used of its limits.
 struct EvalContext {
@@ -56,30 +58,21 @@ struct EvalContext {
   const EnumTable* enums;
   const ScriptLimits& limits;
   std::uint64_t steps = 0;
-  std::size_t allocated_bytes = 0;
+  std::size_t allocated_bytes = 0;  // never above limits.max_allocated_bytes
 
   void countStep(int column) {
-    if (++steps > limits.max_steps) {
-      failLimit(column,
-                "more than max_steps = " + std::to_string(limits.max_steps) + " evaluation steps");
-    }
+    if (++steps > limits.max_steps) failStepLimit(column, limits);
   }
   // Accounts for a string of this many bytes before it is created or copied.
   void allocate(int column, std::size_t bytes) {
-    if (bytes >
-        limits.max_allocated_bytes - std::min(allocated_bytes, limits.max_allocated_bytes)) {
-      failLimit(column, "a string of " + std::to_string(bytes) + " bytes would take the run past" +
-                            " max_allocated_bytes = " + std::to_string(limits.max_allocated_bytes));
+    if (bytes > limits.max_allocated_bytes - allocated_bytes) {
+      failAllocationLimit(column, bytes, limits);
     }
     allocated_bytes += bytes;
   }
   // Accounts for a string the script builds (concatenation), checked before it exists.
   void build(int column, std::size_t length) {
-    if (length > limits.max_string_length) {
-      failLimit(column, "a string of " + std::to_string(length) +
-                            " bytes would exceed max_string_length = " +
-                            std::to_string(limits.max_string_length));
-    }
+    if (length > limits.max_string_length) failLengthLimit(column, length, limits);
     allocate(column, length);
   }
 };
@@ -191,6 +184,7 @@ class LiteralExpr final : public Expr {
 
  private:
   bool evaluateNode(EvalContext& context, Number& number, Value& other) const override;
+
   Value value_;
   bool is_number_ = false;
   Number number_;
