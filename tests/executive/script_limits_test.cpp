@@ -102,12 +102,13 @@ TEST(ScriptLimits, DoublingStringStopsAtTheDefaultLength) {
   EXPECT_LE(board->get("s").asStringUnchecked().size(), std::size_t{1} << 20);
 }
 
-// Peak resident memory of this process since resetPeakResident(), from Linux's VmHWM.
-std::size_t peakResidentBytes() {
+// A size from /proc/self/status in bytes: VmRSS (resident now) or VmHWM (the peak since
+// resetPeakResident()).
+std::size_t statusBytes(const std::string& name) {
   std::ifstream status("/proc/self/status");
   std::string field;
   while (status >> field) {
-    if (field == "VmHWM:") {
+    if (field == name + ":") {
       std::size_t kilobytes = 0;
       status >> kilobytes;
       return kilobytes * 1024;
@@ -137,6 +138,7 @@ TEST(ScriptLimits, DoublingTreeFailsItsNodeFastAndWithinMemory) {
   Factory factory;
   Tree tree = factory.createTreeFromText(kDoublingTree);
   ASSERT_TRUE(resetPeakResident());
+  const std::size_t resident_before = statusBytes("VmRSS");
   const auto start = std::chrono::steady_clock::now();
   std::string message;
   try {
@@ -145,18 +147,23 @@ TEST(ScriptLimits, DoublingTreeFailsItsNodeFastAndWithinMemory) {
     message = error.what();
   }
   const auto elapsed = std::chrono::steady_clock::now() - start;
-  const std::size_t peak = peakResidentBytes();
+  const std::size_t peak = statusBytes("VmHWM");
   const double elapsed_ms = std::chrono::duration<double, std::milli>(elapsed).count();
-  std::cout << "doubling tree: failed after " << elapsed_ms << " ms, peak resident "
-            << static_cast<double>(peak) / (1 << 20) << " MiB\n";
+  std::cout << "doubling tree: failed after " << elapsed_ms << " ms; peak resident "
+            << static_cast<double>(peak) / (1 << 20) << " MiB, "
+            << static_cast<double>(peak - resident_before) / (1 << 20)
+            << " MiB above the resident size before the run\n";
   EXPECT_EQ(message.find("node 'Script' [Script] at <text>:1: script "), 0u) << message;
   EXPECT_TRUE(contains(message,
                        "script limit reached: a string of 2097152 bytes would exceed "
                        "max_string_length = 1048576"))
       << message;
   EXPECT_LT(elapsed_ms, 100.0);
-  EXPECT_GT(peak, 0u);
-  EXPECT_LT(peak, std::size_t{100} << 20);
+  // What the run adds: under AddressSanitizer the process starts larger, and freed memory
+  // stays resident in its quarantine.
+  ASSERT_GE(peak, resident_before);
+  EXPECT_GT(resident_before, 0u);
+  EXPECT_LT(peak - resident_before, std::size_t{100} << 20);
 }
 
 TEST(ScriptLimits, TreesTakeTheFactoryLimitsAndKeepTheirOwn) {
