@@ -19,14 +19,6 @@ namespace {
 
 }  // namespace
 
-bool isExactAsReal(std::int64_t integer) {
-  constexpr std::int64_t kAllExact = std::int64_t{1} << 53;
-  if (integer >= -kAllExact && integer <= kAllExact) return true;
-  const double real = static_cast<double>(integer);
-  // 2^63, where INT64_MAX rounds to, is the one result that does not convert back.
-  return real < 9223372036854775808.0 && static_cast<std::int64_t>(real) == integer;
-}
-
 Value parseNumber(std::string_view text) {
   // Whole text only: blanks around a number make it text (strtod would skip them).
   if (text.empty() || std::isspace(static_cast<unsigned char>(text.front())) != 0 ||

@@ -88,8 +88,14 @@ class Value {
 
 // Whether a double holds this integer exactly: every integer up to 2^53 in magnitude, beyond
 // that only some (2^60 is one, 2^53 + 1 is not). Conversions to a real refuse the others, as
-// BehaviorTree.CPP does, instead of rounding them.
-bool isExactAsReal(std::int64_t integer);
+// BehaviorTree.CPP does, instead of rounding them. Inline: scripts ask it of every operand.
+inline bool isExactAsReal(std::int64_t integer) {
+  constexpr std::int64_t kAllExact = std::int64_t{1} << 53;
+  if (integer >= -kAllExact && integer <= kAllExact) return true;
+  const double real = static_cast<double>(integer);
+  // 2^63, where INT64_MAX rounds to, is the one result that does not convert back.
+  return real < 9223372036854775808.0 && static_cast<std::int64_t>(real) == integer;
+}
 
 // Parses a whole string as a number the way scripts and Switch cases do: integers (decimal or
 // 0x hex) stay integers, anything else with a decimal point or exponent becomes a real. Returns
