@@ -92,9 +92,17 @@ void TreeLibrary::loadDocument(std::string text, const std::string& file,
       if (path == nullptr || path->empty()) {
         throw LoadError(where(*doc, child) + ": <include> needs a path=\"...\" attribute");
       }
-      fs::path resolved =
-          fs::path(*path).is_absolute() ? fs::path(*path) : fs::path(directoryOf(file)) / *path;
-      const std::string resolved_text = fs::weakly_canonical(resolved).string();
+      fs::path resolved;
+      std::string resolved_text;
+      try {
+        resolved =
+            fs::path(*path).is_absolute() ? fs::path(*path) : fs::path(directoryOf(file)) / *path;
+        resolved_text = fs::weakly_canonical(resolved).string();
+      } catch (const fs::filesystem_error& error) {
+        // A path the system refuses (a name longer than it allows, say) is the tree's mistake.
+        throw LoadError(where(*doc, child) + ": <include path=\"" + *path +
+                        "\">: " + error.code().message());
+      }
       if (std::find(stack.begin(), stack.end(), resolved_text) != stack.end()) {
         throw LoadError(where(*doc, child) + ": <include path=\"" + *path +
                         "\"> includes a file that is already being loaded (an include cycle)");

@@ -490,6 +490,19 @@ TEST_F(LoaderErrors, IncludeWithoutPath) {
   EXPECT_TRUE(containsAll(message, {"inc.xml:2", "path"}));
 }
 
+// Found by fuzzing: the filesystem's own error escaped as std::filesystem::filesystem_error.
+TEST_F(LoaderErrors, IncludePathTheSystemRefusesIsALoadError) {
+  const std::string too_long_name(300, 'y');  // over NAME_MAX (255)
+  const std::string message = loadErrorOf([&] {
+    factory_.registerTreesFromText(
+        "<root BTCPP_format=\"4\">\n<include path=\"" + too_long_name + ".xml\"/>\n</root>",
+        "long.xml");
+  });
+  EXPECT_TRUE(containsAll(message, {"long.xml:2", "<include path=", "File name too long"}))
+      << message;
+  EXPECT_TRUE(factory_.registeredTrees().empty());
+}
+
 TEST_F(LoaderErrors, IncludesResolveAgainstTheIncludingFilesFolder) {
   TempDir dir;
   // A decoy next to main.xml: resolving "b.xml" against the wrong folder would load it.
