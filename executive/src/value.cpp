@@ -51,6 +51,11 @@ Value parseNumber(std::string_view text) {
 double Value::toReal() const {
   switch (kind()) {
     case Kind::kInt:
+      if (!isExactAsReal(asIntUnchecked())) {
+        fail(*this, "double",
+             "loss of precision: a double cannot hold " + std::to_string(asIntUnchecked()) +
+                 " exactly (integers beyond 2^53)");
+      }
       return static_cast<double>(asIntUnchecked());
     case Kind::kReal:
       return asRealUnchecked();

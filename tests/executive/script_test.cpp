@@ -268,6 +268,67 @@ TEST_F(ScriptTest, StringIntoNumberEntryIsParsed) {
   EXPECT_THROW(run("n = 'seven'"), RuntimeError);
 }
 
+TEST_F(ScriptTest, IntegersADoubleCannotHoldAreRefusedNotRounded) {
+  const std::string message = runtimeErrorMessage("9007199254740993 + 0");
+  EXPECT_NE(message.find("column 18: loss of precision: the integer 9007199254740993"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(run("9007199254740992 + 0"), Value(9007199254740992.0));        // 2^53
+  EXPECT_EQ(run("4611686018427387904 * 1"), Value(4611686018427387904.0));  // 2^62 is exact
+  EXPECT_THROW(run("-9007199254740993"), RuntimeError);
+  EXPECT_THROW(run("9007199254740993 < 1.5"), RuntimeError);
+  EXPECT_THROW(run("0x7FFFFFFFFFFFFFFF & 0x7FFFFFFFFFFFFFFF"), RuntimeError);
+  EXPECT_THROW(run("~9007199254740992"), RuntimeError);  // -2^53 - 1
+  EXPECT_EQ(run("~9007199254740993"), Value(-9007199254740994.0));
+  EXPECT_THROW(run("r := 0.5; r = 9007199254740993"), RuntimeError);
+  EXPECT_EQ(board_->get("r"), Value(0.5));
+}
+
+TEST_F(ScriptTest, LargeIntegersAreStoredAndComparedExactly) {
+  EXPECT_EQ(run("x := 9007199254740993"), Value(std::int64_t{9007199254740993}));
+  EXPECT_EQ(run("x == 9007199254740993"), Value(1.0));
+  EXPECT_EQ(run("x == 9007199254740992"), Value(0.0));
+  EXPECT_EQ(run("9007199254740992 < x <= 9223372036854775807"), Value(1.0));
+  EXPECT_EQ(run("'9007199254740993' == x"), Value(1.0));
+  EXPECT_THROW(run("x += 1"), RuntimeError);
+  EXPECT_EQ(board_->get("x"), Value(std::int64_t{9007199254740993}));
+}
+
+TEST_F(ScriptTest, TrueAndFalseIntoNumberEntriesAreOneAndZero) {
+  EXPECT_EQ(run("x := 1; x = 'true'"), Value(1));
+  EXPECT_EQ(run("x = 'false'"), Value(0));
+  EXPECT_EQ(board_->get("x"), Value(0));
+  // 'true' is the real 1.0 in scripts, so b is a real entry.
+  EXPECT_EQ(run("b := true; b = 'false'"), Value(0.0));
+  EXPECT_EQ(run("b = 'true'"), Value(1.0));
+  const std::string message = runtimeErrorMessage("x = 'yes'");
+  EXPECT_NE(message.find("cannot store 'yes' in entry 'x', which holds a number"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(board_->get("x"), Value(0));
+}
+
+TEST_F(ScriptTest, TextIntoABoolEntryIsTrueFalseOneOrZero) {
+  board_->setTyped("flag", true);
+  EXPECT_EQ(run("flag = 'false'"), Value(false));
+  EXPECT_EQ(run("flag = 'TRUE'"), Value(true));
+  EXPECT_EQ(run("flag = '0'"), Value(false));
+  const std::string message = runtimeErrorMessage("flag = 'maybe'");
+  EXPECT_NE(message.find("cannot store 'maybe' in entry 'flag', which holds a bool"),
+            std::string::npos)
+      << message;
+  EXPECT_EQ(board_->get("flag"), Value(false));
+}
+
+TEST_F(ScriptTest, EnumNamesInTextIntoNumberEntriesAreTheirValues) {
+  const EnumTable enums{{"RED", 1}, {"GREEN", 2}};
+  EXPECT_EQ(run("c := 0; c = 'GREEN'", &enums), Value(2));
+  EXPECT_EQ(run("r := 0.5; r = 'RED'", &enums), Value(1.0));
+  EXPECT_THROW(run("c = 'BLUE'", &enums), RuntimeError);
+  EXPECT_THROW(run("c = 'GREEN'"), RuntimeError);  // without the table it is only text
+  EXPECT_EQ(board_->get("c"), Value(2));
+}
+
 TEST_F(ScriptTest, NumberIntoStringEntryFails) {
   EXPECT_THROW(run("s := 'hello'; s = 1.0"), RuntimeError);
   EXPECT_EQ(board_->get("s"), Value("hello"));
