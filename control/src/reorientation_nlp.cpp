@@ -138,7 +138,7 @@ void rollingDefectCurvature(const ShootingProblem& problem, int k, const double*
       e_transposed(r, c) = Defect9(e(c, r), Eigen::Matrix<double, 9, 1>::Zero());
   }
   for (int j = 0; j < 9; ++j) {
-    const Eigen::Matrix3d slope = e * geometry::skew<double>(delta.col(j));
+    const Eigen::Matrix3d slope = e * geometry::skew(delta.col(j));
     for (int c = 0; c < 3; ++c) {
       for (int r = 0; r < 3; ++r)
         e_transposed(r, c).derivatives()[j] = slope(c, r);

@@ -32,12 +32,6 @@ Eigen::Matrix3d inverseLeftJacobian(const Eigen::Vector3d& omega) {
 
 }  // namespace
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
-
 Eigen::Isometry3d se3Exp(const Vector6d& twist) {
   const Eigen::Vector3d omega = twist.head<3>();
   const double theta = omega.norm();
@@ -48,8 +42,7 @@ Eigen::Isometry3d se3Exp(const Vector6d& twist) {
 }
 
 Vector6d se3Log(const Eigen::Isometry3d& motion) {
-  const Eigen::AngleAxisd angle_axis(motion.linear());
-  const Eigen::Vector3d omega = angle_axis.angle() * angle_axis.axis();
+  const Eigen::Vector3d omega = logMap<double>(motion.linear());
   Vector6d twist;
   twist.head<3>() = omega;
   twist.tail<3>() = inverseLeftJacobian(omega) * motion.translation();
@@ -70,10 +63,6 @@ Eigen::Isometry3d nearestRigid(const Eigen::Isometry3d& motion) {
   result.linear() = Eigen::Quaterniond(motion.linear()).normalized().toRotationMatrix();
   result.translation() = motion.translation();
   return result;
-}
-
-double rotationAngle(const Eigen::Isometry3d& motion) {
-  return Eigen::AngleAxisd(motion.linear()).angle();
 }
 
 }  // namespace tactex::geometry

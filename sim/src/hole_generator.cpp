@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "tactex/geometry/so3.hpp"
+
 namespace tactex::sim {
 
 namespace {
@@ -34,11 +36,6 @@ std::vector<Eigen::Vector3d> tiltDirections(double step) {
 }
 
 }  // namespace
-
-double rotationAngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  const double cosine = 0.5 * ((a.transpose() * b).trace() - 1.0);
-  return std::acos(std::clamp(cosine, -1.0, 1.0));
-}
 
 Eigen::Matrix3d orientationFromAxis(const Eigen::Vector3d& up, double spin) {
   const Eigen::Vector3d u = up.normalized();
@@ -117,7 +114,7 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
     for (int shift = 0; shift < options.angle_bins; shift += spin_bins) {
       const Eigen::Matrix3d orientation =
           Eigen::AngleAxisd(shift * bin_width, Eigen::Vector3d::UnitZ()).toRotationMatrix() * tilt;
-      const double angle = rotationAngleBetween(target_world_from_object, orientation);
+      const double angle = geometry::angularDistance(target_world_from_object, orientation);
       if (!all_far && angle <= options.family_angle) continue;
       ++report.orientations_checked;
       const double score = shiftedContourScore(hole_radii, outline, shift, best_far_score);

@@ -174,19 +174,5 @@ TEST(OrientationOdometry, RejectsTimeGoingBackAndKeepsState) {
   EXPECT_LT(odometry.objectInFlange().angularDistance(Eigen::Quaterniond::Identity()), 1e-15);
 }
 
-TEST(So3, LogInvertsExpIncludingNearIdentityAndHalfTurn) {
-  std::mt19937_64 rng(3);
-  for (int trial = 0; trial < 300; ++trial) {
-    Eigen::Vector3d v = randomVector(rng, 1.0);
-    const double angle = trial < 100 ? 1e-9 * trial : 3.1 * v.norm() / std::sqrt(3.0);
-    v = v.normalized() * angle;
-    EXPECT_LT((geometry::logMap<double>(geometry::expMap<double>(v)) - v).norm(), 1e-9);
-  }
-  const Eigen::Vector3d half_turn = M_PI * Eigen::Vector3d(0, 0.6, 0.8);
-  const Eigen::Vector3d back = geometry::logMap<double>(geometry::expMap<double>(half_turn));
-  EXPECT_NEAR(back.norm(), M_PI, 1e-9);
-  EXPECT_LT(std::min((back - half_turn).norm(), (back + half_turn).norm()), 1e-6);
-}
-
 }  // namespace
 }  // namespace tactex::control

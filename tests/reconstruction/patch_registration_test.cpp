@@ -59,7 +59,7 @@ TEST(PatchRegistration, RecoversATurnOfTheEllipsoid) {
   const Eigen::Isometry3d seed = rotationAboutY(-2.0 * kDegree);
   const RegistrationResult result = registration.align(source.points, source.normals, seed);
   const double error =
-      geometry::rotationAngle(result.target_from_source * truth.inverse()) / kDegree;
+      geometry::rotationAngle((result.target_from_source * truth.inverse()).linear()) / kDegree;
   EXPECT_NE(result.status, RegistrationStatus::kRejected) << result.reason;
   EXPECT_LT(error, 0.1);
   EXPECT_LT(result.rms_residual, 5e-5);  // noise-free: only discretization remains
@@ -82,7 +82,8 @@ TEST(PatchRegistration, RecoversTheTurnAllAroundTheEllipsoid) {
     const RegistrationResult result =
         registration.align(source.points, source.normals, rotationAboutY(-3.3 * kDegree));
     EXPECT_NE(result.status, RegistrationStatus::kRejected) << degrees << ": " << result.reason;
-    EXPECT_LT(geometry::rotationAngle(result.target_from_source * truth.inverse()), 0.1 * kDegree)
+    EXPECT_LT(geometry::rotationAngle((result.target_from_source * truth.inverse()).linear()),
+              0.1 * kDegree)
         << degrees;
   }
 }

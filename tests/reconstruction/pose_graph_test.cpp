@@ -6,36 +6,16 @@
 
 #include <random>
 
+#include "geometry/random_twist.hpp"
 #include "tactex/geometry/se3.hpp"
 
 namespace tactex::estimation {
 namespace {
 
-geometry::Vector6d randomTwist(std::mt19937_64& rng, double rotation, double translation) {
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  geometry::Vector6d twist;
-  for (int i = 0; i < 3; ++i)
-    twist[i] = rotation * gauss(rng);
-  for (int i = 3; i < 6; ++i)
-    twist[i] = translation * gauss(rng);
-  return twist;
-}
+using geometry::testing::randomTwist;
 
 double poseError(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return geometry::se3Log(a.inverse() * b).norm();
-}
-
-TEST(Se3, ExpAndLogAreInverse) {
-  std::mt19937_64 rng(3);
-  for (int trial = 0; trial < 50; ++trial) {
-    const geometry::Vector6d twist = randomTwist(rng, 0.8, 0.05);
-    EXPECT_LT((geometry::se3Log(geometry::se3Exp(twist)) - twist).norm(), 1e-10);
-    const Eigen::Isometry3d motion = geometry::se3Exp(twist);
-    const geometry::Vector6d xi = randomTwist(rng, 0.1, 0.01);
-    // T exp(xi) T^-1 = exp(Ad_T xi)
-    const Eigen::Isometry3d left = motion * geometry::se3Exp(xi) * motion.inverse();
-    EXPECT_LT(poseError(left, geometry::se3Exp(geometry::adjoint(motion) * xi)), 1e-10);
-  }
 }
 
 // A ring of poses about the y axis (one revolution), as a rolled object traces.

@@ -6,12 +6,10 @@
 #include <cmath>
 #include <random>
 
+#include "tactex/geometry/so3.hpp"
+
 namespace tactex::estimation {
 namespace {
-
-double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return Eigen::AngleAxisd(a.transpose() * b).angle();
-}
 
 // Largest distance from a random rotation to the nearest grid orientation.
 double coverageRadius(const OrientationGrid& grid, int probes, std::mt19937_64& rng) {
@@ -23,7 +21,7 @@ double coverageRadius(const OrientationGrid& grid, int probes, std::mt19937_64& 
                                   .toRotationMatrix();
     double nearest = M_PI;
     for (int o = 0; o < grid.size(); ++o)
-      nearest = std::min(nearest, rotationAngle(r, grid.rotation(o)));
+      nearest = std::min(nearest, geometry::angularDistance(r, grid.rotation(o)));
     worst = std::max(worst, nearest);
   }
   return worst;

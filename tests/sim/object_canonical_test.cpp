@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "tactex/geometry/so3.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tactex/sim/insertion_error.hpp"
 
@@ -49,7 +50,7 @@ TEST_P(CanonicalTask, HoleAdmitsExactlyOneOrientationFamily) {
   double closest_far_error = 1.0;
   for (int i = 0; i < 3000; ++i) {
     const Eigen::Matrix3d orientation = uniformRotation(rng).toRotationMatrix();
-    if (rotationAngleBetween(target, orientation) <= options.fit.family_angle) continue;
+    if (geometry::angularDistance(target, orientation) <= options.fit.family_angle) continue;
     ++far;
     closest_far_error = std::min(closest_far_error, evaluator.insertionError(orientation));
   }

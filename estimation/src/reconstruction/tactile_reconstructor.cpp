@@ -271,13 +271,13 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
     }
     tracked = geometry::nearestRigid(tracked_step * state.tracked);
     odometry = geometry::nearestRigid(step * state.odometry);
-    turned += geometry::rotationAngle(step);
+    turned += geometry::rotationAngle(step.linear());
     record.use = FrameUse::kOdometry;
 
     const Keyframe& previous = state.keyframes.back();
     const Eigen::Isometry3d since = tracked * previous.pose.inverse();  // hand-frame motion
     const Eigen::Vector3d pivot = mean.midpoint();
-    const bool moved_enough = geometry::rotationAngle(since) >= options_.keyframe_angle ||
+    const bool moved_enough = geometry::rotationAngle(since.linear()) >= options_.keyframe_angle ||
                               (since * pivot - pivot).norm() >= options_.keyframe_translation;
     if (moved_enough && (touching[0] || touching[1])) {
       Eigen::Matrix3Xd points(3, 0), normals(3, 0);
@@ -474,7 +474,7 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
           e,
           l,
           result.status,
-          geometry::rotationAngle(result.target_from_source * seed.inverse()),
+          geometry::rotationAngle((result.target_from_source * seed.inverse()).linear()),
           result.rms_residual,
           full_turn};
       loops.push_back(loop_record);

@@ -6,14 +6,15 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "tactex/geometry/so3.hpp"
+
 namespace tactex::geometry {
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
-[[nodiscard]] Eigen::Matrix3d skew(const Eigen::Vector3d& v);
-
-// exp: twist -> rigid motion; log: its inverse for rotation angles below pi.
+// exp: twist -> rigid motion; log: its inverse, with the rotation part from logMap (angles in
+// [0, pi]).
 [[nodiscard]] Eigen::Isometry3d se3Exp(const Vector6d& twist);
 [[nodiscard]] Vector6d se3Log(const Eigen::Isometry3d& motion);
 
@@ -21,13 +22,8 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 [[nodiscard]] Matrix6d adjoint(const Eigen::Isometry3d& motion);
 
 // The nearest rigid motion: the rotation re-orthonormalized through a unit quaternion, the
-// translation kept. Chains that compose many steps and registrations use it at every link:
-// Isometry3d::inverse() transposes the rotation, so a rotation off SO(3) by e returned from
-// pose -> seed -> registration -> pose off by about 3e, and ~30 keyframes in the seeds of
-// the reconstruction were sheared by percent and ICP failed.
+// translation kept. Isometry3d::inverse() transposes the rotation, so a chain of compositions
+// and inverses amplifies any departure from SO(3); chains apply this at every link.
 [[nodiscard]] Eigen::Isometry3d nearestRigid(const Eigen::Isometry3d& motion);
-
-// Rotation angle of a motion in [0, pi] (rad).
-[[nodiscard]] double rotationAngle(const Eigen::Isometry3d& motion);
 
 }  // namespace tactex::geometry

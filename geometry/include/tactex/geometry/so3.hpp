@@ -10,8 +10,10 @@
 
 namespace tactex::geometry {
 
-template <typename Scalar>
-Eigen::Matrix<Scalar, 3, 3> skew(const Eigen::Matrix<Scalar, 3, 1>& v) {
+// The cross-product matrix: skew(v) * w = v x w, for any 3-vector expression.
+template <typename Derived>
+Eigen::Matrix<typename Derived::Scalar, 3, 3> skew(const Eigen::MatrixBase<Derived>& v) {
+  using Scalar = typename Derived::Scalar;
   Eigen::Matrix<Scalar, 3, 3> m;
   m << Scalar(0), -v.z(), v.y(), v.z(), Scalar(0), -v.x(), -v.y(), v.x(), Scalar(0);
   return m;
@@ -110,9 +112,14 @@ Eigen::Matrix<Scalar, 3, 3> rightJacobianInverse(const Eigen::Matrix<Scalar, 3, 
   return Eigen::Matrix<Scalar, 3, 3>::Identity() + Scalar(0.5) * k + c * (k * k);
 }
 
-// Geodesic distance between two orientations (rad).
+// Rotation angle of a rotation matrix in [0, pi] (rad).
+inline double rotationAngle(const Eigen::Matrix3d& rotation) {
+  return logMap<double>(rotation).norm();
+}
+
+// Geodesic distance between two orientations: the angle of a^T b in [0, pi] (rad).
 inline double angularDistance(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return logMap<double>(a.transpose() * b).norm();
+  return rotationAngle(a.transpose() * b);
 }
 
 inline Eigen::Matrix3d rotationAboutZ(double angle) {

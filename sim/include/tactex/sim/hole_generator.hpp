@@ -1,13 +1,8 @@
 // Holes for the insertion task: the object's outline projected along the insertion axis in a
 // target orientation, dilated radially by a clearance; and the check that such a hole admits
 // one orientation family only (every orientation more than 20 degrees from the target jams,
-// by at least min_far_error), so a mission must really know the shape to insert it.
-//
-// Why min_far_error is 1 mm and not the 3 mm success threshold: measured over random unions of
-// up to three primitives (50 mm wide, 1 mm clearance), the closest far orientation of the best
-// of 30 target views misses by 0-2.5 mm; none of 3000 (object, target) pairs reached 3.5 mm. A
-// 20 degree turn moves a 50 mm object's extremities by at most ~8 mm, and most outlines are
-// nearly mirror-symmetric within 3 mm (turning the object upside down mirrors its outline).
+// by at least min_far_error), so a mission must really know the shape to insert it. Why
+// min_far_error sits below the 3 mm success threshold: README, "Simulated objects and holes".
 #pragma once
 
 #include <Eigen/Core>
@@ -70,9 +65,6 @@ struct FitFamilyReport {
                                              const robot::HoleContour& hole,
                                              const Eigen::Matrix3d& target_world_from_object,
                                              const FitFamilyOptions& options = {});
-
-// Geodesic distance on SO(3): the angle of the rotation a^T b (rad, in [0, pi]).
-[[nodiscard]] double rotationAngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b);
 
 // The rotation (world <- object) that turns object direction `up` onto world +z by the
 // shortest arc (a half turn about x for up = -z), then turns by `spin` about world z.
