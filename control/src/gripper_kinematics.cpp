@@ -151,19 +151,11 @@ void OrientationOdometry::update(const robot::JointVector& joints, double time,
     message << "OrientationOdometry::update: time " << time << " does not follow " << time_;
     throw std::invalid_argument(message.str());
   }
-  // Rates over the interval, applied at the midpoint pitch. The wrist reading places the
-  // hand directly, so only rolling and pitch drag are integrated (relative to the hand).
-  robot::JointRates rates;
-  for (robot::Side side : robot::kBothSides) {
-    rates.pitch[robot::index(side)] =
-        (joints[robot::pitchJoint(side)] - joints_[robot::pitchJoint(side)]) / dt;
-    rates.roll[robot::index(side)] =
-        (joints[robot::rollJoint(side)] - joints_[robot::rollJoint(side)]) / dt;
-  }
-  const robot::JointVector midpoint = 0.5 * (joints + joints_);
-  const Eigen::Vector3d velocity =
-      model_.objectAngularVelocity(midpoint, rates, half_separation, pitch_drags_object);
-  const Eigen::Matrix3d increment = geometry::expMap<double>(velocity * dt);
+  // The wrist reading places the hand directly, so only rolling and pitch drag are integrated
+  // (relative to the hand).
+  const Eigen::Vector3d rotation =
+      model_.objectRotationBetween(joints_, joints, half_separation, pitch_drags_object);
+  const Eigen::Matrix3d increment = geometry::expMap<double>(rotation);
   object_in_hand_ = Eigen::Quaterniond(increment * object_in_hand_.toRotationMatrix());
   object_in_hand_.normalize();
   joints_ = joints;

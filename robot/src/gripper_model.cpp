@@ -112,4 +112,17 @@ Eigen::Vector3d GripperModel::objectAngularVelocity(const JointVector& joints,
   return omega;
 }
 
+Eigen::Vector3d GripperModel::objectRotationBetween(
+    const JointVector& before, const JointVector& after, double half_separation,
+    bool pitch_drags_object, const std::array<double, 2>& roll_weights) const {
+  JointRates increments;
+  for (Side side : kBothSides) {
+    const int s = index(side);
+    increments.pitch[s] = after[pitchJoint(side)] - before[pitchJoint(side)];
+    increments.roll[s] = roll_weights[s] * (after[rollJoint(side)] - before[rollJoint(side)]);
+  }
+  const JointVector middle = 0.5 * (before + after);
+  return objectAngularVelocity(middle, increments, half_separation, pitch_drags_object);
+}
+
 }  // namespace tactex::robot

@@ -119,5 +119,41 @@ TEST(GripperModelTest, RejectsANonPositiveHalfSeparation) {
                std::invalid_argument);
 }
 
+TEST(GripperModelTest, RotationBetweenReadingsAppliesTheRatesAtTheMidpointPitch) {
+  const GripperModel model;
+  const double d = 0.02;
+  JointVector before = jointsWithPitch(0.2);
+  JointVector after = jointsWithPitch(0.6);
+  before[kLeftRoll] = 0.1;
+  after[kLeftRoll] = 0.4;
+  before[kRightRoll] = -0.2;
+  after[kRightRoll] = 0.3;
+  after[kWrist] = 1.0;  // the wrist turns hand and object together: no relative rotation
+  const Eigen::Vector3d rotation = model.objectRotationBetween(before, after, d, true);
+  // Rolling of 0.3 + 0.5 rad about the roller axis at the midpoint pitch 0.4, and the common
+  // pitch increment 0.4 rad about the grasp axis.
+  const Eigen::Vector3d expected =
+      -model.roller_radius / (2 * d) * 0.8 * GripperModel::rollerAxis(0.4) +
+      Eigen::Vector3d(0.4, 0.0, 0.0);
+  EXPECT_NEAR((rotation - expected).norm(), 0.0, 1e-15);
+  const Eigen::Vector3d pressed = model.objectRotationBetween(before, after, d, false);
+  EXPECT_NEAR((pressed - (expected - Eigen::Vector3d(0.4, 0.0, 0.0))).norm(), 0.0, 1e-15);
+}
+
+TEST(GripperModelTest, RollWeightsScaleEachSidesShareOfTheRotation) {
+  const GripperModel model;
+  const double d = 0.025;
+  JointVector before = jointsWithPitch(0.0);
+  JointVector after = before;
+  after[kLeftRoll] = 0.5;
+  after[kRightRoll] = 0.5;
+  const Eigen::Vector3d full = model.objectRotationBetween(before, after, d, true);
+  const Eigen::Vector3d left_only = model.objectRotationBetween(before, after, d, true, {1.0, 0.0});
+  const Eigen::Vector3d half = model.objectRotationBetween(before, after, d, true, {0.5, 0.5});
+  EXPECT_NEAR((left_only - 0.5 * full).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((half - 0.5 * full).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(full.norm(), model.roller_radius / (2 * d) * 1.0, 1e-15);
+}
+
 }  // namespace
 }  // namespace tactex::robot

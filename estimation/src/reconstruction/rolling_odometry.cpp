@@ -38,38 +38,30 @@ Eigen::Isometry3d rollingIncrement(const robot::GripperModel& model,
                                    const robot::JointVector& before,
                                    const robot::JointVector& after, const ContactEstimate& contacts,
                                    bool pitch_drags_object) {
-  // Rates over a unit interval are the joint increments, so objectAngularVelocity returns the
-  // rotation vector of the step directly; it is evaluated at the midpoint joint configuration
-  // (second-order accurate when the pitch changes during the step).
   const robot::JointVector middle = 0.5 * (before + after);
-  robot::JointRates increments;
-  for (robot::Side side : robot::kBothSides) {
-    const int s = robot::index(side);
-    increments.pitch[s] = after[robot::pitchJoint(side)] - before[robot::pitchJoint(side)];
-    increments.roll[s] = after[robot::rollJoint(side)] - before[robot::rollJoint(side)];
-  }
   // The roller surface moves along its circle's tangent; at a contact an angle phi off the
   // grasp axis (an object hanging below the axes, a corner passing) only r w cos(phi) of its
   // speed is across the grasp axis, the component that turns the object (the finger takes up
-  // the rest). The contact's angle is seen in the tactile patch, so scale each roll by it.
-  robot::JointRates turning = increments;
+  // the rest). The contact's angle is seen in the tactile patch, so weight each roll by it.
+  std::array<double, 2> turning_share{1.0, 1.0};
   for (robot::Side side : robot::kBothSides) {
     const int s = robot::index(side);
     const Eigen::Isometry3d roller = model.rollerFrame(side, middle);
     const Eigen::Vector3d local =
         roller.linear().transpose() * (contacts.point[s] - roller.translation());
     const double in_plane = std::hypot(local.x(), local.z());
-    if (in_plane > 0.0) turning.roll[s] *= std::max(0.0, local.x()) / in_plane;
+    if (in_plane > 0.0) turning_share[s] = std::max(0.0, local.x()) / in_plane;
   }
-  const Eigen::Vector3d rotation =
-      model.objectAngularVelocity(middle, turning, contacts.half_separation, pitch_drags_object);
+  const Eigen::Vector3d rotation = model.objectRotationBetween(
+      before, after, contacts.half_separation, pitch_drags_object, turning_share);
 
   Eigen::Vector3d midpoint_shift = Eigen::Vector3d::Zero();
   for (robot::Side side : robot::kBothSides) {
     const int s = robot::index(side);
     const Eigen::Isometry3d roller = model.rollerFrame(side, middle);
     const Eigen::Vector3d lever = contacts.point[s] - roller.translation();
-    midpoint_shift += 0.5 * increments.roll[s] * roller.linear().col(1).cross(lever);
+    const double roll_increment = after[robot::rollJoint(side)] - before[robot::rollJoint(side)];
+    midpoint_shift += 0.5 * roll_increment * roller.linear().col(1).cross(lever);
   }
 
   const double angle = rotation.norm();

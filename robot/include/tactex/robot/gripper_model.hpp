@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 
 #include "tactex/robot/joints.hpp"
 
@@ -84,6 +85,17 @@ struct GripperModel {
                                                       const JointRates& rates,
                                                       double half_separation,
                                                       bool pitch_drags_object) const;
+
+  // The object's rotation relative to the hand between readings `before` and `after`, as a
+  // rotation vector in hand-frame axes (rad), by the midpoint rule: the joint increments are
+  // the rates over a unit interval, evaluated by objectAngularVelocity at the midpoint
+  // configuration (second-order accurate when the pitch changes during the step). The wrist
+  // does not enter. `roll_weights` (indexed by index(Side)) scale each roll increment by the
+  // share of that roller's surface speed that turns the object: 1 for a contact on the grasp
+  // axis.
+  [[nodiscard]] Eigen::Vector3d objectRotationBetween(
+      const JointVector& before, const JointVector& after, double half_separation,
+      bool pitch_drags_object, const std::array<double, 2>& roll_weights = {1.0, 1.0}) const;
 };
 
 }  // namespace tactex::robot
