@@ -6,11 +6,11 @@
 #include <string>
 
 #include "cli_args.hpp"
-#include "point_ply.hpp"
 #include "tactex/estimation/belief/belief_io.hpp"
 #include "tactex/estimation/belief/point_cloud_io.hpp"
 #include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
 #include "tactex/executive/json.hpp"
+#include "tactex/geometry/mesh_file.hpp"
 #include "tactex/robot/frame_log.hpp"
 #include "tool_commands.hpp"
 
@@ -48,7 +48,7 @@ int runReconstruct(const std::vector<std::string>& args) {
     const estimation::FrameReconstruction result =
         estimation::reconstructFromFrames(log.frames, log.model);
     cloud = result.cloud;
-    writePointPly((std::filesystem::path(*out) / "reconstructed_cloud.ply").string(), cloud);
+    geometry::writePly((std::filesystem::path(*out) / "reconstructed_cloud.ply").string(), cloud);
     chain = ", \"frames\": " + std::to_string(log.frames.size()) +
             ", \"keyframes\": " + std::to_string(result.keyframe_poses.size()) +
             ", \"loop_closures\": " + std::to_string(result.summary.loop_closures);

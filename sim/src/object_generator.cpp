@@ -1,17 +1,6 @@
-// Meshing an object spec with VTK: signed distance on a grid -> flying edges -> quadric
+// Drawing an object spec, and meshing it: signed distance on a grid -> zero level set ->
 // decimation -> checked closed genus-0 manifold, scaled and recentred.
 #include "tactex/sim/object_generator.hpp"
-
-#include <vtkCleanPolyData.h>
-#include <vtkFloatArray.h>
-#include <vtkFlyingEdges3D.h>
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPolyData.h>
-#include <vtkQuadricDecimation.h>
-#include <vtkSmartPointer.h>
-#include <vtkTriangleFilter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "vtk_mesh_convert.hpp"
+#include "tactex/geometry/implicit_surface.hpp"
 
 namespace tactex::sim {
 
@@ -30,44 +19,27 @@ namespace {
 // about 2 million distance evaluations (the mesh is scaled down afterwards anyway).
 constexpr int kMaxSamplesPerAxis = 128;
 
-vtkSmartPointer<vtkImageData> sampleDistance(const ObjectSpec& spec, double spacing) {
+geometry::SampledField sampleDistance(const ObjectSpec& spec, double spacing) {
   Eigen::AlignedBox3d box = spec.bounds();
   const double longest = box.sizes().maxCoeff();
-  spacing = std::max(spacing, longest / (kMaxSamplesPerAxis - 6));
+  geometry::SampledField field;
+  field.spacing = std::max(spacing, longest / (kMaxSamplesPerAxis - 6));
   // Two empty cells of margin on every side keep the zero set away from the grid border, so
   // the contour closes.
-  const Eigen::Vector3d origin = box.min().array() - 2.5 * spacing;
-  const Eigen::Vector3i dims =
-      ((box.sizes().array() + 5.0 * spacing) / spacing).ceil().cast<int>() + 1;
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims.x(), dims.y(), dims.z());
-  image->SetSpacing(spacing, spacing, spacing);
-  image->SetOrigin(origin.x(), origin.y(), origin.z());
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfTuples(static_cast<vtkIdType>(dims.x()) * dims.y() * dims.z());
-  float* out = values->GetPointer(0);
-  for (int k = 0; k < dims.z(); ++k) {
-    for (int j = 0; j < dims.y(); ++j) {
-      for (int i = 0; i < dims.x(); ++i) {
-        const Eigen::Vector3d p = origin + spacing * Eigen::Vector3d(i, j, k);
-        *out++ = static_cast<float>(spec.signedDistance(p));
+  field.origin = box.min().array() - 2.5 * field.spacing;
+  field.dimensions =
+      ((box.sizes().array() + 5.0 * field.spacing) / field.spacing).ceil().cast<int>() + 1;
+  const Eigen::Vector3i& n = field.dimensions;
+  field.values.reserve(static_cast<std::size_t>(n.x()) * n.y() * n.z());
+  for (int k = 0; k < n.z(); ++k) {
+    for (int j = 0; j < n.y(); ++j) {
+      for (int i = 0; i < n.x(); ++i) {
+        field.values.push_back(
+            static_cast<float>(spec.signedDistance(field.samplePosition(i, j, k))));
       }
     }
   }
-  image->GetPointData()->SetScalars(values);
-  return image;
-}
-
-vtkSmartPointer<vtkPolyData> cleanTriangles(vtkAlgorithmOutput* input) {
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputConnection(input);
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(triangles->GetOutputPort());
-  clean->PointMergingOn();
-  clean->SetTolerance(0.0);
-  clean->ConvertPolysToLinesOff();
-  clean->Update();
-  return clean->GetOutput();
+  return field;
 }
 
 int connectedComponents(const geometry::TriangleMesh& mesh) {
@@ -99,36 +71,105 @@ std::string genusZeroDefect(const geometry::TriangleMesh& mesh) {
   return "";
 }
 
-geometry::TriangleMesh orientOutwards(geometry::TriangleMesh mesh) {
-  if (mesh.volume() < 0.0) mesh.faces.row(1).swap(mesh.faces.row(2));
-  return mesh;
+}  // namespace
+
+namespace {
+
+int uniformIndex(std::mt19937_64& rng, int count) {
+  return static_cast<int>(uniform01(rng) * count) % count;
 }
 
-// Quadric decimation keeps the shape best but does not promise to keep the topology: near a
-// pinch of the dense surface it can fold an edge onto three faces. The caller tries another
-// target (or grid) then.
-geometry::TriangleMesh decimate(vtkPolyData& dense, int target_faces) {
-  const double reduction =
-      std::clamp(1.0 - static_cast<double>(target_faces) / dense.GetNumberOfPolys(), 0.0, 0.99);
-  vtkNew<vtkQuadricDecimation> quadric;
-  quadric->SetInputData(&dense);
-  quadric->SetTargetReduction(reduction);
-  quadric->VolumePreservationOn();
-  return orientOutwards(fromVtkPolyData(*cleanTriangles(quadric->GetOutputPort())));
+// Bars, rods, slabs and knobs: one long half extent (primitive z) and two short ones, so that
+// unions have arms; a lump of round parts looks alike from too many sides to need a unique
+// insertion orientation.
+Primitive drawShape(std::mt19937_64& rng, const ObjectGeneratorOptions& options) {
+  const double lo = options.min_half_extent;
+  const double hi = options.max_half_extent;
+  const double short_hi = lo + 0.375 * (hi - lo);
+  Primitive primitive;
+  primitive.kind = static_cast<PrimitiveKind>(uniformIndex(rng, 6));
+  const double length = uniformIn(rng, 0.4 * hi, hi);
+  switch (primitive.kind) {
+    case PrimitiveKind::kBox:
+    case PrimitiveKind::kEllipsoid:
+      primitive.size << uniformIn(rng, lo, short_hi), uniformIn(rng, lo, short_hi), length;
+      break;
+    case PrimitiveKind::kRoundedBox:
+      primitive.size << uniformIn(rng, lo, short_hi), uniformIn(rng, lo, short_hi), length;
+      primitive.rounding = uniformIn(rng, 0.2, 0.6) * primitive.size.minCoeff();
+      break;
+    case PrimitiveKind::kSphere:
+      primitive.size.setConstant(uniformIn(rng, 1.5 * lo, short_hi + lo));
+      break;
+    case PrimitiveKind::kCylinder:
+    case PrimitiveKind::kCapsule: {
+      const double radius = uniformIn(rng, lo, short_hi);
+      primitive.size << radius, radius,
+          primitive.kind == PrimitiveKind::kCapsule ? std::max(0.5 * lo, length - radius) : length;
+      break;
+    }
+  }
+  return primitive;
 }
 
-vtkSmartPointer<vtkPolyData> denseSurface(const ObjectSpec& spec, double spacing) {
-  vtkSmartPointer<vtkImageData> image = sampleDistance(spec, spacing);
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputData(image);
-  contour->SetValue(0, 0.0);
-  contour->ComputeNormalsOff();
-  contour->ComputeGradientsOff();
-  contour->ComputeScalarsOff();
-  return cleanTriangles(contour->GetOutputPort());
+// The outward direction of the union's surface near `point` (normalized distance gradient).
+Eigen::Vector3d outwardDirection(const ObjectSpec& spec, const Eigen::Vector3d& point) {
+  constexpr double kStep = 1e-4;
+  Eigen::Vector3d gradient;
+  for (int axis = 0; axis < 3; ++axis) {
+    const Eigen::Vector3d offset = kStep * Eigen::Vector3d::Unit(axis);
+    gradient[axis] = spec.signedDistance(point + offset) - spec.signedDistance(point - offset);
+  }
+  return gradient.norm() > 0.0 ? gradient.normalized() : Eigen::Vector3d::UnitZ();
+}
+
+// A point between `shallowest` and `deepest` below the surface of the union so far, by
+// rejection from its bounding box. Near the surface rather than anywhere inside, so the new
+// primitive sticks out and the union is not a round lump, yet it overlaps what is there.
+Eigen::Vector3d drawPointUnderSurface(std::mt19937_64& rng, const ObjectSpec& spec,
+                                      double shallowest, double deepest) {
+  const Eigen::AlignedBox3d box = spec.bounds();
+  for (int attempt = 0; attempt < 100000; ++attempt) {
+    const Eigen::Vector3d point(uniformIn(rng, box.min().x(), box.max().x()),
+                                uniformIn(rng, box.min().y(), box.max().y()),
+                                uniformIn(rng, box.min().z(), box.max().z()));
+    const double distance = spec.signedDistance(point);
+    if (distance <= -shallowest && distance >= -deepest) return point;
+  }
+  // Every primitive is at least 2 min_half_extent thick, so a band this shallow exists and
+  // this is not reached in practice; the first centre is a safe answer regardless.
+  return spec.primitives.front().pose.translation();
 }
 
 }  // namespace
+
+ObjectSpec drawObjectSpec(std::mt19937_64& rng, const ObjectGeneratorOptions& options) {
+  if (!(options.min_half_extent > 0.0) || !(options.max_half_extent > options.min_half_extent)) {
+    throw std::invalid_argument(
+        "object generator: half extents [" + std::to_string(options.min_half_extent) + ", " +
+        std::to_string(options.max_half_extent) + "] m, expected 0 < min < max");
+  }
+  ObjectSpec spec;
+  const int count = 1 + uniformIndex(rng, 3);
+  for (int i = 0; i < count; ++i) {
+    Primitive primitive = drawShape(rng, options);
+    Eigen::Matrix3d rotation = uniformRotation(rng).toRotationMatrix();
+    if (!spec.primitives.empty()) {
+      // An arm: one end anchored just under the surface of what is there (a solid overlap),
+      // the long axis turned to point outwards.
+      const Eigen::Vector3d anchor =
+          drawPointUnderSurface(rng, spec, 0.5 * options.min_half_extent, options.min_half_extent);
+      if (rotation.col(2).dot(outwardDirection(spec, anchor)) < 0.0) {
+        rotation.col(2) *= -1.0;
+        rotation.col(1) *= -1.0;
+      }
+      primitive.pose.translation() = anchor + 0.6 * primitive.size.z() * rotation.col(2);
+    }
+    primitive.pose.linear() = rotation;
+    spec.primitives.push_back(primitive);
+  }
+  return spec;
+}
 
 geometry::TriangleMesh meshObjectSpec(const ObjectSpec& spec,
                                       const ObjectGeneratorOptions& options) {
@@ -142,13 +183,16 @@ geometry::TriangleMesh meshObjectSpec(const ObjectSpec& spec,
   // A few deterministic variants of grid and target; the first genus-0 result wins.
   std::string defect;
   for (const double grid_factor : {1.0, 1.13}) {
-    vtkSmartPointer<vtkPolyData> dense = denseSurface(spec, grid_factor * options.grid_spacing);
-    if (dense->GetNumberOfPolys() == 0) {
+    const geometry::TriangleMesh dense =
+        geometry::contourZeroLevel(sampleDistance(spec, grid_factor * options.grid_spacing));
+    if (dense.faceCount() == 0) {
       throw std::runtime_error("meshObjectSpec: the signed distance has no zero set on the grid");
     }
     for (const double target_factor : {1.0, 1.12, 0.89}) {
-      const geometry::TriangleMesh mesh =
-          decimate(*dense, static_cast<int>(target_factor * options.target_faces));
+      // Quadric decimation can fold an edge onto three faces near a pinch of the dense
+      // surface; another target (or grid) is tried then.
+      const geometry::TriangleMesh mesh = geometry::orientOutwards(
+          geometry::decimate(dense, static_cast<int>(target_factor * options.target_faces)));
       defect = genusZeroDefect(mesh);
       if (defect.empty()) return mesh;
     }

@@ -88,11 +88,5 @@ TEST(BeliefIo, ExportsMeanMeshCloudAndHyperparameters) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(BeliefIo, MismatchedStdCountThrows) {
-  EXPECT_THROW(
-      writePlyWithStd("/tmp/unused.ply", Eigen::Matrix3Xd::Zero(3, 4), Eigen::VectorXd::Zero(3)),
-      std::invalid_argument);
-}
-
 }  // namespace
 }  // namespace tactex::estimation

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "tactex/estimation/belief/direction_grid.hpp"
+#include "tactex/geometry/mesh_file.hpp"
 
 namespace tactex::estimation {
 namespace {
@@ -30,31 +31,6 @@ Eigen::VectorXd standardDeviationAt(const ShapeBelief& belief, const Eigen::Matr
 }
 
 }  // namespace
-
-void writePlyWithStd(const std::string& path, const Eigen::Matrix3Xd& vertices,
-                     const Eigen::VectorXd& standard_deviation, const Eigen::Matrix3Xi& faces) {
-  if (standard_deviation.size() != vertices.cols()) {
-    throw std::invalid_argument("writePlyWithStd: " + std::to_string(vertices.cols()) +
-                                " vertices but " + std::to_string(standard_deviation.size()) +
-                                " standard deviations");
-  }
-  std::ofstream out = openForWriting(path);
-  out << "ply\nformat ascii 1.0\ncomment tactex shape belief, metres\n"
-      << "element vertex " << vertices.cols() << "\n"
-      << "property double x\nproperty double y\nproperty double z\nproperty double std\n";
-  if (faces.cols() > 0) {
-    out << "element face " << faces.cols() << "\nproperty list uchar int vertex_indices\n";
-  }
-  out << "end_header\n";
-  for (Eigen::Index i = 0; i < vertices.cols(); ++i) {
-    out << vertices(0, i) << ' ' << vertices(1, i) << ' ' << vertices(2, i) << ' '
-        << standard_deviation(i) << '\n';
-  }
-  for (Eigen::Index f = 0; f < faces.cols(); ++f) {
-    out << "3 " << faces(0, f) << ' ' << faces(1, f) << ' ' << faces(2, f) << '\n';
-  }
-  finish(out, path);
-}
 
 void writeHyperparametersJson(const std::string& path, const ShapeBelief& belief) {
   const GpHyperparameters& h = belief.hyperparameters();
@@ -86,8 +62,10 @@ BeliefExport fitAndExportBelief(const Eigen::Matrix3Xd& cloud, const std::string
   const geometry::TriangleMesh mesh = belief.meanMesh(grid);
   Eigen::VectorXd mean, variance;
   belief.predict(grid.directions(), mean, variance);
-  writePlyWithStd(result.mean_mesh_path, mesh.vertices, variance.cwiseSqrt(), mesh.faces);
-  writePlyWithStd(result.cloud_path, cloud, standardDeviationAt(belief, cloud));
+  geometry::writePly(result.mean_mesh_path, mesh.vertices, mesh.faces,
+                     {{"std", variance.cwiseSqrt()}});
+  geometry::writePly(result.cloud_path, cloud, Eigen::Matrix3Xi(),
+                     {{"std", standardDeviationAt(belief, cloud)}});
   writeHyperparametersJson(result.hyperparameters_path, belief);
   result.hyperparameters = belief.hyperparameters();
   result.centre = belief.centre();

@@ -4,23 +4,16 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
+#include "tactex/geometry/file_extension.hpp"
+
 namespace tactex::estimation {
 namespace {
-
-std::string lowerExtension(const std::string& path) {
-  std::string extension = std::filesystem::path(path).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
 
 // One coordinate field of a point record; PLY and PCD files store x, y, z as float or double
 // (and sometimes as integers), and PCL's typed conversion silently skips the ones that do not
@@ -70,15 +63,15 @@ Eigen::Matrix3Xd readPointCloud(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw std::invalid_argument(path + ": no such point-cloud file");
   }
-  const std::string extension = lowerExtension(path);
+  const std::string extension = geometry::lowerCaseExtension(path);
   pcl::PCLPointCloud2 cloud;
   int status = -1;
-  if (extension == ".ply") {
+  if (extension == "ply") {
     status = pcl::io::loadPLYFile(path, cloud);
-  } else if (extension == ".pcd") {
+  } else if (extension == "pcd") {
     status = pcl::io::loadPCDFile(path, cloud);
   } else {
-    throw std::invalid_argument(path + ": unknown point-cloud type '" + extension +
+    throw std::invalid_argument(path + ": unknown point-cloud type '." + extension +
                                 "', expected .ply or .pcd");
   }
   if (status < 0) throw std::invalid_argument(path + ": PCL could not read the file");

@@ -1,45 +1,19 @@
 // Random test objects: unions of 1 to 3 randomly sized and posed primitives (box, rounded
 // box, cylinder, sphere, ellipsoid, capsule). The union's signed distance is sampled on a grid
-// and meshed with VTK (flying edges, then decimation) into one closed, outward-oriented,
-// genus-0 triangle mesh, scaled to a widest extent of at most 50 mm and shifted so its origin
-// is the volume centroid.
+// and meshed (zero level set, then decimation; geometry/implicit_surface.hpp) into one closed,
+// outward-oriented, genus-0 triangle mesh, scaled to a widest extent of at most 50 mm and shifted
+// so its origin is the volume centroid.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <random>
-#include <string>
-#include <vector>
 
 #include "tactex/geometry/triangle_mesh.hpp"
+#include "tactex/sim/object_primitives.hpp"
+#include "tactex/sim/uniform_draws.hpp"
 
 namespace tactex::sim {
-
-enum class PrimitiveKind { kBox, kRoundedBox, kCylinder, kSphere, kEllipsoid, kCapsule };
-
-[[nodiscard]] std::string primitiveName(PrimitiveKind kind);
-
-struct Primitive {
-  PrimitiveKind kind = PrimitiveKind::kBox;
-  // Box, rounded box, ellipsoid: half extents along the primitive's x, y, z. Sphere: radius in
-  // x. Cylinder, capsule: radius in x, half length of the axis (primitive z) in z; the capsule's
-  // hemispherical caps come on top of the half length.
-  Eigen::Vector3d size = Eigen::Vector3d::Constant(0.01);
-  double rounding = 0.0;  // rounded box: edge radius (< smallest half extent)
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // object <- primitive
-
-  // Signed distance (negative inside) of a point in the object frame. Exact for all but the
-  // ellipsoid, whose value is a first-order estimate with the exact zero set.
-  [[nodiscard]] double signedDistance(const Eigen::Vector3d& point) const;
-  // An axis-aligned box in the object frame that contains the primitive.
-  [[nodiscard]] Eigen::AlignedBox3d bounds() const;
-};
-
-struct ObjectSpec {
-  std::vector<Primitive> primitives;
-  [[nodiscard]] double signedDistance(const Eigen::Vector3d& point) const;  // of the union
-  [[nodiscard]] Eigen::AlignedBox3d bounds() const;
-};
 
 struct ObjectGeneratorOptions {
   double max_extent = 0.05;        // m, largest distance between two points of the object
@@ -81,11 +55,5 @@ struct GeneratedObject {
 
 // Largest distance between two vertices (the object's width in its widest direction).
 [[nodiscard]] double widestExtent(const geometry::TriangleMesh& mesh);
-
-// Uniform draws from raw generator output, so a seed means the same object with every
-// standard library (std::uniform_real_distribution is implementation-defined).
-[[nodiscard]] double uniform01(std::mt19937_64& rng);
-[[nodiscard]] double uniformIn(std::mt19937_64& rng, double low, double high);
-[[nodiscard]] Eigen::Quaterniond uniformRotation(std::mt19937_64& rng);
 
 }  // namespace tactex::sim

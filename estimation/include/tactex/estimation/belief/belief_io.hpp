@@ -12,11 +12,6 @@
 
 namespace tactex::estimation {
 
-// ASCII PLY: vertices x y z (m) and `std` (m); faces when the mesh has any.
-void writePlyWithStd(const std::string& path, const Eigen::Matrix3Xd& vertices,
-                     const Eigen::VectorXd& standard_deviation,
-                     const Eigen::Matrix3Xi& faces = Eigen::Matrix3Xi());
-
 void writeHyperparametersJson(const std::string& path, const ShapeBelief& belief);
 
 struct BeliefExportOptions {
@@ -35,8 +30,9 @@ struct BeliefExport {
 };
 
 // Fits a belief to `cloud` (3 x N, any frame and unit consistent with metres) and writes the
-// three files into `directory` (created if missing). Throws std::invalid_argument for a bad
-// cloud and std::runtime_error when a file cannot be written.
+// three files into `directory` (created if missing); the PLY files hold the posterior standard
+// deviation per vertex as the property `std` (m). Throws std::invalid_argument for a bad cloud
+// or a PLY file that cannot be written, and std::runtime_error when the JSON file cannot be.
 BeliefExport fitAndExportBelief(const Eigen::Matrix3Xd& cloud, const std::string& directory,
                                 std::mt19937_64& rng, const BeliefExportOptions& options = {});
 

@@ -8,10 +8,10 @@
 #include <stdexcept>
 #include <vector>
 
-namespace tactex::sim {
+namespace tactex::geometry {
 
-geometry::TriangleMesh fromVtkPolyData(vtkPolyData& poly) {
-  geometry::TriangleMesh mesh;
+TriangleMesh fromVtkPolyData(vtkPolyData& poly) {
+  TriangleMesh mesh;
   const vtkIdType point_count = poly.GetNumberOfPoints();
   mesh.vertices.resize(3, point_count);
   for (vtkIdType i = 0; i < point_count; ++i) {
@@ -39,7 +39,7 @@ geometry::TriangleMesh fromVtkPolyData(vtkPolyData& poly) {
   return mesh;
 }
 
-vtkSmartPointer<vtkPolyData> toVtkPolyData(const geometry::TriangleMesh& mesh) {
+vtkSmartPointer<vtkPolyData> toVtkPolyData(const TriangleMesh& mesh) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(mesh.vertexCount());
@@ -58,4 +58,4 @@ vtkSmartPointer<vtkPolyData> toVtkPolyData(const geometry::TriangleMesh& mesh) {
   return poly;
 }
 
-}  // namespace tactex::sim
+}  // namespace tactex::geometry

@@ -1,16 +1,18 @@
-#include "tactex/sim/mesh_io.hpp"
+// Mesh files through VTK, the PLY writer and the extension helper.
+#include "tactex/geometry/mesh_file.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 
-#include "sim/geometry_test_meshes.hpp"
-#include "tactex/sim/object_generator.hpp"
+#include "tactex/geometry/file_extension.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 
-namespace tactex::sim {
+namespace tactex::geometry {
 namespace {
 
 namespace fs = std::filesystem;
@@ -58,19 +60,19 @@ std::string cubeObj(bool drop_one = false) {
 }
 
 TEST_F(MeshIo, StlAndPlyRoundTripKeepTheMesh) {
-  const geometry::TriangleMesh mesh = generateObject(5);
+  const TriangleMesh mesh = sphereMesh(0.02, 3);
   for (const std::string name : {"object.stl", "object.ply", "OBJECT.STL"}) {
     const std::string file = path(name);
     if (name.find(".ply") != std::string::npos) {
-      writePly(file, mesh);
+      writePly(file, mesh.vertices, mesh.faces);
     } else {
       writeStl(file, mesh);
     }
-    const geometry::TriangleMesh back = readMesh(file);
+    const TriangleMesh back = readMesh(file);
     // STL stores corners per triangle; merging coincident corners restores the indexed mesh.
     EXPECT_EQ(back.vertexCount(), mesh.vertexCount()) << name;
     EXPECT_EQ(back.faceCount(), mesh.faceCount()) << name;
-    EXPECT_TRUE(geometry::analyzeTopology(back).closedOrientedManifold()) << name;
+    EXPECT_TRUE(analyzeTopology(back).closedOrientedManifold()) << name;
     // Single precision in the files: relative error about 1e-7 per coordinate.
     EXPECT_NEAR(back.volume(), mesh.volume(), 1e-5 * mesh.volume()) << name;
     EXPECT_TRUE(back.bounds().min().isApprox(mesh.bounds().min(), 1e-5)) << name;
@@ -79,11 +81,11 @@ TEST_F(MeshIo, StlAndPlyRoundTripKeepTheMesh) {
 
 TEST_F(MeshIo, ObjQuadsAreTriangulatedAndScaled) {
   const std::string file = write("cube.obj", cubeObj());
-  const geometry::TriangleMesh mesh = readMesh(file, 0.02);  // a 20 mm cube
+  const TriangleMesh mesh = readMesh(file, 0.02);  // a 20 mm cube
   EXPECT_EQ(mesh.faceCount(), 12);
   EXPECT_EQ(mesh.vertexCount(), 8);
   EXPECT_NEAR(mesh.volume(), 0.02 * 0.02 * 0.02, 1e-12);
-  const geometry::TriangleMesh object = loadObjectMesh(file, 0.02);
+  const TriangleMesh object = loadObjectMesh(file, 0.02);
   EXPECT_LT(object.volumeCentroid().norm(), 1e-12);
   EXPECT_NEAR(object.bounds().max().x(), 0.01, 1e-12);
 }
@@ -116,8 +118,43 @@ TEST_F(MeshIo, UnreadableFilesAreRejectedNamingTheFile) {
 
 TEST_F(MeshIo, UnwritablePathIsRejectedNamingIt) {
   const std::string file = path("no_such_dir/out.stl");
-  expectThrowMentioning([&] { writeStl(file, testing::centredBox(0.01, 0.01, 0.01)); }, file);
+  expectThrowMentioning([&] { writeStl(file, boxMesh(Eigen::Vector3d::Constant(0.02))); }, file);
+}
+
+TEST_F(MeshIo, PlyCarriesNamedVertexPropertiesAtFullPrecision) {
+  const TriangleMesh mesh = boxMesh(Eigen::Vector3d(0.1, 0.2, 0.3));
+  const Eigen::VectorXd spread = Eigen::VectorXd::LinSpaced(mesh.vertexCount(), 0.1, 0.8) / 3.0;
+  const std::string file = path("box.ply");
+  writePly(file, mesh.vertices, mesh.faces, {{"std", spread}});
+  std::ifstream in(file);
+  std::string line;
+  std::string header;
+  while (std::getline(in, line) && line != "end_header")
+    header += line + "\n";
+  EXPECT_NE(header.find("element vertex 8\n"), std::string::npos) << header;
+  EXPECT_NE(header.find("property double std\n"), std::string::npos) << header;
+  EXPECT_NE(header.find("element face 12\n"), std::string::npos) << header;
+  double x = 0.0, y = 0.0, z = 0.0, s = 0.0;
+  in >> x >> y >> z >> s;
+  EXPECT_EQ(Eigen::Vector3d(x, y, z), Eigen::Vector3d(mesh.vertices.col(0)));
+  EXPECT_EQ(s, spread(0));
+  const TriangleMesh back = readMesh(file);
+  EXPECT_EQ(back.faceCount(), 12);
+  EXPECT_NEAR(back.volume(), mesh.volume(), 1e-6 * mesh.volume());
+}
+
+TEST_F(MeshIo, PlyPropertyCountMustMatchTheVertices) {
+  EXPECT_THROW(writePly(path("unused.ply"), Eigen::Matrix3Xd::Zero(3, 4), Eigen::Matrix3Xi(),
+                        {{"std", Eigen::VectorXd::Zero(3)}}),
+               std::invalid_argument);
+}
+
+TEST(FileExtension, IsTheLowerCaseSuffixOfTheFileName) {
+  EXPECT_EQ(lowerCaseExtension("parts/Clamp.STL"), "stl");
+  EXPECT_EQ(lowerCaseExtension("cloud.tar.PCD"), "pcd");
+  EXPECT_EQ(lowerCaseExtension("folder.v2/readme"), "");
+  EXPECT_EQ(lowerCaseExtension("noextension"), "");
 }
 
 }  // namespace
-}  // namespace tactex::sim
+}  // namespace tactex::geometry

@@ -1,4 +1,4 @@
-#include "tactex/sim/mesh_io.hpp"
+#include "tactex/geometry/mesh_file.hpp"
 
 #include <vtkAlgorithm.h>
 #include <vtkCleanPolyData.h>
@@ -6,23 +6,23 @@
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
-#include <vtkPLYWriter.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkSTLWriter.h>
 #include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 
-#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <stdexcept>
 #include <string>
 
+#include "tactex/geometry/file_extension.hpp"
 #include "vtk_mesh_convert.hpp"
 
-namespace tactex::sim {
+namespace tactex::geometry {
 
 namespace {
 
@@ -37,18 +37,8 @@ class MessageCollector : public vtkCommand {
   std::string text;
 };
 
-std::string lowerExtension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of("/\\");
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  std::string extension = path.substr(dot + 1);
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path) {
-  const std::string extension = lowerExtension(path);
+  const std::string extension = lowerCaseExtension(path);
   if (extension == "stl") {
     auto reader = vtkSmartPointer<vtkSTLReader>::New();
     reader->SetFileName(path.c_str());
@@ -103,7 +93,7 @@ void requireWritable(const std::string& path) {
 
 }  // namespace
 
-geometry::TriangleMesh readMesh(const std::string& path, double unit_scale) {
+TriangleMesh readMesh(const std::string& path, double unit_scale) {
   if (!(unit_scale > 0.0) || !std::isfinite(unit_scale)) {
     throw std::invalid_argument(path + ": unit scale " + std::to_string(unit_scale) +
                                 ", expected a finite positive factor");
@@ -126,7 +116,7 @@ geometry::TriangleMesh readMesh(const std::string& path, double unit_scale) {
   merged->ConvertLinesToPointsOff();
   runReporting(*merged, path);
 
-  geometry::TriangleMesh mesh = fromVtkPolyData(*merged->GetOutput());
+  TriangleMesh mesh = fromVtkPolyData(*merged->GetOutput());
   if (mesh.faceCount() == 0) {
     throw std::invalid_argument(path + ": the file holds no triangles");
   }
@@ -137,38 +127,53 @@ geometry::TriangleMesh readMesh(const std::string& path, double unit_scale) {
   return mesh;
 }
 
-geometry::TriangleMesh loadObjectMesh(const std::string& path, double unit_scale) {
-  geometry::TriangleMesh mesh = readMesh(path, unit_scale);
-  geometry::requireClosedManifold(mesh, path);
+TriangleMesh loadObjectMesh(const std::string& path, double unit_scale) {
+  TriangleMesh mesh = readMesh(path, unit_scale);
+  requireClosedManifold(mesh, path);
   const Eigen::Vector3d centroid = mesh.volumeCentroid();
   mesh.vertices.colwise() -= centroid;
   return mesh;
 }
 
-namespace {
-
-// VTK's STL and PLY writers share this interface; both files are written binary.
-template <typename VtkWriter>
-void writeBinary(const std::string& path, const geometry::TriangleMesh& mesh, const char* format) {
+void writeStl(const std::string& path, const TriangleMesh& mesh) {
   requireWritable(path);
   vtkSmartPointer<vtkPolyData> poly = toVtkPolyData(mesh);
-  vtkNew<VtkWriter> writer;
+  vtkNew<vtkSTLWriter> writer;
   writer->SetFileName(path.c_str());
   writer->SetInputData(poly);
   writer->SetFileTypeToBinary();
-  if (writer->Write() != 1) {
-    throw std::invalid_argument(path + ": could not write the " + format + " file");
+  if (writer->Write() != 1) throw std::invalid_argument(path + ": could not write the STL file");
+}
+
+void writePly(const std::string& path, const Eigen::Matrix3Xd& vertices,
+              const Eigen::Matrix3Xi& faces, const std::vector<VertexProperty>& properties) {
+  for (const VertexProperty& property : properties) {
+    if (property.values.size() != vertices.cols()) {
+      throw std::invalid_argument(path + ": vertex property '" + property.name + "' has " +
+                                  std::to_string(property.values.size()) + " values, expected " +
+                                  std::to_string(vertices.cols()) + " (one per vertex)");
+    }
   }
+  std::ofstream out(path);
+  if (!out) throw std::invalid_argument(path + ": cannot open the file for writing");
+  out << "ply\nformat ascii 1.0\nelement vertex " << vertices.cols()
+      << "\nproperty double x\nproperty double y\nproperty double z\n";
+  for (const VertexProperty& property : properties)
+    out << "property double " << property.name << '\n';
+  if (faces.cols() > 0) {
+    out << "element face " << faces.cols() << "\nproperty list uchar int vertex_indices\n";
+  }
+  out << "end_header\n" << std::setprecision(17);
+  for (Eigen::Index i = 0; i < vertices.cols(); ++i) {
+    out << vertices(0, i) << ' ' << vertices(1, i) << ' ' << vertices(2, i);
+    for (const VertexProperty& property : properties)
+      out << ' ' << property.values(i);
+    out << '\n';
+  }
+  for (Eigen::Index f = 0; f < faces.cols(); ++f)
+    out << "3 " << faces(0, f) << ' ' << faces(1, f) << ' ' << faces(2, f) << '\n';
+  out.flush();
+  if (!out) throw std::invalid_argument(path + ": writing the PLY file failed");
 }
 
-}  // namespace
-
-void writeStl(const std::string& path, const geometry::TriangleMesh& mesh) {
-  writeBinary<vtkSTLWriter>(path, mesh, "STL");
-}
-
-void writePly(const std::string& path, const geometry::TriangleMesh& mesh) {
-  writeBinary<vtkPLYWriter>(path, mesh, "PLY");
-}
-
-}  // namespace tactex::sim
+}  // namespace tactex::geometry

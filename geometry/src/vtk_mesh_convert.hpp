@@ -1,4 +1,4 @@
-// Private to sim/src: moving triangle meshes between the project's Eigen arrays and VTK.
+// Private to geometry/src: moving triangle meshes between the project's Eigen arrays and VTK.
 #pragma once
 
 #include <vtkPolyData.h>
@@ -6,12 +6,12 @@
 
 #include "tactex/geometry/triangle_mesh.hpp"
 
-namespace tactex::sim {
+namespace tactex::geometry {
 
 // Triangles only; other cells (lines, vertices, polygons with more corners) are skipped, so
 // triangulate first. Throws std::invalid_argument when a cell refers to a missing point.
-geometry::TriangleMesh fromVtkPolyData(vtkPolyData& poly);
+TriangleMesh fromVtkPolyData(vtkPolyData& poly);
 
-vtkSmartPointer<vtkPolyData> toVtkPolyData(const geometry::TriangleMesh& mesh);
+vtkSmartPointer<vtkPolyData> toVtkPolyData(const TriangleMesh& mesh);
 
-}  // namespace tactex::sim
+}  // namespace tactex::geometry
