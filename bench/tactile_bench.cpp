@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "../tests/sim/kinematic_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 #include "tactex/sim/tactile_renderer.hpp"
 
@@ -16,7 +16,7 @@ using namespace tactex;
 
 // 6 faces x 13 x 13 squares x 2 = 2028 triangles, edges of about 1.4-2.3 mm.
 geometry::TriangleMesh benchObject() {
-  return sim::test::makeBox({0.012, 0.015, 0.009}, 13);
+  return geometry::boxMesh(2.0 * Eigen::Vector3d(0.012, 0.015, 0.009), 13);
 }
 
 sim::WorldConfig noisyConfig() {

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "control/mesh_shapes.hpp"
 #include "tactex/control/gripper_kinematics.hpp"
 #include "tactex/control/velocity_controller.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 
 namespace tactex::control {
@@ -57,7 +57,7 @@ TEST(ClosedLoopKinematic, ReachesTargetsWithinThreeDegreesOfTruthUnderSlip) {
     config.seed = 100 + trial;
     const Eigen::Quaterniond initial(
         Eigen::AngleAxisd(0.4 * trial, Eigen::Vector3d(1, 1, 0).normalized()));
-    sim::KinematicWorld world(config, testing::sphereMesh(0.02, 2), initial);
+    sim::KinematicWorld world(config, geometry::sphereMesh(0.02, 2), initial);
     robot::RollerGrasper& grasper = world.grasper();
     const robot::GripperModel& model = grasper.model();
     // Converge well inside the 3 degrees so the estimate's own drift stays within budget.

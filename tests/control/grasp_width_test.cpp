@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "control/mesh_shapes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 
 namespace tactex::control {
 namespace {
@@ -20,7 +20,7 @@ Eigen::Isometry3d turnedAboutZ(double angle, const Eigen::Vector3d& offset) {
 }
 
 TEST(GraspWidth, ABoxIsHalfItsWidthAlongTheGraspAxisWhicheverWayItIsTurned) {
-  const geometry::TriangleMesh box = testing::boxMesh(Eigen::Vector3d(0.03, 0.04, 0.05));
+  const geometry::TriangleMesh box = geometry::boxMesh(Eigen::Vector3d(0.03, 0.04, 0.05));
   const Eigen::Vector3d offset(0.002, -0.001, 0.003);  // the translation must not matter
   EXPECT_NEAR(predictedHalfSeparation(box, turnedAboutZ(0.0, offset)), 0.015, 1e-12);
   EXPECT_NEAR(predictedHalfSeparation(box, turnedAboutZ(M_PI / 2, offset)), 0.020, 1e-12);
@@ -33,7 +33,7 @@ TEST(GraspWidth, ABoxIsHalfItsWidthAlongTheGraspAxisWhicheverWayItIsTurned) {
 TEST(GraspWidth, ASphereIsItsRadiusWithinTheTessellation) {
   // Subdivided icosahedron vertices lie on the sphere; the extremes miss +-x by at most the
   // chord sag of an edge, well under 1 % at four subdivisions.
-  const geometry::TriangleMesh sphere = testing::sphereMesh(0.02, 4);
+  const geometry::TriangleMesh sphere = geometry::sphereMesh(0.02, 4);
   for (double angle : {0.0, 0.4, 1.1}) {
     EXPECT_NEAR(predictedHalfSeparation(sphere, turnedAboutZ(angle, Eigen::Vector3d::Zero())), 0.02,
                 0.0002)
@@ -45,7 +45,7 @@ TEST(GraspWidth, EmptyOrNonFiniteInputIsRefused) {
   EXPECT_THROW(
       (void)predictedHalfSeparation(geometry::TriangleMesh{}, Eigen::Isometry3d::Identity()),
       std::invalid_argument);
-  geometry::TriangleMesh box = testing::boxMesh(Eigen::Vector3d::Constant(0.02));
+  geometry::TriangleMesh box = geometry::boxMesh(Eigen::Vector3d::Constant(0.02));
   box.vertices(0, 3) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW((void)predictedHalfSeparation(box, Eigen::Isometry3d::Identity()),
                std::invalid_argument);

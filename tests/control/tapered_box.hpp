@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "simbody/simbody_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/geometry/triangle_mesh.hpp"
 
 namespace tactex::control::testing {
@@ -16,7 +16,7 @@ namespace tactex::control::testing {
 inline geometry::TriangleMesh taperedBox(const Eigen::Vector2d& bottom, const Eigen::Vector2d& top,
                                          double height, int n) {
   geometry::TriangleMesh mesh =
-      sim::testing::makeBox(Eigen::Vector3d(bottom.x(), bottom.y(), height), n);
+      geometry::boxMesh(Eigen::Vector3d(bottom.x(), bottom.y(), height), n);
   for (int i = 0; i < mesh.vertexCount(); ++i) {
     // Scaling x and y linearly in z keeps every face of the lattice planar.
     const double t = mesh.vertices(2, i) / height + 0.5;  // 0 at the bottom, 1 at the top

@@ -5,21 +5,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "tactex/geometry/mesh_primitives.hpp"
+
 namespace tactex::geometry {
 namespace {
 
 // An axis-aligned box [0, sx] x [0, sy] x [0, sz], 12 outward-oriented triangles.
 TriangleMesh box(double sx, double sy, double sz) {
-  TriangleMesh mesh;
-  mesh.vertices.resize(3, 8);
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices.col(i) << (i & 1 ? sx : 0.0), (i & 2 ? sy : 0.0), (i & 4 ? sz : 0.0);
-  }
-  mesh.faces.resize(3, 12);
-  mesh.faces << 0, 0, 4, 4, 0, 0, 2, 2, 0, 0, 1, 1,  //
-      2, 3, 5, 7, 1, 5, 6, 7, 4, 6, 3, 7,            //
-      3, 1, 7, 6, 5, 4, 7, 3, 6, 2, 7, 5;
-  return mesh;
+  const Eigen::Vector3d size(sx, sy, sz);
+  return boxMesh(size).transformed(Eigen::Isometry3d(Eigen::Translation3d(0.5 * size)));
 }
 
 TEST(TriangleMesh, BoxVolumeCentroidAndBounds) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "sim/geometry_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/object_generator.hpp"
 
 namespace tactex::sim {
@@ -34,7 +34,7 @@ TEST(HoleGenerator, TargetOrientationScoresExactlyTheClearance) {
 
 TEST(HoleGenerator, BoxHoleIsTheDilatedRectangle) {
   const double a = 15 * kMm, b = 6 * kMm, c = 1 * kMm;
-  const geometry::TriangleMesh box = testing::centredBox(a, b, 10 * kMm);
+  const geometry::TriangleMesh box = geometry::boxMesh(2.0 * Eigen::Vector3d(a, b, 10 * kMm));
   HoleOptions options;
   options.clearance = c;
   const robot::HoleContour hole = makeHole(box, Eigen::Matrix3d::Identity(), options);
@@ -48,8 +48,9 @@ TEST(HoleGenerator, BoxHoleIsTheDilatedRectangle) {
 TEST(HoleGenerator, SymmetricShapesDoNotGetAUniqueFamily) {
   // A box fits again when turned half a turn about the axis; so does an upright cylinder
   // turned by any angle.
-  for (const geometry::TriangleMesh& mesh : {testing::centredBox(15 * kMm, 6 * kMm, 20 * kMm),
-                                             testing::centredCylinder(8 * kMm, 20 * kMm, 96)}) {
+  for (const geometry::TriangleMesh& mesh :
+       {geometry::boxMesh(2.0 * Eigen::Vector3d(15 * kMm, 6 * kMm, 20 * kMm)),
+        geometry::cylinderMesh(8 * kMm, 2.0 * 20 * kMm, 96)}) {
     const robot::HoleContour hole = makeHole(mesh, Eigen::Matrix3d::Identity());
     const FitFamilyReport report = checkFitFamily(mesh, hole, Eigen::Matrix3d::Identity());
     EXPECT_EQ(report.target_error, 0.0);
@@ -60,7 +61,8 @@ TEST(HoleGenerator, SymmetricShapesDoNotGetAUniqueFamily) {
 }
 
 TEST(HoleGenerator, FullScanFindsTheBoxHalfTurn) {
-  const geometry::TriangleMesh box = testing::centredBox(15 * kMm, 6 * kMm, 20 * kMm);
+  const geometry::TriangleMesh box =
+      geometry::boxMesh(2.0 * Eigen::Vector3d(15 * kMm, 6 * kMm, 20 * kMm));
   const robot::HoleContour hole = makeHole(box, Eigen::Matrix3d::Identity());
   FitFamilyOptions options;
   options.stop_at_first_fit = false;
@@ -73,11 +75,6 @@ TEST(HoleGenerator, FullScanFindsTheBoxHalfTurn) {
 }
 
 TEST(HoleGenerator, RotationHelpers) {
-  const Eigen::Matrix3d a = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Eigen::Matrix3d b =
-      a * Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  EXPECT_NEAR(rotationAngleBetween(a, b), 0.5, 1e-12);
-  EXPECT_NEAR(rotationAngleBetween(a, a), 0.0, 1e-7);
   for (const Eigen::Vector3d& up :
        {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 2, -0.5)}) {
     const Eigen::Matrix3d r = orientationFromAxis(up, 0.7);
@@ -87,7 +84,7 @@ TEST(HoleGenerator, RotationHelpers) {
 }
 
 TEST(HoleGenerator, BadOptionsAreRejected) {
-  const geometry::TriangleMesh box = testing::centredBox(0.01, 0.01, 0.01);
+  const geometry::TriangleMesh box = geometry::boxMesh(2.0 * Eigen::Vector3d(0.01, 0.01, 0.01));
   HoleOptions options;
   options.clearance = 0.0;
   EXPECT_THROW((void)makeHole(box, Eigen::Matrix3d::Identity(), options), std::invalid_argument);

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "sim/geometry_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/object_generator.hpp"
 
 namespace tactex::sim {
@@ -34,7 +34,7 @@ TEST(InsertionError, UprightCylinderInCircularHoleScoresTheClearance) {
   const double r = 10 * kMm;
   const double c = 1 * kMm;
   // 720 sides put a rim vertex in every 0.5 degree bin, so the contour is r in each bin.
-  const geometry::TriangleMesh cylinder = testing::centredCylinder(r, 15 * kMm, 720);
+  const geometry::TriangleMesh cylinder = geometry::cylinderMesh(r, 2.0 * 15 * kMm, 720);
   InsertionErrorEvaluator evaluator(cylinder, robot::HoleContour::circle(r + c));
   const InsertionResult result = evaluator.evaluate(Eigen::Matrix3d::Identity());
   EXPECT_NEAR(result.orientation_score, c, 1e-9);
@@ -51,7 +51,7 @@ TEST(InsertionError, TiltedCylinderStadiumReachMatchesGeometry) {
   const double r = 8 * kMm;
   const double h = 20 * kMm;
   const double c = 1 * kMm;
-  const geometry::TriangleMesh cylinder = testing::centredCylinder(r, h, 720);
+  const geometry::TriangleMesh cylinder = geometry::cylinderMesh(r, 2.0 * h, 720);
   InsertionErrorEvaluator evaluator(cylinder, robot::HoleContour::circle(r + c));
   for (const double degrees : {5.0, 20.0, 45.0}) {
     const double alpha = degrees * M_PI / 180.0;
@@ -67,7 +67,7 @@ class BoxInRectangularHole : public ::testing::Test {
  protected:
   // Box 40 x 16 x 24 mm, hole 42 x 18 mm (1 mm clearance per side).
   const double a = 20 * kMm, b = 8 * kMm, h = 12 * kMm, c = 1 * kMm;
-  const geometry::TriangleMesh box = testing::centredBox(a, b, h);
+  const geometry::TriangleMesh box = geometry::boxMesh(2.0 * Eigen::Vector3d(a, b, h));
   InsertionErrorEvaluator evaluator{box, rectangleHole(a + c, b + c)};
 };
 
@@ -188,7 +188,7 @@ TEST(InsertionError, OrientationScoreIsTheWorstSectionAndTurnsWithTheHole) {
 }
 
 TEST(InsertionError, BadOptionsAreRejected) {
-  const geometry::TriangleMesh box = testing::centredBox(0.01, 0.01, 0.01);
+  const geometry::TriangleMesh box = geometry::boxMesh(2.0 * Eigen::Vector3d(0.01, 0.01, 0.01));
   InsertionErrorOptions options;
   options.slab_width = 0.0;
   EXPECT_THROW(InsertionErrorEvaluator(box, robot::HoleContour::circle(0.02), options),

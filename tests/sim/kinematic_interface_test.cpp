@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "sim/kinematic_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 
 namespace tactex::sim {
@@ -35,7 +36,8 @@ TEST(KinematicInterfaceTest, GrasperCannotReachTheOracle) {
   // What the interface returns besides itself is plain data with nothing behind it.
   static_assert(!std::is_polymorphic_v<robot::SensorFrame>);
   static_assert(!std::is_polymorphic_v<robot::GripperModel>);
-  KinematicWorld world(quietConfig(), test::makeSphere(0.015, 2), Eigen::Quaterniond::Identity());
+  KinematicWorld world(quietConfig(), geometry::sphereMesh(0.015, 2),
+                       Eigen::Quaterniond::Identity());
   robot::RollerGrasper& grasper = world.grasper();
   const Oracle& oracle = world.oracle();
   EXPECT_EQ(dynamic_cast<const Oracle*>(&grasper), nullptr);
@@ -45,7 +47,8 @@ TEST(KinematicInterfaceTest, GrasperCannotReachTheOracle) {
 }
 
 TEST(KinematicInterfaceTest, NonFiniteAndOutOfRangeCommandsNameTheValue) {
-  KinematicWorld world(quietConfig(), test::makeSphere(0.015, 2), Eigen::Quaterniond::Identity());
+  KinematicWorld world(quietConfig(), geometry::sphereMesh(0.015, 2),
+                       Eigen::Quaterniond::Identity());
   robot::RollerGrasper& grasper = world.grasper();
   robot::JointRates good;
   good.roll = {1.0, 1.0};
@@ -91,7 +94,7 @@ TEST(KinematicInterfaceTest, NonFiniteAndOutOfRangeCommandsNameTheValue) {
 TEST(KinematicInterfaceTest, ObjectWiderThanTheGripperOpensIsRejected) {
   // Half width 40 mm along the grasp axis: the rollers would need finger position
   // 0.040 + (0.020 - 0.0008) - 0.045 = 14.2 mm > finger_max = 10 mm.
-  const geometry::TriangleMesh wide = test::makeBox({0.040, 0.010, 0.010});
+  const geometry::TriangleMesh wide = geometry::boxMesh(2.0 * Eigen::Vector3d(0.040, 0.010, 0.010));
   try {
     KinematicWorld world(quietConfig(), wide, Eigen::Quaterniond::Identity());
     ADD_FAILURE() << "a 80 mm wide object was accepted";
@@ -103,14 +106,14 @@ TEST(KinematicInterfaceTest, ObjectWiderThanTheGripperOpensIsRejected) {
       KinematicWorld(quietConfig(), wide,
                      Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))));
   // An open mesh is refused before anything else.
-  geometry::TriangleMesh open = test::makeBox({0.01, 0.01, 0.01});
+  geometry::TriangleMesh open = geometry::boxMesh(2.0 * Eigen::Vector3d(0.01, 0.01, 0.01));
   open.faces.conservativeResize(3, open.faceCount() - 1);
   EXPECT_THROW(KinematicWorld(quietConfig(), open, Eigen::Quaterniond::Identity()),
                std::invalid_argument);
 }
 
 TEST(KinematicInterfaceTest, FailedRegraspLeavesTheWorldUnchanged) {
-  KinematicWorld world(quietConfig(), test::makeBox({0.040, 0.010, 0.010}),
+  KinematicWorld world(quietConfig(), geometry::boxMesh(2.0 * Eigen::Vector3d(0.040, 0.010, 0.010)),
                        Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())));
   const Eigen::Isometry3d before = world.oracle().objectInHand();
   const robot::JointVector joints = world.grasper().latest().joints;
@@ -126,7 +129,8 @@ TEST(KinematicInterfaceTest, FailedRegraspLeavesTheWorldUnchanged) {
 }
 
 TEST(KinematicInterfaceTest, OpeningTheFingersReleasesTheObject) {
-  KinematicWorld world(quietConfig(), test::makeSphere(0.015, 2), Eigen::Quaterniond::Identity());
+  KinematicWorld world(quietConfig(), geometry::sphereMesh(0.015, 2),
+                       Eigen::Quaterniond::Identity());
   robot::RollerGrasper& grasper = world.grasper();
   const Eigen::Isometry3d held = world.oracle().objectPose();
   grasper.commandFingerSetpoint(robot::Side::kLeft, 0.0);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/kinematic_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 #include "tactex/sim/oracle_slab_sensing.hpp"
 
@@ -16,7 +17,7 @@ TEST(KinematicOracleSlabTest, OracleSamplesLieOnTheTrueSurfaceInsideTheExploredS
   WorldConfig config;
   config.encoder_noise_sigma = 0.0;
   const double radius = 0.024;  // wider than the 40 mm slab, so the slab cuts it
-  const geometry::TriangleMesh sphere = test::makeSphere(radius, 4);
+  const geometry::TriangleMesh sphere = geometry::sphereMesh(radius, 4);
   KinematicWorld world(config, sphere, Eigen::Quaterniond::Identity());
   const robot::JointVector& joints = world.grasper().latest().joints;
   const OracleSlab slab = oracleExploredSlab(world.oracle(), config.gripper, joints);
@@ -49,7 +50,7 @@ TEST(KinematicOracleSlabTest, OracleSamplesLieOnTheTrueSurfaceInsideTheExploredS
 
 TEST(KinematicOracleSlabTest, RejectsBadRequests) {
   WorldConfig config;
-  KinematicWorld world(config, test::makeSphere(0.015, 2), Eigen::Quaterniond::Identity());
+  KinematicWorld world(config, geometry::sphereMesh(0.015, 2), Eigen::Quaterniond::Identity());
   std::mt19937_64 rng(1);
   OracleSlab slab;
   slab.half_width = 0.01;

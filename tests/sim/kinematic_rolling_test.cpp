@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sim/kinematic_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 
 namespace tactex::sim {
@@ -61,7 +62,7 @@ struct SphereGrasp {
 
 TEST(KinematicRollingTest, SphereTurnsByTheRollingPrediction) {
   const double radius = 0.015;
-  const geometry::TriangleMesh sphere = test::makeSphere(radius, 4);
+  const geometry::TriangleMesh sphere = geometry::sphereMesh(radius, 4);
   KinematicWorld world(quietConfig(), sphere, Eigen::Quaterniond::Identity());
   const SphereGrasp grasp{radius};
   // Faceting moves the mesh inward by at most this much, which bounds every geometric error.
@@ -134,7 +135,7 @@ double rectangleRollingRate(double a, double c, double theta) {
 
 TEST(KinematicRollingTest, BoxTurnsByTheIntegratedRollingPrediction) {
   const double a = 0.012, c = 0.009;
-  KinematicWorld world(quietConfig(), test::makeBox({a, 0.015, c}, 2),
+  KinematicWorld world(quietConfig(), geometry::boxMesh(2.0 * Eigen::Vector3d(a, 0.015, c), 2),
                        Eigen::Quaterniond::Identity());
   const Eigen::Quaterniond turn = rollOneRevolution(world).rotation;
 
@@ -160,7 +161,7 @@ TEST(KinematicRollingTest, BoxTurnsByTheIntegratedRollingPrediction) {
 
 TEST(KinematicRollingTest, SlipFractionReducesTheTurn) {
   const double radius = 0.015;
-  const geometry::TriangleMesh sphere = test::makeSphere(radius, 3);
+  const geometry::TriangleMesh sphere = geometry::sphereMesh(radius, 3);
   WorldConfig no_slip = quietConfig();
   WorldConfig slipping = quietConfig();
   slipping.slip.fraction = 0.25;

@@ -10,6 +10,7 @@
 
 #include "sim/kinematic_test_meshes.hpp"
 #include "sim/tactile_reference.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 
 namespace tactex::sim {
 namespace {
@@ -30,7 +31,7 @@ double pixelDepth(const robot::TactileMap& map, int row, int col) {
 
 // A plate whose inner face is the plane x = r - press in the roller frame.
 struct PressedPlate {
-  geometry::TriangleMesh mesh = test::makeBox({0.005, 0.03, 0.03});
+  geometry::TriangleMesh mesh = geometry::boxMesh(2.0 * Eigen::Vector3d(0.005, 0.03, 0.03));
   Eigen::Isometry3d pose;
   double press;
   explicit PressedPlate(double press_depth)
@@ -84,7 +85,7 @@ double sphereDepth(const Eigen::Vector3d& centre, double radius, int row, int co
 
 void expectSphericalCap(double press, int levels) {
   const double radius = 0.012;
-  const geometry::TriangleMesh sphere = test::makeSphere(radius, levels);
+  const geometry::TriangleMesh sphere = geometry::sphereMesh(radius, levels);
   // Faceting: the mesh lies between its inscribed radius and the sphere; along a ray that
   // enters at up to ~60 degrees from the normal the depth differs by at most twice that gap.
   const double tolerance = 2.0 * (radius - test::inscribedRadius(sphere)) + 1e-9;
@@ -135,9 +136,9 @@ Eigen::Isometry3d randomContactPose(const geometry::TriangleMesh& mesh, std::mt1
 }
 
 TEST(TactileRendererTest, FastPathMatchesBruteForceReference) {
-  const std::vector<geometry::TriangleMesh> meshes{test::makeBox({0.02, 0.015, 0.01}, 3),
-                                                   test::makeSphere(0.01, 3),
-                                                   test::makeTorus(0.012, 0.004, 32, 16)};
+  const std::vector<geometry::TriangleMesh> meshes{
+      geometry::boxMesh(2.0 * Eigen::Vector3d(0.02, 0.015, 0.01), 3), geometry::sphereMesh(0.01, 3),
+      test::makeTorus(0.012, 0.004, 32, 16)};
   std::mt19937_64 rng(42);
   int contact_pixels = 0;
   int saturated_pixels = 0;
@@ -170,12 +171,12 @@ TEST(TactileRendererTest, FastPathMatchesBruteForceReference) {
 TEST(TactileRendererTest, NoContactAndFullySwallowedPatch) {
   std::mt19937_64 rng(3);
   robot::TactileMap map;
-  const TactileRenderer sphere(kModel, test::makeSphere(0.01, 2));
+  const TactileRenderer sphere(kModel, geometry::sphereMesh(0.01, 2));
   sphere.render(translation({0.05, 0.0, 0.0}), 0.001, rng, map);
   EXPECT_EQ(map.contactPixelCount(), 0);
   EXPECT_EQ(map.depth.maxCoeff(), 0.0f);
   // A box enclosing the whole roller: every core point is inside, no surface crosses the gel.
-  const TactileRenderer box(kModel, test::makeBox({0.05, 0.05, 0.05}));
+  const TactileRenderer box(kModel, geometry::boxMesh(2.0 * Eigen::Vector3d(0.05, 0.05, 0.05)));
   box.render(Eigen::Isometry3d::Identity(), 0.0, rng, map);
   EXPECT_EQ(map.contactPixelCount(), kModel.sensor.pixelCount());
   EXPECT_NEAR(map.depth.minCoeff(), kGel, 1e-9);
@@ -220,11 +221,11 @@ TEST(TactileRendererTest, DepthNoiseHasTheConfiguredSpreadAndIsClamped) {
 }
 
 TEST(TactileRendererTest, RejectsOpenMeshesAndBadArguments) {
-  geometry::TriangleMesh open = test::makeBox({0.01, 0.01, 0.01});
+  geometry::TriangleMesh open = geometry::boxMesh(2.0 * Eigen::Vector3d(0.01, 0.01, 0.01));
   open.faces.conservativeResize(3, open.faceCount() - 1);
   EXPECT_THROW(TactileRenderer(kModel, open), std::invalid_argument);
 
-  const TactileRenderer renderer(kModel, test::makeSphere(0.01, 1));
+  const TactileRenderer renderer(kModel, geometry::sphereMesh(0.01, 1));
   std::mt19937_64 rng(1);
   robot::TactileMap map;
   EXPECT_THROW(renderer.render(Eigen::Isometry3d::Identity(), -1e-4, rng, map),
