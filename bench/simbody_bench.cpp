@@ -10,21 +10,19 @@
 #include <stdexcept>
 #include <string>
 
-#include "../tests/simbody/simbody_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
 namespace {
 
 using tactex::geometry::TriangleMesh;
-using tactex::robot::HoleContour;
 
 void rollObject(benchmark::State& state, const TriangleMesh& mesh,
                 const tactex::sim::SimbodyWorldOptions& options = {}) {
   tactex::sim::WorldConfig config;
   try {
-    tactex::sim::SimbodyWorld world(config, mesh, Eigen::Quaterniond::Identity(),
-                                    HoleContour::circle(0.02), options);
+    tactex::sim::SimbodyWorld world(config, mesh, Eigen::Quaterniond::Identity(), options);
     tactex::robot::RollerGrasper& grasper = world.grasper();
     tactex::robot::JointRates rates;
     rates.roll = {3.141592653589793, 3.141592653589793};
@@ -42,7 +40,7 @@ void rollObject(benchmark::State& state, const TriangleMesh& mesh,
 }
 
 void BM_SimbodyRollBox2028Faces(benchmark::State& state) {
-  rollObject(state, tactex::sim::testing::makeBox(Eigen::Vector3d::Constant(0.03), 13));
+  rollObject(state, tactex::geometry::boxMesh(Eigen::Vector3d::Constant(0.03), 13));
 }
 BENCHMARK(BM_SimbodyRollBox2028Faces)->Unit(benchmark::kMillisecond)->Iterations(200);
 

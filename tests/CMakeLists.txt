@@ -48,7 +48,8 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
                           tactex::estimation tactex::sim)
   tactex_add_folder_suite(tactex_belief_tests belief estimation tactex::estimation)
   tactex_add_folder_suite(tactex_scoring_tests scoring estimation tactex::estimation)
-  tactex_add_folder_suite(tactex_control_tests control control tactex::control tactex::sim)
+  tactex_add_folder_suite(tactex_control_tests control control tactex::control tactex::estimation
+                          tactex::sim)
   tactex_add_folder_suite(tactex_evaluation_tests evaluation evaluation tactex::evaluation)
 endif()
 

@@ -15,12 +15,11 @@
 
 #include "cli_args.hpp"
 #include "png_canvas.hpp"
-#include "point_ply.hpp"
 #include "tactex/executive/json.hpp"
+#include "tactex/geometry/mesh_file.hpp"
 #include "tactex/robot/frame_log.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tactex/sim/kinematic_world.hpp"
-#include "tactex/sim/mesh_io.hpp"
 #include "tactex/sim/object_generator.hpp"
 #include "tactex/sim/simbody_world.hpp"
 #include "tool_commands.hpp"
@@ -135,7 +134,7 @@ int runObjects(const ParsedArgs& parsed) {
   index << std::setprecision(10) << "[\n";
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const int n = static_cast<int>(i);
-    sim::writeStl((out / ("object_" + twoDigits(n) + ".stl")).string(), tasks[i].mesh);
+    geometry::writeStl((out / ("object_" + twoDigits(n) + ".stl")).string(), tasks[i].mesh);
     robot::writeHoleFile((out / ("hole_" + twoDigits(n) + ".txt")).string(), tasks[i].hole);
     drawTask(tasks[i], (out / ("object_" + twoDigits(n) + ".png")).string());
     writeTaskEntry(index, n, tasks[i]);
@@ -162,7 +161,9 @@ RollWorld makeWorld(const std::string& kind, const sim::WorldConfig& config,
   if (kind == "kinematic") {
     world.kinematic = std::make_unique<sim::KinematicWorld>(config, task.mesh, in_hand);
   } else if (kind == "simbody") {
-    world.simbody = std::make_unique<sim::SimbodyWorld>(config, task.mesh, in_hand, task.hole);
+    sim::WorldConfig with_hole = config;
+    with_hole.cell.plate->hole = task.hole;
+    world.simbody = std::make_unique<sim::SimbodyWorld>(with_hole, task.mesh, in_hand);
   } else {
     throw UsageError("--world expects 'kinematic' or 'simbody', got '" + kind + "'");
   }
@@ -219,7 +220,7 @@ int runRoll(const ParsedArgs& parsed) {
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     points.col(static_cast<Eigen::Index>(i)) = contacts[i];
   }
-  writePointPly((out / "contacts_truth.ply").string(), points);
+  geometry::writePly((out / "contacts_truth.ply").string(), points);
   std::cout << "{\"command\": \"sim roll\", \"object\": " << object
             << ", \"frames\": " << log.framesWritten()
             << ", \"contact_points\": " << contacts.size()

@@ -24,7 +24,7 @@
 #include <stdexcept>
 
 #include "fcl_mesh.hpp"
-#include "tactex/control/work_cell_file.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 
 namespace tactex::control {
 namespace {
@@ -149,13 +149,14 @@ geometry::TriangleMesh handCollisionMesh(const robot::GripperModel& model,
   };
   const double r = model.roller_radius;
   for (robot::Side side : robot::kBothSides) {
-    append(boxMesh(Eigen::Vector3d(2 * r, model.roller_length, 2 * r),
-                   model.rollerFrame(side, joints)));
+    append(geometry::boxMesh(Eigen::Vector3d(2 * r, model.roller_length, 2 * r))
+               .transformed(model.rollerFrame(side, joints)));
   }
   const double span = 2.0 * (model.finger_offset + joints[robot::kRightFinger]) + 2.0 * r;
   Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();
   palm.translation() << 0.0, 0.0, r + 0.03;
-  append(boxMesh(Eigen::Vector3d(std::max(span, 2 * r), model.roller_length, 0.04), palm));
+  append(geometry::boxMesh(Eigen::Vector3d(std::max(span, 2 * r), model.roller_length, 0.04))
+             .transformed(palm));
   return hand;
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "fcl_mesh.hpp"
+#include "tactex/robot/hole_plate_mesh.hpp"
 
 namespace tactex::control {
 namespace {
@@ -64,7 +65,8 @@ SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
 
 ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
                                         const Eigen::Quaterniond& object_in_plate,
-                                        const HolePlate& plate, const ClearanceOptions& options) {
+                                        const robot::HolePlate& plate,
+                                        const ClearanceOptions& options) {
   if (!(options.sweep_step > 0.0) || !(options.depth_resolution > 0.0) ||
       !(options.max_depth > options.depth_resolution) || !options.lateral_offset.allFinite()) {
     throw std::invalid_argument(
@@ -82,7 +84,7 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   const Eigen::AlignedBox3d bounds = object.transformed(rotate).bounds();
 
   ClearanceReport report;
-  const geometry::TriangleMesh plate_mesh = holePlateMesh(plate);
+  const geometry::TriangleMesh plate_mesh = robot::holePlateMesh(plate);
   // Collision checks are far cheaper than distances: find out first whether it passes at all.
   const SweepResult through =
       sweep(object_model, rotation, bounds, plate_mesh, plate.thickness, options, false);
@@ -100,8 +102,9 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   double high = options.max_depth;
   double last_collision = through.height;
   auto passes = [&](double dilation) {
-    const SweepResult result = sweep(object_model, rotation, bounds, holePlateMesh(plate, dilation),
-                                     plate.thickness, options, false, last_collision);
+    const SweepResult result =
+        sweep(object_model, rotation, bounds, robot::holePlateMesh(plate, {dilation, 0}),
+              plate.thickness, options, false, last_collision);
     if (result.collided) last_collision = result.height;
     return !result.collided;
   };

@@ -46,6 +46,7 @@ void requireTwistPart(const Eigen::Vector3d& part, double limit, const char* wha
 
 const WorldConfig& validated(const WorldConfig& config) {
   config.gripper.validate();
+  (void)config.cell.requireSupport("WorldConfig.cell");
   requireRange(config.slip.fraction, 0.0, 1.0, "WorldConfig.slip.fraction", "");
   requireNonNegative(config.slip.noise_sigma, "WorldConfig.slip.noise_sigma");
   requireNonNegative(config.encoder_noise_sigma, "WorldConfig.encoder_noise_sigma");

@@ -196,14 +196,13 @@ void Simulation::place(const Eigen::Quaterniond& object_in_hand) {
   // re-grasp keeps the arm where it is unless the new orientation would reach into the table.
   if (!placed_once_) {
     world_from_flange_ = Eigen::Isometry3d::Identity();
-    world_from_flange_.translation() << config_.cell.surface_centre.x(),
-        config_.cell.surface_centre.y(), config_.cell.surface_height;
+    world_from_flange_.translation() = config_.cell.support->top_centre;
   }
   Eigen::Vector2d where;
   const double lowest = lowestPoint(worldFromObject(), where);
-  if (!placed_once_ || lowest < config_.cell.surface_height) {
-    world_from_flange_.translation().z() +=
-        config_.cell.surface_height + options_.initial_clearance - lowest;
+  const double table = config_.cell.support->height();
+  if (!placed_once_ || lowest < table) {
+    world_from_flange_.translation().z() += table + options_.initial_clearance - lowest;
   }
   placed_once_ = true;
   record();
@@ -247,9 +246,10 @@ double Simulation::surfacePush(const Eigen::Quaterniond& rotation,
   hand_from_object.translation() = free_position;
   Eigen::Vector2d where;
   const double lowest = lowestPoint(worldFromHand() * hand_from_object, where);
-  const Eigen::Vector2d offset = where - config_.cell.surface_centre;
-  const bool over_table = (offset.array().abs() <= 0.5 * config_.cell.surface_size.array()).all();
-  const double needed = over_table ? config_.cell.surface_height - lowest : 0.0;
+  const robot::SupportSurface& table = *config_.cell.support;
+  const Eigen::Vector2d offset = where - table.top_centre.head<2>();
+  const bool over_table = (offset.array().abs() <= 0.5 * table.size.array()).all();
+  const double needed = over_table ? table.height() - lowest : 0.0;
   if (needed > options_.max_press_travel) {
     world_from_flange_.translation().z() += needed - options_.max_press_travel;
   }

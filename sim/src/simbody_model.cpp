@@ -210,10 +210,10 @@ void SimbodyModel::Impl::buildFixtures(const SimbodyModelSpec& spec,
   const SimTK::ContactMaterial fixture(opt.fixture_stiffness, opt.dissipation, fixture_mu,
                                        fixture_mu);
   // A HalfSpace fills x > 0 of its frame; turning x to world -z puts the table's top, normal
-  // +z, at surface_height.
+  // +z, at the support surface's height.
   matter.Ground().updBody().addContactSurface(
       SimTK::Transform(SimTK::Rotation(SimTK::Pi / 2, SimTK::YAxis),
-                       SimTK::Vec3(0, 0, spec.config.cell.surface_height)),
+                       SimTK::Vec3(0, 0, spec.config.cell.support->height())),
       SimTK::ContactSurface(SimTK::ContactGeometry::HalfSpace(), fixture).joinClique(tool_clique));
   matter.Ground().updBody().addContactSurface(
       SimTK::Transform(),

@@ -1,45 +1,26 @@
-// SimbodyWorld: the robot interface and the oracle over the Simbody model.
+// SimbodyWorld: the robot interface and the oracle over the Simbody model. Why each setting
+// has its default, with the measurements behind it: README, "Simbody model choices".
 //
-// Model choices (measured on the 2-core development machine; bench/simbody_bench.cpp):
-//  - Rollers: Simbody 3.7 has no cylinder contact, so each roller is a row of
-//    `spheres_per_roller` (5) spheres of the roller's radius on its axis, one per fifth of its
-//    length; the spheres' outer points trace the cylinder's contact line. Sphere - mesh
-//    contact runs the elastic-foundation model on the object's faces inside a sphere and costs
-//    tens of microseconds per evaluation, where a meshed roller (mesh - mesh) costs
-//    milliseconds and ran at a tenth of real time.
-//  - Contact parameters: gel 3e6 Pa per unit strain over a 3 mm elastic-foundation layer. A
-//    3 N grip then indents the gel 0.2-0.3 mm: the rolling radius shrinks by about 1 % (a
-//    40 mm sphere turned 358.5 degrees per revolution where no-slip kinematics says 360.1;
-//    3e5 gave 352 and 1e6 355.5), yet the patch still spans several faces of a 1-3 mm
-//    tessellation (elastic foundation samples face centroids). Stiffer was also faster here
-//    (fewer faces in contact). Table and plate 3e6: at 3e7 the box jamming on the plate cost
-//    twice the steps. Friction 1.5 on the gel: at 1.0 a box jams at its corners and drops.
-//    The friction is regularized (no true stiction): a held object creeps at a rate
-//    proportional to the transition velocity, 0.08 mm/s at 5e-4 m/s and 0.15-0.18 mm/s at
-//    1e-3 (chosen). The stiffer friction law at 5e-4 cost 40 % more time (rolling canonical
-//    object 0: 136 M instructions per 10 ms frame against 98 M) for the same rolled angles
-//    within 0.7 degree per revolution; 1e-2 lets the object creep out of a 10 s hold.
-//    Hunt-Crossley dissipation 5 s/m.
-//  - Fingers: a 600 N/m spring toward the commanded setpoint with 8 N s/m damping; the
-//    initial setpoint lies 5 mm inside first contact, a 3 N grip that holds a 100 g object
-//    with friction 1.5 and a wide margin.
-//  - Integrator: CPodes (BDF, Newton iteration) at accuracy 1e-3, order at most 2. The
-//    contact is stiff (indentation rates of kilohertz), where explicit Runge-Kutta-Merson,
-//    Runge-Kutta 3 and semi-explicit Euler took 60-100 times longer. Three quarters of the
-//    time goes into CPodes' finite-difference Jacobians, refreshed whenever Newton stalls on a
-//    contact change; capping the order at 2 (the highest A-stable BDF) saved 4 %. Looser
-//    accuracies were faster but not robust: at 2e-2 the 40 mm sphere slipped out of the grasp
-//    while 1e-2 and 3e-2 held it. Steps end exactly on each frame (no interpolation) so
-//    commands act on the state they were issued in; an unchanged command costs no integrator
-//    restart.
+// The model:
+//  - Rollers: Simbody has no cylinder contact, so each roller is a row of `spheres_per_roller`
+//    spheres of the roller's radius on its axis, spread over its length; the spheres' outer
+//    points trace the cylinder's contact line. Sphere - mesh contact runs the elastic-
+//    foundation model on the object's faces inside a sphere (it samples face centroids, so
+//    objects need faces small next to a contact patch).
+//  - Contact: gel and fixture stiffness per unit strain over an elastic-foundation layer of
+//    the object's surface, Hunt-Crossley dissipation, and regularized friction (no true
+//    stiction: a held object creeps at a rate proportional to the transition velocity).
+//  - Fingers: a spring toward the commanded setpoint with damping; the initial setpoint lies
+//    `grip_squeeze` inside first contact.
+//  - Integrator: CPodes (BDF, Newton iteration) at `accuracy`, order at most `max_bdf_order`.
+//    Steps end exactly on each frame (no interpolation) so commands act on the state they were
+//    issued in; an unchanged command costs no integrator restart.
 //  - The flange, wrist, pitch and roll joints have prescribed velocities (an ideal stiff
 //    servo); the fingers are the only compliant gripper joints. Rollers and fixtures share a
 //    contact clique: the model assumes the arm keeps the rollers off the table and plate and
-//    only the object touches them. The table is a half-space at surface_height (it extends
-//    under the hole plate, 40 mm below it in the default layout); the plate is a closed mesh
-//    with the hole cut out (120 polar samples, top face in rings that grow away from the
-//    hole). Mesh-mesh contact with the plate is the expensive case (milliseconds per force
-//    evaluation), so a jam on the plate runs well below real time.
+//    only the object touches them. The table is a half-space at the support surface's height
+//    (it extends under the hole plate); the plate is the work cell's plate as a closed mesh
+//    with the hole cut out (robot::holePlateMesh at kPlatePolarSamples polar angles).
 //  - Slip: Simbody's friction gives the physical slip. WorldConfig::slip adds emulated slip:
 //    the roll encoder integrates the commanded rate, while the gel shell turns at
 //    (1 - fraction) (1 + noise_sigma * N(0, 1)) of it, redrawn every step.
@@ -53,11 +34,14 @@
 #include <string>
 
 #include "simbody_model.hpp"
-#include "simbody_plate_mesh.hpp"
+#include "tactex/robot/hole_plate_mesh.hpp"
 #include "tactex/sim/tactile_renderer.hpp"
 
 namespace tactex::sim {
 namespace {
+
+// Polar angles of the plate mesh's hole wall and rim (see robot::PlateMeshOptions).
+constexpr int kPlatePolarSamples = 120;
 
 using robot::index;
 using robot::kBothSides;
@@ -175,7 +159,7 @@ struct SimbodyWorld::Impl {
   };
 
   Impl(const WorldConfig& cfg, geometry::TriangleMesh object_mesh, const Eigen::Quaterniond& q,
-       const robot::HoleContour& hole, const SimbodyWorldOptions& opt);
+       const SimbodyWorldOptions& opt);
 
   robot::SensorFrame& step(double dt);
   void applyRates(double dt);
@@ -206,9 +190,10 @@ geometry::TriangleMesh centredMesh(geometry::TriangleMesh mesh) {
 }
 
 SimbodyModelSpec placeGrasp(const WorldConfig& cfg, const SimbodyWorldOptions& opt,
-                            const geometry::TriangleMesh& mesh, const Eigen::Quaterniond& q,
-                            const robot::HoleContour& hole) {
+                            const geometry::TriangleMesh& mesh, const Eigen::Quaterniond& q) {
   const robot::GripperModel& g = cfg.gripper;
+  const robot::SupportSurface& table = cfg.cell.requireSupport("SimbodyWorld");
+  const robot::HolePlate& plate = cfg.cell.requirePlate("SimbodyWorld");
   if (!q.coeffs().allFinite() || q.norm() < 1e-9) {
     throw std::invalid_argument("SimbodyWorld: object_in_hand quaternion is not finite/unit");
   }
@@ -236,28 +221,27 @@ SimbodyModelSpec placeGrasp(const WorldConfig& cfg, const SimbodyWorldOptions& o
     spec.finger_setpoint[index(side)] = std::max(g.limits.finger_min, *contact - opt.grip_squeeze);
   }
   spec.world_from_flange = Eigen::Isometry3d::Identity();
-  spec.world_from_flange.translation() << cfg.cell.surface_centre,
-      cfg.cell.surface_height + opt.initial_hand_height;
+  spec.world_from_flange.translation() =
+      table.top_centre + Eigen::Vector3d(0.0, 0.0, opt.initial_hand_height);
   const double lowest =
       (spec.world_from_flange * in_hand.colwise().homogeneous()).row(2).minCoeff();
-  if (lowest <= cfg.cell.surface_height) {
+  if (lowest <= table.height()) {
     throw std::invalid_argument("SimbodyWorld: initial_hand_height " +
                                 std::to_string(opt.initial_hand_height) +
                                 " m puts the object into the table");
   }
-  spec.plate_mesh = makeHolePlateMesh(cfg.cell, hole);
+  spec.plate_mesh = robot::holePlateMesh(plate, {0.0, kPlatePolarSamples}).transformed(plate.pose);
   return spec;
 }
 
 }  // namespace
 
 SimbodyWorld::Impl::Impl(const WorldConfig& cfg, geometry::TriangleMesh object_mesh,
-                         const Eigen::Quaterniond& q, const robot::HoleContour& hole,
-                         const SimbodyWorldOptions& opt)
+                         const Eigen::Quaterniond& q, const SimbodyWorldOptions& opt)
     : config(cfg),
       options(opt),
       mesh(centredMesh(std::move(object_mesh))),
-      model(std::make_unique<SimbodyModel>(placeGrasp(cfg, opt, mesh, q, hole))),
+      model(std::make_unique<SimbodyModel>(placeGrasp(cfg, opt, mesh, q))),
       renderer(cfg.gripper, mesh),
       rng(cfg.seed) {
   model->advanceTo(opt.settle_time);
@@ -349,11 +333,11 @@ void SimbodyWorld::Impl::makeReading() {
 }
 
 SimbodyWorld::SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
-                           const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole)
-    : SimbodyWorld(config, std::move(object_mesh), object_in_hand, hole, SimbodyWorldOptions{}) {}
+                           const Eigen::Quaterniond& object_in_hand)
+    : SimbodyWorld(config, std::move(object_mesh), object_in_hand, SimbodyWorldOptions{}) {}
 
 SimbodyWorld::SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
-                           const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole,
+                           const Eigen::Quaterniond& object_in_hand,
                            const SimbodyWorldOptions& options) {
   config.gripper.validate();
   validateOptions(options);
@@ -363,7 +347,7 @@ SimbodyWorld::SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh obj
     throw std::invalid_argument(
         "SimbodyWorld: noise sigmas must be >= 0 and slip.fraction within [0, 1)");
   }
-  impl_ = std::make_unique<Impl>(config, std::move(object_mesh), object_in_hand, hole, options);
+  impl_ = std::make_unique<Impl>(config, std::move(object_mesh), object_in_hand, options);
 }
 
 SimbodyWorld::~SimbodyWorld() = default;

@@ -6,8 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "control/mesh_shapes.hpp"
-#include "tactex/control/work_cell_file.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 
 namespace tactex::control {
 namespace {
@@ -24,7 +23,7 @@ Eigen::Isometry3d handAt(double x, double y, double z) {
 geometry::TriangleMesh handWithObject() {
   const robot::GripperModel model;
   geometry::TriangleMesh moving = handCollisionMesh(model, robot::JointVector::Zero());
-  const geometry::TriangleMesh object = testing::cylinderMesh(0.015, 0.04, 24);
+  const geometry::TriangleMesh object = geometry::cylinderMesh(0.015, 0.04, 24);
   const int offset = moving.vertexCount();
   moving.vertices.conservativeResize(3, offset + object.vertexCount());
   moving.vertices.rightCols(object.vertexCount()) = object.vertices;
@@ -84,7 +83,7 @@ void expectCollisionFree(const ApproachPath& path, const geometry::TriangleMesh&
 Fixtures wallBetween() {
   Eigen::Isometry3d wall = Eigen::Isometry3d::Identity();
   wall.translation() << 0.15, 0.0, 0.15;
-  return {{"wall", boxMesh(Eigen::Vector3d(0.02, 0.6, 0.3), wall)}};
+  return {{"wall", geometry::boxMesh(Eigen::Vector3d(0.02, 0.6, 0.3)).transformed(wall)}};
 }
 
 TEST(ApproachPlanner, FindsAPathAroundAWallThatIsCollisionFree) {
@@ -139,7 +138,7 @@ TEST(ApproachPlanner, EnclosedGoalIsAClearFailure) {
       pose.translation() = centre;
       pose.translation()[axis] += side * (0.5 * inner + 0.5 * wall);
       cage.emplace_back("cage" + std::to_string(axis) + (side > 0 ? "+" : "-"),
-                        boxMesh(size, pose));
+                        geometry::boxMesh(size).transformed(pose));
     }
   }
   const ApproachPlanner planner(cage);

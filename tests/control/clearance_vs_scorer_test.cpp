@@ -71,7 +71,7 @@ TEST(ClearanceVersusScorer, FclClearanceAndInterferenceMatchTheOrientationScore)
                                estimation::OrientationGrid::fromTilts(orientations, 1));
   const estimation::OrientationScores scores = scorer.scoreOrientations(belief);
 
-  HolePlate plate;
+  robot::HolePlate plate;
   plate.hole = robot::HoleContour::circle(kHoleRadius, kHoleSamples);
   ClearanceOptions options;
   options.depth_resolution = 1e-6;  // a micrometre, so the comparison is tight

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "control/mesh_shapes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 
 namespace tactex::control {
 namespace {
@@ -14,8 +14,8 @@ double chordError(double radius, int segments) {
   return radius * (1.0 - std::cos(M_PI / segments));
 }
 
-HolePlate circularPlate(double radius, int samples) {
-  HolePlate plate;
+robot::HolePlate circularPlate(double radius, int samples) {
+  robot::HolePlate plate;
   plate.thickness = 0.01;
   plate.hole = robot::HoleContour::circle(radius, samples);
   return plate;
@@ -26,7 +26,7 @@ TEST(InsertionClearance, CylinderThroughCircularHoleMatchesTheAnalyticClearance)
   constexpr int kHoleSamples = 360;
   for (double cylinder_radius : {0.008, 0.010, 0.0115}) {
     const double hole_radius = 0.012;
-    const auto cylinder = testing::cylinderMesh(cylinder_radius, 0.03, kCylinderSegments);
+    const auto cylinder = geometry::cylinderMesh(cylinder_radius, 0.03, kCylinderSegments);
     const ClearanceReport report = checkInsertionClearance(
         cylinder, Eigen::Quaterniond::Identity(), circularPlate(hole_radius, kHoleSamples));
     ASSERT_TRUE(report.passes) << cylinder_radius;
@@ -38,7 +38,7 @@ TEST(InsertionClearance, CylinderThroughCircularHoleMatchesTheAnalyticClearance)
 }
 
 TEST(InsertionClearance, OffAxisCylinderLosesClearanceOnOneSide) {
-  const auto cylinder = testing::cylinderMesh(0.010, 0.03, 64);
+  const auto cylinder = geometry::cylinderMesh(0.010, 0.03, 64);
   ClearanceOptions options;
   options.lateral_offset = {0.0012, 0.0};
   const ClearanceReport report = checkInsertionClearance(cylinder, Eigen::Quaterniond::Identity(),
@@ -50,7 +50,7 @@ TEST(InsertionClearance, OffAxisCylinderLosesClearanceOnOneSide) {
 
 TEST(InsertionClearance, OversizedCylinderReportsItsInterferenceDepth) {
   const ClearanceOptions options;
-  const auto cylinder = testing::cylinderMesh(0.014, 0.03, 64);
+  const auto cylinder = geometry::cylinderMesh(0.014, 0.03, 64);
   const ClearanceReport report = checkInsertionClearance(cylinder, Eigen::Quaterniond::Identity(),
                                                          circularPlate(0.012, 360), options);
   EXPECT_FALSE(report.passes);
@@ -62,8 +62,8 @@ TEST(InsertionClearance, OversizedCylinderReportsItsInterferenceDepth) {
 
 TEST(InsertionClearance, OrientationDecides) {
   // A 10 x 10 x 40 mm bar passes a 12 mm hole upright and jams lying down.
-  const auto bar = testing::boxMesh(Eigen::Vector3d(0.010, 0.010, 0.040));
-  const HolePlate plate = circularPlate(0.012, 360);
+  const auto bar = geometry::boxMesh(Eigen::Vector3d(0.010, 0.010, 0.040));
+  const robot::HolePlate plate = circularPlate(0.012, 360);
   const ClearanceReport upright =
       checkInsertionClearance(bar, Eigen::Quaterniond::Identity(), plate);
   EXPECT_TRUE(upright.passes);

@@ -44,20 +44,21 @@ struct Attempt {
 // orientation) and runs the insertion move.
 Attempt attempt(const Eigen::Quaterniond& object_in_hand, const InsertionOptions& options) {
   const auto clock_start = std::chrono::steady_clock::now();
-  const sim::WorldConfig config;
-  const robot::WorkCellLayout& cell = config.cell;
   const geometry::TriangleMesh mesh = bar();
-  const robot::HoleContour hole = sim::makeHole(mesh, Eigen::Matrix3d::Identity());
+  sim::WorldConfig config;
+  config.cell.plate->hole = sim::makeHole(mesh, Eigen::Matrix3d::Identity());
+  const robot::SupportSurface& table = *config.cell.support;
+  const robot::HolePlate& plate = *config.cell.plate;
   sim::SimbodyWorldOptions world_options;
   world_options.object_offset_in_hand = {0.0, 0.0, -kHangBelow};
   const double bottom_below_hand = -mesh.bounds().min().z() + kHangBelow;
   world_options.initial_hand_height =
-      cell.plate_height + kStartGap + bottom_below_hand - cell.surface_height;
-  sim::SimbodyWorld world(config, mesh, object_in_hand, hole, world_options);
+      plate.pose.translation().z() + kStartGap + bottom_below_hand - table.height();
+  sim::SimbodyWorld world(config, mesh, object_in_hand, world_options);
   robot::RollerGrasper& grasper = world.grasper();
 
   // Across to the hole at 0.15 m/s: whole frames, then the remainder.
-  const Eigen::Vector2d across = cell.plate_centre - cell.surface_centre;
+  const Eigen::Vector2d across = plate.pose.translation().head<2>() - table.top_centre.head<2>();
   constexpr double kTravelSpeed = 0.15;
   const double travel_time = across.norm() / kTravelSpeed;
   const Eigen::Vector2d velocity = kTravelSpeed * across.normalized();
@@ -69,12 +70,12 @@ Attempt attempt(const Eigen::Quaterniond& object_in_hand, const InsertionOptions
   grasper.commandFlangeTwist(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
 
   // Through the plate: the gap, the plate, the pass depth.
-  const double required_descent = kStartGap + cell.plate_thickness + kPassDepth;
+  const double required_descent = kStartGap + plate.thickness + kPassDepth;
   Attempt result;
   result.outcome = insertAlongAxis(grasper, required_descent, options);
   const sim::Oracle& oracle = world.oracle();
   const double bottom = (oracle.objectPose() * oracle.objectMesh().vertices).row(2).minCoeff();
-  result.bottom_below_plate_top = cell.plate_height - bottom;
+  result.bottom_below_plate_top = plate.pose.translation().z() - bottom;
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
   return result;
@@ -105,7 +106,7 @@ TEST(SimbodyInsertionControl, TheTargetOrientationGoesThroughThePlate) {
   EXPECT_EQ(right.outcome.result, InsertionResult::kInserted) << right.outcome.reason;
   // Really through: the bar's bottom is below the plate's bottom face by the pass depth, less
   // at most a millimetre of gel give and grasp creep.
-  const double thickness = sim::WorldConfig{}.cell.plate_thickness;
+  const double thickness = sim::WorldConfig{}.cell.plate->thickness;
   EXPECT_GT(right.bottom_below_plate_top, thickness + kPassDepth - 0.001);
   EXPECT_LT(right.outcome.max_widening, options.jam_widening);
 }

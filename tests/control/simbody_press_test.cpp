@@ -14,6 +14,7 @@
 #include "control/tapered_box.hpp"
 #include "simbody/simbody_test_support.hpp"
 #include "tactex/control/surface_press.hpp"
+#include "tactex/geometry/so3.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
 namespace tactex::control {
@@ -32,13 +33,9 @@ std::unique_ptr<sim::SimbodyWorld> makeWorld() {
   const geometry::TriangleMesh mesh = testing::taperedBox(kBottom, kTop, kHeight, 10);
   sim::SimbodyWorldOptions options;
   options.initial_hand_height = kGap - mesh.bounds().min().z();
-  return std::make_unique<sim::SimbodyWorld>(sim::WorldConfig{}, mesh,
-                                             Eigen::Quaterniond::Identity(),
-                                             robot::HoleContour::circle(0.03), options);
-}
-
-double rotationAngle(const Eigen::Isometry3d& before, const Eigen::Isometry3d& after) {
-  return Eigen::AngleAxisd(after.linear() * before.linear().transpose()).angle();
+  sim::WorldConfig config;
+  config.cell.plate->hole = robot::HoleContour::circle(0.03);
+  return std::make_unique<sim::SimbodyWorld>(config, mesh, Eigen::Quaterniond::Identity(), options);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -57,7 +54,8 @@ TEST(SimbodySurfacePress, PressedPitchChangeTurnsTheObjectFarLessThanAFreeOne) {
   const sim::testing::TurnRecord free_turn =
       sim::testing::holdRates(free_world->grasper(), free_world->oracle(), rates,
                               kTargetPitch / press_options.max_pitch_rate, 0.01, true);
-  const double free_angle = rotationAngle(free_before, free_world->oracle().objectInHand());
+  const double free_angle =
+      geometry::angularDistance(free_before.linear(), free_world->oracle().objectInHand().linear());
   const double free_pitch = free_world->grasper().latest().joints[robot::kLeftPitch];
   const double free_seconds = secondsSince(clock_start);
 
@@ -66,8 +64,8 @@ TEST(SimbodySurfacePress, PressedPitchChangeTurnsTheObjectFarLessThanAFreeOne) {
   const Eigen::Isometry3d pressed_before = pressed_world->oracle().objectInHand();
   const SurfacePressReport report =
       changePitchWithSurfacePress(pressed_world->grasper(), kTargetPitch, press_options);
-  const double pressed_angle =
-      rotationAngle(pressed_before, pressed_world->oracle().objectInHand());
+  const double pressed_angle = geometry::angularDistance(
+      pressed_before.linear(), pressed_world->oracle().objectInHand().linear());
 
   std::printf(
       "pitch %.1f deg: free object turned %.2f deg (no-slip model %.2f deg), pressed %.2f deg; "

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "sim/kinematic_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 
 namespace tactex::sim {
@@ -36,7 +37,7 @@ TEST(KinematicPressTest, PressWidensFingersAndPitchLeavesThePressedObjectStill) 
   WorldConfig config;
   config.encoder_noise_sigma = 0.0;
   const double radius = 0.015;
-  const geometry::TriangleMesh sphere = test::makeSphere(radius, 3);
+  const geometry::TriangleMesh sphere = geometry::sphereMesh(radius, 3);
   const double facet_gap = radius - test::inscribedRadius(sphere);
   KinematicWorld world(config, sphere, Eigen::Quaterniond::Identity());
   robot::RollerGrasper& grasper = world.grasper();
@@ -91,7 +92,7 @@ TEST(KinematicPressTest, PressWidensFingersAndPitchLeavesThePressedObjectStill) 
 TEST(KinematicPressTest, ArmStopsWhenThePressRunsOutOfTravel) {
   WorldConfig config;
   config.encoder_noise_sigma = 0.0;
-  KinematicWorld world(config, test::makeSphere(0.015, 3), Eigen::Quaterniond::Identity());
+  KinematicWorld world(config, geometry::sphereMesh(0.015, 3), Eigen::Quaterniond::Identity());
   robot::RollerGrasper& grasper = world.grasper();
   const double start_z = grasper.latest().flange_pose.translation().z();
   // 50 mm of clearance plus 20 mm more than the in-hand travel.
@@ -102,7 +103,7 @@ TEST(KinematicPressTest, ArmStopsWhenThePressRunsOutOfTravel) {
   // The object rests on the table, not in it.
   const geometry::TriangleMesh posed =
       world.oracle().objectMesh().transformed(world.oracle().objectPose());
-  EXPECT_NEAR(posed.vertices.row(2).minCoeff(), config.cell.surface_height, 1e-9);
+  EXPECT_NEAR(posed.vertices.row(2).minCoeff(), config.cell.support->height(), 1e-9);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "simbody/simbody_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
 namespace tactex::sim {
@@ -27,8 +27,8 @@ double worstSink(SimbodyWorld& world, double seconds) {
 // indentation scale (1 mm) in 5 s instead of falling (which takes 0.1 s from the rollers'
 // 20 mm reach).
 TEST(SimbodyHold, BoxStaysInTheGraspForFiveSeconds) {
-  SimbodyWorld world(WorldConfig{}, testing::makeBox({0.03, 0.03, 0.03}, 12),
-                     Eigen::Quaterniond::Identity(), robot::HoleContour::circle(0.02));
+  SimbodyWorld world(WorldConfig{}, geometry::boxMesh({0.03, 0.03, 0.03}, 12),
+                     Eigen::Quaterniond::Identity());
   const double sink = worstSink(world, 5.0);
   std::printf("box sank %.3f mm in 5 s\n", sink * 1e3);
   EXPECT_NEAR(world.grasper().latest().time, 5.0, 1e-9);
@@ -36,8 +36,7 @@ TEST(SimbodyHold, BoxStaysInTheGraspForFiveSeconds) {
 }
 
 TEST(SimbodyHold, SphereStaysInTheGraspForFiveSeconds) {
-  SimbodyWorld world(WorldConfig{}, testing::makeSphere(0.02, 4), Eigen::Quaterniond::Identity(),
-                     robot::HoleContour::circle(0.02));
+  SimbodyWorld world(WorldConfig{}, geometry::sphereMesh(0.02, 4), Eigen::Quaterniond::Identity());
   const double sink = worstSink(world, 5.0);
   std::printf("sphere sank %.3f mm in 5 s\n", sink * 1e3);
   EXPECT_LT(sink, 1e-3);

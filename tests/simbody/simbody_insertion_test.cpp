@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "simbody/simbody_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
 namespace tactex::sim {
@@ -42,19 +42,20 @@ struct InsertionOutcome {
 // Carries the box from its start over the hole, then lowers the hand by kInsertDepth.
 InsertionOutcome insert(const Eigen::Quaterniond& object_in_hand) {
   WorldConfig config;
-  const robot::WorkCellLayout& cell = config.cell;
+  config.cell.plate->hole = boxOutlineHole();
+  const robot::SupportSurface& table = *config.cell.support;
+  const robot::HolePlate& plate = *config.cell.plate;
   SimbodyWorldOptions options;
   options.object_offset_in_hand = {0.0, 0.0, -kHangBelow};
   const double bottom_below_hand = 0.5 * kBoxSize.z() + kHangBelow;
   options.initial_hand_height =
-      cell.plate_height + kStartGap + bottom_below_hand - cell.surface_height;
-  SimbodyWorld world(config, testing::makeBox(kBoxSize, 8), object_in_hand, boxOutlineHole(),
-                     options);
+      plate.pose.translation().z() + kStartGap + bottom_below_hand - table.height();
+  SimbodyWorld world(config, geometry::boxMesh(kBoxSize, 8), object_in_hand, options);
   robot::RollerGrasper& grasper = world.grasper();
   const double start_in_hand = world.oracle().objectInHand().translation().z();
 
   // Across to the plate at 0.15 m/s, exactly: whole frames, then the remainder.
-  const Eigen::Vector2d across = cell.plate_centre - cell.surface_centre;
+  const Eigen::Vector2d across = plate.pose.translation().head<2>() - table.top_centre.head<2>();
   constexpr double kTravelSpeed = 0.15;
   const double travel_time = across.norm() / kTravelSpeed;
   grasper.commandFlangeTwist(
@@ -76,7 +77,7 @@ InsertionOutcome insert(const Eigen::Quaterniond& object_in_hand) {
   const Oracle& oracle = world.oracle();
   InsertionOutcome outcome;
   const double bottom = (oracle.objectPose() * oracle.objectMesh().vertices).row(2).minCoeff();
-  outcome.bottom_below_plate_top = cell.plate_height - bottom;
+  outcome.bottom_below_plate_top = plate.pose.translation().z() - bottom;
   outcome.pushed_up_in_hand = oracle.objectInHand().translation().z() - start_in_hand;
   return outcome;
 }

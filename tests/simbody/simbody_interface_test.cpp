@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "simbody/simbody_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/robot/sensor_frame.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
@@ -23,8 +23,7 @@ class SimbodyInterface : public ::testing::Test {
     config.encoder_noise_sigma = 0.0;
     return config;
   }
-  SimbodyWorld world_{quietConfig(), testing::makeSphere(0.02, 4), Eigen::Quaterniond::Identity(),
-                      robot::HoleContour::circle(0.02)};
+  SimbodyWorld world_{quietConfig(), geometry::sphereMesh(0.02, 4), Eigen::Quaterniond::Identity()};
 };
 
 template <typename Action>
@@ -113,17 +112,16 @@ TEST_F(SimbodyInterface, TactileMapsShowTheIndentationTheJointsImply) {
 
 TEST(SimbodyConstruction, RejectsAnObjectWiderThanTheGripperOpens) {
   const std::string message = invalidArgumentMessage([] {
-    SimbodyWorld world(WorldConfig{}, testing::makeBox({0.09, 0.03, 0.03}, 4),
-                       Eigen::Quaterniond::Identity(), robot::HoleContour::circle(0.02));
+    SimbodyWorld world(WorldConfig{}, geometry::boxMesh({0.09, 0.03, 0.03}, 4),
+                       Eigen::Quaterniond::Identity());
   });
   EXPECT_NE(message.find("wider than the gripper opens"), std::string::npos) << message;
 }
 
 TEST(SimbodyConstruction, RejectsAnOpenMesh) {
-  geometry::TriangleMesh open = testing::makeBox({0.03, 0.03, 0.03}, 4);
+  geometry::TriangleMesh open = geometry::boxMesh({0.03, 0.03, 0.03}, 4);
   open.faces.conservativeResize(3, open.faceCount() - 2);
-  EXPECT_THROW(SimbodyWorld(WorldConfig{}, open, Eigen::Quaterniond::Identity(),
-                            robot::HoleContour::circle(0.02)),
+  EXPECT_THROW(SimbodyWorld(WorldConfig{}, open, Eigen::Quaterniond::Identity()),
                std::invalid_argument);
 }
 
@@ -131,8 +129,8 @@ TEST(SimbodyConstruction, RejectsAnIntegratorOrderCPodesDoesNotHave) {
   SimbodyWorldOptions options;
   options.max_bdf_order = 6;
   try {
-    SimbodyWorld world(WorldConfig{}, testing::makeBox({0.03, 0.03, 0.03}, 4),
-                       Eigen::Quaterniond::Identity(), robot::HoleContour::circle(0.02), options);
+    SimbodyWorld world(WorldConfig{}, geometry::boxMesh({0.03, 0.03, 0.03}, 4),
+                       Eigen::Quaterniond::Identity(), options);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("max_bdf_order = 6"), std::string::npos)

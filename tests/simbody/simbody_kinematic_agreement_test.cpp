@@ -18,7 +18,7 @@
 
 #include <cstdio>
 
-#include "simbody/simbody_test_meshes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
@@ -27,7 +27,8 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 constexpr double kDegPerRad = 180.0 / kPi;
-// The 3 N grip on the 3e6 Pa gel over its 3 mm layer indents it 0.2-0.3 mm (simbody_world.cpp).
+// The 3 N grip on the 3e6 Pa gel over its 3 mm layer indents it 0.2-0.3 mm (README, "Simbody model
+// choices").
 constexpr double kSimbodyGelIndentation = 0.00025;
 
 // Both rollers at pi rad/s for 2 s: one revolution.
@@ -47,7 +48,7 @@ double angleDeg(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to) {
 double disagreementDeg(const geometry::TriangleMesh& mesh) {
   const WorldConfig config;
   const Eigen::Quaterniond start = Eigen::Quaterniond::Identity();
-  SimbodyWorld dynamic(config, mesh, start, robot::HoleContour::circle(0.02));
+  SimbodyWorld dynamic(config, mesh, start);
   KinematicOptions options;
   options.gel_indentation = kSimbodyGelIndentation;
   options.hang_below_axes = 0.0;  // SimbodyWorldOptions holds the centroid at the grasp centre
@@ -66,23 +67,23 @@ double disagreementDeg(const geometry::TriangleMesh& mesh) {
 }
 
 TEST(SimbodyVsKinematic, SphereOrientationsAgreeAfterARevolution) {
-  EXPECT_LT(disagreementDeg(testing::makeSphere(0.02, 4)), 5.0);
+  EXPECT_LT(disagreementDeg(geometry::sphereMesh(0.02, 4)), 5.0);
 }
 
 // A 30 mm cube turns more than a revolution (its faces are closer to its centre than the
 // roller radius), a 40 mm cube less; both pass four corners per turn of the object.
 TEST(SimbodyVsKinematic, ThirtyMillimetreCubeOrientationsAgreeAfterARevolution) {
-  EXPECT_LT(disagreementDeg(testing::makeBox({0.03, 0.03, 0.03}, 24)), 5.0);
+  EXPECT_LT(disagreementDeg(geometry::boxMesh({0.03, 0.03, 0.03}, 24)), 5.0);
 }
 
 TEST(SimbodyVsKinematic, FortyMillimetreCubeOrientationsAgreeAfterARevolution) {
-  EXPECT_LT(disagreementDeg(testing::makeBox({0.04, 0.04, 0.04}, 32)), 5.0);
+  EXPECT_LT(disagreementDeg(geometry::boxMesh({0.04, 0.04, 0.04}, 32)), 5.0);
 }
 
 // Unequal sides (25 mm across the grasp, 35 mm up, 40 mm along the rollers): the contacts
 // alternate between a near and a far face, so the rate swings more than a cube's.
 TEST(SimbodyVsKinematic, BoxOrientationsAgreeAfterARevolution) {
-  EXPECT_LT(disagreementDeg(testing::makeBox({0.025, 0.04, 0.035}, 24)), 5.0);
+  EXPECT_LT(disagreementDeg(geometry::boxMesh({0.025, 0.04, 0.035}, 24)), 5.0);
 }
 
 }  // namespace

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "simbody/simbody_test_meshes.hpp"
 #include "simbody/simbody_test_support.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
 namespace tactex::sim {
@@ -50,15 +50,13 @@ TEST(SimbodyPress, PitchTurnsAFreeObjectButNotAPressedOne) {
   WorldConfig config;
   SimbodyWorldOptions options;
   options.initial_hand_height = 0.03;  // object 15 mm above the table
-  const geometry::TriangleMesh box = testing::makeBox({0.03, 0.03, 0.03}, 10);
+  const geometry::TriangleMesh box = geometry::boxMesh({0.03, 0.03, 0.03}, 10);
 
-  SimbodyWorld free_world(config, box, Eigen::Quaterniond::Identity(),
-                          robot::HoleContour::circle(0.02), options);
+  SimbodyWorld free_world(config, box, Eigen::Quaterniond::Identity(), options);
   const double free_turn = pitchTurn(free_world);
 
-  SimbodyWorld pressed_world(config, box, Eigen::Quaterniond::Identity(),
-                             robot::HoleContour::circle(0.02), options);
-  pressOnTable(pressed_world, config.cell.surface_height, 0.002, kPressSpeed);
+  SimbodyWorld pressed_world(config, box, Eigen::Quaterniond::Identity(), options);
+  pressOnTable(pressed_world, config.cell.support->height(), 0.002, kPressSpeed);
   const double pressed_turn = pitchTurn(pressed_world);
 
   const double commanded = kPitchRate * kPitchTime;

@@ -5,8 +5,8 @@
 
 #include <cstdio>
 
-#include "simbody/simbody_test_meshes.hpp"
 #include "simbody/simbody_test_support.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
 namespace tactex::sim {
@@ -21,8 +21,7 @@ constexpr double kPi = 3.141592653589793;
 testing::TurnRecord rollOneRevolution(const geometry::TriangleMesh& mesh) {
   WorldConfig config;
   config.encoder_noise_sigma = 0.0;
-  SimbodyWorld world(config, mesh, Eigen::Quaterniond::Identity(),
-                     robot::HoleContour::circle(0.02));
+  SimbodyWorld world(config, mesh, Eigen::Quaterniond::Identity());
   robot::JointRates rates;
   rates.roll = {kPi, kPi};
   const testing::TurnRecord record =
@@ -45,11 +44,11 @@ void expectTurnMatchesKinematics(const testing::TurnRecord& turn, const char* na
 }
 
 TEST(SimbodyRoll, SphereTurnsAsRollingKinematicsPredicts) {
-  expectTurnMatchesKinematics(rollOneRevolution(testing::makeSphere(0.02, 4)), "sphere");
+  expectTurnMatchesKinematics(rollOneRevolution(geometry::sphereMesh(0.02, 4)), "sphere");
 }
 
 TEST(SimbodyRoll, BoxTurnsAsRollingKinematicsPredicts) {
-  expectTurnMatchesKinematics(rollOneRevolution(testing::makeBox({0.04, 0.04, 0.04}, 16)), "box");
+  expectTurnMatchesKinematics(rollOneRevolution(geometry::boxMesh({0.04, 0.04, 0.04}, 16)), "box");
 }
 
 }  // namespace

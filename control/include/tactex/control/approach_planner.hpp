@@ -47,8 +47,8 @@ struct ApproachPath {
 
 class ApproachPlanner {
  public:
-  // `fixtures`: world-frame meshes (see WorkCell::obstacles). Throws std::invalid_argument on
-  // an empty or malformed mesh.
+  // `fixtures`: world-frame meshes (see robot::WorkCell::obstacles). Throws std::invalid_argument
+  // on an empty or malformed mesh.
   explicit ApproachPlanner(std::vector<std::pair<std::string, geometry::TriangleMesh>> fixtures);
   ~ApproachPlanner();
   ApproachPlanner(const ApproachPlanner&) = delete;

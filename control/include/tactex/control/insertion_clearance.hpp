@@ -9,8 +9,8 @@
 
 #include <Eigen/Geometry>
 
-#include "tactex/control/hole_plate.hpp"
 #include "tactex/geometry/triangle_mesh.hpp"
+#include "tactex/robot/work_cell.hpp"
 
 namespace tactex::control {
 
@@ -29,10 +29,11 @@ struct ClearanceReport {
 };
 
 // `object` in its own frame; `object_in_plate` the plate <- object rotation of the chosen
-// orientation. Throws std::invalid_argument on an empty mesh or bad options.
+// orientation. Everything happens in the plate frame (the plate's pose does not enter). Throws
+// std::invalid_argument on an empty mesh or bad options.
 [[nodiscard]] ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
                                                       const Eigen::Quaterniond& object_in_plate,
-                                                      const HolePlate& plate,
+                                                      const robot::HolePlate& plate,
                                                       const ClearanceOptions& options = {});
 
 }  // namespace tactex::control

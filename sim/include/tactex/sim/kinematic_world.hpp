@@ -47,9 +47,10 @@ struct KinematicOptions {
 class KinematicWorld {
  public:
   // Places the object in the grasp with the given hand <- object rotation, fingers closed on
-  // it, the hand pointing down above WorkCellLayout::surface_centre. Throws
+  // it, the hand pointing down above the support surface's centre. Throws
   // std::invalid_argument when the mesh is not a closed manifold, a setting is out of range,
-  // or the object is wider along the grasp axis than the gripper opens.
+  // the work cell has no support surface, or the object is wider along the grasp axis than
+  // the gripper opens.
   KinematicWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
                  const Eigen::Quaterniond& object_in_hand);
   KinematicWorld(const WorldConfig& config, const KinematicOptions& options,

@@ -8,22 +8,21 @@
 #include <memory>
 
 #include "tactex/geometry/triangle_mesh.hpp"
-#include "tactex/robot/hole_contour.hpp"
 #include "tactex/robot/roller_grasper.hpp"
 #include "tactex/sim/oracle.hpp"
 #include "tactex/sim/world_config.hpp"
 
 namespace tactex::sim {
 
-// Physical and numerical choices of the Simbody model. The defaults are the values the
-// simulator was tuned with (see the comment block at the top of sim/src/simbody_world.cpp).
+// Physical and numerical choices of the Simbody model (the README's "Simbody model choices"
+// says why the defaults are what they are).
 struct SimbodyWorldOptions {
   // Where the object's volume centroid sits in the hand frame at the start (m). Zero puts it
   // at the grasp centre; a negative z holds it lower, so more of it hangs below the rollers
   // (what an insertion needs).
   Eigen::Vector3d object_offset_in_hand = Eigen::Vector3d::Zero();
   // Height of the grasp centre above the support surface at the start (m); the hand starts
-  // over WorkCellLayout::surface_centre pointing down (hand z = world +z).
+  // over the support surface's centre pointing down (hand z = world +z).
   double initial_hand_height = 0.1;
 
   double object_density = 1000.0;      // kg/m^3
@@ -41,20 +40,20 @@ struct SimbodyWorldOptions {
   double grip_squeeze = 0.005;      // m the initial setpoint lies inside first contact
 
   double accuracy = 1e-3;     // CPodes relative accuracy
-  int max_bdf_order = 2;      // CPodes order limit, 1-5 (see simbody_world.cpp)
+  int max_bdf_order = 2;      // CPodes order limit, 1-5
   double settle_time = 0.15;  // s simulated in the constructor so the grasp is at rest
 };
 
 class SimbodyWorld {
  public:
-  // Places the object in the grasp with the given hand <- object rotation. The hole plate gets
-  // `hole` cut at WorkCellLayout::plate_centre. Throws std::invalid_argument on a mesh that is
-  // not a closed manifold or an object wider than the gripper opens.
+  // Places the object in the grasp with the given hand <- object rotation. The table and the
+  // hole plate (with its hole) are config.cell's support surface and plate. Throws
+  // std::invalid_argument on a mesh that is not a closed manifold, an object wider than the
+  // gripper opens, or a work cell without a support surface or a plate.
   SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
-               const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole);
+               const Eigen::Quaterniond& object_in_hand);
   SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
-               const Eigen::Quaterniond& object_in_hand, const robot::HoleContour& hole,
-               const SimbodyWorldOptions& options);
+               const Eigen::Quaterniond& object_in_hand, const SimbodyWorldOptions& options);
   ~SimbodyWorld();
   SimbodyWorld(const SimbodyWorld&) = delete;
   SimbodyWorld& operator=(const SimbodyWorld&) = delete;

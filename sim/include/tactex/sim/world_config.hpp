@@ -15,7 +15,7 @@ struct SlipModel {
 
 struct WorldConfig {
   robot::GripperModel gripper;
-  robot::WorkCellLayout cell;
+  robot::WorkCell cell = robot::WorkCell::standard();  // both worlds need its support surface
   SlipModel slip;
   double encoder_noise_sigma = 1e-4;  // rad (revolute) or m (prismatic), per reading
   double depth_noise_sigma = 0.0;     // m, i.i.d. per tactile pixel

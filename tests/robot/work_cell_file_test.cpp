@@ -1,4 +1,4 @@
-#include "tactex/control/work_cell_file.hpp"
+#include "tactex/robot/work_cell_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-namespace tactex::control {
+namespace tactex::robot {
 namespace {
 
 namespace fs = std::filesystem;
@@ -132,16 +132,5 @@ TEST(WorkCellFile, PlateWithoutAHoleIsAClearError) {
   fs::remove_all(folder);
 }
 
-TEST(WorkCellFile, BoxMeshIsClosedAndOutward) {
-  const geometry::TriangleMesh box =
-      boxMesh(Eigen::Vector3d(1, 2, 3), Eigen::Isometry3d::Identity());
-  EXPECT_TRUE(geometry::analyzeTopology(box).closedOrientedManifold());
-  EXPECT_NEAR(box.volume(), 6.0, 1e-12);
-  EXPECT_NEAR(boxMesh(Eigen::Vector3d(1, 2, 3), Eigen::Isometry3d(Eigen::Translation3d(1, 0, 0)))
-                  .volumeCentroid()
-                  .x(),
-              1.0, 1e-12);
-}
-
 }  // namespace
-}  // namespace tactex::control
+}  // namespace tactex::robot

@@ -1,4 +1,4 @@
-#include "tactex/control/work_cell_file.hpp"
+#include "tactex/robot/work_cell_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -6,9 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tactex/geometry/mesh_file.hpp"
 #include "tactex/robot/hole_contour.hpp"
 
-namespace tactex::control {
+namespace tactex::robot {
 namespace {
 
 class LineReader {
@@ -115,14 +116,11 @@ void parseRecord(LineReader& reader, const std::string& keyword, const std::stri
       scale = reader.positive("mesh scale");
       reader.requireEnd();
     }
-    geometry::TriangleMesh loaded;
     try {
-      loaded = readMeshFile(mesh.path);
+      mesh.mesh = geometry::readMesh(mesh.path, scale).transformed(pose);
     } catch (const std::invalid_argument& error) {
-      reader.fail(error.what());
+      reader.fail(std::string("mesh file ") + error.what());
     }
-    loaded.vertices *= scale;
-    mesh.mesh = loaded.transformed(pose);
     cell.meshes.push_back(std::move(mesh));
   } else if (keyword == "plate") {
     if (cell.plate) reader.fail("second plate record");
@@ -138,7 +136,7 @@ void parseRecord(LineReader& reader, const std::string& keyword, const std::stri
     reader.requireEnd();
     // The hole file's own errors name its file and line; say which cell record led there.
     try {
-      plate.hole = robot::readHoleFile(hole_path);
+      plate.hole = readHoleFile(hole_path);
       plate.validate();
     } catch (const std::invalid_argument& error) {
       reader.fail(std::string("hole plate: ") + error.what());
@@ -151,45 +149,13 @@ void parseRecord(LineReader& reader, const std::string& keyword, const std::stri
 
 }  // namespace
 
-geometry::TriangleMesh boxMesh(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose) {
-  geometry::TriangleMesh mesh;
-  mesh.vertices.resize(3, 8);
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices.col(i) << (i & 1 ? 0.5 : -0.5) * size.x(), (i & 2 ? 0.5 : -0.5) * size.y(),
-        (i & 4 ? 0.5 : -0.5) * size.z();
-  }
-  mesh.faces.resize(3, 12);
-  // Outward counter-clockwise, two triangles per side: -z, +z, -y, +y, -x, +x.
-  mesh.faces << 0, 0, 4, 4, 0, 0, 2, 2, 0, 0, 1, 1,  //
-      2, 3, 5, 7, 1, 5, 6, 7, 4, 6, 3, 7,            //
-      3, 1, 7, 6, 5, 4, 7, 3, 6, 2, 7, 5;
-  return mesh.transformed(pose);
-}
-
-std::vector<std::pair<std::string, geometry::TriangleMesh>> WorkCell::obstacles() const {
-  std::vector<std::pair<std::string, geometry::TriangleMesh>> result;
-  if (support) {
-    constexpr double kSlab = 0.02;
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.translation() = support->top_centre - Eigen::Vector3d(0, 0, 0.5 * kSlab);
-    result.emplace_back(
-        "support", boxMesh(Eigen::Vector3d(support->size.x(), support->size.y(), kSlab), pose));
-  }
-  for (const CellBox& box : boxes)
-    result.emplace_back(box.name, boxMesh(box.size, box.pose));
-  for (const CellMesh& mesh : meshes)
-    result.emplace_back(mesh.name, mesh.mesh);
-  if (plate) result.emplace_back("plate", holePlateMesh(*plate).transformed(plate->pose));
-  return result;
-}
-
 WorkCell parseWorkCell(const std::string& text, const std::string& source_name,
                        const std::string& base_folder) {
   std::istringstream stream(text);
   std::string raw;
   int line_number = 0;
   bool seen_header = false;
-  WorkCell cell;
+  WorkCell cell;  // empty: only what the file declares
   std::set<std::string> names;
   while (std::getline(stream, raw)) {
     ++line_number;
@@ -222,4 +188,4 @@ WorkCell readWorkCellFile(const std::string& path) {
   return parseWorkCell(buffer.str(), path, folderOf(path));
 }
 
-}  // namespace tactex::control
+}  // namespace tactex::robot
