@@ -17,20 +17,12 @@ std::shared_ptr<FclMesh> toFclMesh(const geometry::TriangleMesh& mesh, const cha
     message << what << ": the mesh has non-finite vertices";
     throw std::invalid_argument(message.str());
   }
+  geometry::requireValidIndices(mesh, what);
   std::vector<fcl::Vector3d> points(mesh.vertexCount());
   for (int i = 0; i < mesh.vertexCount(); ++i)
     points[i] = mesh.vertices.col(i);
   std::vector<fcl::Triangle> triangles(mesh.faceCount());
   for (int f = 0; f < mesh.faceCount(); ++f) {
-    for (int c = 0; c < 3; ++c) {
-      const int index = mesh.faces(c, f);
-      if (index < 0 || index >= mesh.vertexCount()) {
-        std::ostringstream message;
-        message << what << ": face " << f << " uses vertex " << index << " of "
-                << mesh.vertexCount();
-        throw std::invalid_argument(message.str());
-      }
-    }
     triangles[f] = fcl::Triangle(mesh.faces(0, f), mesh.faces(1, f), mesh.faces(2, f));
   }
   auto model = std::make_shared<FclMesh>();

@@ -128,11 +128,7 @@ TriangleMesh readMesh(const std::string& path, double unit_scale) {
 }
 
 TriangleMesh loadObjectMesh(const std::string& path, double unit_scale) {
-  TriangleMesh mesh = readMesh(path, unit_scale);
-  requireClosedManifold(mesh, path);
-  const Eigen::Vector3d centroid = mesh.volumeCentroid();
-  mesh.vertices.colwise() -= centroid;
-  return mesh;
+  return centredSolid(readMesh(path, unit_scale), path);
 }
 
 void writeStl(const std::string& path, const TriangleMesh& mesh) {

@@ -43,7 +43,7 @@ TriangleMesh boxMesh(const Eigen::Vector3d& size, int subdivisions) {
     const auto found = index_of.find(p);
     if (found != index_of.end()) return found->second;
     const Eigen::Vector3d unit(p[0], p[1], p[2]);
-    vertices.push_back((unit / n - Eigen::Vector3d::Constant(0.5)).cwiseProduct(size));
+    vertices.emplace_back((unit / n - Eigen::Vector3d::Constant(0.5)).cwiseProduct(size));
     return index_of[p] = static_cast<int>(vertices.size()) - 1;
   };
   for (int axis = 0; axis < 3; ++axis) {
@@ -127,7 +127,7 @@ TriangleMesh cylinderMesh(double radius, double height, int segments) {
   const int bottom = top + 1;
   mesh.vertices.col(top) << 0.0, 0.0, 0.5 * height;
   mesh.vertices.col(bottom) << 0.0, 0.0, -0.5 * height;
-  mesh.faces.resize(3, 4 * segments);
+  mesh.faces.resize(3, 4 * static_cast<Eigen::Index>(segments));
   for (int i = 0; i < segments; ++i) {
     const int j = (i + 1) % segments;
     mesh.faces.col(4 * i + 0) << top, i, j;

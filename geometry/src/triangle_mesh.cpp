@@ -50,20 +50,6 @@ bool isDegenerate(const TriangleMesh& mesh, int f) {
   return ab.cross(ac).squaredNorm() <= 1e-24 * scale || scale == 0.0;
 }
 
-void requireValidIndices(const TriangleMesh& mesh, const std::string& what) {
-  for (int f = 0; f < mesh.faceCount(); ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int v = mesh.faces(k, f);
-      if (v < 0 || v >= mesh.vertexCount()) {
-        std::ostringstream message;
-        message << what << ": face " << f << " refers to vertex " << v << ", expected 0.."
-                << mesh.vertexCount() - 1;
-        throw std::invalid_argument(message.str());
-      }
-    }
-  }
-}
-
 }  // namespace
 
 Eigen::AlignedBox3d TriangleMesh::bounds() const {
@@ -109,6 +95,20 @@ TriangleMesh TriangleMesh::transformed(const Eigen::Isometry3d& pose) const {
   out.vertices = (pose.linear() * vertices).colwise() + pose.translation();
   out.faces = faces;
   return out;
+}
+
+void requireValidIndices(const TriangleMesh& mesh, const std::string& what) {
+  for (int f = 0; f < mesh.faceCount(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.faces(k, f);
+      if (v < 0 || v >= mesh.vertexCount()) {
+        std::ostringstream message;
+        message << what << ": face " << f << " refers to vertex " << v << ", expected 0.."
+                << mesh.vertexCount() - 1;
+        throw std::invalid_argument(message.str());
+      }
+    }
+  }
 }
 
 MeshTopology analyzeTopology(const TriangleMesh& mesh) {
@@ -170,6 +170,13 @@ void requireClosedManifold(const TriangleMesh& mesh, const std::string& what) {
   for (std::size_t i = 0; i < defects.size(); ++i)
     message << (i > 0 ? "; " : "") << defects[i];
   throw std::invalid_argument(message.str());
+}
+
+TriangleMesh centredSolid(TriangleMesh mesh, const std::string& what) {
+  requireClosedManifold(mesh, what);
+  const Eigen::Vector3d centroid = mesh.volumeCentroid();
+  mesh.vertices.colwise() -= centroid;
+  return mesh;
 }
 
 }  // namespace tactex::geometry

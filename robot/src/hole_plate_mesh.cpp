@@ -75,7 +75,7 @@ geometry::TriangleMesh holePlateMesh(const HolePlate& plate, const PlateMeshOpti
     mesh.vertices.col(bottom_outer(k)) << s.outer * dir, bottom_z;
   }
 
-  mesh.faces.resize(3, 2 * n * (rings + 3));
+  mesh.faces.resize(3, 2 * static_cast<Eigen::Index>(n) * (rings + 3));
   int f = 0;
   auto quad = [&](int a, int b, int c, int d) {  // a-b-c-d counter-clockwise from outside
     mesh.faces.col(f++) << a, b, c;

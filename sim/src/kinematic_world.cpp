@@ -109,18 +109,11 @@ class Simulation {
   robot::SensorFrame latest_;
 };
 
-geometry::TriangleMesh centredOnCentroid(geometry::TriangleMesh mesh) {
-  geometry::requireClosedManifold(mesh, "KinematicWorld object mesh");
-  const Eigen::Vector3d centroid = mesh.volumeCentroid();
-  mesh.vertices.colwise() -= centroid;
-  return mesh;
-}
-
 Simulation::Simulation(const WorldConfig& config, const KinematicOptions& options,
                        geometry::TriangleMesh mesh, const Eigen::Quaterniond& object_in_hand)
     : config_(kinematic::validated(config)),
       options_(kinematic::validated(options, config)),
-      mesh_(centredOnCentroid(std::move(mesh))),
+      mesh_(geometry::centredSolid(std::move(mesh), "KinematicWorld object mesh")),
       renderer_(config_.gripper, mesh_),
       support_(mesh_),
       attitude_(options_.integrator_tolerance, 1e-3 * options_.integrator_tolerance),

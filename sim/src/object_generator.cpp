@@ -130,9 +130,9 @@ Eigen::Vector3d drawPointUnderSurface(std::mt19937_64& rng, const ObjectSpec& sp
                                       double shallowest, double deepest) {
   const Eigen::AlignedBox3d box = spec.bounds();
   for (int attempt = 0; attempt < 100000; ++attempt) {
-    const Eigen::Vector3d point(uniformIn(rng, box.min().x(), box.max().x()),
-                                uniformIn(rng, box.min().y(), box.max().y()),
-                                uniformIn(rng, box.min().z(), box.max().z()));
+    Eigen::Vector3d point(uniformIn(rng, box.min().x(), box.max().x()),
+                          uniformIn(rng, box.min().y(), box.max().y()),
+                          uniformIn(rng, box.min().z(), box.max().z()));
     const double distance = spec.signedDistance(point);
     if (distance <= -shallowest && distance >= -deepest) return point;
   }
@@ -191,7 +191,7 @@ geometry::TriangleMesh meshObjectSpec(const ObjectSpec& spec,
     for (const double target_factor : {1.0, 1.12, 0.89}) {
       // Quadric decimation can fold an edge onto three faces near a pinch of the dense
       // surface; another target (or grid) is tried then.
-      const geometry::TriangleMesh mesh = geometry::orientOutwards(
+      geometry::TriangleMesh mesh = geometry::orientOutwards(
           geometry::decimate(dense, static_cast<int>(target_factor * options.target_faces)));
       defect = genusZeroDefect(mesh);
       if (defect.empty()) return mesh;

@@ -182,13 +182,6 @@ struct SimbodyWorld::Impl {
 
 namespace {
 
-geometry::TriangleMesh centredMesh(geometry::TriangleMesh mesh) {
-  geometry::requireClosedManifold(mesh, "SimbodyWorld object mesh");
-  const Eigen::Vector3d centroid = mesh.volumeCentroid();
-  mesh.vertices.colwise() -= centroid;
-  return mesh;
-}
-
 SimbodyModelSpec placeGrasp(const WorldConfig& cfg, const SimbodyWorldOptions& opt,
                             const geometry::TriangleMesh& mesh, const Eigen::Quaterniond& q) {
   const robot::GripperModel& g = cfg.gripper;
@@ -240,7 +233,7 @@ SimbodyWorld::Impl::Impl(const WorldConfig& cfg, geometry::TriangleMesh object_m
                          const Eigen::Quaterniond& q, const SimbodyWorldOptions& opt)
     : config(cfg),
       options(opt),
-      mesh(centredMesh(std::move(object_mesh))),
+      mesh(geometry::centredSolid(std::move(object_mesh), "SimbodyWorld object mesh")),
       model(std::make_unique<SimbodyModel>(placeGrasp(cfg, opt, mesh, q))),
       renderer(cfg.gripper, mesh),
       rng(cfg.seed) {

@@ -126,5 +126,33 @@ TEST(TriangleMesh, DegenerateFaceAndBadIndexAreReported) {
   }
 }
 
+TEST(TriangleMesh, CentredSolidMovesTheOriginToTheVolumeCentroid) {
+  const TriangleMesh centred = centredSolid(box(0.02, 0.03, 0.04), "box");
+  EXPECT_LT(centred.volumeCentroid().norm(), 1e-15);
+  EXPECT_TRUE(centred.bounds().max().isApprox(Eigen::Vector3d(0.01, 0.015, 0.02), 1e-12));
+  TriangleMesh open = box(1, 1, 1);
+  open.faces.conservativeResize(3, 11);
+  try {
+    (void)centredSolid(open, "open.obj");
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("open.obj"), std::string::npos) << error.what();
+  }
+}
+
+TEST(TriangleMesh, IndicesOutsideTheVerticesAreNamed) {
+  TriangleMesh mesh = box(1, 1, 1);
+  EXPECT_NO_THROW(requireValidIndices(mesh, "box"));
+  mesh.faces(1, 3) = -1;
+  try {
+    requireValidIndices(mesh, "fixture");
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("fixture: face 3"), std::string::npos) << message;
+    EXPECT_NE(message.find("-1"), std::string::npos) << message;
+  }
+}
+
 }  // namespace
 }  // namespace tactex::geometry

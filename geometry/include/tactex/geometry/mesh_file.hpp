@@ -17,8 +17,8 @@ namespace tactex::geometry {
 // type or holds no triangles. The mesh is not checked for closure here.
 [[nodiscard]] TriangleMesh readMesh(const std::string& path, double unit_scale = 1.0);
 
-// readMesh, then requireClosedManifold (the error names the file), then shifted so that the
-// origin is the volume centroid (the frame a rigid body's mesh is given in).
+// readMesh, then centredSolid (a closed manifold, the error naming the file, with its origin at
+// the volume centroid).
 [[nodiscard]] TriangleMesh loadObjectMesh(const std::string& path, double unit_scale = 1.0);
 
 // Binary STL. Throws std::invalid_argument naming the file when it cannot be written.

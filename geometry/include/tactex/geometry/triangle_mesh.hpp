@@ -38,8 +38,16 @@ struct MeshTopology {
 
 [[nodiscard]] MeshTopology analyzeTopology(const TriangleMesh& mesh);
 
+// Throws std::invalid_argument, naming `what`, the face and the index, when a face refers to a
+// vertex the mesh does not have.
+void requireValidIndices(const TriangleMesh& mesh, const std::string& what);
+
 // Throws std::invalid_argument, naming `what` (a file name, say) and the first defect found,
 // unless the mesh is a closed, consistently oriented 2-manifold with positive volume.
 void requireClosedManifold(const TriangleMesh& mesh, const std::string& what);
+
+// requireClosedManifold, then the mesh shifted so that the origin is its volume centroid (the
+// frame a rigid body's mesh is given in).
+[[nodiscard]] TriangleMesh centredSolid(TriangleMesh mesh, const std::string& what);
 
 }  // namespace tactex::geometry
