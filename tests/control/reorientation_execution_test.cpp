@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "control/fake_grasper.hpp"
-#include "control/mesh_shapes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/control/grasp_width.hpp"
 #include "tactex/control/reorientation_planner.hpp"
 #include "tactex/sim/kinematic_world.hpp"
@@ -204,7 +204,7 @@ struct KinematicScene {
     sim::WorldConfig config;
     config.encoder_noise_sigma = 0.0;
     config.slip.fraction = slip;
-    const geometry::TriangleMesh sphere = testing::sphereMesh(0.015, 3);
+    const geometry::TriangleMesh sphere = geometry::sphereMesh(0.015, 3);
     world = std::make_unique<sim::KinematicWorld>(config, sphere, Eigen::Quaterniond::Identity());
     half_separation = predictedHalfSeparation(sphere, Eigen::Isometry3d::Identity());
   }

@@ -5,7 +5,7 @@
 #include <functional>
 
 #include "control/fake_grasper.hpp"
-#include "control/mesh_shapes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/control/insertion_motion.hpp"
 #include "tactex/control/surface_press.hpp"
 #include "tactex/sim/kinematic_world.hpp"
@@ -216,7 +216,7 @@ struct KinematicScene {
   std::unique_ptr<sim::KinematicWorld> world;
   KinematicScene() {
     config.encoder_noise_sigma = 0.0;
-    world = std::make_unique<sim::KinematicWorld>(config, testing::sphereMesh(0.015, 3),
+    world = std::make_unique<sim::KinematicWorld>(config, geometry::sphereMesh(0.015, 3),
                                                   Eigen::Quaterniond::Identity());
   }
   robot::RollerGrasper& grasper() const { return world->grasper(); }

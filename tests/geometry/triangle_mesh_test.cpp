@@ -5,21 +5,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "tactex/geometry/mesh_primitives.hpp"
+
 namespace tactex::geometry {
 namespace {
 
 // An axis-aligned box [0, sx] x [0, sy] x [0, sz], 12 outward-oriented triangles.
 TriangleMesh box(double sx, double sy, double sz) {
-  TriangleMesh mesh;
-  mesh.vertices.resize(3, 8);
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices.col(i) << (i & 1 ? sx : 0.0), (i & 2 ? sy : 0.0), (i & 4 ? sz : 0.0);
-  }
-  mesh.faces.resize(3, 12);
-  mesh.faces << 0, 0, 4, 4, 0, 0, 2, 2, 0, 0, 1, 1,  //
-      2, 3, 5, 7, 1, 5, 6, 7, 4, 6, 3, 7,            //
-      3, 1, 7, 6, 5, 4, 7, 3, 6, 2, 7, 5;
-  return mesh;
+  const Eigen::Vector3d size(sx, sy, sz);
+  return boxMesh(size).transformed(Eigen::Isometry3d(Eigen::Translation3d(0.5 * size)));
 }
 
 TEST(TriangleMesh, BoxVolumeCentroidAndBounds) {
@@ -129,6 +123,34 @@ TEST(TriangleMesh, DegenerateFaceAndBadIndexAreReported) {
     FAIL() << "expected an exception";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("42"), std::string::npos) << error.what();
+  }
+}
+
+TEST(TriangleMesh, CentredSolidMovesTheOriginToTheVolumeCentroid) {
+  const TriangleMesh centred = centredSolid(box(0.02, 0.03, 0.04), "box");
+  EXPECT_LT(centred.volumeCentroid().norm(), 1e-15);
+  EXPECT_TRUE(centred.bounds().max().isApprox(Eigen::Vector3d(0.01, 0.015, 0.02), 1e-12));
+  TriangleMesh open = box(1, 1, 1);
+  open.faces.conservativeResize(3, 11);
+  try {
+    (void)centredSolid(open, "open.obj");
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("open.obj"), std::string::npos) << error.what();
+  }
+}
+
+TEST(TriangleMesh, IndicesOutsideTheVerticesAreNamed) {
+  TriangleMesh mesh = box(1, 1, 1);
+  EXPECT_NO_THROW(requireValidIndices(mesh, "box"));
+  mesh.faces(1, 3) = -1;
+  try {
+    requireValidIndices(mesh, "fixture");
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("fixture: face 3"), std::string::npos) << message;
+    EXPECT_NE(message.find("-1"), std::string::npos) << message;
   }
 }
 

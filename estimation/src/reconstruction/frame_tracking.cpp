@@ -76,7 +76,7 @@ bool movedToNewKeyframe(const ReconstructorOptions& options,
                         const Eigen::Isometry3d& tracked, const Eigen::Vector3d& pivot,
                         const std::array<bool, 2>& touching) {
   const Eigen::Isometry3d since = tracked * newest_keyframe_pose.inverse();  // hand-frame motion
-  const bool moved_enough = geometry::rotationAngle(since) >= options.keyframe_angle ||
+  const bool moved_enough = geometry::rotationAngle(since.linear()) >= options.keyframe_angle ||
                             (since * pivot - pivot).norm() >= options.keyframe_translation;
   return moved_enough && (touching[0] || touching[1]);
 }
@@ -222,7 +222,7 @@ FrameUpdate trackFrame(const robot::GripperModel& model, const ReconstructorOpti
       trackedIncrement(model, options, state, state.last_joints, frame.joints, mean, step);
   update.tracked = geometry::nearestRigid(tracked_step * state.tracked);
   update.odometry = geometry::nearestRigid(step * state.odometry);
-  update.turned = state.turned + geometry::rotationAngle(step);
+  update.turned = state.turned + geometry::rotationAngle(step.linear());
 
   const Keyframe& newest = state.keyframes.back();
   const Eigen::Vector3d pivot = mean.midpoint();

@@ -102,7 +102,7 @@ LoopClosureRecord addClosure(const LoopCandidate& candidate, bool full_turn,
       e,
       l,
       result.status,
-      geometry::rotationAngle(result.target_from_source * seed.inverse()),
+      geometry::rotationAngle((result.target_from_source * seed.inverse()).linear()),
       result.rms_residual,
       full_turn};
   if (result.status == RegistrationStatus::kRejected && !full_turn) return record;
