@@ -14,6 +14,6 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   file(GLOB robot_tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
   target_sources(tactex PRIVATE ${robot_tool_sources})
   target_compile_definitions(tactex PRIVATE TACTEX_WITH_ROBOT_TOOLS=1)
-  target_link_libraries(tactex PRIVATE tactex::control tactex::estimation tactex::sim
-                        tactex::robot tactex::figures)
+  target_link_libraries(tactex PRIVATE tactex::estimation tactex::sim tactex::robot
+                        tactex::geometry tactex::figures)
 endif()

@@ -14,6 +14,7 @@ tactex_add_test_suite(tactex_executive_tests LABEL executive
     executive/value_test.cpp
     executive/blackboard_test.cpp
     executive/script_test.cpp
+    executive/script_limits_test.cpp
     executive/sequence_fallback_test.cpp
     executive/parallel_test.cpp
     executive/conditional_controls_test.cpp
@@ -48,7 +49,8 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
                           tactex::estimation tactex::sim)
   tactex_add_folder_suite(tactex_belief_tests belief estimation tactex::estimation)
   tactex_add_folder_suite(tactex_scoring_tests scoring estimation tactex::estimation)
-  tactex_add_folder_suite(tactex_control_tests control control tactex::control tactex::sim)
+  tactex_add_folder_suite(tactex_control_tests control control tactex::control tactex::estimation
+                          tactex::sim)
   tactex_add_folder_suite(tactex_evaluation_tests evaluation evaluation tactex::evaluation)
 endif()
 

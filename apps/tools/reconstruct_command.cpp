@@ -6,11 +6,12 @@
 #include <string>
 
 #include "cli_args.hpp"
-#include "point_ply.hpp"
 #include "tactex/estimation/belief/belief_io.hpp"
 #include "tactex/estimation/belief/point_cloud_io.hpp"
+#include "tactex/estimation/linear_algebra_threads.hpp"
 #include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
 #include "tactex/executive/json.hpp"
+#include "tactex/geometry/mesh_file.hpp"
 #include "tactex/robot/frame_log.hpp"
 #include "tool_commands.hpp"
 
@@ -26,7 +27,8 @@ const char* const kReconstructHelp =
     "points with their std) and hyperparameters.json. With --frames, DIR/frames.bin (as\n"
     "`tactex sim roll` writes it) is first turned into an object-frame cloud by back-projection,\n"
     "rolling odometry, ICP, loop closure and pose-graph optimization; that cloud is also\n"
-    "written as reconstructed_cloud.ply. --seed seeds the hyperparameter restarts (default 1).\n";
+    "written as reconstructed_cloud.ply. --seed seeds the hyperparameter restarts (default 1).\n"
+    "The dense linear algebra runs on one thread (OPENBLAS_NUM_THREADS overrides it).\n";
 
 int runReconstruct(const std::vector<std::string>& args) {
   const ParsedArgs parsed = parseArgs(args, {"--out", "--frames", "--seed"}, {});
@@ -38,6 +40,8 @@ int runReconstruct(const std::vector<std::string>& args) {
   }
   if (parsed.positional.size() > 1) throw UsageError("expected one CLOUD file");
   std::filesystem::create_directories(*out);
+  // One worker: one BLAS thread (linear_algebra_threads.hpp).
+  estimation::useLinearAlgebraThreadPolicy();
 
   Eigen::Matrix3Xd cloud;
   std::string source;
@@ -48,7 +52,7 @@ int runReconstruct(const std::vector<std::string>& args) {
     const estimation::FrameReconstruction result =
         estimation::reconstructFromFrames(log.frames, log.model);
     cloud = result.cloud;
-    writePointPly((std::filesystem::path(*out) / "reconstructed_cloud.ply").string(), cloud);
+    geometry::writePly((std::filesystem::path(*out) / "reconstructed_cloud.ply").string(), cloud);
     chain = ", \"frames\": " + std::to_string(log.frames.size()) +
             ", \"keyframes\": " + std::to_string(result.keyframe_poses.size()) +
             ", \"loop_closures\": " + std::to_string(result.summary.loop_closures);

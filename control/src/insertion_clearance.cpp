@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "fcl_mesh.hpp"
+#include "tactex/robot/hole_plate_mesh.hpp"
 
 namespace tactex::control {
 namespace {
@@ -100,7 +101,8 @@ void ClearanceOptions::validate() const {
 
 ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
                                         const Eigen::Quaterniond& object_in_plate,
-                                        const HolePlate& plate, const ClearanceOptions& options) {
+                                        const robot::HolePlate& plate,
+                                        const ClearanceOptions& options) {
   options.validate();
   if (!object_in_plate.coeffs().allFinite()) {
     throw std::invalid_argument("checkInsertionClearance: orientation is not finite");
@@ -113,7 +115,7 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   const Eigen::AlignedBox3d bounds = object.transformed(rotate).bounds();
 
   ClearanceReport report;
-  const geometry::TriangleMesh plate_mesh = holePlateMesh(plate);
+  const geometry::TriangleMesh plate_mesh = robot::holePlateMesh(plate);
   // Collision checks are far cheaper than distances: find out first whether it passes at all.
   const SweepResult through =
       sweep(object_model, rotation, bounds, plate_mesh, plate.thickness, options, false);
@@ -131,8 +133,9 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   double high = options.max_depth;
   double last_collision = through.height;
   auto passes = [&](double dilation) {
-    const SweepResult result = sweep(object_model, rotation, bounds, holePlateMesh(plate, dilation),
-                                     plate.thickness, options, false, last_collision);
+    const SweepResult result =
+        sweep(object_model, rotation, bounds, robot::holePlateMesh(plate, {dilation, 0}),
+              plate.thickness, options, false, last_collision);
     if (result.collided) last_collision = result.height;
     return !result.collided;
   };

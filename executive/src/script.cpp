@@ -35,6 +35,12 @@ class EvalError : public std::runtime_error {
   int column_;
 };
 
+// A run that went past one of its ScriptLimits.
+class LimitError : public EvalError {
+ public:
+  using EvalError::EvalError;
+};
+
 // Failures are rare: cold and out of line, their message building stays off the hot path.
 [[noreturn, gnu::cold, gnu::noinline]] void fail(int column, const std::string& message) {
   throw EvalError(column, message);
@@ -79,6 +85,21 @@ std::string textOf(const Number& number) {
   return textOf(number.toValue());
 }
 
+// The text of left followed by that of right ('..', '+' of strings, string '+='), counted
+// against the run's limits before it is built, so a runaway script never allocates it.
+std::string joinText(EvalContext& context, int column, const Value& left, const Value& right) {
+  const std::string left_number = left.isString() ? std::string() : textOf(left);
+  const std::string right_number = right.isString() ? std::string() : textOf(right);
+  const std::string& left_text = left.isString() ? left.asStringUnchecked() : left_number;
+  const std::string& right_text = right.isString() ? right.asStringUnchecked() : right_number;
+  context.build(column, left_text.size() + right_text.size());
+  std::string joined;
+  joined.reserve(left_text.size() + right_text.size());
+  joined += left_text;
+  joined += right_text;
+  return joined;
+}
+
 [[noreturn]] void failNotPermitted(int column, const char* symbol, const Value& left,
                                    const Value& right) {
   fail(column, std::string("operation not permitted: ") + left.typeName() + " " + symbol + " " +
@@ -92,6 +113,27 @@ void requireInitialized(int column, const char* symbol, const Value& left, const
   if (right.empty()) {
     fail(column, std::string("the right operand of ") + symbol + " is not initialized");
   }
+}
+
+[[noreturn, gnu::cold, gnu::noinline]] void failInexact(int column, const char* what,
+                                                        std::int64_t integer) {
+  fail(column, std::string("loss of precision: ") + what + " " + std::to_string(integer) +
+                   " is not exact as a real (integers beyond 2^53), and arithmetic works in reals");
+}
+
+// The real a numeric operand stands for. An integer that a double cannot hold exactly is
+// refused, as BehaviorTree.CPP refuses it, rather than silently rounded.
+inline double realOf(int column, const Number& number) {
+  if (number.kind == Value::Kind::kInt && !isExactAsReal(number.integer)) {
+    failInexact(column, "the integer", number.integer);
+  }
+  return number.real;
+}
+
+// An integer result (bit operators, enum constants) as the real that scripts compute with.
+inline Number realFromInteger(int column, std::int64_t integer) {
+  if (!isExactAsReal(integer)) failInexact(column, "the integer result", integer);
+  return Number::fromReal(static_cast<double>(integer));
 }
 
 bool realFitsInt64(double real) {
@@ -130,21 +172,16 @@ bool logicOperand(int column, const char* symbol, const Number& number) {
   failLogicOperand(column, symbol, number);
 }
 
-// The number a string stands for when it is compared with a number: numeric text, true/false
-// or an enum name.
-double numberFromText(int column, const std::string& text, const EnumTable* enums) {
-  const Value number = parseNumber(text);
-  if (!number.empty()) return numberOf(number).real;
-  if (text == "true") return 1.0;
-  if (text == "false") return 0.0;
-  if (enums != nullptr) {
-    const auto it = enums->find(text);
-    if (it != enums->end()) return static_cast<double>(it->second);
+// The number a string stands for when it is compared with a number.
+Number comparedNumber(int column, const std::string& text, const EnumTable* enums) {
+  const Value number = numberFromText(text, enums);
+  if (number.empty()) {
+    fail(column, "cannot compare '" + text + "' with a number: it is not numeric");
   }
-  fail(column, "cannot compare '" + text + "' with a number: it is not numeric");
+  return numberOf(number);
 }
 
-bool compareNumbers(CompareOp op, double left, double right) {
+bool compareReals(CompareOp op, double left, double right) {
   switch (op) {
     // FLT_EPSILON, not DBL_EPSILON: BehaviorTree.CPP's tolerance, so 0.1 + 0.2 == 0.3.
     case CompareOp::kEqual:
@@ -163,23 +200,36 @@ bool compareNumbers(CompareOp op, double left, double right) {
   return false;
 }
 
-bool compareStrings(CompareOp op, const std::string& left, const std::string& right) {
-  const int order = left.compare(right);
+template <typename T>
+bool compareExactly(CompareOp op, const T& left, const T& right) {
   switch (op) {
     case CompareOp::kEqual:
-      return order == 0;
+      return left == right;
     case CompareOp::kNotEqual:
-      return order != 0;
+      return left != right;
     case CompareOp::kLess:
-      return order < 0;
+      return left < right;
     case CompareOp::kLessEqual:
-      return order <= 0;
+      return left <= right;
     case CompareOp::kGreater:
-      return order > 0;
+      return left > right;
     case CompareOp::kGreaterEqual:
-      return order >= 0;
+      return left >= right;
   }
   return false;
+}
+
+// Two integers compare exactly, so that large ones (nanosecond stamps, identifiers) need no
+// conversion; for integers a double holds, that is the answer the tolerance gives too.
+bool compareNumbers(int column, CompareOp op, const Number& left, const Number& right) {
+  if (left.kind != Value::Kind::kReal && right.kind != Value::Kind::kReal) {
+    return compareExactly(op, left.integer, right.integer);
+  }
+  return compareReals(op, realOf(column, left), realOf(column, right));
+}
+
+bool compareStrings(CompareOp op, const std::string& left, const std::string& right) {
+  return compareExactly(op, left.compare(right), 0);
 }
 
 // The general comparison, for pairs that are not both numbers.
@@ -189,18 +239,18 @@ bool compareValues(int column, CompareOp op, const Value& left, const Value& rig
   const bool left_numeric = isNumeric(left);
   const bool right_numeric = isNumeric(right);
   if (left_numeric && right_numeric) {
-    return compareNumbers(op, numberOf(left).real, numberOf(right).real);
+    return compareNumbers(column, op, numberOf(left), numberOf(right));
   }
   if (left.isString() && right.isString()) {
     return compareStrings(op, left.asStringUnchecked(), right.asStringUnchecked());
   }
   if (left.isString() && right_numeric) {
-    return compareNumbers(op, numberFromText(column, left.asStringUnchecked(), enums),
-                          numberOf(right).real);
+    return compareNumbers(column, op, comparedNumber(column, left.asStringUnchecked(), enums),
+                          numberOf(right));
   }
   if (left_numeric && right.isString()) {
-    return compareNumbers(op, numberOf(left).real,
-                          numberFromText(column, right.asStringUnchecked(), enums));
+    return compareNumbers(column, op, numberOf(left),
+                          comparedNumber(column, right.asStringUnchecked(), enums));
   }
   fail(column, std::string("cannot compare ") + left.typeName() + " " + symbolOf(op) + " " +
                    right.typeName());
@@ -213,9 +263,11 @@ bool isPresent(const Blackboard::Entry& entry) {
 
 enum class ReadResult : std::uint8_t { kNumber, kOther, kAbsent };
 
-// Reads the entry under its lock, numbers straight into number, anything else into other.
-// kAbsent when the entry was unset since it was cached.
-ReadResult readEntry(const Blackboard::Entry& entry, Number& number, Value& other) {
+// Reads the entry under its lock, numbers straight into number, anything else into other (a
+// string's copy counted against the run's allocation limit). kAbsent when the entry was unset
+// since it was cached.
+ReadResult readEntry(EvalContext& context, int column, const Blackboard::Entry& entry,
+                     Number& number, Value& other) {
   std::lock_guard<std::mutex> lock(entry.mutex);
   if (!entry.present) return ReadResult::kAbsent;
   const Value& value = entry.value;
@@ -229,10 +281,21 @@ ReadResult readEntry(const Blackboard::Entry& entry, Number& number, Value& othe
     case Value::Kind::kBool:
       number = Number::fromBool(value.asBoolUnchecked());
       return ReadResult::kNumber;
+    case Value::Kind::kString:
+      context.allocate(column, value.asStringUnchecked().size());
+      other = value;
+      return ReadResult::kOther;
     default:
       other = value;
       return ReadResult::kOther;
   }
+}
+
+// A copy of the entry's value, counted like readEntry's.
+Value readValue(EvalContext& context, int column, const Blackboard::Entry& entry) {
+  std::lock_guard<std::mutex> lock(entry.mutex);
+  if (entry.value.isString()) context.allocate(column, entry.value.asStringUnchecked().size());
+  return entry.value;
 }
 
 int tallest(const std::vector<const Expr*>& nodes) {
@@ -243,6 +306,23 @@ int tallest(const std::vector<const Expr*>& nodes) {
 }
 
 }  // namespace
+
+void failStepLimit(int column, const ScriptLimits& limits) {
+  throw LimitError(column, "script limit reached: more than max_steps = " +
+                               std::to_string(limits.max_steps) + " evaluation steps");
+}
+
+void failAllocationLimit(int column, std::size_t bytes, const ScriptLimits& limits) {
+  throw LimitError(column, "script limit reached: a string of " + std::to_string(bytes) +
+                               " bytes would take the run past max_allocated_bytes = " +
+                               std::to_string(limits.max_allocated_bytes));
+}
+
+void failLengthLimit(int column, std::size_t length, const ScriptLimits& limits) {
+  throw LimitError(column, "script limit reached: a string of " + std::to_string(length) +
+                               " bytes would exceed max_string_length = " +
+                               std::to_string(limits.max_string_length));
+}
 
 const char* symbolOf(UnaryOp op) {
   switch (op) {
@@ -348,28 +428,29 @@ LiteralExpr::LiteralExpr(int column, Value value) : Expr(column, 1), value_(std:
   if (is_number_) number_ = numberOf(value_);
 }
 
-bool LiteralExpr::evaluate(EvalContext& /*context*/, Number& number, Value& other) const {
+bool LiteralExpr::evaluateNode(EvalContext& context, Number& number, Value& other) const {
   if (is_number_) {
     number = number_;
     return true;
   }
+  if (value_.isString()) context.allocate(column(), value_.asStringUnchecked().size());
   other = value_;
   return false;
 }
 
-bool NameExpr::evaluate(EvalContext& context, Number& number, Value& other) const {
+bool NameExpr::evaluateNode(EvalContext& context, Number& number, Value& other) const {
   // Enum names win over blackboard entries, as in BehaviorTree.CPP.
   if (const std::int64_t* constant = variable_->enumValue(context.enums)) {
-    number = Number::fromReal(static_cast<double>(*constant));
+    number = realFromInteger(column(), *constant);
     return true;
   }
   if (const Blackboard::Entry* entry = variable_->cached(context.board)) {
-    const ReadResult result = readEntry(*entry, number, other);
+    const ReadResult result = readEntry(context, column(), *entry, number, other);
     if (result != ReadResult::kAbsent) return result == ReadResult::kNumber;
   }
   const Blackboard::Entry* entry = variable_->find(context.board);
   if (entry == nullptr) failUndefined();
-  const ReadResult result = readEntry(*entry, number, other);
+  const ReadResult result = readEntry(context, column(), *entry, number, other);
   if (result == ReadResult::kAbsent) other = Value();  // unset meanwhile: reads as empty
   return result == ReadResult::kNumber;
 }
@@ -380,7 +461,7 @@ void NameExpr::failUndefined() const {
 
 // ---- Operators ---------------------------------------------------------------------------
 
-bool UnaryExpr::evaluate(EvalContext& context, Number& number, Value& /*other*/) const {
+bool UnaryExpr::evaluateNode(EvalContext& context, Number& number, Value& /*other*/) const {
   if (operand_->evaluate(context, number, operand_other_)) {
     number = apply(number);
     return true;
@@ -400,23 +481,21 @@ bool UnaryExpr::evaluate(EvalContext& context, Number& number, Value& /*other*/)
 Number UnaryExpr::apply(const Number& operand) const {
   switch (op_) {
     case UnaryOp::kNegate:
-      return Number::fromReal(-operand.real);
+      return Number::fromReal(-realOf(column(), operand));
     case UnaryOp::kNot:
       return Number::truth(operand.real == 0.0);
     case UnaryOp::kComplement:
-      if (operand.kind != Value::Kind::kReal) {
-        return Number::fromReal(static_cast<double>(~operand.integer));
-      }
+      if (operand.kind != Value::Kind::kReal) return realFromInteger(column(), ~operand.integer);
       if (!realFitsInt64(operand.real)) {
         fail(column(), "number " + textOf(operand) + " is out of range for ~");
       }
       // The fraction is truncated first, like BehaviorTree.CPP: ~2.5 is ~2.
-      return Number::fromReal(static_cast<double>(~static_cast<std::int64_t>(operand.real)));
+      return realFromInteger(column(), ~static_cast<std::int64_t>(operand.real));
   }
   return operand;
 }
 
-bool BinaryExpr::evaluate(EvalContext& context, Number& number, Value& other) const {
+bool BinaryExpr::evaluateNode(EvalContext& context, Number& number, Value& other) const {
   // Both sides first, always: && and || do not short-circuit in BehaviorTree.CPP.
   Number left;
   Number right;
@@ -429,7 +508,7 @@ bool BinaryExpr::evaluate(EvalContext& context, Number& number, Value& other) co
   // Taken out of the members, which then hold nothing (no strings, no user data) between runs.
   Value left_value = std::exchange(left_other_, Value());
   Value right_value = std::exchange(right_other_, Value());
-  other = applyToValues(asValue(left_is_number, left, left_value),
+  other = applyToValues(context, asValue(left_is_number, left, left_value),
                         asValue(right_is_number, right, right_value));
   return false;
 }
@@ -437,22 +516,22 @@ bool BinaryExpr::evaluate(EvalContext& context, Number& number, Value& other) co
 Number BinaryExpr::applyToNumbers(const Number& left, const Number& right) const {
   switch (op_) {
     case BinaryOp::kAdd:
-      return Number::fromReal(left.real + right.real);
+      return Number::fromReal(realOf(column(), left) + realOf(column(), right));
     case BinaryOp::kSubtract:
-      return Number::fromReal(left.real - right.real);
+      return Number::fromReal(realOf(column(), left) - realOf(column(), right));
     case BinaryOp::kMultiply:
-      return Number::fromReal(left.real * right.real);
-    case BinaryOp::kDivide:
-      return Number::fromReal(left.real / right.real);  // 1/0 is inf, no error
+      return Number::fromReal(realOf(column(), left) * realOf(column(), right));
+    case BinaryOp::kDivide:  // 1/0 is inf, no error
+      return Number::fromReal(realOf(column(), left) / realOf(column(), right));
     case BinaryOp::kBitAnd:
-      return Number::fromReal(
-          static_cast<double>(bitOperand(column(), "&", left) & bitOperand(column(), "&", right)));
+      return realFromInteger(column(),
+                             bitOperand(column(), "&", left) & bitOperand(column(), "&", right));
     case BinaryOp::kBitOr:
-      return Number::fromReal(
-          static_cast<double>(bitOperand(column(), "|", left) | bitOperand(column(), "|", right)));
+      return realFromInteger(column(),
+                             bitOperand(column(), "|", left) | bitOperand(column(), "|", right));
     case BinaryOp::kBitXor:
-      return Number::fromReal(
-          static_cast<double>(bitOperand(column(), "^", left) ^ bitOperand(column(), "^", right)));
+      return realFromInteger(column(),
+                             bitOperand(column(), "^", left) ^ bitOperand(column(), "^", right));
     case BinaryOp::kLogicAnd: {
       const bool a = logicOperand(column(), "&&", left);
       const bool b = logicOperand(column(), "&&", right);
@@ -469,18 +548,18 @@ Number BinaryExpr::applyToNumbers(const Number& left, const Number& right) const
   failNotPermitted(column(), symbolOf(op_), left.toValue(), right.toValue());
 }
 
-Value BinaryExpr::applyToValues(const Value& left, const Value& right) const {
+Value BinaryExpr::applyToValues(EvalContext& context, const Value& left, const Value& right) const {
   const char* symbol = symbolOf(op_);
   requireInitialized(column(), symbol, left, right);
   if (isNumeric(left) && isNumeric(right) && op_ != BinaryOp::kConcat) {
     return applyToNumbers(numberOf(left), numberOf(right)).toValue();
   }
   if (op_ == BinaryOp::kAdd && left.isString() && right.isString()) {
-    return Value(left.asStringUnchecked() + right.asStringUnchecked());
+    return Value(joinText(context, column(), left, right));
   }
   if (op_ == BinaryOp::kConcat && (left.isString() || right.isString()) && canConcatenate(left) &&
       canConcatenate(right)) {
-    return Value(textOf(left) + textOf(right));
+    return Value(joinText(context, column(), left, right));
   }
   failNotPermitted(column(), symbol, left, right);
 }
@@ -492,7 +571,7 @@ ComparisonExpr::ComparisonExpr(int column, std::vector<const Expr*> operands,
       ops_(std::move(ops)),
       op_columns_(std::move(op_columns)) {}
 
-bool ComparisonExpr::evaluate(EvalContext& context, Number& number, Value& /*other*/) const {
+bool ComparisonExpr::evaluateNode(EvalContext& context, Number& number, Value& /*other*/) const {
   number = Number::truth(holds(context));
   return true;
 }
@@ -505,7 +584,7 @@ bool ComparisonExpr::holds(EvalContext& context) const {
     const bool right_is_number = operands_[i + 1]->evaluate(context, right, right_other_);
     // The first false pair decides; later operands are not evaluated.
     if (left_is_number && right_is_number) {
-      if (!compareNumbers(ops_[i], left.real, right.real)) return false;
+      if (!compareNumbers(op_columns_[i], ops_[i], left, right)) return false;
       left = right;
       continue;
     }
@@ -523,7 +602,7 @@ bool ComparisonExpr::holds(EvalContext& context) const {
   return true;
 }
 
-bool TernaryExpr::evaluate(EvalContext& context, Number& number, Value& other) const {
+bool TernaryExpr::evaluateNode(EvalContext& context, Number& number, Value& other) const {
   // Only the chosen branch runs.
   return (conditionHolds(context) ? if_true_ : if_false_)->evaluate(context, number, other);
 }
@@ -548,7 +627,7 @@ bool TernaryExpr::conditionHolds(EvalContext& context) const {
 
 // ---- Assignment --------------------------------------------------------------------------
 
-bool AssignExpr::evaluate(EvalContext& context, Number& /*number*/, Value& other) const {
+bool AssignExpr::evaluateNode(EvalContext& context, Number& /*number*/, Value& other) const {
   // The entry first, then the value: 'x := x' on a new x sees an empty x, as upstream does.
   Blackboard::Entry& entry = targetEntry(context);
   Value operand = value_->value(context);
@@ -556,11 +635,11 @@ bool AssignExpr::evaluate(EvalContext& context, Number& /*number*/, Value& other
     fail(column(), std::string("the right operand of ") + symbolOf(op_) + " is not initialized");
   }
   if (op_ == AssignOp::kCreate || op_ == AssignOp::kAssign) {
-    store(entry, std::move(operand));
+    store(context, entry, std::move(operand));
   } else {
-    store(entry, combine(entry, operand));
+    store(context, entry, combine(context, entry, operand));
   }
-  other = Blackboard::read(entry);  // the value as stored, after any conversion
+  other = readValue(context, column(), entry);  // the value as stored, after any conversion
   return false;
 }
 
@@ -575,9 +654,10 @@ Blackboard::Entry& AssignExpr::targetEntry(EvalContext& context) const {
 }
 
 // The new value of a compound assignment, before it is stored with the entry's kind.
-Value AssignExpr::combine(const Blackboard::Entry& entry, const Value& operand) const {
+Value AssignExpr::combine(EvalContext& context, const Blackboard::Entry& entry,
+                          const Value& operand) const {
   const char* symbol = symbolOf(op_);
-  const Value current = Blackboard::read(entry);
+  const Value current = readValue(context, column(), entry);
   if (current.empty()) {
     fail(column(), std::string("the left operand of ") + symbol + " is not initialized");
   }
@@ -586,8 +666,8 @@ Value AssignExpr::combine(const Blackboard::Entry& entry, const Value& operand) 
       fail(column(), std::string("operator ") + symbol + " needs a number in '" + target_->name() +
                          "', which holds " + current.typeName());
     }
-    const double a = numberOf(current).real;
-    const double b = numberOf(operand).real;
+    const double a = realOf(column(), numberOf(current));
+    const double b = realOf(column(), numberOf(operand));
     switch (op_) {
       case AssignOp::kAdd:
         return Value(a + b);
@@ -600,14 +680,14 @@ Value AssignExpr::combine(const Blackboard::Entry& entry, const Value& operand) 
     }
   }
   if (operand.isString() && op_ == AssignOp::kAdd && canConcatenate(current)) {
-    return Value(textOf(current) + operand.asStringUnchecked());
+    return Value(joinText(context, column(), current, operand));
   }
   failNotPermitted(column(), symbol, current, operand);
 }
 
-void AssignExpr::store(Blackboard::Entry& entry, Value value) const {
+void AssignExpr::store(EvalContext& context, Blackboard::Entry& entry, Value value) const {
   try {
-    Blackboard::write(entry, std::move(value));
+    Blackboard::write(entry, std::move(value), context.enums);
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& error) {
@@ -625,8 +705,9 @@ Variable* ScriptProgram::variable(std::string_view name) {
   return variable;
 }
 
-Value ScriptProgram::run(Blackboard& board, const EnumTable* enums) const {
-  EvalContext context{board, enums};
+Value ScriptProgram::run(Blackboard& board, const EnumTable* enums,
+                         const ScriptLimits& limits) const {
+  EvalContext context{board, enums, limits};
   Number discarded_number;
   for (std::size_t i = 0; i + 1 < statements_.size(); ++i) {
     statements_[i]->evaluate(context, discarded_number, discarded_);
@@ -645,12 +726,16 @@ Script Script::compile(std::string_view code) {
   return script;
 }
 
-Value Script::run(Blackboard& blackboard, const EnumTable* enums) const {
+Value Script::run(Blackboard& blackboard, const EnumTable* enums,
+                  const ScriptLimits& limits) const {
   if (program_ == nullptr) return {};
   try {
-    return program_->run(blackboard, enums);
+    return program_->run(blackboard, enums, limits);
   } catch (const std::bad_alloc&) {
     throw;
+  } catch (const detail::LimitError& error) {
+    throw ScriptLimitError("script '" + program_->source() + "': column " +
+                           std::to_string(error.column()) + ": " + error.what());
   } catch (const detail::EvalError& error) {
     throw RuntimeError("script '" + program_->source() + "': column " +
                        std::to_string(error.column()) + ": " + error.what());

@@ -8,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "control/mesh_shapes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/geometry/so3.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 
@@ -23,7 +23,7 @@ Eigen::Isometry3d turnedAboutZ(double angle, const Eigen::Vector3d& offset) {
 }
 
 TEST(GraspWidth, ABoxIsHalfItsWidthAlongTheGraspAxisWhicheverWayItIsTurned) {
-  const geometry::TriangleMesh box = testing::boxMesh(Eigen::Vector3d(0.03, 0.04, 0.05));
+  const geometry::TriangleMesh box = geometry::boxMesh(Eigen::Vector3d(0.03, 0.04, 0.05));
   const Eigen::Vector3d offset(0.002, -0.001, 0.003);  // the translation must not matter
   EXPECT_NEAR(predictedHalfSeparation(box, turnedAboutZ(0.0, offset)), 0.015, 1e-12);
   EXPECT_NEAR(predictedHalfSeparation(box, turnedAboutZ(M_PI / 2, offset)), 0.020, 1e-12);
@@ -36,7 +36,7 @@ TEST(GraspWidth, ABoxIsHalfItsWidthAlongTheGraspAxisWhicheverWayItIsTurned) {
 TEST(GraspWidth, ASphereIsItsRadiusWithinTheTessellation) {
   // Subdivided icosahedron vertices lie on the sphere; the extremes miss +-x by at most the
   // chord sag of an edge, well under 1 % at four subdivisions.
-  const geometry::TriangleMesh sphere = testing::sphereMesh(0.02, 4);
+  const geometry::TriangleMesh sphere = geometry::sphereMesh(0.02, 4);
   for (double angle : {0.0, 0.4, 1.1}) {
     EXPECT_NEAR(predictedHalfSeparation(sphere, turnedAboutZ(angle, Eigen::Vector3d::Zero())), 0.02,
                 0.0002)
@@ -48,7 +48,7 @@ TEST(GraspWidth, EmptyOrNonFiniteInputIsRefused) {
   EXPECT_THROW(
       (void)predictedHalfSeparation(geometry::TriangleMesh{}, Eigen::Isometry3d::Identity()),
       std::invalid_argument);
-  geometry::TriangleMesh box = testing::boxMesh(Eigen::Vector3d::Constant(0.02));
+  geometry::TriangleMesh box = geometry::boxMesh(Eigen::Vector3d::Constant(0.02));
   box.vertices(0, 3) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW((void)predictedHalfSeparation(box, Eigen::Isometry3d::Identity()),
                std::invalid_argument);
@@ -76,7 +76,7 @@ TEST(GraspWidth, TheMeasuredLeverGivesTheRateTheObjectTurnsAt) {
   config.encoder_noise_sigma = 0.0;
   const robot::GripperModel model;
   for (const geometry::TriangleMesh& mesh :
-       {testing::sphereMesh(0.018, 4), testing::boxMesh(Eigen::Vector3d(0.03, 0.04, 0.035))}) {
+       {geometry::sphereMesh(0.018, 4), geometry::boxMesh(Eigen::Vector3d(0.03, 0.04, 0.035))}) {
     sim::KinematicWorld world(config, mesh, Eigen::Quaterniond::Identity());
     const std::optional<double> lever = measuredHalfSeparation(model, world.grasper().step(0.01));
     ASSERT_TRUE(lever.has_value());

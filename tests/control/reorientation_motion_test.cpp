@@ -15,7 +15,7 @@
 #include <random>
 
 #include "control/fake_grasper.hpp"
-#include "control/mesh_shapes.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/control/grasp_width.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tactex/sim/kinematic_world.hpp"
@@ -133,7 +133,7 @@ TEST(ReorientationMotion, ATargetOutOfReachEndsWithoutAPlanAndSaysWhy) {
 TEST(ReorientationMotion, HaltStopsRollersAndHandAtOnce) {
   sim::WorldConfig config;
   config.encoder_noise_sigma = 0.0;  // so that a still joint reads the same twice
-  const geometry::TriangleMesh sphere = testing::sphereMesh(0.015, 3);
+  const geometry::TriangleMesh sphere = geometry::sphereMesh(0.015, 3);
   sim::KinematicWorld world(config, sphere, Eigen::Quaterniond::Identity());
   robot::RollerGrasper& grasper = world.grasper();
   grasper.step(0.01);

@@ -71,8 +71,8 @@ struct ApproachPlanOutcome {
 
 class ApproachPlanner {
  public:
-  // `fixtures`: world-frame meshes (see WorkCell::obstacles). Throws std::invalid_argument on
-  // an empty or malformed mesh.
+  // `fixtures`: world-frame meshes (see robot::WorkCell::obstacles). Throws std::invalid_argument
+  // on an empty or malformed mesh.
   explicit ApproachPlanner(
       const std::vector<std::pair<std::string, geometry::TriangleMesh>>& fixtures);
   ~ApproachPlanner();

@@ -34,8 +34,7 @@ struct PaperModeSettings {
   // centroid), as in the paper, whose GP lived in the object frame. false: from the centroid
   // of the first section's points, as a robot without that knowledge must; the hole then
   // receives the object off its axis by the estimate's error, which the 1 mm clearance rarely
-  // absorbs (measured on 8 held-out tasks x 3 grasps, UCB lambda 1: 100% success in 2.75 steps
-  // with the known centre, 75% in 4.58 without).
+  // absorbs (README "Tuning and comparing exploration policies" for what that costs).
   bool known_object_centre = true;
 };
 
@@ -63,31 +62,45 @@ struct PaperModeResult {
 };
 
 // One insertion task with everything that does not change between its missions: the true
-// mesh, the scorer against its hole (building one takes ~0.15 s) and the sample grid.
-// Not thread-safe (the scorer reuses buffers): one per thread.
+// mesh, the scoring model against its hole and the sample grid. The model may be shared by
+// tasks on several threads (paperModeScorerModel builds one); a task itself holds the buffers
+// of its scorer, so each thread runs missions through its own PaperModeTask.
 class PaperModeTask {
  public:
-  // Throws std::invalid_argument when the task's mesh is not a closed manifold.
+  // Builds its own model over `orientations`. Throws std::invalid_argument when the task's
+  // mesh is not a closed manifold.
   explicit PaperModeTask(sim::InsertionTask task, estimation::OrientationGrid orientations =
                                                       estimation::OrientationGrid::tiltGrid());
+  // Scores against `model`, which must have been built against this task's hole (checked on
+  // the resampled hole radii): throws std::invalid_argument otherwise, for a null model, or
+  // for a mesh that is not a closed manifold.
+  PaperModeTask(sim::InsertionTask task, std::shared_ptr<const estimation::FitScorerModel> model);
   ~PaperModeTask();
   PaperModeTask(PaperModeTask&&) noexcept;
   PaperModeTask& operator=(PaperModeTask&&) noexcept;
 
   // One mission from `first` with `settings`; every random draw (sensing, GP restarts,
   // samples, the random policy) comes from `rng`. Throws std::invalid_argument for a budget
-  // below 1, fewer than 8 points per section, fewer than 2 samples, a bad success error or a
-  // UCB lambda that is not finite and >= 0, before anything runs.
+  // below 1, fewer than 8 points per section, fewer than 2 samples or a bad success error, and
+  // robot::InvalidParameter for acquisition settings that do not validate (an unregistered
+  // policy, a lambda that is not finite and >= 0), before anything runs.
   [[nodiscard]] PaperModeResult run(const ExploredSection& first, const PaperModeSettings& settings,
                                     std::mt19937_64& rng);
 
   [[nodiscard]] const sim::InsertionTask& task() const;
   [[nodiscard]] const estimation::FitScorer& scorer() const;
+  [[nodiscard]] const std::shared_ptr<const estimation::FitScorerModel>& model() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The scoring model paper mode uses for `task`: its hole, the 64 x 32 latitude-longitude
+// direction grid, `orientations` and the default scoring options.
+[[nodiscard]] std::shared_ptr<const estimation::FitScorerModel> paperModeScorerModel(
+    const sim::InsertionTask& task,
+    estimation::OrientationGrid orientations = estimation::OrientationGrid::tiltGrid());
 
 // The smallest true insertion error of `task` over the candidate orientations, the object's
 // true centroid on the hole axis: what a mission can reach at best, since it inserts in a
