@@ -83,7 +83,7 @@ struct ReorientationExecutionReport {
   double seconds = 0.0;         // s of grasper steps, presses included
   double motion_seconds = 0.0;  // s of the plan's motion followed
   double settle_seconds = 0.0;  // s of holding the plan's orientation before presses and at its end
-  int unmeasured_lever_ticks = 0;  // rolling ticks on which the tactile maps gave no lever
+  int unmeasured_lever_ticks = 0;  // ticks (rolling or holding) the tactile maps gave no lever
   SurfacePressReport last_press;
   [[nodiscard]] bool success() const { return result == ReorientationExecutionResult::kCompleted; }
 };
