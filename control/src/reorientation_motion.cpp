@@ -53,6 +53,37 @@ ReorientationMotion::ReorientationMotion(robot::GripperModel model,
 
 void ReorientationMotion::start(robot::RollerGrasper& grasper, const Eigen::Quaterniond& target,
                                 const Eigen::Quaterniond& estimate, double half_separation) {
+  begin(grasper, target, estimate, half_separation);
+  planAndStart(estimate);
+}
+
+void ReorientationMotion::start(robot::RollerGrasper& grasper, const Eigen::Quaterniond& target,
+                                const Eigen::Quaterniond& estimate, double half_separation,
+                                const ReorientationPlan& first_plan) {
+  if (first_plan.intervalCount() == 0) {
+    throw std::invalid_argument("ReorientationMotion::start: the first plan has no intervals");
+  }
+  begin(grasper, target, estimate, half_separation);
+  report_.final_error = estimate.normalized().angularDistance(target_);
+  ++report_.plans;
+  follow(first_plan);
+}
+
+ReorientationRequest ReorientationMotion::planRequest(const robot::SensorFrame& frame,
+                                                      const Eigen::Quaterniond& target,
+                                                      const Eigen::Quaterniond& estimate,
+                                                      double half_separation) const {
+  ReorientationRequest request;
+  request.start = estimate.normalized();
+  request.target = target.normalized();
+  request.joints = frame.joints;
+  request.half_separation = measuredHalfSeparation(model_, frame).value_or(half_separation);
+  request.tolerance = options_.plan_tolerance_share * options_.goal_tolerance;
+  return request;
+}
+
+void ReorientationMotion::begin(robot::RollerGrasper& grasper, const Eigen::Quaterniond& target,
+                                const Eigen::Quaterniond& estimate, double half_separation) {
   if (!target.coeffs().allFinite() || target.norm() < 0.5 || !estimate.coeffs().allFinite() ||
       estimate.norm() < 0.5) {
     throw std::invalid_argument("ReorientationMotion::start: target or estimate is not a rotation");
@@ -68,7 +99,6 @@ void ReorientationMotion::start(robot::RollerGrasper& grasper, const Eigen::Quat
   half_separation_ = half_separation;
   report_ = ReorientationMotionReport();
   status_ = MotionStatus::kRunning;
-  planAndStart(estimate);
 }
 
 MotionStatus ReorientationMotion::tick(const Eigen::Quaterniond& estimate) {
@@ -118,13 +148,8 @@ void ReorientationMotion::planAndStart(const Eigen::Quaterniond& estimate) {
     finish(ReorientationMotionResult::kTimedOut, reason.str());
     return;
   }
-  const robot::SensorFrame& frame = grasper_->latest();
-  ReorientationRequest request;
-  request.start = estimate.normalized();
-  request.target = target_;
-  request.joints = frame.joints;
-  request.half_separation = measuredHalfSeparation(model_, frame).value_or(half_separation_);
-  request.tolerance = options_.plan_tolerance_share * options_.goal_tolerance;
+  const ReorientationRequest request =
+      planRequest(grasper_->latest(), target_, estimate, half_separation_);
   ReorientationPlanOutcome planned = planner_.plan(request);
   report_.solve_seconds += planned.solve_seconds;
   report_.last_plan = planned;
@@ -135,12 +160,16 @@ void ReorientationMotion::planAndStart(const Eigen::Quaterniond& estimate) {
     return;
   }
   ++report_.plans;
+  follow(*planned.plan);
+}
+
+void ReorientationMotion::follow(const ReorientationPlan& plan) {
   // The execution may use what is left of the motion's time.
   ReorientationExecutionOptions execution = options_.execution;
   execution.ending.max_seconds =
       std::min(execution.ending.max_seconds, options_.max_seconds - report_.seconds);
   execution_ = ReorientationExecution(GripperKinematics(model_), execution);
-  execution_.start(*grasper_, *planned.plan);
+  execution_.start(*grasper_, plan);
 }
 
 void ReorientationMotion::halt() {

@@ -13,10 +13,11 @@
 #include <iostream>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "control/fake_grasper.hpp"
-#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/control/grasp_width.hpp"
+#include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 
@@ -98,6 +99,43 @@ TEST(ReorientationMotionKinematic, CanonicalObjectsReachRandomTargetsWithOnePres
   std::cout << trials << " targets: " << static_cast<double>(total_plans) / trials << " plans, "
             << static_cast<double>(total_presses) / trials << " presses and "
             << total_seconds / trials << " s each on average\n";
+}
+
+// A plan made ahead of time from planRequest() and handed to start() is followed exactly as
+// the motion would have followed its own: same readings, same report.
+TEST(ReorientationMotionKinematic, AFirstPlanGivenToStartIsTheOneTheMotionWouldMake) {
+  const sim::InsertionTask task = sim::canonicalTask(3);
+  const Eigen::Quaterniond held(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 0).normalized()));
+  const Eigen::Quaterniond target(Eigen::AngleAxisd(2.1, Eigen::Vector3d(0, 1, 1).normalized()));
+  sim::WorldConfig config;
+  config.seed = 77;
+  std::vector<ReorientationMotionReport> reports;
+  std::vector<Eigen::Quaterniond> ends;
+  for (bool given : {false, true}) {
+    sim::KinematicWorld world(config, task.mesh, held);
+    robot::RollerGrasper& grasper = world.grasper();
+    grasper.step(0.01);
+    ReorientationMotion motion{grasper.model()};
+    const Eigen::Quaterniond estimate = trueObjectInFlange(world, grasper);
+    if (given) {
+      const ReorientationPlanOutcome first =
+          motion.planner().plan(motion.planRequest(grasper.latest(), target, estimate, 0.02));
+      ASSERT_TRUE(first.success()) << first.reason;
+      motion.start(grasper, target, estimate, 0.02, *first.plan);
+    } else {
+      motion.start(grasper, target, estimate, 0.02);
+    }
+    while (motion.tick(trueObjectInFlange(world, grasper)) == MotionStatus::kRunning) {
+    }
+    reports.push_back(motion.report());
+    ends.push_back(trueObjectInFlange(world, grasper));
+  }
+  EXPECT_EQ(reports[0].result, ReorientationMotionResult::kReached) << reports[0].reason;
+  EXPECT_EQ(reports[1].result, reports[0].result) << reports[1].reason;
+  EXPECT_EQ(reports[1].plans, reports[0].plans);
+  EXPECT_EQ(reports[1].presses, reports[0].presses);
+  EXPECT_EQ(reports[1].seconds, reports[0].seconds);
+  EXPECT_EQ(ends[1].coeffs(), ends[0].coeffs());
 }
 
 TEST(ReorientationMotion, AnEstimateAlreadyAtTheTargetSucceedsWithoutAPlan) {

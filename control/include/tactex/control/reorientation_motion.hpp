@@ -71,6 +71,20 @@ class ReorientationMotion {
   // orientation or a lever that is not positive. `grasper` must outlive the motion.
   void start(robot::RollerGrasper& grasper, const Eigen::Quaterniond& target,
              const Eigen::Quaterniond& estimate, double half_separation);
+  // The same, following `first_plan` (made by planRequest's request, say, ahead of time) as
+  // the motion's first plan instead of planning it here. Throws std::invalid_argument also for
+  // a plan without intervals.
+  void start(robot::RollerGrasper& grasper, const Eigen::Quaterniond& target,
+             const Eigen::Quaterniond& estimate, double half_separation,
+             const ReorientationPlan& first_plan);
+
+  // The request the motion plans with from `estimate` at reading `frame`: the lever measured
+  // from the frame's tactile maps (else `half_separation`), the plan tolerance of the options.
+  [[nodiscard]] ReorientationRequest planRequest(const robot::SensorFrame& frame,
+                                                 const Eigen::Quaterniond& target,
+                                                 const Eigen::Quaterniond& estimate,
+                                                 double half_separation) const;
+  [[nodiscard]] const ReorientationPlanner& planner() const { return planner_; }
 
   // One control period: at most one grasper step. `estimate` is the caller's flange <- object
   // orientation as of grasper.latest(). Ticking a finished motion changes nothing; throws
@@ -86,8 +100,11 @@ class ReorientationMotion {
   [[nodiscard]] bool pressing() const { return execution_.pressing(); }
 
  private:
+  void begin(robot::RollerGrasper& grasper, const Eigen::Quaterniond& target,
+             const Eigen::Quaterniond& estimate, double half_separation);
   // Plans from `estimate` and starts its execution, or finishes the motion.
   void planAndStart(const Eigen::Quaterniond& estimate);
+  void follow(const ReorientationPlan& plan);
   void afterExecution(const Eigen::Quaterniond& estimate);
   void finish(ReorientationMotionResult result, const std::string& reason);
 
