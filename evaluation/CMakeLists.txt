@@ -2,4 +2,4 @@
 # simulator's ground truth: paper-mode missions (oracle sensing, true insertion error) for
 # tuning and comparing exploration policies. The robot side never links it.
 tactex_add_folder_library(evaluation)
-target_link_libraries(tactex_evaluation PUBLIC tactex::estimation tactex::sim)
+target_link_libraries(tactex_evaluation PUBLIC tactex::estimation tactex::sim tactex::nodes)

@@ -51,6 +51,7 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   tactex_add_folder_suite(tactex_scoring_tests scoring estimation tactex::estimation)
   tactex_add_folder_suite(tactex_control_tests control control tactex::control tactex::estimation
                           tactex::sim)
+  tactex_add_folder_suite(tactex_nodes_tests nodes nodes tactex::nodes tactex::evaluation)
   tactex_add_folder_suite(tactex_evaluation_tests evaluation evaluation tactex::evaluation)
 endif()
 

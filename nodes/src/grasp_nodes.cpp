@@ -1,0 +1,156 @@
+#include "grasp_nodes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "node_support.hpp"
+#include "tactex/control/grasp_width.hpp"
+#include "tactex/nodes/mission_values.hpp"
+
+namespace tactex::nodes {
+namespace {
+
+bool bothRollersTouch(const robot::SensorFrame& frame) {
+  return frame.tactile[0].contactPixelCount() > 0 && frame.tactile[1].contactPixelCount() > 0;
+}
+
+double requirePositive(const bt::TreeNode& node, const std::string& port, double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw bt::RuntimeError("node " + node.describe() + ": port '" + port + "' = " +
+                           robot::formatParameterValue(value) + ", expected > 0");
+  }
+  return value;
+}
+
+}  // namespace
+
+void keepGrip(robot::RollerGrasper& grasper, double squeeze) {
+  const robot::JointLimits& limits = grasper.model().limits;
+  const robot::SensorFrame& frame = grasper.latest();
+  for (robot::Side side : robot::kBothSides) {
+    const double reading = frame.joints[robot::fingerJoint(side)];
+    grasper.commandFingerSetpoint(
+        side, std::clamp(reading - squeeze, limits.finger_min, limits.finger_max));
+  }
+}
+
+Grasp::Grasp(const std::string& name, bt::NodeConfig config, MissionContext& context)
+    : bt::StatefulActionNode(name, std::move(config)), context_(context) {}
+
+bt::PortList Grasp::providedPorts() {
+  return {bt::InputPort<double>("squeeze", "0.005",
+                                "finger setpoints this far inside the readings [m], > 0"),
+          bt::InputPort<double>("timeout", "2.0",
+                                "longest wait for both rollers to touch [s], > 0"),
+          detail::reasonPort()};
+}
+
+bt::NodeStatus Grasp::onStart() {
+  squeeze_ = requirePositive(*this, "squeeze", requireInput<double>("squeeze"));
+  timeout_ = requirePositive(*this, "timeout", requireInput<double>("timeout"));
+  elapsed_ = 0.0;
+  frames_in_contact_ = 0;
+  robot::stopAllMotion(*context_.grasper);
+  return onRunning();
+}
+
+bt::NodeStatus Grasp::onRunning() {
+  keepGrip(*context_.grasper, squeeze_);
+  const robot::SensorFrame frame = context_.grasper->step(context_.control_period);
+  elapsed_ += context_.control_period;
+  frames_in_contact_ = bothRollersTouch(frame) ? frames_in_contact_ + 1 : 0;
+  // A few consecutive readings, so one noisy pixel does not count as a grasp.
+  if (frames_in_contact_ >= 5) {
+    std::ostringstream text;
+    text << "both rollers touch the object (" << frame.tactile[0].contactPixelCount() << " and "
+         << frame.tactile[1].contactPixelCount() << " contact pixels)";
+    detail::noteNode(*this, context_, text.str());
+    return bt::NodeStatus::kSuccess;
+  }
+  if (elapsed_ >= timeout_) {
+    std::ostringstream reason;
+    reason << "no grasp: after " << elapsed_ << " s the rollers show "
+           << frame.tactile[0].contactPixelCount() << " (left) and "
+           << frame.tactile[1].contactPixelCount() << " (right) contact pixels";
+    return detail::failNode(*this, context_, reason.str());
+  }
+  return bt::NodeStatus::kRunning;
+}
+
+void Grasp::onHalted() {
+  robot::stopAllMotion(*context_.grasper);
+}
+
+ExploreSection::ExploreSection(const std::string& name, bt::NodeConfig config,
+                               MissionContext& context)
+    : bt::StatefulActionNode(name, std::move(config)), context_(context) {}
+
+bt::PortList ExploreSection::providedPorts() {
+  return {bt::InputPort<double>("roll_rate", "2.0", "rate of each roller [rad/s], > 0"),
+          bt::InputPort<double>("turns", "1.05",
+                                "object turns to roll; a little over one closes the loop, > 0"),
+          bt::InputPort<double>("squeeze", "0.005",
+                                "finger setpoints this far inside the readings [m], > 0"),
+          bt::OutputPort<PointsHandle>("points", "every surface point sensed so far (object frame)"),
+          bt::OutputPort<Eigen::Vector3d>("axis", "the explored section's axis (object frame)"),
+          bt::OutputPort<int>("step", "the exploration step just finished (1 for the first)"),
+          detail::reasonPort()};
+}
+
+bt::NodeStatus ExploreSection::onStart() {
+  roll_rate_ = requirePositive(*this, "roll_rate", requireInput<double>("roll_rate"));
+  turns_ = requirePositive(*this, "turns", requireInput<double>("turns"));
+  squeeze_ = requirePositive(*this, "squeeze", requireInput<double>("squeeze"));
+  const robot::GripperModel& model = context_.grasper->model();
+  roll_rate_ = std::min(roll_rate_, model.limits.roll_rate_max);
+  const robot::SensorFrame& frame = context_.grasper->latest();
+  // The object turns r / d radians per roller radian (d the contact half-separation).
+  const std::optional<double> lever = control::measuredHalfSeparation(model, frame);
+  if (!lever) {
+    return detail::failNode(*this, context_,
+                            "lost grasp: a roller shows no contact before exploring");
+  }
+  duration_ = turns_ * 2.0 * M_PI * *lever / (model.roller_radius * roll_rate_);
+  elapsed_ = 0.0;
+  context_.log.beginStep();
+  context_.sensing->beginSection();
+  return onRunning();
+}
+
+bt::NodeStatus ExploreSection::onRunning() {
+  if (elapsed_ >= duration_) return finish();
+  keepGrip(*context_.grasper, squeeze_);
+  robot::JointRates rates;
+  rates.roll = {roll_rate_, roll_rate_};
+  context_.grasper->commandJointRates(rates);
+  context_.grasper->step(context_.control_period);
+  elapsed_ += context_.control_period;
+  return bt::NodeStatus::kRunning;
+}
+
+bt::NodeStatus ExploreSection::finish() {
+  robot::stopAllMotion(*context_.grasper);
+  robot::SensedSection section = context_.sensing->endSection();
+  const int step = context_.log.step();
+  context_.log.explored(step, section);
+  detail::setOutputIfConnected(*this, "step", bt::Value(step));
+  if (!section.sensed()) {
+    return detail::failNode(*this, context_,
+                            std::string("section not sensed (") + robot::toString(section.status) +
+                                "): " + section.reason);
+  }
+  setOutput("points", PointsHandle(std::make_shared<const Eigen::Matrix3Xd>(section.all_points)));
+  detail::setOutputIfConnected(*this, "axis", bt::toValue(section.axis));
+  std::ostringstream text;
+  text << "step " << step << ": rolled " << elapsed_ << " s; " << section.reason;
+  detail::noteNode(*this, context_, text.str());
+  return bt::NodeStatus::kSuccess;
+}
+
+void ExploreSection::onHalted() {
+  robot::stopAllMotion(*context_.grasper);
+  context_.sensing->endSection();
+}
+
+}  // namespace tactex::nodes

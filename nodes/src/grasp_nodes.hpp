@@ -1,0 +1,54 @@
+// Taking and holding the object: Grasp closes both fingers on it and waits until both rollers
+// feel it; ExploreSection rolls it one full turn about the roller axis while the sensing
+// gathers the section.
+#pragma once
+
+#include <string>
+
+#include "tactex/executive/tree_node.hpp"
+#include "tactex/nodes/mission_context.hpp"
+
+namespace tactex::nodes {
+
+// Keeps both finger setpoints `squeeze` (m) inside the fingers' readings, clamped to the
+// limits: the compliant fingers keep pressing on the object whatever its width under the
+// rollers now.
+void keepGrip(robot::RollerGrasper& grasper, double squeeze);
+
+class Grasp final : public bt::StatefulActionNode {
+ public:
+  Grasp(const std::string& name, bt::NodeConfig config, MissionContext& context);
+  static bt::PortList providedPorts();
+
+ private:
+  bt::NodeStatus onStart() override;
+  bt::NodeStatus onRunning() override;
+  void onHalted() override;
+
+  MissionContext& context_;
+  double squeeze_ = 0.005;
+  double timeout_ = 2.0;
+  double elapsed_ = 0.0;
+  int frames_in_contact_ = 0;
+};
+
+class ExploreSection final : public bt::StatefulActionNode {
+ public:
+  ExploreSection(const std::string& name, bt::NodeConfig config, MissionContext& context);
+  static bt::PortList providedPorts();
+
+ private:
+  bt::NodeStatus onStart() override;
+  bt::NodeStatus onRunning() override;
+  void onHalted() override;
+  bt::NodeStatus finish();
+
+  MissionContext& context_;
+  double roll_rate_ = 2.0;   // rad/s of each roller
+  double turns_ = 1.05;      // object turns to roll (a little past one, so the loop closes)
+  double squeeze_ = 0.005;
+  double duration_ = 0.0;    // s of rolling for the wanted turns, from the measured lever
+  double elapsed_ = 0.0;
+};
+
+}  // namespace tactex::nodes

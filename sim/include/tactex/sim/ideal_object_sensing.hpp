@@ -1,0 +1,56 @@
+// IDEALIZED sensing, the paper's own protocol (`--sim ideal`): the belief receives true
+// surface points of each explored section and the object's pose in the hand is known
+// exactly. It reads the simulator's Oracle, so only the application and evaluation code wire
+// it in; the nodes see it as any other robot::ObjectSensing and cannot tell it apart from the
+// tactile reconstruction.
+//
+// One revolution about the roller axis sweeps the band of the object within `half_width` of
+// the plane through the contacts, perpendicular to that axis (default: half the sensor's axial
+// length, 20 mm, where a roller's gel can touch). Its object frame is the true one (origin at
+// the volume centroid).
+#pragma once
+
+#include <cstdint>
+#include <random>
+
+#include "tactex/robot/gripper_model.hpp"
+#include "tactex/robot/object_sensing.hpp"
+#include "tactex/robot/parameter_list.hpp"
+#include "tactex/sim/oracle.hpp"
+
+namespace tactex::sim {
+
+struct IdealSensingOptions {
+  double half_width = 0.02;     // m, band half-width about the contact plane
+  int points_per_section = 150;  // true surface points per explored section
+  double noise_sigma = 0.0;      // m, isotropic Gaussian noise added to each point
+  std::uint64_t seed = 1;       // the sampling's generator
+
+  static const robot::ParameterList<IdealSensingOptions>& parameters();
+  void validate() const;  // throws robot::InvalidParameter naming the field
+};
+
+class IdealObjectSensing final : public robot::ObjectSensing {
+ public:
+  // `oracle` must outlive the sensing. Throws robot::InvalidParameter for bad options.
+  IdealObjectSensing(const Oracle& oracle, robot::GripperModel model,
+                     IdealSensingOptions options = {});
+
+  void observe(const robot::SensorFrame& frame) override;
+  void setObjectPressed(bool /*pressed*/) override {}
+  void beginSection() override;
+  [[nodiscard]] robot::SensedSection endSection() override;
+  [[nodiscard]] Eigen::Isometry3d objectInHand() const override;
+  [[nodiscard]] std::string name() const override { return "ideal"; }
+
+ private:
+  const Oracle& oracle_;
+  robot::GripperModel model_;
+  IdealSensingOptions options_;
+  std::mt19937_64 rng_;
+  robot::JointVector joints_ = robot::JointVector::Zero();
+  Eigen::Matrix3Xd all_points_;
+  bool in_section_ = false;
+};
+
+}  // namespace tactex::sim
