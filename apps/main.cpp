@@ -20,6 +20,7 @@ constexpr const char* kHelp =
     "  validate FILE.xml   load and check a tree without running it\n"
     "  nodes               list the registered node types and their ports\n"
 #if TACTEX_WITH_ROBOT_TOOLS
+    "  run [TREE.xml]      run an insertion mission over the simulated grasper (the main job)\n"
     "  sim objects|roll    write the canonical objects and holes, or record a simulated roll\n"
     "  reconstruct         fit the shape belief to a point cloud or to recorded frames\n"
     "  score               score orientations of a belief against a hole\n"
@@ -38,6 +39,7 @@ const Command kCommands[] = {
     {"validate", tactex::cli::runValidate, tactex::cli::kValidateHelp},
     {"nodes", tactex::cli::runNodes, tactex::cli::kNodesHelp},
 #if TACTEX_WITH_ROBOT_TOOLS
+    {"run", tactex::cli::runRun, tactex::cli::kRunHelp},
     {"sim", tactex::cli::runSim, tactex::cli::kSimHelp},
     {"reconstruct", tactex::cli::runReconstruct, tactex::cli::kReconstructHelp},
     {"score", tactex::cli::runScore, tactex::cli::kScoreHelp},

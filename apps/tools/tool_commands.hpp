@@ -8,10 +8,12 @@
 namespace tactex::cli {
 
 int runSim(const std::vector<std::string>& args);
+int runRun(const std::vector<std::string>& args);
 int runReconstruct(const std::vector<std::string>& args);
 int runScore(const std::vector<std::string>& args);
 
 extern const char* const kSimHelp;
+extern const char* const kRunHelp;
 extern const char* const kReconstructHelp;
 extern const char* const kScoreHelp;
 

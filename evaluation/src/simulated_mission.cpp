@@ -23,7 +23,7 @@ using Clock = std::chrono::steady_clock;
 
 // The object hangs this far below the roller axes, so that it can enter a hole before the
 // rollers reach the plate.
-constexpr double kHangBelowAxes = 0.010;
+constexpr double kHangBelowAxes = 0.015;
 
 // One world of either kind behind the same two accessors.
 struct SimulatedWorld {
@@ -189,6 +189,7 @@ std::string MissionOutcome::summary() const {
   line << (success ? "SUCCESS" : "FAILURE") << " (" << mode << "): tree "
        << bt::toString(tree_status) << " after " << steps << " steps";
   if (achieved_error >= 0.0) line << ", insertion error " << achieved_error * 1e3 << " mm";
+  if (chosen_error >= 0.0) line << " (chosen orientation's " << chosen_error * 1e3 << " mm)";
   line << ", fit probability " << best_fit_probability << ", " << wall_seconds << " s wall";
   if (!success && !failure_reason.empty()) {
     line << "; last failure in " << failure_stage << " (" << failed_node << "): "
@@ -227,7 +228,8 @@ MissionOutcome runSimulatedMission(const MissionSpec& spec) {
   bt::Tree tree = factory.createTreeFromFile(spec.tree_path);
   StageClock stages;
   tree.context().addObserver([&stages](const bt::Transition& t) { stages.observe(t); });
-  if (spec.on_tree_built) spec.on_tree_built(tree);
+  std::shared_ptr<void> attachment;
+  if (spec.attach_to_tree) attachment = spec.attach_to_tree(tree);
   const double sim_start = world.grasper().latest().time;
   stages.start();
 
@@ -235,6 +237,7 @@ MissionOutcome runSimulatedMission(const MissionSpec& spec) {
   outcome.mode = toString(spec.mode);
   outcome.tree_status = tree.tickWhileRunning(std::chrono::milliseconds(0));
   robot::stopAllMotion(grasper);
+  attachment.reset();
 
   outcome.steps = context.log.step();
   outcome.best_orientation = trace->best;
@@ -256,7 +259,13 @@ MissionOutcome runSimulatedMission(const MissionSpec& spec) {
   const Eigen::Isometry3d true_in_hand = oracle.objectInHand();
   outcome.estimated_from_true = sensing->objectInHand().inverse() * true_in_hand;
   const robot::HolePlate& plate = *cell.plate;
-  sim::InsertionErrorEvaluator truth(spec.task.mesh, spec.task.hole);
+  // The nodes put the belief's centre on the hole axis (as the scorer assumes), not the true
+  // centroid: judge the object placed that way.
+  geometry::TriangleMesh placed = spec.task.mesh;
+  if (outcome.belief) {
+    placed.vertices.colwise() -= outcome.estimated_from_true.inverse() * outcome.belief->centre();
+  }
+  sim::InsertionErrorEvaluator truth(placed, spec.task.hole);
   const Eigen::Matrix3d plate_from_object =
       plate.pose.rotation().transpose() * oracle.objectPose().rotation();
   outcome.achieved_error = truth.insertionError(plate_from_object);

@@ -59,7 +59,8 @@ bt::NodeStatus UpdateBelief::tick() {
                             "too few points for a belief: " +
                                 std::to_string(points ? points->cols() : 0) + " (need 8)");
   }
-  const auto options = detail::optionsFromPorts(*this, estimation::ShapeBeliefOptions::parameters());
+  auto options = detail::optionsFromPorts(*this, estimation::ShapeBeliefOptions::parameters());
+  options.centre = context_.sensing->knownCentre();
   auto belief = std::make_shared<estimation::ShapeBelief>(options);
   if (auto previous = getInput<BeliefHandle>("previous"); previous && *previous) {
     *belief = **previous;  // warm start from the last fit's hyperparameters and centre

@@ -47,8 +47,9 @@ struct MissionSpec {
   // Scorer model for task.hole; built here when null (campaigns share one per hole).
   std::shared_ptr<const estimation::FitScorerModel> scorer;
   std::vector<std::shared_ptr<nodes::MissionListener>> listeners;
-  // Called with the built tree before the first tick (loggers, progress observers).
-  std::function<void(bt::Tree&)> on_tree_built;
+  // Called with the built tree before the first tick (loggers, progress observers); what it
+  // returns is kept alive while the tree runs and released before the tree is destroyed.
+  std::function<std::shared_ptr<void>(bt::Tree&)> attach_to_tree;
 
   // Throws std::invalid_argument naming the field: a missing tree file, a grasp out of range,
   // a negative or non-finite noise, a slip outside [0, 1), a bad success error.
@@ -69,8 +70,9 @@ struct MissionOutcome {
   std::string failed_node;
   std::string failure_reason;
   std::string failure_stage;  // grasp, exploration, belief, scoring, reorientation, insertion
-  // EVALUATION, from the ground truth after the tree finished:
-  double chosen_error = -1.0;    // m, true error of the best orientation (object centred), -1 if none
+  // EVALUATION, from the ground truth after the tree finished, with the belief's centre on the
+  // hole axis as the nodes place it (the true centroid may be off it by the estimate's error):
+  double chosen_error = -1.0;    // m, true error of the best orientation, -1 if none
   double achieved_error = -1.0;  // m, true error of the orientation the object is in now
   bool success = false;          // the tree succeeded and achieved_error < success_error
   double wall_seconds = 0.0;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 #include <string>
 
 #include "tactex/robot/sensor_frame.hpp"
@@ -51,6 +52,10 @@ class ObjectSensing {
 
   // Hand <- object as estimated now (after the newest observed frame).
   [[nodiscard]] virtual Eigen::Isometry3d objectInHand() const = 0;
+
+  // Where the belief should measure its radii from (object frame), when the sensing knows a
+  // point inside the object; empty when the belief must estimate it from the points.
+  [[nodiscard]] virtual std::optional<Eigen::Vector3d> knownCentre() const { return std::nullopt; }
 
   // A short name for reports ("tactile", "ideal").
   [[nodiscard]] virtual std::string name() const = 0;

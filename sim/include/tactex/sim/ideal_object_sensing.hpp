@@ -41,6 +41,11 @@ class IdealObjectSensing final : public robot::ObjectSensing {
   void beginSection() override;
   [[nodiscard]] robot::SensedSection endSection() override;
   [[nodiscard]] Eigen::Isometry3d objectInHand() const override;
+  // The true volume centroid (the frame's origin): the paper's belief lived in the object
+  // frame.
+  [[nodiscard]] std::optional<Eigen::Vector3d> knownCentre() const override {
+    return Eigen::Vector3d::Zero();
+  }
   [[nodiscard]] std::string name() const override { return "ideal"; }
 
  private:
