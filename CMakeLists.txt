@@ -19,6 +19,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 
 # A compiler cache makes rebuilds after a checkout or a configuration change cheap.
 find_program(TACTEX_CCACHE ccache)
@@ -82,7 +84,8 @@ function(tactex_add_folder_library name)
   add_library(tactex_${name} ${sources})
   add_library(tactex::${name} ALIAS tactex_${name})
   target_include_directories(tactex_${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 endfunction()
 
 add_subdirectory(executive)
@@ -105,3 +108,8 @@ if(TACTEX_BUILD_BENCHMARKS AND NOT TACTEX_EXECUTIVE_ONLY)
   add_subdirectory(bench)
 endif()
 add_subdirectory(examples)
+
+# Install rules and the exported package tactexConfig.cmake (cmake/TactexInstall.cmake), last:
+# they install every library target defined above.
+include(TactexInstall)
+tactex_install()

@@ -25,7 +25,8 @@ add_library(tactex_executive
 )
 add_library(tactex::executive ALIAS tactex_executive)
 target_include_directories(tactex_executive PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(tactex_executive
   PUBLIC Threads::Threads
   PRIVATE PkgConfig::TINYXML2 SQLite::SQLite3 ${CMAKE_DL_LIBS})
