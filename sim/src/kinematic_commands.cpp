@@ -25,13 +25,6 @@ void requireRate(double value, double limit, const std::string& what) {
   requireRange(value, -limit, limit, what, "rad/s");
 }
 
-void requireNonNegative(double value, const std::string& what) {
-  if (!std::isfinite(value) || value < 0.0) {
-    throw std::invalid_argument(what + " = " + std::to_string(value) +
-                                ", expected a finite value >= 0");
-  }
-}
-
 void requireTwistPart(const Eigen::Vector3d& part, double limit, const char* what,
                       const char* unit) {
   if (!part.allFinite() || part.norm() > limit) {
@@ -45,30 +38,20 @@ void requireTwistPart(const Eigen::Vector3d& part, double limit, const char* wha
 }  // namespace
 
 const WorldConfig& validated(const WorldConfig& config) {
-  config.gripper.validate();
+  config.validate();
   (void)config.cell.requireSupport("WorldConfig.cell");
-  requireRange(config.slip.fraction, 0.0, 1.0, "WorldConfig.slip.fraction", "");
-  requireNonNegative(config.slip.noise_sigma, "WorldConfig.slip.noise_sigma");
-  requireNonNegative(config.encoder_noise_sigma, "WorldConfig.encoder_noise_sigma");
-  requireNonNegative(config.depth_noise_sigma, "WorldConfig.depth_noise_sigma");
-  if (!(config.frame_period > 0.0) || !std::isfinite(config.frame_period)) {
-    throw std::invalid_argument(
-        "WorldConfig.frame_period = " + std::to_string(config.frame_period) + " s, expected > 0");
-  }
   return config;
 }
 
 const KinematicOptions& validated(const KinematicOptions& options, const WorldConfig& config) {
+  options.validate();
   const double gel = config.gripper.sensor.gel_thickness;
-  requireRange(options.gel_indentation, 1e-6, gel, "KinematicOptions.gel_indentation", "m");
-  requireNonNegative(options.hang_below_axes, "KinematicOptions.hang_below_axes");
-  requireNonNegative(options.max_press_travel, "KinematicOptions.max_press_travel");
-  requireNonNegative(options.initial_squeeze, "KinematicOptions.initial_squeeze");
-  requireNonNegative(options.initial_clearance, "KinematicOptions.initial_clearance");
-  requireRange(options.max_flange_speed, 1e-6, 10.0, "KinematicOptions.max_flange_speed", "m/s");
-  requireRange(options.max_flange_rate, 1e-6, 100.0, "KinematicOptions.max_flange_rate", "rad/s");
-  requireRange(options.integrator_tolerance, 1e-14, 1e-3, "KinematicOptions.integrator_tolerance",
-               "");
+  if (options.gel_indentation > gel) {
+    throw robot::InvalidParameter("KinematicOptions.gel_indentation = " +
+                                  robot::formatParameterValue(options.gel_indentation) +
+                                  " m, expected at most the gel thickness " +
+                                  robot::formatParameterValue(gel) + " m");
+  }
   return options;
 }
 

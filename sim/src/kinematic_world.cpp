@@ -16,6 +16,38 @@
 #include "tactex/sim/tactile_renderer.hpp"
 
 namespace tactex::sim {
+
+const robot::ParameterList<KinematicOptions>& KinematicOptions::parameters() {
+  using robot::ValueRange;
+  using O = KinematicOptions;
+  static const robot::ParameterList<O> list = [] {
+    robot::ParameterList<O> built("KinematicOptions");
+    built
+        .real("gel_indentation", &O::gel_indentation, "m", ValueRange::atLeast(1e-6),
+              "gel compression at each contact while gripped, at most the gel thickness")
+        .real("hang_below_axes", &O::hang_below_axes, "m", ValueRange::nonNegative(),
+              "how far the object's centroid hangs below the plane of the roller axes")
+        .real("max_press_travel", &O::max_press_travel, "m", ValueRange::nonNegative(),
+              "how far the support surface can push the object up in the hand")
+        .real("initial_squeeze", &O::initial_squeeze, "m", ValueRange::nonNegative(),
+              "how far inside the contact the finger setpoints start")
+        .real("max_flange_speed", &O::max_flange_speed, "m/s", ValueRange::closed(1e-6, 10.0),
+              "limit of the flange twist's linear part")
+        .real("max_flange_rate", &O::max_flange_rate, "rad/s", ValueRange::closed(1e-6, 100.0),
+              "limit of the flange twist's angular part")
+        .real("initial_clearance", &O::initial_clearance, "m", ValueRange::nonNegative(),
+              "height of the object's lowest point above the support surface at the start")
+        .real("integrator_tolerance", &O::integrator_tolerance, "", ValueRange::closed(1e-14, 1e-3),
+              "CVODE's relative tolerance (the absolute one is 1e-3 of it)");
+    return built;
+  }();
+  return list;
+}
+
+void KinematicOptions::validate() const {
+  parameters().validate(*this);
+}
+
 namespace {
 
 using robot::JointVector;

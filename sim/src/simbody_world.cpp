@@ -38,6 +38,64 @@
 #include "tactex/sim/tactile_renderer.hpp"
 
 namespace tactex::sim {
+
+const robot::ParameterList<SimbodyWorldOptions>& SimbodyWorldOptions::parameters() {
+  using robot::ValueRange;
+  using O = SimbodyWorldOptions;
+  static const robot::ParameterList<O> list = [] {
+    robot::ParameterList<O> built("SimbodyWorldOptions");
+    built
+        .real("initial_hand_height", &O::initial_hand_height, "m", ValueRange::positive(),
+              "height of the grasp centre above the support surface at the start")
+        .real("object_density", &O::object_density, "kg/m^3", ValueRange::positive(),
+              "density of the object, uniform")
+        .integer("spheres_per_roller", &O::spheres_per_roller, "", ValueRange::atLeast(1),
+                 "contact spheres standing in for each roller cylinder")
+        .real("gel_stiffness", &O::gel_stiffness, "Pa", ValueRange::positive(),
+              "roller gel stiffness per unit strain of the elastic layer")
+        .real("gel_layer_thickness", &O::gel_layer_thickness, "m", ValueRange::positive(),
+              "thickness of the elastic-foundation layer of the object surface")
+        .real("fixture_stiffness", &O::fixture_stiffness, "Pa", ValueRange::positive(),
+              "table and plate stiffness per unit strain")
+        .real("dissipation", &O::dissipation, "s/m", ValueRange::nonNegative(),
+              "Hunt-Crossley dissipation of every contact")
+        .real("roller_friction", &O::roller_friction, "", ValueRange::positive(),
+              "friction coefficient of the gel on the object, static = dynamic")
+        .real("fixture_friction", &O::fixture_friction, "", ValueRange::positive(),
+              "friction coefficient of the table and plate on the object, below twice "
+              "roller_friction")
+        .real("transition_velocity", &O::transition_velocity, "m/s", ValueRange::positive(),
+              "Stribeck transition velocity of the friction model")
+        .real("finger_stiffness", &O::finger_stiffness, "N/m", ValueRange::positive(),
+              "spring pulling each finger toward its setpoint")
+        .real("finger_damping", &O::finger_damping, "N s/m", ValueRange::nonNegative(),
+              "damping of each finger")
+        .real("grip_squeeze", &O::grip_squeeze, "m", ValueRange::nonNegative(),
+              "how far inside first contact the initial finger setpoint lies")
+        .real("accuracy", &O::accuracy, "", ValueRange::positive(),
+              "relative accuracy of the CPodes integrator")
+        .integer("max_bdf_order", &O::max_bdf_order, "", ValueRange::closed(1, 5),
+                 "highest BDF order CPodes may use")
+        .real("settle_time", &O::settle_time, "s", ValueRange::nonNegative(),
+              "time simulated in the constructor so that the grasp is at rest");
+    return built;
+  }();
+  return list;
+}
+
+void SimbodyWorldOptions::validate() const {
+  parameters().validate(*this);
+  if (!object_offset_in_hand.allFinite()) {
+    throw robot::InvalidParameter("SimbodyWorldOptions.object_offset_in_hand is not finite");
+  }
+  if (fixture_friction >= 2.0 * roller_friction) {
+    throw robot::InvalidParameter(
+        "SimbodyWorldOptions.fixture_friction = " + robot::formatParameterValue(fixture_friction) +
+        ", expected below twice roller_friction = " +
+        robot::formatParameterValue(2.0 * roller_friction));
+  }
+}
+
 namespace {
 
 // Polar angles of the plate mesh's hole wall and rim (see robot::PlateMeshOptions).
@@ -56,48 +114,6 @@ void requireFiniteWithin(double value, double limit, const std::string& what) {
     throw std::invalid_argument(
         what + " = " + std::to_string(value) +
         ", expected a finite value with magnitude <= " + std::to_string(limit));
-  }
-}
-
-void requirePositiveOption(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw std::invalid_argument(std::string("SimbodyWorldOptions::") + name + " = " +
-                                std::to_string(value) + ", expected a finite value > 0");
-  }
-}
-
-void validateOptions(const SimbodyWorldOptions& o) {
-  if (o.spheres_per_roller < 1) {
-    throw std::invalid_argument("SimbodyWorldOptions::spheres_per_roller = " +
-                                std::to_string(o.spheres_per_roller) + ", expected >= 1");
-  }
-  if (!o.object_offset_in_hand.allFinite()) {
-    throw std::invalid_argument("SimbodyWorldOptions::object_offset_in_hand is not finite");
-  }
-  requirePositiveOption(o.initial_hand_height, "initial_hand_height");
-  requirePositiveOption(o.object_density, "object_density");
-  requirePositiveOption(o.gel_stiffness, "gel_stiffness");
-  requirePositiveOption(o.gel_layer_thickness, "gel_layer_thickness");
-  requirePositiveOption(o.fixture_stiffness, "fixture_stiffness");
-  requirePositiveOption(o.roller_friction, "roller_friction");
-  requirePositiveOption(o.fixture_friction, "fixture_friction");
-  requirePositiveOption(o.transition_velocity, "transition_velocity");
-  requirePositiveOption(o.finger_stiffness, "finger_stiffness");
-  requirePositiveOption(o.accuracy, "accuracy");
-  if (o.max_bdf_order < 1 || o.max_bdf_order > 5) {
-    throw std::invalid_argument("SimbodyWorldOptions::max_bdf_order = " +
-                                std::to_string(o.max_bdf_order) + ", expected 1 to 5");
-  }
-  if (!(o.dissipation >= 0.0) || !(o.finger_damping >= 0.0) || !(o.grip_squeeze >= 0.0) ||
-      !(o.settle_time >= 0.0)) {
-    throw std::invalid_argument(
-        "SimbodyWorldOptions: dissipation, finger_damping, grip_squeeze and settle_time must be "
-        ">= 0");
-  }
-  if (o.fixture_friction >= 2.0 * o.roller_friction) {
-    throw std::invalid_argument(
-        "SimbodyWorldOptions::fixture_friction = " + std::to_string(o.fixture_friction) +
-        ", expected below twice roller_friction");
   }
 }
 
@@ -332,13 +348,14 @@ SimbodyWorld::SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh obj
 SimbodyWorld::SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh object_mesh,
                            const Eigen::Quaterniond& object_in_hand,
                            const SimbodyWorldOptions& options) {
-  config.gripper.validate();
-  validateOptions(options);
-  if (!(config.encoder_noise_sigma >= 0.0) || !(config.depth_noise_sigma >= 0.0) ||
-      !(config.slip.noise_sigma >= 0.0) || !(config.slip.fraction >= 0.0) ||
-      !(config.slip.fraction < 1.0)) {
-    throw std::invalid_argument(
-        "SimbodyWorld: noise sigmas must be >= 0 and slip.fraction within [0, 1)");
+  config.validate();
+  options.validate();
+  // This world turns the gel shells at (1 - fraction) of the commanded roll rate, and they
+  // must turn: fraction stays below 1 here.
+  if (!(config.slip.fraction < 1.0)) {
+    throw robot::InvalidParameter(
+        "WorldConfig.slip.fraction = " + robot::formatParameterValue(config.slip.fraction) +
+        ", expected below 1 in the Simbody world");
   }
   impl_ = std::make_unique<Impl>(config, std::move(object_mesh), object_in_hand, options);
 }

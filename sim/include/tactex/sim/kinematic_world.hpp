@@ -27,6 +27,7 @@
 #include <memory>
 
 #include "tactex/geometry/triangle_mesh.hpp"
+#include "tactex/robot/parameter_list.hpp"
 #include "tactex/robot/roller_grasper.hpp"
 #include "tactex/sim/oracle.hpp"
 #include "tactex/sim/world_config.hpp"
@@ -42,6 +43,12 @@ struct KinematicOptions {
   double max_flange_rate = 3.1416;     // rad/s, limit of its angular part
   double initial_clearance = 0.05;     // m, from the object's lowest point down to the surface
   double integrator_tolerance = 1e-8;  // CVODE relative tolerance (absolute: 1e-3 of it)
+
+  // Every field above with its unit, range and meaning.
+  static const robot::ParameterList<KinematicOptions>& parameters();
+  // Throws robot::InvalidParameter for the first field out of its range. That gel_indentation
+  // stays within the gripper's gel layer is checked by the world, which knows the gripper.
+  void validate() const;
 };
 
 class KinematicWorld {

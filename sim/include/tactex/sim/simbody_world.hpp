@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "tactex/geometry/triangle_mesh.hpp"
+#include "tactex/robot/parameter_list.hpp"
 #include "tactex/robot/roller_grasper.hpp"
 #include "tactex/sim/oracle.hpp"
 #include "tactex/sim/world_config.hpp"
@@ -42,6 +43,15 @@ struct SimbodyWorldOptions {
   double accuracy = 1e-3;     // CPodes relative accuracy
   int max_bdf_order = 2;      // CPodes order limit, 1-5
   double settle_time = 0.15;  // s simulated in the constructor so the grasp is at rest
+
+  // Every scalar field above with its unit, range and meaning (object_offset_in_hand, a
+  // vector, is not listed).
+  static const robot::ParameterList<SimbodyWorldOptions>& parameters();
+  // Throws robot::InvalidParameter for the first listed field out of its range, for a
+  // non-finite object_offset_in_hand, or for fixture_friction at or above twice
+  // roller_friction (Simbody combines two surfaces' coefficients; the fixtures' own
+  // coefficient that gives fixture_friction against the object exists only below that).
+  void validate() const;
 };
 
 class SimbodyWorld {
