@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "tactex/executive/errors.hpp"
 #if TACTEX_WITH_ROBOT_TOOLS
+#include "tactex/estimation/linear_algebra_threads.hpp"
 #include "tools/tool_commands.hpp"
 #endif
 
@@ -47,6 +48,11 @@ const Command kCommands[] = {
 }  // namespace
 
 int main(int argc, char** argv) {
+#if TACTEX_WITH_ROBOT_TOOLS
+  // Before any command can start a worker: one BLAS thread per worker
+  // (linear_algebra_threads.hpp; OPENBLAS_NUM_THREADS overrides it).
+  tactex::estimation::useLinearAlgebraThreadPolicy();
+#endif
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::cout << kHelp;

@@ -6,7 +6,8 @@ find_package(LAPACK REQUIRED)
 tactex_add_folder_library(estimation)
 target_link_libraries(tactex_estimation
   PUBLIC tactex::robot
-  PRIVATE ${PCL_LIBRARIES} PkgConfig::IPOPT LAPACK::LAPACK BLAS::BLAS)
+  PRIVATE ${PCL_LIBRARIES} PkgConfig::IPOPT LAPACK::LAPACK BLAS::BLAS
+          ${CMAKE_DL_LIBS})  # dlsym finds OpenBLAS's thread setter (linear_algebra_threads.cpp)
 target_include_directories(tactex_estimation SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(tactex_estimation PRIVATE ${PCL_DEFINITIONS})
 # Vector exponentials for the kernel (see src/belief/scaled_exponential.cpp); this file only.

@@ -8,7 +8,6 @@
 #include "cli_args.hpp"
 #include "tactex/estimation/belief/belief_io.hpp"
 #include "tactex/estimation/belief/point_cloud_io.hpp"
-#include "tactex/estimation/linear_algebra_threads.hpp"
 #include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
 #include "tactex/executive/json.hpp"
 #include "tactex/geometry/mesh_file.hpp"
@@ -40,8 +39,6 @@ int runReconstruct(const std::vector<std::string>& args) {
   }
   if (parsed.positional.size() > 1) throw UsageError("expected one CLOUD file");
   std::filesystem::create_directories(*out);
-  // One worker: one BLAS thread (linear_algebra_threads.hpp).
-  estimation::useLinearAlgebraThreadPolicy();
 
   Eigen::Matrix3Xd cloud;
   std::string source;
