@@ -12,6 +12,9 @@
 #include "tactex/executive/json.hpp"
 #include "tactex/executive/loggers.hpp"
 #include "tactex/executive/sqlite_logger.hpp"
+#if TACTEX_WITH_ROBOT_TOOLS
+#include "tactex/nodes/register_insertion_nodes.hpp"
+#endif
 
 namespace tactex::cli {
 
@@ -56,8 +59,17 @@ double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-std::unique_ptr<bt::Factory> makeFactory(const ParsedArgs& parsed) {
+// `declare_mission_nodes`: validate and nodes also know the insertion nodes, registered over an
+// empty context that no tree built here ever ticks (run missions with `tactex run`).
+std::unique_ptr<bt::Factory> makeFactory(const ParsedArgs& parsed,
+                                         bool declare_mission_nodes = false) {
   auto factory = std::make_unique<bt::Factory>();
+#if TACTEX_WITH_ROBOT_TOOLS
+  static nodes::MissionContext declaration_only;
+  if (declare_mission_nodes) nodes::registerInsertionNodes(*factory, declaration_only);
+#else
+  (void)declare_mission_nodes;
+#endif
   for (const std::string& plugin : parsed.all("--plugin"))
     factory->loadPlugin(plugin);
   return factory;
@@ -121,7 +133,7 @@ int runExec(const std::vector<std::string>& args) {
 
 int runValidate(const std::vector<std::string>& args) {
   const ParsedArgs parsed = parseArgs(args, {"--tree", "--plugin"}, {});
-  auto factory = makeFactory(parsed);
+  auto factory = makeFactory(parsed, true);
   bt::Tree tree = loadTree(*factory, parsed);
   std::cout << "ok: " << parsed.positional.front() << ": " << tree.nodeCount() << " nodes, "
             << tree.subtrees().size() << " tree instances\n";
@@ -130,7 +142,7 @@ int runValidate(const std::vector<std::string>& args) {
 
 int runNodes(const std::vector<std::string>& args) {
   const ParsedArgs parsed = parseArgs(args, {"--plugin"}, {"--model", "--all"});
-  auto factory = makeFactory(parsed);
+  auto factory = makeFactory(parsed, true);
   if (parsed.has("--model")) {
     std::cout << factory->treeNodesModelXml(parsed.has("--all"));
     return 0;
