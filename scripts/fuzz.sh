@@ -32,14 +32,12 @@ while (($#)); do
 done
 ((${#targets[@]})) || targets=(fuzz_xml_loader fuzz_script_parser)
 
+# shellcheck source=scripts/lib/build.sh
+source "$root_dir/scripts/lib/build.sh"
 "$root_dir/scripts/setup.sh" --no-build
-if [[ ! -f $build_dir/build.ninja ]]; then
-  CC=clang CXX=clang++ cmake -S "$root_dir" -B "$build_dir" -G Ninja \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTACTEX_FUZZ=ON -DTACTEX_EXECUTIVE_ONLY=ON \
-    -DTACTEX_BUILD_TESTS=OFF -DTACTEX_BUILD_BENCHMARKS=OFF >/dev/null
-fi
-cmake --build "$build_dir" --target "${targets[@]}" -- -j"$(nproc)" |
-  { grep -v -E '^\[[0-9]+/[0-9]+\]' || true; }
+CC=clang CXX=clang++ tactex_configure "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DTACTEX_FUZZ=ON -DTACTEX_EXECUTIVE_ONLY=ON -DTACTEX_BUILD_TESTS=OFF -DTACTEX_BUILD_BENCHMARKS=OFF
+tactex_build "$build_dir" "${targets[@]}"
 
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT

@@ -1,44 +1,67 @@
 #!/usr/bin/env bash
 # Installs the Debian packages tactex needs (only the missing ones) and builds the Release tree.
-# Usage: scripts/setup.sh [--no-build]
-# Idempotent and quiet when everything is present; uses sudo only when not root.
+# Usage: scripts/setup.sh [--no-build | --target NAME...]
+#   (default) build everything: libraries, the tactex program, tests, benchmarks, examples
+#   --target NAME   build NAME and what it needs only (may be repeated; scripts/run.sh: tactex)
+#   --no-build      install the packages only
+# Silent when everything is present and built; uses sudo only when not root.
 set -euo pipefail
 
 root_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${TACTEX_BUILD_DIR:-$root_dir/build}
+# shellcheck source=scripts/lib/build.sh
+source "$root_dir/scripts/lib/build.sh"
 
+build=true
+targets=()
+while (($#)); do
+  case $1 in
+    --no-build) build=false ;;
+    --target) targets+=("$2"); shift ;;
+    *) echo "setup.sh: unknown argument '$1' (usage: setup.sh [--no-build | --target NAME...])" >&2
+       exit 2 ;;
+  esac
+  shift
+done
+
+# The packages of debian-packages.txt that are not installed, one dpkg-query for all of them
+# (a package dpkg does not know at all prints nothing and so counts as missing).
 missing_packages() {
-  local pkg
-  grep -v -E '^\s*(#|$)' "$root_dir/scripts/debian-packages.txt" | while read -r pkg; do
-    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed'; then
-      echo "$pkg"
-    fi
-  done
+  local wanted
+  mapfile -t wanted < <(grep -v -E '^\s*(#|$)' "$root_dir/scripts/debian-packages.txt")
+  { dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' "${wanted[@]}" 2>/dev/null || true; } |
+    awk 'NR == FNR { if ($2 == "ii") installed[$1] = 1; next } !($1 in installed)' \
+      - <(printf '%s\n' "${wanted[@]}")
 }
 
 install_missing() {
   local missing
-  missing=$(missing_packages | tr '\n' ' ')
-  [[ -z ${missing// /} ]] && return 0
+  mapfile -t missing < <(missing_packages)
+  ((${#missing[@]})) || return 0
   local sudo=()
   if [[ $(id -u) -ne 0 ]]; then
-    command -v sudo >/dev/null || { echo "setup.sh: need root or sudo to install: $missing" >&2; exit 1; }
+    command -v sudo >/dev/null ||
+      { echo "setup.sh: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
     sudo=(sudo)
   fi
-  echo "setup.sh: installing $missing" >&2
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-  # shellcheck disable=SC2086
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing >/dev/null
-}
-
-build_release() {
-  if [[ ! -f $build_dir/build.ninja ]]; then
-    cmake -S "$root_dir" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-  fi
-  # Ninja's progress lines are dropped; warnings and errors still show, and pipefail keeps
-  # the build's exit status.
-  cmake --build "$build_dir" -- -j"$(nproc)" | { grep -v -E '^\[[0-9]+/[0-9]+\]' || true; }
+  local apt=("${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get)
+  # On a terminal dpkg draws a progress bar; in a log apt prints plain lines (-q drops the
+  # download meter, which only makes sense on a terminal).
+  local style=(-q)
+  [[ -t 1 ]] && style=(-o Dpkg::Progress-Fancy=1)
+  echo "setup.sh: ${#missing[@]} of the packages tactex needs are missing: ${missing[*]}"
+  echo "setup.sh: updating the package lists"
+  "${apt[@]}" "${style[@]}" update
+  local with_dependencies
+  with_dependencies=$("${apt[@]}" install -s --no-install-recommends "${missing[@]}" |
+    grep -c '^Inst ' || true)
+  echo "setup.sh: installing ${#missing[@]} packages" \
+    "(${with_dependencies} in all, with their dependencies)"
+  "${apt[@]}" "${style[@]}" install -y --no-install-recommends "${missing[@]}"
 }
 
 install_missing
-[[ ${1:-} == --no-build ]] || build_release
+if $build; then
+  tactex_configure "$build_dir" -DCMAKE_BUILD_TYPE=Release
+  tactex_build "$build_dir" "${targets[@]}"
+fi
