@@ -22,12 +22,31 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 
+# ---- build speed -----------------------------------------------------------------------------
 # A compiler cache makes rebuilds after a checkout or a configuration change cheap.
 find_program(TACTEX_CCACHE ccache)
 if(TACTEX_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_C_COMPILER_LAUNCHER ${TACTEX_CCACHE})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${TACTEX_CCACHE})
 endif()
+
+# Precompiles HEADERS for TARGET, or reuses the header precompiled for REUSE_FROM (a target with
+# the same compile options and definitions). ccache caches such compiles only when told that
+# the header's macros and __TIME__ cannot change an object (its "sloppiness"), so the
+# target's compiles pass that through its environment.
+function(tactex_precompile_headers target)
+  cmake_parse_arguments(ARG "" "REUSE_FROM" "HEADERS" ${ARGN})
+  if(ARG_REUSE_FROM)
+    target_precompile_headers(${target} REUSE_FROM ${ARG_REUSE_FROM})
+  else()
+    target_precompile_headers(${target} PRIVATE ${ARG_HEADERS})
+  endif()
+  if(TACTEX_CCACHE AND CMAKE_CXX_COMPILER_LAUNCHER STREQUAL TACTEX_CCACHE
+     AND NOT CMAKE_DISABLE_PRECOMPILE_HEADERS)
+    set_property(TARGET ${target} PROPERTY CXX_COMPILER_LAUNCHER
+                 ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${TACTEX_CCACHE})
+  endif()
+endfunction()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
                     -Wcast-align -Woverloaded-virtual -Wnull-dereference)

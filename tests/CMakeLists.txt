@@ -1,11 +1,19 @@
 # One GoogleTest executable per library; ctest runs each test case on its own.
+# GoogleTest's header (and Eigen's, PRECOMPILE) took a fifth of a test file's compile time and
+# is precompiled once, or shared with the suite REUSE_PCH_FROM (same options and definitions).
+# -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON compiles each file alone, which checks its includes.
 function(tactex_add_test_suite name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;REUSE_PCH_FROM" "SOURCES;LIBS;PRECOMPILE" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   # Absolute paths: __FILE__ may be relative (compiler caches rewrite paths below their base).
   target_compile_definitions(${name} PRIVATE TACTEX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              TACTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(ARG_REUSE_PCH_FROM)
+    tactex_precompile_headers(${name} REUSE_FROM ${ARG_REUSE_PCH_FROM})
+  else()
+    tactex_precompile_headers(${name} HEADERS <gtest/gtest.h> ${ARG_PRECOMPILE})
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -34,10 +42,19 @@ add_dependencies(tactex_executive_tests tactex_example_gripper_plugin)
 
 # The robot-side and simulator libraries: one suite per component, each globbing its folder.
 if(NOT TACTEX_EXECUTIVE_ONLY)
+  # Every robot-side suite speaks Eigen: the first one precompiles GoogleTest and Eigen, the
+  # others reuse that header (their options and definitions are the same).
+  set(folder_suite_pch "")
   function(tactex_add_folder_suite name folder label)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
     if(sources)
-      tactex_add_test_suite(${name} LABEL ${label} SOURCES ${sources} LIBS ${ARGN})
+      if(folder_suite_pch)
+        set(pch REUSE_PCH_FROM ${folder_suite_pch})
+      else()
+        set(pch PRECOMPILE <Eigen/Core> <Eigen/Geometry>)
+        set(folder_suite_pch ${name} PARENT_SCOPE)
+      endif()
+      tactex_add_test_suite(${name} LABEL ${label} SOURCES ${sources} LIBS ${ARGN} ${pch})
       target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     endif()
   endfunction()
