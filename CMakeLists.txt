@@ -105,10 +105,17 @@ function(tactex_add_folder_library name)
   target_include_directories(tactex_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  tactex_precompile_headers(tactex_${name} REUSE_FROM tactex_eigen_pch)
 endfunction()
 
 add_subdirectory(executive)
 if(NOT TACTEX_EXECUTIVE_ONLY)
+  # Eigen, which every robot-side library's public headers use, precompiled once with no
+  # definition of its own so that each library (with its own definitions) can reuse it.
+  file(WRITE ${PROJECT_BINARY_DIR}/eigen_pch.cpp "")
+  add_library(tactex_eigen_pch OBJECT ${PROJECT_BINARY_DIR}/eigen_pch.cpp)
+  target_link_libraries(tactex_eigen_pch PRIVATE Eigen3::Eigen)
+  tactex_precompile_headers(tactex_eigen_pch HEADERS <Eigen/Core> <Eigen/Geometry>)
   add_subdirectory(geometry)
   add_subdirectory(robot)
   add_subdirectory(sim)
