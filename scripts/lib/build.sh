@@ -52,6 +52,9 @@ tactex_thin_progress() {
     /^\[[0-9]+\/[0-9]+ / {
       split(substr($1, 2), count, "/")
       done = count[1] + 0; total = count[2] + 0
+      # A rerun of cmake ends one ninja pass and starts another from step 1.
+      if (total != last_total || done < last_done) next_tenth = 1
+      last_total = total; last_done = done
       if (done == total || done * 10 >= next_tenth * total) {
         print; fflush()
         while (done * 10 >= next_tenth * total) next_tenth++
