@@ -1,12 +1,46 @@
 // IDEALIZED sensing: reads the oracle (see the header for why this is allowed here).
 #include "tactex/sim/ideal_object_sensing.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <vector>
 #include <stdexcept>
 
 #include "tactex/sim/oracle_slab_sensing.hpp"
 
 namespace tactex::sim {
+namespace {
+
+constexpr int kSupportDirections = 360;
+
+// The columns of `band` within `depth` of the band's support line in some direction across
+// `axis` (unit): where a straight roller pressing from that direction would touch.
+Eigen::Matrix3Xd touchablePoints(const Eigen::Matrix3Xd& band, const Eigen::Vector3d& axis,
+                                 double depth) {
+  const Eigen::Vector3d u = axis.unitOrthogonal();
+  const Eigen::Vector3d v = axis.cross(u);
+  Eigen::Matrix<double, 2, Eigen::Dynamic> across(2, band.cols());
+  across.row(0) = u.transpose() * band;
+  across.row(1) = v.transpose() * band;
+  Eigen::Matrix<double, Eigen::Dynamic, 2> directions(kSupportDirections, 2);
+  for (int k = 0; k < kSupportDirections; ++k) {
+    const double angle = 2.0 * M_PI * k / kSupportDirections;
+    directions.row(k) << std::cos(angle), std::sin(angle);
+  }
+  const Eigen::MatrixXd reach = directions * across;  // directions x points
+  const Eigen::VectorXd support = reach.rowwise().maxCoeff();
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index i = 0; i < band.cols(); ++i) {
+    if (((reach.col(i) - support).array() >= -depth).any()) kept.push_back(i);
+  }
+  Eigen::Matrix3Xd out(3, static_cast<Eigen::Index>(kept.size()));
+  for (std::size_t j = 0; j < kept.size(); ++j)
+    out.col(static_cast<Eigen::Index>(j)) = band.col(kept[j]);
+  return out;
+}
+
+}  // namespace
 
 const robot::ParameterList<IdealSensingOptions>& IdealSensingOptions::parameters() {
   using robot::ValueRange;
@@ -19,7 +53,13 @@ const robot::ParameterList<IdealSensingOptions>& IdealSensingOptions::parameters
         .integer("points_per_section", &O::points_per_section, "", ValueRange::atLeast(8),
                  "true surface points per explored section")
         .real("noise_sigma", &O::noise_sigma, "m", ValueRange::nonNegative(),
-              "Gaussian noise added to each point");
+              "Gaussian noise added to each point")
+        .boolean("touchable_only", &O::touchable_only,
+                 "keep only the band's points a straight roller with its gel can reach")
+        .real("contact_depth", &O::contact_depth, "m", ValueRange::nonNegative(),
+              "depth inside the support line that the gel still touches")
+        .integer("candidates_per_point", &O::candidates_per_point, "", ValueRange::atLeast(1),
+                 "band points drawn per kept point before the contact test");
     return built;
   }();
   return list;
@@ -54,14 +94,27 @@ robot::SensedSection IdealObjectSensing::endSection() {
   slab.half_width = options_.half_width;
   section.axis = slab.normal;
   try {
-    section.new_points =
-        oracleSlabSurfacePoints(oracle_, slab, options_.points_per_section, rng_);
+    if (!options_.touchable_only) {
+      section.new_points =
+          oracleSlabSurfacePoints(oracle_, slab, options_.points_per_section, rng_);
+      return finishSection(std::move(section));
+    }
+    const Eigen::Matrix3Xd band = oracleSlabSurfacePoints(
+        oracle_, slab, options_.points_per_section * options_.candidates_per_point, rng_);
+    const Eigen::Matrix3Xd touched = touchablePoints(band, slab.normal, options_.contact_depth);
+    // Keep points_per_section of them, spread like the draws (the band was sampled by area).
+    const Eigen::Index keep = std::min<Eigen::Index>(options_.points_per_section, touched.cols());
+    section.new_points = touched.leftCols(keep);
   } catch (const std::invalid_argument& error) {
     section.status = robot::SectionStatus::kNoContact;
     section.reason = error.what();
     section.all_points = all_points_;
     return section;
   }
+  return finishSection(std::move(section));
+}
+
+robot::SensedSection IdealObjectSensing::finishSection(robot::SensedSection section) {
   if (options_.noise_sigma > 0.0) {
     std::normal_distribution<double> noise(0.0, options_.noise_sigma);
     for (Eigen::Index i = 0; i < section.new_points.size(); ++i)
@@ -74,7 +127,7 @@ robot::SensedSection IdealObjectSensing::endSection() {
   section.status = robot::SectionStatus::kSensed;
   std::ostringstream reason;
   reason << section.new_points.cols() << " true surface points within " << options_.half_width
-         << " m of the contact plane";
+         << " m of the contact plane" << (options_.touchable_only ? " that a roller can touch" : "");
   section.reason = reason.str();
   return section;
 }

@@ -6,8 +6,12 @@
 //
 // One revolution about the roller axis sweeps the band of the object within `half_width` of
 // the plane through the contacts, perpendicular to that axis (default: half the sensor's axial
-// length, 20 mm, where a roller's gel can touch). Its object frame is the true one (origin at
-// the volume centroid).
+// length, 20 mm, the part of a roller that carries gel): every surface point of that band, as
+// the paper's protocol reads. With `touchable_only`, only what a straight roller can reach: in
+// each direction across the axis it touches the band's outermost point, and its gel lets it
+// reach the surface within `contact_depth` of that (default: the gel's thickness, 3 mm), so end
+// caps, hollows and the far side of a concavity stay unseen, as they do for the real rollers.
+// Its object frame is the true one (origin at the volume centroid).
 #pragma once
 
 #include <cstdint>
@@ -24,6 +28,9 @@ struct IdealSensingOptions {
   double half_width = 0.02;     // m, band half-width about the contact plane
   int points_per_section = 150;  // true surface points per explored section
   double noise_sigma = 0.0;      // m, isotropic Gaussian noise added to each point
+  bool touchable_only = false;   // keep only the band's points a roller can reach
+  double contact_depth = 0.003;  // m, how far inside the support line the gel still touches
+  int candidates_per_point = 20;  // band points drawn per kept point before the contact test
   std::uint64_t seed = 1;       // the sampling's generator
 
   static const robot::ParameterList<IdealSensingOptions>& parameters();
@@ -49,6 +56,9 @@ class IdealObjectSensing final : public robot::ObjectSensing {
   [[nodiscard]] std::string name() const override { return "ideal"; }
 
  private:
+  // Adds the noise, appends the section's points to all points and says what was sensed.
+  robot::SensedSection finishSection(robot::SensedSection section);
+
   const Oracle& oracle_;
   robot::GripperModel model_;
   IdealSensingOptions options_;
