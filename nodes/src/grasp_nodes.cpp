@@ -26,12 +26,17 @@ double requirePositive(const bt::TreeNode& node, const std::string& port, double
 }  // namespace
 
 void keepGrip(robot::RollerGrasper& grasper, double squeeze) {
-  const robot::JointLimits& limits = grasper.model().limits;
+  const robot::GripperModel& model = grasper.model();
+  // A finger that has lost the object follows its own reading inward, squeeze by squeeze; it
+  // stops where its roller's surface would reach the grasp centre (a contact off the sensor's
+  // arc shows no pixels, so a missing map alone cannot tell a lost object).
+  const double innermost =
+      std::max(model.limits.finger_min, model.roller_radius + 1e-3 - model.finger_offset);
   const robot::SensorFrame& frame = grasper.latest();
   for (robot::Side side : robot::kBothSides) {
     const double reading = frame.joints[robot::fingerJoint(side)];
     grasper.commandFingerSetpoint(
-        side, std::clamp(reading - squeeze, limits.finger_min, limits.finger_max));
+        side, std::clamp(reading - squeeze, innermost, model.limits.finger_max));
   }
 }
 
@@ -102,23 +107,40 @@ bt::NodeStatus ExploreSection::onStart() {
   roll_rate_ = requirePositive(*this, "roll_rate", requireInput<double>("roll_rate"));
   turns_ = requirePositive(*this, "turns", requireInput<double>("turns"));
   squeeze_ = requirePositive(*this, "squeeze", requireInput<double>("squeeze"));
-  const robot::GripperModel& model = context_.grasper->model();
-  roll_rate_ = std::min(roll_rate_, model.limits.roll_rate_max);
-  const robot::SensorFrame& frame = context_.grasper->latest();
-  // The object turns r / d radians per roller radian (d the contact half-separation).
-  const std::optional<double> lever = control::measuredHalfSeparation(model, frame);
-  if (!lever) {
-    return detail::failNode(*this, context_,
-                            "lost grasp: a roller shows no contact before exploring");
-  }
-  duration_ = turns_ * 2.0 * M_PI * *lever / (model.roller_radius * roll_rate_);
+  roll_rate_ = std::min(roll_rate_, context_.grasper->model().limits.roll_rate_max);
+  duration_ = 0.0;
   elapsed_ = 0.0;
-  context_.log.beginStep();
-  context_.sensing->beginSection();
   return onRunning();
 }
 
+bool ExploreSection::startRolling() {
+  const robot::GripperModel& model = context_.grasper->model();
+  const robot::SensorFrame& frame = context_.grasper->latest();
+  // The object turns r / d radians per roller radian (d the contact half-separation), d from
+  // the tactile maps; when a contact lies off a sensor's arc, from the finger readings as if
+  // both contacts were on the grasp axis.
+  std::optional<double> lever = control::measuredHalfSeparation(model, frame);
+  if (!lever) {
+    const double from_fingers =
+        model.finger_offset - model.roller_radius +
+        0.5 * (frame.joints[robot::kLeftFinger] + frame.joints[robot::kRightFinger]);
+    if (!(from_fingers > 0.0)) return false;
+    lever = from_fingers;
+    context_.log.note(name(), "a roller shows no contact; lever from the fingers: " +
+                                  robot::formatParameterValue(from_fingers) + " m");
+  }
+  duration_ = turns_ * 2.0 * M_PI * *lever / (model.roller_radius * roll_rate_);
+  context_.log.beginStep();
+  context_.sensing->beginSection();
+  return true;
+}
+
 bt::NodeStatus ExploreSection::onRunning() {
+  if (duration_ <= 0.0) {
+    if (startRolling()) return bt::NodeStatus::kRunning;
+    return detail::failNode(*this, context_,
+                            "lost grasp: the fingers have closed past the grasp centre");
+  }
   if (elapsed_ >= duration_) return finish();
   keepGrip(*context_.grasper, squeeze_);
   robot::JointRates rates;
@@ -150,7 +172,7 @@ bt::NodeStatus ExploreSection::finish() {
 
 void ExploreSection::onHalted() {
   robot::stopAllMotion(*context_.grasper);
-  context_.sensing->endSection();
+  if (duration_ > 0.0) (void)context_.sensing->endSection();
 }
 
 }  // namespace tactex::nodes

@@ -10,9 +10,9 @@
 
 namespace tactex::nodes {
 
-// Keeps both finger setpoints `squeeze` (m) inside the fingers' readings, clamped to the
-// limits: the compliant fingers keep pressing on the object whatever its width under the
-// rollers now.
+// Keeps each finger setpoint `squeeze` (m) inside the finger's reading: the compliant fingers
+// keep pressing on the object whatever its width under the rollers now. Never closer than
+// where the roller's surface reaches the grasp centre.
 void keepGrip(robot::RollerGrasper& grasper, double squeeze);
 
 class Grasp final : public bt::StatefulActionNode {
@@ -42,6 +42,8 @@ class ExploreSection final : public bt::StatefulActionNode {
   bt::NodeStatus onRunning() override;
   void onHalted() override;
   bt::NodeStatus finish();
+  // Measures the lever and starts the revolution; false when there is no lever at all.
+  bool startRolling();
 
   MissionContext& context_;
   double roll_rate_ = 2.0;   // rad/s of each roller

@@ -224,7 +224,7 @@ bt::NodeStatus Insert::onRunning() {
       if (status == control::MotionStatus::kRunning) return bt::NodeStatus::kRunning;
       const control::InsertionOutcome& outcome = insertion_.outcome();
       if (outcome.success()) {
-        detail::noteNode(*this, context_, "inserted: " + outcome.reason);
+        detail::noteNode(*this, context_, outcome.reason);
         return bt::NodeStatus::kSuccess;
       }
       return startRetract("insertion stopped: " + outcome.reason);
