@@ -1,6 +1,7 @@
 // `tactex run`: one insertion mission, a behavior tree over the simulated roller grasper, from
 // the first grasp to the insertion, with a live progress display and a report folder.
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -12,7 +13,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "cli_args.hpp"
@@ -130,10 +130,11 @@ class StepRecorder final : public nodes::MissionListener {
     if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) {
       throw std::runtime_error("cannot open " + path + ": " + sqlite3_errmsg(db_));
     }
-    exec("CREATE TABLE IF NOT EXISTS exploration_steps(step INTEGER, section_axis TEXT, "
-         "points INTEGER, length_scale REAL, signal_variance REAL, noise_variance REAL, "
-         "best_orientation INTEGER, best_fit_probability REAL, chosen_orientation INTEGER, "
-         "chosen_policy TEXT, chosen_mean REAL, chosen_stddev REAL, chosen_acquisition REAL)");
+    exec(
+        "CREATE TABLE IF NOT EXISTS exploration_steps(step INTEGER, section_axis TEXT, "
+        "points INTEGER, length_scale REAL, signal_variance REAL, noise_variance REAL, "
+        "best_orientation INTEGER, best_fit_probability REAL, chosen_orientation INTEGER, "
+        "chosen_policy TEXT, chosen_mean REAL, chosen_stddev REAL, chosen_acquisition REAL)");
     exec("CREATE TABLE IF NOT EXISTS mission_notes(node TEXT, failed INTEGER, text TEXT)");
   }
   ~StepRecorder() override {
@@ -193,13 +194,22 @@ class StepRecorder final : public nodes::MissionListener {
   }
   void flushStep() {
     if (row_.empty()) return;
-    static const char* const kColumns[] = {
-        "step", "section_axis", "points", "length_scale", "signal_variance", "noise_variance",
-        "best_orientation", "best_fit_probability", "chosen_orientation", "chosen_policy",
-        "chosen_mean", "chosen_stddev", "chosen_acquisition"};
+    static const char* const kColumns[] = {"step",
+                                           "section_axis",
+                                           "points",
+                                           "length_scale",
+                                           "signal_variance",
+                                           "noise_variance",
+                                           "best_orientation",
+                                           "best_fit_probability",
+                                           "chosen_orientation",
+                                           "chosen_policy",
+                                           "chosen_mean",
+                                           "chosen_stddev",
+                                           "chosen_acquisition"};
     sqlite3_stmt* statement = nullptr;
-    sqlite3_prepare_v2(db_, "INSERT INTO exploration_steps VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)",
-                       -1, &statement, nullptr);
+    sqlite3_prepare_v2(db_, "INSERT INTO exploration_steps VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)", -1,
+                       &statement, nullptr);
     int index = 1;
     for (const char* column : kColumns) {
       const auto it = row_.find(column);
@@ -264,11 +274,10 @@ void writeOutputs(const std::filesystem::path& out, const evaluation::MissionSpe
 }  // namespace
 
 int runRun(const std::vector<std::string>& raw) {
-  const ParsedArgs args =
-      parseArgs(raw,
-                {"--object", "--mesh", "--hole", "--grasp", "--seed", "--sim", "--noise-depth",
-                 "--noise-cloud", "--slip", "--out"},
-                {});
+  const ParsedArgs args = parseArgs(raw,
+                                    {"--object", "--mesh", "--hole", "--grasp", "--seed", "--sim",
+                                     "--noise-depth", "--noise-cloud", "--slip", "--out"},
+                                    {});
   if (args.positional.size() > 1) throw UsageError("at most one TREE.xml");
   evaluation::MissionSpec spec;
   spec.tree_path = args.positional.empty() ? defaultTree() : args.positional[0];

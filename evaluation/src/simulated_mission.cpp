@@ -192,8 +192,7 @@ std::string MissionOutcome::summary() const {
   if (chosen_error >= 0.0) line << " (chosen orientation's " << chosen_error * 1e3 << " mm)";
   line << ", fit probability " << best_fit_probability << ", " << wall_seconds << " s wall";
   if (!success && !failure_reason.empty()) {
-    line << "; last failure in " << failure_stage << " (" << failed_node << "): "
-         << failure_reason;
+    line << "; last failure in " << failure_stage << " (" << failed_node << "): " << failure_reason;
   }
   return line.str();
 }
@@ -272,8 +271,8 @@ MissionOutcome runSimulatedMission(const MissionSpec& spec) {
   if (trace->best >= 0) {
     // The chosen orientation is of the sensing's object frame; the truth's differs by the
     // estimate's frame (identity for the ideal mode, the reconstruction's origin otherwise).
-    const Eigen::Matrix3d chosen = scorer->orientations().rotation(trace->best) *
-                                   outcome.estimated_from_true.rotation();
+    const Eigen::Matrix3d chosen =
+        scorer->orientations().rotation(trace->best) * outcome.estimated_from_true.rotation();
     outcome.chosen_error = truth.insertionError(chosen);
   }
   if (auto* tactile = dynamic_cast<estimation::TactileObjectSensing*>(sensing.get())) {

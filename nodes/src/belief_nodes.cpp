@@ -29,8 +29,7 @@ Eigen::Matrix3Xd subsample(const Eigen::Matrix3Xd& points, int count, std::mt199
 
 }  // namespace
 
-UpdateBelief::UpdateBelief(const std::string& name, bt::NodeConfig config,
-                           MissionContext& context)
+UpdateBelief::UpdateBelief(const std::string& name, bt::NodeConfig config, MissionContext& context)
     : bt::ActionNode(name, std::move(config)), context_(context) {
   detail::checkLiteralParameters(*this, estimation::ShapeBeliefOptions::parameters());
 }
@@ -41,8 +40,7 @@ bt::PortList UpdateBelief::providedPorts() {
       bt::InputPort<BeliefHandle>("previous", "the belief to warm-start the fit from"),
       bt::InputPort<int>("max_points", "600",
                          "points the belief keeps at most (a random subset beyond), >= 16"),
-      bt::OutputPort<BeliefHandle>("belief", "the fitted shape belief"),
-      detail::reasonPort()};
+      bt::OutputPort<BeliefHandle>("belief", "the fitted shape belief"), detail::reasonPort()};
   detail::addParameterPorts(ports, estimation::ShapeBeliefOptions::parameters());
   return ports;
 }
@@ -69,8 +67,8 @@ bt::NodeStatus UpdateBelief::tick() {
   context_.log.beliefUpdated(context_.log.step(), *belief);
   const estimation::GpHyperparameters& hyper = belief->hyperparameters();
   std::ostringstream text;
-  text << belief->pointCount() << " points, length scale " << hyper.length_scale
-       << ", signal sd " << std::sqrt(hyper.signal_variance) * 1e3 << " mm, noise sd "
+  text << belief->pointCount() << " points, length scale " << hyper.length_scale << ", signal sd "
+       << std::sqrt(hyper.signal_variance) * 1e3 << " mm, noise sd "
        << std::sqrt(hyper.noise_variance) * 1e3 << " mm";
   detail::noteNode(*this, context_, text.str());
   setOutput("belief", BeliefHandle(std::move(belief)));
@@ -97,8 +95,8 @@ bt::NodeStatus ScoreOrientations::tick() {
   const auto belief = requireInput<BeliefHandle>("belief");
   const int samples = requireInput<int>("samples");
   if (samples < 2) {
-    throw bt::RuntimeError("node " + describe() + ": port 'samples' = " +
-                           std::to_string(samples) + ", expected >= 2");
+    throw bt::RuntimeError("node " + describe() + ": port 'samples' = " + std::to_string(samples) +
+                           ", expected >= 2");
   }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief to score");
   if (!scorer_) scorer_ = std::make_unique<estimation::FitScorer>(context_.scorer);
@@ -158,8 +156,8 @@ bt::NodeStatus SelectSection::tick() {
   if (!scored) return detail::failNode(*this, context_, "no scores to choose from");
   const auto settings =
       detail::optionsFromPorts(*this, estimation::AcquisitionSettings::parameters());
-  const estimation::SectionChoice choice =
-      estimation::acquire(*context_.scorer, scored->scores, scored->samples, settings, context_.rng);
+  const estimation::SectionChoice choice = estimation::acquire(
+      *context_.scorer, scored->scores, scored->samples, settings, context_.rng);
   context_.log.selected(context_.log.step(), choice);
   auto target = std::make_shared<OrientationTarget>();
   target->purpose = OrientationTarget::Purpose::kExplore;

@@ -17,8 +17,8 @@ bool bothRollersTouch(const robot::SensorFrame& frame) {
 
 double requirePositive(const bt::TreeNode& node, const std::string& port, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {
-    throw bt::RuntimeError("node " + node.describe() + ": port '" + port + "' = " +
-                           robot::formatParameterValue(value) + ", expected > 0");
+    throw bt::RuntimeError("node " + node.describe() + ": port '" + port +
+                           "' = " + robot::formatParameterValue(value) + ", expected > 0");
   }
   return value;
 }
@@ -44,11 +44,11 @@ Grasp::Grasp(const std::string& name, bt::NodeConfig config, MissionContext& con
     : bt::StatefulActionNode(name, std::move(config)), context_(context) {}
 
 bt::PortList Grasp::providedPorts() {
-  return {bt::InputPort<double>("squeeze", "0.005",
-                                "finger setpoints this far inside the readings [m], > 0"),
-          bt::InputPort<double>("timeout", "2.0",
-                                "longest wait for both rollers to touch [s], > 0"),
-          detail::reasonPort()};
+  return {
+      bt::InputPort<double>("squeeze", "0.005",
+                            "finger setpoints this far inside the readings [m], > 0"),
+      bt::InputPort<double>("timeout", "2.0", "longest wait for both rollers to touch [s], > 0"),
+      detail::reasonPort()};
 }
 
 bt::NodeStatus Grasp::onStart() {
@@ -92,15 +92,16 @@ ExploreSection::ExploreSection(const std::string& name, bt::NodeConfig config,
     : bt::StatefulActionNode(name, std::move(config)), context_(context) {}
 
 bt::PortList ExploreSection::providedPorts() {
-  return {bt::InputPort<double>("roll_rate", "2.0", "rate of each roller [rad/s], > 0"),
-          bt::InputPort<double>("turns", "1.05",
-                                "object turns to roll; a little over one closes the loop, > 0"),
-          bt::InputPort<double>("squeeze", "0.005",
-                                "finger setpoints this far inside the readings [m], > 0"),
-          bt::OutputPort<PointsHandle>("points", "every surface point sensed so far (object frame)"),
-          bt::OutputPort<Eigen::Vector3d>("axis", "the explored section's axis (object frame)"),
-          bt::OutputPort<int>("step", "the exploration step just finished (1 for the first)"),
-          detail::reasonPort()};
+  return {
+      bt::InputPort<double>("roll_rate", "2.0", "rate of each roller [rad/s], > 0"),
+      bt::InputPort<double>("turns", "1.05",
+                            "object turns to roll; a little over one closes the loop, > 0"),
+      bt::InputPort<double>("squeeze", "0.005",
+                            "finger setpoints this far inside the readings [m], > 0"),
+      bt::OutputPort<PointsHandle>("points", "every surface point sensed so far (object frame)"),
+      bt::OutputPort<Eigen::Vector3d>("axis", "the explored section's axis (object frame)"),
+      bt::OutputPort<int>("step", "the exploration step just finished (1 for the first)"),
+      detail::reasonPort()};
 }
 
 bt::NodeStatus ExploreSection::onStart() {

@@ -46,10 +46,10 @@ class ExploreSection final : public bt::StatefulActionNode {
   bool startRolling();
 
   MissionContext& context_;
-  double roll_rate_ = 2.0;   // rad/s of each roller
-  double turns_ = 1.05;      // object turns to roll (a little past one, so the loop closes)
+  double roll_rate_ = 2.0;  // rad/s of each roller
+  double turns_ = 1.05;     // object turns to roll (a little past one, so the loop closes)
   double squeeze_ = 0.005;
-  double duration_ = 0.0;    // s of rolling for the wanted turns, from the measured lever
+  double duration_ = 0.0;  // s of rolling for the wanted turns, from the measured lever
   double elapsed_ = 0.0;
 };
 

@@ -47,8 +47,7 @@ void requireTarget(const bt::TreeNode& node, const TargetHandle& target) {
 
 }  // namespace
 
-PlanApproach::PlanApproach(const std::string& name, bt::NodeConfig config,
-                           MissionContext& context)
+PlanApproach::PlanApproach(const std::string& name, bt::NodeConfig config, MissionContext& context)
     : bt::ActionNode(name, std::move(config)), context_(context) {
   detail::checkLiteralParameters(*this, control::ApproachOptions::parameters());
 }
@@ -232,8 +231,8 @@ bt::NodeStatus Insert::onRunning() {
     case Phase::kRetract: {
       const control::MotionStatus status = retract_.tick();
       if (status == control::MotionStatus::kRunning) return bt::NodeStatus::kRunning;
-      return detail::failNode(*this, context_, failure_ + "; backed out (" +
-                                                   retract_.report().reason + ")");
+      return detail::failNode(*this, context_,
+                              failure_ + "; backed out (" + retract_.report().reason + ")");
     }
   }
   return bt::NodeStatus::kFailure;

@@ -13,8 +13,7 @@ Eigen::Quaterniond flangeFromObject(const robot::RollerGrasper& grasper,
                                     const robot::ObjectSensing& sensing) {
   const double wrist = grasper.latest().joints[robot::kWrist];
   const Eigen::Matrix3d hand_from_object = sensing.objectInHand().rotation();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(wrist, Eigen::Vector3d::UnitZ()) *
-                            hand_from_object)
+  return Eigen::Quaterniond(Eigen::AngleAxisd(wrist, Eigen::Vector3d::UnitZ()) * hand_from_object)
       .normalized();
 }
 

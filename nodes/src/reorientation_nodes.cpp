@@ -43,8 +43,8 @@ bt::NodeStatus PlanReorientation::tick() {
   const Eigen::Quaterniond estimate = detail::flangeFromObject(grasper, *context_.sensing);
   const Eigen::Quaterniond flange_target =
       target->purpose == OrientationTarget::Purpose::kInsert
-          ? detail::flangeTargetForInsertion(grasper, context_.cell.requirePlate("PlanReorientation"),
-                                             target->orientation)
+          ? detail::flangeTargetForInsertion(
+                grasper, context_.cell.requirePlate("PlanReorientation"), target->orientation)
           : detail::flangeTargetForExploration(grasper, *context_.sensing, target->orientation);
   const control::ReorientationRequest request =
       motion_->planRequest(grasper.latest(), flange_target, estimate, half_separation);
@@ -58,8 +58,8 @@ bt::NodeStatus PlanReorientation::tick() {
   planned->target = *target;
   planned->half_separation = request.half_separation;
   std::ostringstream text;
-  text << "plan over " << angleBetween(estimate, flange_target) * kDegrees << " deg: "
-       << planned->plan.motionDuration() << " s of rolling, "
+  text << "plan over " << angleBetween(estimate, flange_target) * kDegrees
+       << " deg: " << planned->plan.motionDuration() << " s of rolling, "
        << planned->plan.pitchChanges().size() << " presses, solved in " << outcome.solve_seconds
        << " s";
   detail::noteNode(*this, context_, text.str());
@@ -89,7 +89,8 @@ bt::NodeStatus ReorientWithSurfacePress::onStart() {
 bt::NodeStatus ReorientWithSurfacePress::onRunning() {
   // The sensing must know when pitching leaves the object still (while pressed).
   context_.sensing->setObjectPressed(motion_->pressing());
-  const Eigen::Quaterniond estimate = detail::flangeFromObject(*context_.grasper, *context_.sensing);
+  const Eigen::Quaterniond estimate =
+      detail::flangeFromObject(*context_.grasper, *context_.sensing);
   const control::MotionStatus status = motion_->tick(estimate);
   if (status == control::MotionStatus::kRunning) return bt::NodeStatus::kRunning;
   context_.sensing->setObjectPressed(false);

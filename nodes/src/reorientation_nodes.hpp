@@ -27,8 +27,7 @@ class PlanReorientation final : public bt::ActionNode {
 
 class ReorientWithSurfacePress final : public bt::StatefulActionNode {
  public:
-  ReorientWithSurfacePress(const std::string& name, bt::NodeConfig config,
-                           MissionContext& context);
+  ReorientWithSurfacePress(const std::string& name, bt::NodeConfig config, MissionContext& context);
   static bt::PortList providedPorts();
 
  private:

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <vector>
 #include <stdexcept>
+#include <vector>
 
 #include "tactex/sim/oracle_slab_sensing.hpp"
 
@@ -127,7 +127,8 @@ robot::SensedSection IdealObjectSensing::finishSection(robot::SensedSection sect
   section.status = robot::SectionStatus::kSensed;
   std::ostringstream reason;
   reason << section.new_points.cols() << " true surface points within " << options_.half_width
-         << " m of the contact plane" << (options_.touchable_only ? " that a roller can touch" : "");
+         << " m of the contact plane"
+         << (options_.touchable_only ? " that a roller can touch" : "");
   section.reason = reason.str();
   return section;
 }

@@ -50,8 +50,8 @@ TEST(MissionEndToEnd, DISABLED_IdealSensingInsertsAtLeastFiveOfSixWithinTheBudge
 TEST(MissionEndToEnd, TheKinematicWorldRunsEveryMissionAndExplainsEachFailure) {
   for (int object = 0; object < 3; ++object) {
     for (int grasp : kGrasps) {
-      const auto outcome = evaluation::runSimulatedMission(
-          spec(object, grasp, evaluation::SensingMode::kKinematic));
+      const auto outcome =
+          evaluation::runSimulatedMission(spec(object, grasp, evaluation::SensingMode::kKinematic));
       SCOPED_TRACE(outcome.summary());
       EXPECT_NE(outcome.tree_status, bt::NodeStatus::kRunning);
       EXPECT_GE(outcome.steps, 1);

@@ -16,8 +16,8 @@ namespace {
 constexpr double kJointStill = 6.0 * 1.5e-4;
 
 bt::Tree runningTree(bt::Factory& factory, const std::string& body, int ticks) {
-  bt::Tree tree = factory.createTreeFromText(
-      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">" + body + "</BehaviorTree></root>");
+  bt::Tree tree = factory.createTreeFromText("<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">" +
+                                             body + "</BehaviorTree></root>");
   for (int i = 0; i < ticks; ++i) {
     EXPECT_EQ(tree.tickExactlyOnce(), bt::NodeStatus::kRunning) << "tick " << i;
   }

@@ -3,9 +3,9 @@
 // declares every node and port the trees use.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -42,8 +42,7 @@ TEST(ShippedTrees, EveryMainTreeBuildsWithTheMissionNodes) {
   for (const auto& path : mainTrees()) {
     bt::Factory factory;
     nodes::registerInsertionNodes(factory, context);
-    EXPECT_NO_THROW({ bt::Tree tree = factory.createTreeFromFile(path.string()); })
-        << path;
+    EXPECT_NO_THROW({ bt::Tree tree = factory.createTreeFromFile(path.string()); }) << path;
   }
 }
 

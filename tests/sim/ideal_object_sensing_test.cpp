@@ -1,11 +1,12 @@
 // Idealized sensing (the paper's protocol): a section is the band of true surface points about
 // the contact plane, and with touchable_only the part of it a straight roller can reach.
+#include "tactex/sim/ideal_object_sensing.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "tactex/geometry/mesh_primitives.hpp"
-#include "tactex/sim/ideal_object_sensing.hpp"
 
 namespace tactex::sim {
 namespace {

@@ -47,8 +47,8 @@ robot::SensedSection TactileObjectSensing::endSection() {
   const RevolutionSummary summary = reconstructor_.closeRevolution();
   section.axis = reconstructor_.currentPose().rotation().transpose() * axis_in_hand;
   section.all_points = reconstructor_.cloud();
-  const Eigen::Index added = std::max<Eigen::Index>(
-      0, section.all_points.cols() - cloud_size_before_);
+  const Eigen::Index added =
+      std::max<Eigen::Index>(0, section.all_points.cols() - cloud_size_before_);
   section.new_points = section.all_points.rightCols(added);
   const int skipped = skipped_frames_ - section_first_skip_;
   const double turned = reconstructor_.turnedAngle() - turned_before_;

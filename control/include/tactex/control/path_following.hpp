@@ -15,22 +15,22 @@
 namespace tactex::control {
 
 struct PathFollowingOptions {
-  double speed = 0.05;                      // m/s, largest hand speed
-  double angular_speed = 0.5;               // rad/s, largest hand rotation rate
-  double gain = 4.0;                        // 1/s, proportional approach to a waypoint
-  double position_tolerance = 0.5e-3;       // m, a waypoint is reached within this
+  double speed = 0.05;                        // m/s, largest hand speed
+  double angular_speed = 0.5;                 // rad/s, largest hand rotation rate
+  double gain = 4.0;                          // 1/s, proportional approach to a waypoint
+  double position_tolerance = 0.5e-3;         // m, a waypoint is reached within this
   double angle_tolerance = 0.2 * M_PI / 180;  // rad
-  double period = 0.01;                     // s per grasper step
-  double max_seconds = 60.0;                // s for the whole path
+  double period = 0.01;                       // s per grasper step
+  double max_seconds = 60.0;                  // s for the whole path
 
   static const robot::ParameterList<PathFollowingOptions>& parameters();
   void validate() const;  // throws robot::InvalidParameter naming the field
 };
 
 struct PathFollowingReport {
-  std::string reason;       // one line with the numbers
+  std::string reason;  // one line with the numbers
   int waypoints_reached = 0;
-  double seconds = 0.0;     // s of grasper steps
+  double seconds = 0.0;               // s of grasper steps
   double final_position_error = 0.0;  // m to the last waypoint
 };
 

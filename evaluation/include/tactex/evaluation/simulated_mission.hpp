@@ -34,15 +34,15 @@ enum class SensingMode { kDynamic, kKinematic, kIdeal };
 [[nodiscard]] SensingMode parseSensingMode(const std::string& text);
 
 struct MissionSpec {
-  std::string tree_path;   // the XML tree to run
+  std::string tree_path;    // the XML tree to run
   sim::InsertionTask task;  // the object (true mesh) and its hole
   int grasp = 0;            // initial grasp, 0..71 (estimation::initialSections order)
   std::uint64_t seed = 1;   // the world's and the nodes' generators derive from it
   SensingMode mode = SensingMode::kDynamic;
-  double depth_noise = 0.0;    // m, tactile pixel noise (tactile modes)
-  double encoder_noise = 1e-4;  // rad or m, per joint reading
-  double cloud_noise = 0.0;    // m, noise on the ideal mode's surface points
-  double slip = 0.0;           // share of the roll not transmitted (kinematic and ideal)
+  double depth_noise = 0.0;      // m, tactile pixel noise (tactile modes)
+  double encoder_noise = 1e-4;   // rad or m, per joint reading
+  double cloud_noise = 0.0;      // m, noise on the ideal mode's surface points
+  double slip = 0.0;             // share of the roll not transmitted (kinematic and ideal)
   double success_error = 0.003;  // m: a true insertion error below this is a success
   // Scorer model for task.hole; built here when null (campaigns share one per hole).
   std::shared_ptr<const estimation::FitScorerModel> scorer;
@@ -82,7 +82,7 @@ struct MissionOutcome {
   std::shared_ptr<const estimation::ShapeBelief> belief;  // the last fitted, or null
   Eigen::Matrix3Xd cloud;                                 // sensing's points, its object frame
   Eigen::Isometry3d estimated_from_true = Eigen::Isometry3d::Identity();  // frames at the end
-  std::string summary() const;  // one line
+  std::string summary() const;                                            // one line
 };
 
 // Builds the world, the sensing and the context, loads the tree, ticks it to the end, then

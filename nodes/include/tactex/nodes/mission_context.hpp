@@ -13,8 +13,8 @@
 
 #include "tactex/estimation/belief/direction_grid.hpp"
 #include "tactex/estimation/belief/shape_belief.hpp"
-#include "tactex/estimation/scoring/fit_scorer.hpp"
 #include "tactex/estimation/scoring/acquisition.hpp"
+#include "tactex/estimation/scoring/fit_scorer.hpp"
 #include "tactex/estimation/scoring/fit_scorer_model.hpp"
 #include "tactex/robot/object_sensing.hpp"
 #include "tactex/robot/observed_grasper.hpp"
@@ -35,8 +35,8 @@ class MissionListener {
   // The belief was refitted on `points` points.
   virtual void beliefUpdated(int /*step*/, const estimation::ShapeBelief& /*belief*/) {}
   // Every orientation was scored; `best` is the index of the most likely fit.
-  virtual void scored(int /*step*/, const estimation::OrientationScores& /*scores*/,
-                      int /*best*/) {}
+  virtual void scored(int /*step*/, const estimation::OrientationScores& /*scores*/, int /*best*/) {
+  }
   // The acquisition chose the next section.
   virtual void selected(int /*step*/, const estimation::SectionChoice& /*choice*/) {}
 };
@@ -70,7 +70,7 @@ struct MissionContext {
   // Scores orientations against cell.plate->hole; shared, immutable.
   std::shared_ptr<const estimation::FitScorerModel> scorer;
   MissionLog log;
-  std::mt19937_64 rng{1};     // every random draw of every node
+  std::mt19937_64 rng{1};        // every random draw of every node
   double control_period = 0.01;  // s per grasper step
 
   // Throws std::invalid_argument naming what is missing (grasper, sensing, support surface,

@@ -24,7 +24,7 @@ struct OrientationTarget {
   enum class Purpose { kInsert, kExplore };
   Purpose purpose = Purpose::kInsert;
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
-  int orientation_index = -1;   // in the scorer's orientation grid
+  int orientation_index = -1;    // in the scorer's orientation grid
   double fit_probability = 0.0;  // what the belief said of it when it was chosen
 };
 
@@ -63,11 +63,11 @@ using TargetHandle = std::shared_ptr<const OrientationTarget>;
 // Port type names for messages and the Groot2 model; these values are made by nodes only, so
 // none has a literal form in the XML.
 namespace tactex::bt {
-#define TACTEX_NODES_PORT_TYPE(Type, Name)          \
-  template <>                                       \
-  struct TypeTraits<Type> {                         \
-    static constexpr bool kHasParser = false;       \
-    static std::string name() { return Name; }      \
+#define TACTEX_NODES_PORT_TYPE(Type, Name)     \
+  template <>                                  \
+  struct TypeTraits<Type> {                    \
+    static constexpr bool kHasParser = false;  \
+    static std::string name() { return Name; } \
   }
 TACTEX_NODES_PORT_TYPE(tactex::nodes::PointsHandle, "Points");
 TACTEX_NODES_PORT_TYPE(tactex::nodes::BeliefHandle, "ShapeBelief");

@@ -25,13 +25,13 @@
 namespace tactex::sim {
 
 struct IdealSensingOptions {
-  double half_width = 0.02;     // m, band half-width about the contact plane
-  int points_per_section = 150;  // true surface points per explored section
-  double noise_sigma = 0.0;      // m, isotropic Gaussian noise added to each point
-  bool touchable_only = false;   // keep only the band's points a roller can reach
-  double contact_depth = 0.003;  // m, how far inside the support line the gel still touches
+  double half_width = 0.02;       // m, band half-width about the contact plane
+  int points_per_section = 150;   // true surface points per explored section
+  double noise_sigma = 0.0;       // m, isotropic Gaussian noise added to each point
+  bool touchable_only = false;    // keep only the band's points a roller can reach
+  double contact_depth = 0.003;   // m, how far inside the support line the gel still touches
   int candidates_per_point = 20;  // band points drawn per kept point before the contact test
-  std::uint64_t seed = 1;       // the sampling's generator
+  std::uint64_t seed = 1;         // the sampling's generator
 
   static const robot::ParameterList<IdealSensingOptions>& parameters();
   void validate() const;  // throws robot::InvalidParameter naming the field
