@@ -273,35 +273,35 @@ void writeOutputs(const std::filesystem::path& out, const evaluation::MissionSpe
 
 }  // namespace
 
-int runRun(const std::vector<std::string>& raw) {
+int runRun(const std::vector<std::string>& args) {
   const ParsedArgs args = parseArgs(raw,
                                     {"--object", "--mesh", "--hole", "--grasp", "--seed", "--sim",
                                      "--noise-depth", "--noise-cloud", "--slip", "--out"},
                                     {});
-  if (args.positional.size() > 1) throw UsageError("at most one TREE.xml");
+  if (parsed.positional.size() > 1) throw UsageError("at most one TREE.xml");
   evaluation::MissionSpec spec;
-  spec.tree_path = args.positional.empty() ? defaultTree() : args.positional[0];
-  if (args.has("--mesh") != args.has("--hole")) {
+  spec.tree_path = parsed.positional.empty() ? defaultTree() : parsed.positional[0];
+  if (parsed.has("--mesh") != parsed.has("--hole")) {
     throw UsageError("--mesh and --hole go together");
   }
-  if (args.has("--mesh")) {
-    if (args.has("--object")) throw UsageError("--object or --mesh/--hole, not both");
-    spec.task.mesh = geometry::loadObjectMesh(*args.value("--mesh"));
-    spec.task.hole = robot::readHoleFile(*args.value("--hole"));
+  if (parsed.has("--mesh")) {
+    if (parsed.has("--object")) throw UsageError("--object or --mesh/--hole, not both");
+    spec.task.mesh = geometry::loadObjectMesh(*parsed.value("--mesh"));
+    spec.task.hole = robot::readHoleFile(*parsed.value("--hole"));
   } else {
-    const std::uint64_t object = args.count("--object", 0);
+    const std::uint64_t object = parsed.count("--object", 0);
     if (object > 14) throw UsageError("--object " + std::to_string(object) + ": expected 0..14");
     spec.task = sim::canonicalTask(static_cast<int>(object));
   }
-  spec.grasp = static_cast<int>(args.count("--grasp", 0));
-  spec.seed = args.count("--seed", 1);
-  spec.mode = evaluation::parseSensingMode(args.value("--sim").value_or("dynamic"));
-  spec.depth_noise = parseReal(args, "--noise-depth", 0.0);
-  spec.cloud_noise = parseReal(args, "--noise-cloud", 0.0);
-  spec.slip = parseReal(args, "--slip", 0.0);
+  spec.grasp = static_cast<int>(parsed.count("--grasp", 0));
+  spec.seed = parsed.count("--seed", 1);
+  spec.mode = evaluation::parseSensingMode(parsed.value("--sim").value_or("dynamic"));
+  spec.depth_noise = parseReal(parsed, "--noise-depth", 0.0);
+  spec.cloud_noise = parseReal(parsed, "--noise-cloud", 0.0);
+  spec.slip = parseReal(parsed, "--slip", 0.0);
   spec.validate();
 
-  const std::filesystem::path out = args.value("--out").value_or("tactex_run");
+  const std::filesystem::path out = parsed.value("--out").value_or("tactex_run");
   std::filesystem::create_directories(out);
   const std::string database = (out / "run.sqlite").string();
   std::filesystem::remove(database);

@@ -168,12 +168,11 @@ class ParameterList {
   }
 
   ParameterList& choice(std::string name, std::string Options::*field,
-                        std::vector<std::string> choices, std::string description) {
-    return choice(std::move(name), memberAccessor(field), std::move(choices),
-                  std::move(description));
+                        const std::vector<std::string>& choices, std::string description) {
+    return choice(std::move(name), memberAccessor(field), choices, std::move(description));
   }
   ParameterList& choice(std::string name, Accessor<std::string> field,
-                        std::vector<std::string> choices, std::string description) {
+                        const std::vector<std::string>& choices, std::string description) {
     Entry entry = makeEntry(std::move(name), ParameterKind::kChoice, "", ValueRange::any(),
                             std::move(description));
     entry.info.choices = choices;
