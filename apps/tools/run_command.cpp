@@ -274,7 +274,7 @@ void writeOutputs(const std::filesystem::path& out, const evaluation::MissionSpe
 }  // namespace
 
 int runRun(const std::vector<std::string>& args) {
-  const ParsedArgs args = parseArgs(raw,
+  const ParsedArgs parsed = parseArgs(args,
                                     {"--object", "--mesh", "--hole", "--grasp", "--seed", "--sim",
                                      "--noise-depth", "--noise-cloud", "--slip", "--out"},
                                     {});
