@@ -3,6 +3,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCleanPolyData.h>
 #include <vtkCommand.h>
+#include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
@@ -19,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ply_structure.hpp"
 #include "tactex/geometry/file_extension.hpp"
 #include "vtk_mesh_convert.hpp"
 
@@ -50,10 +52,8 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path) {
     return reader;
   }
   if (extension == "ply") {
-    // The PLY reader reports a bad header through its executive, not itself; ask first.
-    if (vtkPLYReader::CanReadFile(path.c_str()) == 0) {
-      throw std::invalid_argument(path + ": not a PLY file (bad or missing header)");
-    }
+    // VTK's PLY reader crashes on a malformed file instead of reporting it; check first.
+    detail::checkPlyStructure(path);
     auto reader = vtkSmartPointer<vtkPLYReader>::New();
     reader->SetFileName(path.c_str());
     return reader;
@@ -67,6 +67,8 @@ void runReporting(vtkAlgorithm& algorithm, const std::string& path) {
   vtkNew<MessageCollector> collector;
   algorithm.AddObserver(vtkCommand::ErrorEvent, collector);
   algorithm.AddObserver(vtkCommand::WarningEvent, collector);
+  // The executive adds its own "algorithm returned failure" report; keep it off the terminal.
+  algorithm.GetExecutive()->AddObserver(vtkCommand::ErrorEvent, collector);
   algorithm.Update();
   if (algorithm.GetErrorCode() != 0 || !collector->text.empty()) {
     std::string detail = collector->text;
