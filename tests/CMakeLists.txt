@@ -80,3 +80,10 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   set_tests_properties(install.find_package_outside PROPERTIES LABELS install TIMEOUT 900
                        PROCESSORS 2 RESOURCE_LOCK tactex_install_prefix)
 endif()
+
+# `tactex run` refuses bad input (files, trees, values) before anything moves.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_test(NAME apps.run_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/run_command_test.sh $<TARGET_FILE:tactex>)
+  set_tests_properties(apps.run_command PROPERTIES LABELS apps TIMEOUT 300)
+endif()

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -61,6 +62,15 @@ double parseReal(const ParsedArgs& args, const std::string& flag, double fallbac
   } catch (const std::exception&) {
     throw UsageError(flag + " '" + *text + "': expected a number");
   }
+}
+
+// A noise level (m) from the command line: refused here, naming the flag, when negative.
+double parseNoise(const ParsedArgs& args, const std::string& flag) {
+  const double value = parseReal(args, flag, 0.0);
+  if (!std::isfinite(value) || value < 0.0) {
+    throw UsageError(flag + " '" + *args.value(flag) + "': expected a noise level >= 0 (m)");
+  }
+  return value;
 }
 
 std::string defaultTree() {
@@ -296,8 +306,8 @@ int runRun(const std::vector<std::string>& raw) {
   spec.grasp = static_cast<int>(args.count("--grasp", 0));
   spec.seed = args.count("--seed", 1);
   spec.mode = evaluation::parseSensingMode(args.value("--sim").value_or("dynamic"));
-  spec.depth_noise = parseReal(args, "--noise-depth", 0.0);
-  spec.cloud_noise = parseReal(args, "--noise-cloud", 0.0);
+  spec.depth_noise = parseNoise(args, "--noise-depth");
+  spec.cloud_noise = parseNoise(args, "--noise-cloud");
   spec.slip = parseReal(args, "--slip", 0.0);
   spec.validate();
 

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# `tactex run` refuses bad input before anything moves: a missing hole file, a broken mesh, a
+# tree naming an unknown policy, a tree that leaves out a port a node requires, a negative
+# noise level. Each exits non-zero within 5 s (a mission takes longer than that), writes no
+# report, and names the file, the line or the value.
+# Usage: run_command_test.sh TACTEX_BINARY
+set -euo pipefail
+tactex=$1
+trees=$(cd "$(dirname "$0")/../../trees" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# refused NAME EXPECTED... -- ARGS: runs `tactex run ARGS`, which must fail quickly, write no
+# report.json, and print every EXPECTED text (fixed strings) on stderr.
+refused() {
+  local name=$1
+  shift
+  local expected=()
+  while [[ $1 != -- ]]; do expected+=("$1"); shift; done
+  shift
+  local out="$work/out_$name"
+  local start end code
+  start=$(date +%s.%N)
+  set +e
+  "$tactex" run "$@" --out "$out" > "$work/$name.out" 2> "$work/$name.err"
+  code=$?
+  set -e
+  end=$(date +%s.%N)
+  local message  # up to the usage text a usage error adds
+  message=$(awk 'NF == 0 { exit } { print }' "$work/$name.err")
+  [[ $code != 0 ]] || fail "$name: tactex run succeeded"
+  (( code < 128 )) || fail "$name: tactex run died with signal $((code - 128)): $message"
+  awk -v s="$start" -v e="$end" 'BEGIN { exit !(e - s < 5) }' ||
+    fail "$name: took $(awk -v s="$start" -v e="$end" 'BEGIN { print e - s }') s, expected < 5"
+  [[ ! -e $out/report.json ]] || fail "$name: a mission ran (report.json written)"
+  for text in "${expected[@]}"; do
+    grep -qF -- "$text" "$work/$name.err" || fail "$name: the message lacks '$text': $message"
+  done
+  echo "$name: exit $code: $message"
+}
+
+"$tactex" sim objects --out "$work/objects" --count 1 > /dev/null
+mesh=$work/objects/object_00.stl
+hole=$work/objects/hole_00.txt
+
+refused missing_hole "$work/no_such_hole.txt" "cannot open" -- \
+  --mesh "$mesh" --hole "$work/no_such_hole.txt" --sim kinematic
+
+# A PLY whose body stops in the middle of the second vertex, and one whose vertices have no y
+# and z (both crashed VTK's reader); an STL cut off inside a facet.
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0.01 0\n' \
+  > "$work/truncated.ply"
+refused truncated_ply "$work/truncated.ply" "element 'vertex' (header line 3, 3 rows): row 2" -- \
+  --mesh "$work/truncated.ply" --hole "$hole" --sim kinematic
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n0\n1\n2\n' \
+  > "$work/no_y.ply"
+refused no_coordinates_ply "$work/no_y.ply" "no scalar property 'y'" -- \
+  --mesh "$work/no_y.ply" --hole "$hole" --sim kinematic
+printf 'solid broken\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n' > "$work/broken.stl"
+refused broken_stl "$work/broken.stl" "line 4" -- \
+  --mesh "$work/broken.stl" --hole "$hole" --sim kinematic
+# A well-formed mesh that is not a solid (one open triangle).
+printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n0.01 0 0\n0 0.01 0\n3 0 1 2\n' \
+  > "$work/open.ply"
+refused open_mesh "$work/open.ply" "boundary edge" -- \
+  --mesh "$work/open.ply" --hole "$hole" --sim kinematic
+
+# Tree errors: copies of the shipped trees with one edit each, so the includes still resolve.
+cp -r "$trees" "$work/trees"
+sed 's/policy="ucb"/policy="thompson"/' "$trees/insert_unknown_object.xml" \
+  > "$work/trees/unknown_policy.xml"
+policy_line=$(grep -n 'policy="thompson"' "$work/trees/unknown_policy.xml" | cut -d: -f1)
+refused unknown_policy "unknown_policy.xml:$policy_line" "'thompson'" "ucb" "exploit" "explore" \
+  "random" -- "$work/trees/unknown_policy.xml" --sim kinematic
+
+sed -i 's/<UpdateBelief points="{points}" /<UpdateBelief /' "$work/trees/subtrees/exploration_step.xml"
+port_line=$(grep -n '<UpdateBelief ' "$work/trees/subtrees/exploration_step.xml" | cut -d: -f1)
+refused missing_port "exploration_step.xml:$port_line" "UpdateBelief" "'points'" -- \
+  "$work/trees/insert_unknown_object.xml" --sim kinematic
+
+refused negative_noise "--noise-depth" "-0.001" ">= 0" -- --noise-depth -0.001 --sim kinematic
+refused negative_cloud_noise "--noise-cloud" "-1e-4" -- --noise-cloud -1e-4 --sim ideal
+echo "run command: ok"
