@@ -87,3 +87,11 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/run_command_test.sh $<TARGET_FILE:tactex>)
   set_tests_properties(apps.run_command PROPERTIES LABELS apps TIMEOUT 300)
 endif()
+
+# The score map `tactex score` and `tactex run` share is program code (apps/tools/); its test in
+# tests/apps/ compiles it in.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  target_sources(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/tools/orientation_score_map.cpp)
+  target_include_directories(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/tools)
+  target_link_libraries(tactex_apps_tests PRIVATE tactex::estimation)
+endif()

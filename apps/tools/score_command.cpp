@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli_args.hpp"
+#include "orientation_score_map.hpp"
 #include "tactex/estimation/belief/direction_grid.hpp"
 #include "tactex/estimation/belief/point_cloud_io.hpp"
 #include "tactex/estimation/belief/shape_belief.hpp"
@@ -23,7 +24,6 @@
 #include "tactex/estimation/scoring/fit_scorer.hpp"
 #include "tactex/estimation/scoring/orientation_grid.hpp"
 #include "tactex/executive/json.hpp"
-#include "tactex/figures/score_map.hpp"
 #include "tactex/robot/hole_contour.hpp"
 #include "tactex/robot/parameter_list.hpp"
 #include "tool_commands.hpp"
@@ -91,14 +91,6 @@ double parseDegrees(const ParsedArgs& parsed, const std::string& flag, double fa
   return value;
 }
 
-// Whole degrees in [0, 360), as the map's azimuth axis shows them.
-std::string degrees(double radians) {
-  const double wrapped = std::fmod(std::fmod(radians / kDegree, 360.0) + 360.0, 360.0);
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(0) << wrapped << "°";
-  return text.str();
-}
-
 // "--slab-width" for the parameter slab_width.
 std::string flagOf(const std::string& parameter) {
   std::string flag = "--" + parameter;
@@ -136,44 +128,6 @@ void printNextSection(const estimation::SectionChoice& next) {
             << ", \"section_width_m\": " << next.section_width
             << ", \"section_mean_score_m\": " << next.section_mean
             << ", \"section_std_score_m\": " << next.section_stddev << "}}\n";
-}
-
-// Best axial rotation per tilt: the map a person reads to see which way up the object fits.
-// Top: the best mean score over the rotations about the insertion axis; below: the standard
-// deviation of that same orientation's score. The best orientation overall is marked.
-void drawScoreMap(const estimation::OrientationGrid& grid,
-                  const estimation::OrientationScores& scores, int best_orientation,
-                  const std::string& hole_name, int samples, const std::string& path) {
-  const int tilts = grid.tiltCount();
-  figures::ScoreMapFigure figure;
-  figure.title = "Orientation scores against " + hole_name + " (" + std::to_string(samples) +
-                 " belief samples)";
-  figure.tilt_polar_deg.resize(tilts);
-  figure.tilt_azimuth_deg.resize(tilts);
-  figures::TiltMapPanel best_mean{"best mean score over the rotation about the insertion axis",
-                                  "mean score (mm)", Eigen::VectorXd(tilts)};
-  figures::TiltMapPanel best_std{"standard deviation of that orientation's score",
-                                 "standard deviation (mm)", Eigen::VectorXd(tilts)};
-  for (int t = 0; t < tilts; ++t) {
-    int best = grid.index(t, 0);
-    for (int a = 1; a < grid.axialCount(); ++a) {
-      if (scores.mean[grid.index(t, a)] > scores.mean[best]) best = grid.index(t, a);
-    }
-    const estimation::OrientationAngles angles = grid.angles(grid.index(t, 0));
-    figure.tilt_polar_deg[t] = angles.tilt_polar / kDegree;
-    figure.tilt_azimuth_deg[t] = angles.tilt_azimuth / kDegree;
-    best_mean.values[t] = 1000.0 * scores.mean[best];
-    best_std.values[t] = 1000.0 * scores.stddev[best];
-  }
-  figure.panels = {best_mean, best_std};
-  figure.marked_tilt = grid.tiltOf(best_orientation);
-  const estimation::OrientationAngles best = grid.angles(best_orientation);
-  std::ostringstream label;
-  label << "best orientation: tilt polar " << degrees(best.tilt_polar) << ", azimuth "
-        << degrees(best.tilt_azimuth) << ", axial " << degrees(best.axial) << "; mean score "
-        << std::fixed << std::setprecision(2) << 1000.0 * scores.mean[best_orientation] << " mm";
-  figure.marked_label = label.str();
-  figures::writeScoreMap(figure, path);
 }
 
 }  // namespace
@@ -233,9 +187,11 @@ int runScore(const std::vector<std::string>& args) {
   if (print_next) printNextSection(estimation::acquire(scorer, scores, surface, acquisition, rng));
   const std::filesystem::path out = parsed.value("--out").value_or(*belief_dir);
   std::filesystem::create_directories(out);
-  drawScoreMap(scorer.orientations(), scores, order.front(),
-               std::filesystem::path(*hole_file).filename().string(), samples,
-               (out / "score_map.png").string());
+  writeOrientationScoreMap(scorer.orientations(), scores, order.front(),
+                           "Orientation scores against " +
+                               std::filesystem::path(*hole_file).filename().string() + " (" +
+                               std::to_string(samples) + " belief samples)",
+                           (out / "score_map.png").string());
   std::cout << "{\"heat_map\": " << bt::jsonQuote((out / "score_map.png").string()) << "}\n";
   return 0;
 }
