@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "cli_args.hpp"
+#include "orientation_score_map.hpp"
+#include "tactex/evaluation/paper_mode_mission.hpp"
 #include "tactex/evaluation/simulated_mission.hpp"
 #include "tactex/executive/sqlite_logger.hpp"
 #include "tactex/figures/reconstruction_plot.hpp"
@@ -47,7 +49,8 @@ const char* const kRunHelp =
     "  --noise-cloud M     noise on the ideal mode's points (m, default 0)\n"
     "  --slip F            share of the roll not transmitted (kinematic/ideal, default 0)\n"
     "  --out DIR           report folder (default: tactex_run): report.json, run.sqlite,\n"
-    "                      cloud.ply, mean_mesh.ply, reconstruction.png\n";
+    "                      cloud.ply, mean_mesh.ply, reconstruction.png, score_map.png (the\n"
+    "                      last scoring step)\n";
 
 namespace {
 
@@ -242,6 +245,41 @@ class StepRecorder final : public nodes::MissionListener {
   nlohmann::json row_ = nlohmann::json::object();
 };
 
+// The last scoring pass, for the score map: per orientation its mean, spread and fit
+// probability (not the per-sample scores, which are megabytes per pass).
+class LastScoring final : public nodes::MissionListener {
+ public:
+  void scored(int step, const estimation::OrientationScores& scores, int best) override {
+    step_ = step;
+    best_ = best;
+    samples_ = static_cast<int>(scores.per_sample.cols());
+    scores_.mean = scores.mean;
+    scores_.stddev = scores.stddev;
+    scores_.fit_probability = scores.fit_probability;
+  }
+  [[nodiscard]] bool any() const { return best_ >= 0; }
+  [[nodiscard]] int step() const { return step_; }
+  [[nodiscard]] int best() const { return best_; }
+  [[nodiscard]] int samples() const { return samples_; }
+  [[nodiscard]] const estimation::OrientationScores& scores() const { return scores_; }
+
+ private:
+  int step_ = 0;
+  int best_ = -1;
+  int samples_ = 0;
+  estimation::OrientationScores scores_;
+};
+
+void writeScoreMap(const std::filesystem::path& out, const evaluation::MissionSpec& spec,
+                   const std::string& hole_name, const LastScoring& last) {
+  if (!last.any()) return;
+  std::ostringstream title;
+  title << "Orientation scores at step " << last.step() << " (" << evaluation::toString(spec.mode)
+        << ") against " << hole_name << ", " << last.samples() << " samples";
+  writeOrientationScoreMap(spec.scorer->orientations(), last.scores(), last.best(), title.str(),
+                           (out / "score_map.png").string());
+}
+
 void writeOutputs(const std::filesystem::path& out, const evaluation::MissionSpec& spec,
                   const evaluation::MissionOutcome& outcome) {
   nlohmann::json report;
@@ -294,14 +332,17 @@ int runRun(const std::vector<std::string>& raw) {
   if (args.has("--mesh") != args.has("--hole")) {
     throw UsageError("--mesh and --hole go together");
   }
+  std::string hole_name;
   if (args.has("--mesh")) {
     if (args.has("--object")) throw UsageError("--object or --mesh/--hole, not both");
     spec.task.mesh = geometry::loadObjectMesh(*args.value("--mesh"));
     spec.task.hole = robot::readHoleFile(*args.value("--hole"));
+    hole_name = std::filesystem::path(*args.value("--hole")).filename().string();
   } else {
     const std::uint64_t object = args.count("--object", 0);
     if (object > 14) throw UsageError("--object " + std::to_string(object) + ": expected 0..14");
     spec.task = sim::canonicalTask(static_cast<int>(object));
+    hole_name = "object " + std::to_string(object) + "'s hole";
   }
   spec.grasp = static_cast<int>(args.count("--grasp", 0));
   spec.seed = args.count("--seed", 1);
@@ -310,6 +351,8 @@ int runRun(const std::vector<std::string>& raw) {
   spec.cloud_noise = parseNoise(args, "--noise-cloud");
   spec.slip = parseReal(args, "--slip", 0.0);
   spec.validate();
+  // Built here rather than inside the mission, so the score map has its orientation grid.
+  spec.scorer = evaluation::paperModeScorerModel(spec.task);
 
   const std::filesystem::path out = args.value("--out").value_or("tactex_run");
   std::filesystem::create_directories(out);
@@ -317,7 +360,8 @@ int runRun(const std::vector<std::string>& raw) {
   std::filesystem::remove(database);
   auto progress = std::make_shared<RunProgress>(isatty(STDERR_FILENO) != 0);
   auto recorder = std::make_shared<StepRecorder>(database);
-  spec.listeners = {progress, recorder};
+  auto last_scoring = std::make_shared<LastScoring>();
+  spec.listeners = {progress, recorder, last_scoring};
   spec.attach_to_tree = [&database](bt::Tree& tree) -> std::shared_ptr<void> {
     return std::make_shared<bt::SqliteLogger>(tree, database);
   };
@@ -326,6 +370,7 @@ int runRun(const std::vector<std::string>& raw) {
   recorder.reset();
   spec.listeners.clear();
   writeOutputs(out, spec, outcome);
+  writeScoreMap(out, spec, hole_name, *last_scoring);
   std::cout << outcome.summary() << "\n";
   return outcome.success ? 0 : 1;
 }

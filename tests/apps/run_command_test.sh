@@ -2,7 +2,8 @@
 # `tactex run` refuses bad input before anything moves: a missing hole file, a broken mesh, a
 # tree naming an unknown policy, a tree that leaves out a port a node requires, a negative
 # noise level. Each exits non-zero within 5 s (a mission takes longer than that), writes no
-# report, and names the file, the line or the value.
+# report, and names the file, the line or the value. Then a mission that scores once writes
+# its report folder with the score map of that step.
 # Usage: run_command_test.sh TACTEX_BINARY
 set -euo pipefail
 tactex=$1
@@ -75,11 +76,43 @@ policy_line=$(grep -n 'policy="thompson"' "$work/trees/unknown_policy.xml" | cut
 refused unknown_policy "unknown_policy.xml:$policy_line" "'thompson'" "ucb" "exploit" "explore" \
   "random" -- "$work/trees/unknown_policy.xml" --sim kinematic
 
-sed -i 's/<UpdateBelief points="{points}" /<UpdateBelief /' "$work/trees/subtrees/exploration_step.xml"
-port_line=$(grep -n '<UpdateBelief ' "$work/trees/subtrees/exploration_step.xml" | cut -d: -f1)
+cp -r "$trees" "$work/trees_without_port"
+step_tree=$work/trees_without_port/subtrees/exploration_step.xml
+sed -i 's/<UpdateBelief points="{points}" /<UpdateBelief /' "$step_tree"
+port_line=$(grep -n '<UpdateBelief ' "$step_tree" | cut -d: -f1)
 refused missing_port "exploration_step.xml:$port_line" "UpdateBelief" "'points'" -- \
-  "$work/trees/insert_unknown_object.xml" --sim kinematic
+  "$work/trees_without_port/insert_unknown_object.xml" --sim kinematic
 
 refused negative_noise "--noise-depth" "-0.001" ">= 0" -- --noise-depth -0.001 --sim kinematic
 refused negative_cloud_noise "--noise-cloud" "-1e-4" -- --noise-cloud -1e-4 --sim ideal
+
+# The report folder of a mission that scores once: one exploration step, no insertion (the
+# mission then fails by the truth, and says so with exit code 1).
+cat > "$work/trees/explore_once.xml" <<'XML'
+<root BTCPP_format="4" main_tree_to_execute="ExploreOnce">
+  <include path="subtrees/reorient_to_target.xml"/>
+  <include path="subtrees/exploration_step.xml"/>
+  <BehaviorTree ID="ExploreOnce">
+    <Sequence>
+      <Script code="has_section := false"/>
+      <Grasp reason="{reason}"/>
+      <SubTree ID="ExplorationStep" _autoremap="true"/>
+    </Sequence>
+  </BehaviorTree>
+</root>
+XML
+set +e
+"$tactex" run "$work/trees/explore_once.xml" --sim ideal --object 2 --out "$work/once" \
+  > "$work/once.out" 2> "$work/once.err"
+code=$?
+set -e
+[[ $code == 1 ]] || fail "explore_once exited with $code: $(cat "$work/once.err")"
+grep -q '"steps": 1' "$work/once/report.json" || fail "report.json: $(cat "$work/once/report.json")"
+png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}'; }
+for figure in score_map.png reconstruction.png; do
+  [[ -s $work/once/$figure ]] || fail "tactex run wrote no $figure"
+  head -c 8 "$work/once/$figure" | od -An -c | grep -q 'P   N   G' || fail "$figure is not a PNG"
+done
+[[ $(png_size "$work/once/score_map.png") == "1000 1000" ]] ||
+  fail "score_map.png is $(png_size "$work/once/score_map.png")"
 echo "run command: ok"
