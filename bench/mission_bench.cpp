@@ -3,7 +3,8 @@
 // One decision, at the belief of step 5: what the nodes do between two explorations. The data
 // come from a real mission: five exploration steps of the ideal mode (canonical object 0,
 // grasp 0, seed 1) through the mission nodes, with no stop and no insertion, recording the
-// beliefs of steps 4 and 5. Each part is timed alone, then all of them in a row:
+// beliefs of steps 4 and 5 (counters: `sensed` points by step 5, `points` the belief keeps,
+// UpdateBelief's max_points). Each part is timed alone, then all of them in a row:
 //   BeliefUpdate  UpdateBelief's fit: the step-5 belief's points, warm-started from step 4
 //   Sampling      ScoreOrientations' 64 joint surface samples of the step-5 belief
 //   Scoring       FitScorer::scoreOrientations over every orientation of the tilt grid
@@ -16,8 +17,9 @@
 // wall time (%, from MissionOutcome::stage_seconds); "setup" is what lies outside every stage:
 // the world, the scoring model, loading the tree, and the truth afterwards.
 //
-// BLAS runs on one thread per worker, as in the tactex program: Time and CPU agree on an idle
-// machine, and Time is the one to read.
+// BLAS runs on one thread per worker, as in the tactex program, so everything runs on the
+// main thread: Time and CPU agree on an idle machine, and CPU is the figure to read on a
+// shared one.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -86,8 +88,12 @@ class BeliefRecorder final : public nodes::MissionListener {
     if (step == kDecisionStep - 1) previous = std::make_shared<estimation::ShapeBelief>(belief);
     if (step == kDecisionStep) current = std::make_shared<estimation::ShapeBelief>(belief);
   }
+  void explored(int step, const robot::SensedSection& section) override {
+    if (step == kDecisionStep) sensed_points = static_cast<int>(section.all_points.cols());
+  }
   std::shared_ptr<const estimation::ShapeBelief> previous;
   std::shared_ptr<const estimation::ShapeBelief> current;
+  int sensed_points = 0;  // before UpdateBelief keeps a subset (its max_points)
 };
 
 // Everything one decision at step 5 starts from.
@@ -96,6 +102,7 @@ struct DecisionInput {
   std::shared_ptr<const estimation::ShapeBelief> previous;  // step 4's fit
   std::shared_ptr<const estimation::ShapeBelief> current;   // step 5's fit
   Eigen::Matrix3Xd points;  // the points step 5's belief was fitted on (object frame)
+  int sensed_points = 0;    // the points sensed by step 5
   int steps = 0;
 };
 
@@ -128,6 +135,7 @@ const DecisionInput& decisionInput() {
                         .matrix();
     result.points.colwise() += result.current->centre();
     result.steps = outcome.steps;
+    result.sensed_points = recorder->sensed_points;
     return result;
   }();
   return input;
@@ -135,6 +143,7 @@ const DecisionInput& decisionInput() {
 
 void decisionCounters(benchmark::State& state, const DecisionInput& input) {
   state.counters["points"] = static_cast<double>(input.points.cols());
+  state.counters["sensed"] = input.sensed_points;
   state.counters["samples"] = kSamples;
   state.counters["orientations"] = input.model->orientations().size();
 }
