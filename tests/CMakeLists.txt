@@ -80,3 +80,18 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   set_tests_properties(install.find_package_outside PROPERTIES LABELS install TIMEOUT 900
                        PROCESSORS 2 RESOURCE_LOCK tactex_install_prefix)
 endif()
+
+# `tactex run` refuses bad input (files, trees, values) before anything moves.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_test(NAME apps.run_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/run_command_test.sh $<TARGET_FILE:tactex>)
+  set_tests_properties(apps.run_command PROPERTIES LABELS apps TIMEOUT 300)
+endif()
+
+# The score map `tactex score` and `tactex run` share is program code (apps/tools/); its test in
+# tests/apps/ compiles it in.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  target_sources(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/tools/orientation_score_map.cpp)
+  target_include_directories(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/tools)
+  target_link_libraries(tactex_apps_tests PRIVATE tactex::estimation)
+endif()
