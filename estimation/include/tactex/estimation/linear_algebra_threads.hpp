@@ -7,7 +7,7 @@
 // Policy: one BLAS thread per worker. Parallelism comes from the workers (a campaign's missions),
 // each BLAS call runs on its caller's thread, and results do not depend on the machine's core
 // count or on how many workers run. A program calls useLinearAlgebraThreadPolicy() once before
-// starting its workers (`tactex reconstruct` does, for its one worker); OPENBLAS_NUM_THREADS in
+// starting its workers (the tactex program does, first thing in main); OPENBLAS_NUM_THREADS in
 // the environment overrides the policy. The library itself changes nothing unless asked.
 #pragma once
 
