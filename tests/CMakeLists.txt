@@ -70,12 +70,13 @@ endif()
 # machine's cores (PROCESSORS), so ctest -j does not run heavy suites beside it.
 if(NOT TACTEX_EXECUTIVE_ONLY)
   add_test(NAME install.find_package_outside
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_outside
                    -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
                    -DBINDIR=${CMAKE_INSTALL_BINDIR} -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_build.cmake)
   set_tests_properties(install.find_package_outside PROPERTIES LABELS install TIMEOUT 900
-                       PROCESSORS 2 RESOURCE_LOCK tactex_install_prefix)
+                       PROCESSORS 2)
 endif()
