@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Prints the link graph of the project's libraries and the tactex program as a mermaid
 # flowchart (the README's Layout section shows it), from `cmake --graphviz` on a configured
-# build tree. Fails when the graph has a cycle, or when estimation/ or control/ includes a
+# build tree. Fails when the graph has a cycle, or when estimation/, control/ or nodes/ includes a
 # sim/ header (they are robot-side: they see the world only through robot/).
 # Usage: scripts/dependency_graph.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
@@ -26,7 +26,7 @@ if ! tsort "$work/edges" >/dev/null 2>"$work/tsort.err"; then
   exit 1
 fi
 if grep -rn '#include "tactex/sim/' "$root_dir/estimation" "$root_dir/control" >&2; then
-  echo "dependency_graph.sh: estimation/ or control/ includes sim/ (above)" >&2
+  echo "dependency_graph.sh: estimation/, control/ or nodes/ includes sim/ (above)" >&2
   exit 1
 fi
 
