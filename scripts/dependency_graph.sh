@@ -25,7 +25,7 @@ if ! tsort "$work/edges" >/dev/null 2>"$work/tsort.err"; then
   cat "$work/tsort.err" >&2
   exit 1
 fi
-if grep -rn '#include "tactex/sim/' "$root_dir/estimation" "$root_dir/control" >&2; then
+if grep -rn '#include "tactex/sim/' "$root_dir/estimation" "$root_dir/control" "$root_dir/nodes" >&2; then
   echo "dependency_graph.sh: estimation/, control/ or nodes/ includes sim/ (above)" >&2
   exit 1
 fi
