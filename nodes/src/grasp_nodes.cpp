@@ -4,16 +4,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "mission_geometry.hpp"
 #include "node_support.hpp"
 #include "tactex/control/grasp_width.hpp"
 #include "tactex/nodes/mission_values.hpp"
 
 namespace tactex::nodes {
 namespace {
-
-bool bothRollersTouch(const robot::SensorFrame& frame) {
-  return frame.tactile[0].contactPixelCount() > 0 && frame.tactile[1].contactPixelCount() > 0;
-}
 
 double requirePositive(const bt::TreeNode& node, const std::string& port, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {
@@ -56,6 +53,10 @@ bt::NodeStatus Grasp::onStart() {
   timeout_ = requirePositive(*this, "timeout", requireInput<double>("timeout"));
   elapsed_ = 0.0;
   frames_in_contact_ = 0;
+  for (robot::Side side : robot::kBothSides) {
+    previous_fingers_[robot::index(side)] =
+        context_.grasper->latest().joints[robot::fingerJoint(side)];
+  }
   robot::stopAllMotion(*context_.grasper);
   return onRunning();
 }
@@ -64,18 +65,31 @@ bt::NodeStatus Grasp::onRunning() {
   keepGrip(*context_.grasper, squeeze_);
   const robot::SensorFrame frame = context_.grasper->step(context_.control_period);
   elapsed_ += context_.control_period;
-  frames_in_contact_ = bothRollersTouch(frame) ? frames_in_contact_ + 1 : 0;
+  // A finger squeezed toward a setpoint inside its reading and not moving is held by the
+  // object, even when the contact lies off its sensor's arc and the map shows nothing.
+  const double innermost = detail::leverFromFingers(context_.grasper->model(), frame);
+  bool held = innermost > 1e-3;
+  for (robot::Side side : robot::kBothSides) {
+    const int s = robot::index(side);
+    const double finger = frame.joints[robot::fingerJoint(side)];
+    const bool still = std::abs(finger - previous_fingers_[s]) < 1e-4;
+    previous_fingers_[s] = finger;
+    held = held && (frame.tactile[s].contactPixelCount() > 0 || (still && elapsed_ > 0.05));
+  }
+  frames_in_contact_ = held ? frames_in_contact_ + 1 : 0;
   // A few consecutive readings, so one noisy pixel does not count as a grasp.
   if (frames_in_contact_ >= 5) {
     std::ostringstream text;
-    text << "both rollers touch the object (" << frame.tactile[0].contactPixelCount() << " and "
+    text << "both fingers hold the object (" << frame.tactile[0].contactPixelCount() << " and "
          << frame.tactile[1].contactPixelCount() << " contact pixels)";
     detail::noteNode(*this, context_, text.str());
     return bt::NodeStatus::kSuccess;
   }
   if (elapsed_ >= timeout_) {
     std::ostringstream reason;
-    reason << "no grasp: after " << elapsed_ << " s the rollers show "
+    reason << "no grasp: after " << elapsed_ << " s the fingers still move or have closed ("
+           << frame.joints[robot::kLeftFinger] * 1e3 << " and "
+           << frame.joints[robot::kRightFinger] * 1e3 << " mm), the rollers show "
            << frame.tactile[0].contactPixelCount() << " (left) and "
            << frame.tactile[1].contactPixelCount() << " (right) contact pixels";
     return detail::failNode(*this, context_, reason.str());
@@ -122,9 +136,7 @@ bool ExploreSection::startRolling() {
   // both contacts were on the grasp axis.
   std::optional<double> lever = control::measuredHalfSeparation(model, frame);
   if (!lever) {
-    const double from_fingers =
-        model.finger_offset - model.roller_radius +
-        0.5 * (frame.joints[robot::kLeftFinger] + frame.joints[robot::kRightFinger]);
+    const double from_fingers = detail::leverFromFingers(model, frame);
     if (!(from_fingers > 0.0)) return false;
     lever = from_fingers;
     context_.log.note(name(), "a roller shows no contact; lever from the fingers: " +

@@ -3,6 +3,7 @@
 // gathers the section.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "tactex/executive/tree_node.hpp"
@@ -30,6 +31,7 @@ class Grasp final : public bt::StatefulActionNode {
   double timeout_ = 2.0;
   double elapsed_ = 0.0;
   int frames_in_contact_ = 0;
+  std::array<double, 2> previous_fingers_{0.0, 0.0};
 };
 
 class ExploreSection final : public bt::StatefulActionNode {

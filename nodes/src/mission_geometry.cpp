@@ -4,6 +4,11 @@
 
 namespace tactex::nodes::detail {
 
+double leverFromFingers(const robot::GripperModel& model, const robot::SensorFrame& frame) {
+  return model.finger_offset - model.roller_radius +
+         0.5 * (frame.joints[robot::kLeftFinger] + frame.joints[robot::kRightFinger]);
+}
+
 Eigen::Isometry3d worldFromHand(const robot::RollerGrasper& grasper) {
   const robot::SensorFrame& frame = grasper.latest();
   return robot::GripperModel::handFrame(frame.flange_pose, frame.joints);

@@ -11,6 +11,11 @@
 
 namespace tactex::nodes::detail {
 
+// The contact half-separation as if both contacts lay on the grasp axis, from the finger
+// readings alone (m): what a lever is when a contact sits off a sensor's arc. Not positive
+// when the fingers have closed past the grasp centre.
+double leverFromFingers(const robot::GripperModel& model, const robot::SensorFrame& frame);
+
 // World <- hand from the newest reading.
 Eigen::Isometry3d worldFromHand(const robot::RollerGrasper& grasper);
 

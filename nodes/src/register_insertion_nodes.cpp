@@ -11,7 +11,7 @@ namespace tactex::nodes {
 void registerInsertionNodes(bt::Factory& factory, MissionContext& context) {
   using detail::registerMissionNode;
   registerMissionNode<Grasp>(factory, "Grasp", context,
-                             "close the fingers on the object until both rollers touch it");
+                             "close the fingers on the object until both hold it");
   registerMissionNode<ExploreSection>(
       factory, "ExploreSection", context,
       "roll the object one full turn about the roller axis, sensing that section");

@@ -24,21 +24,24 @@ PlanReorientation::PlanReorientation(const std::string& name, bt::NodeConfig con
 
 bt::PortList PlanReorientation::providedPorts() {
   return {bt::Required(bt::InputPort<TargetHandle>("target", "the orientation to reach")),
-          bt::InputPort<double>("half_separation", "0.02",
-                                "lever to assume when a roller shows no contact [m], > 0"),
+          bt::InputPort<double>("half_separation",
+                                "lever to assume when a roller shows no contact [m], > 0; "
+                                "default: from the finger readings"),
           bt::OutputPort<PlanHandle>("plan", "the plan, with the flange target it reaches"),
           detail::reasonPort()};
 }
 
 bt::NodeStatus PlanReorientation::tick() {
   const auto target = requireInput<TargetHandle>("target");
-  const double half_separation = requireInput<double>("half_separation");
+  robot::RollerGrasper& grasper = *context_.grasper;
+  const double half_separation =
+      getInput<double>("half_separation")
+          .value_or(detail::leverFromFingers(grasper.model(), grasper.latest()));
   if (!(half_separation > 0.0)) {
     throw bt::RuntimeError("node " + describe() + ": port 'half_separation' = " +
                            robot::formatParameterValue(half_separation) + ", expected > 0");
   }
   if (!target) return detail::failNode(*this, context_, "no target orientation");
-  robot::RollerGrasper& grasper = *context_.grasper;
   if (!motion_) motion_.emplace(grasper.model());
   const Eigen::Quaterniond estimate = detail::flangeFromObject(grasper, *context_.sensing);
   const Eigen::Quaterniond flange_target =
