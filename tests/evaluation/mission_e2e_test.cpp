@@ -27,11 +27,10 @@ evaluation::MissionSpec spec(int object, int grasp, evaluation::SensingMode mode
   return spec;
 }
 
-// Not met yet (issue 13's bar): measured 2-3 of 6. Each failure is a tree that inserted on a
-// belief that said fit (probability 0.86-1.0) where the truth misses the hole by 3.2-7.6 mm;
-// the causes are the belief's over-confidence that issue 16 measured (one section's band
-// covers most of the object, the GP cannot follow sharp radial steps, a 3 mm success bound).
-// Run it with --gtest_also_run_disabled_tests.
+// Not met yet (issue 13's bar): measured 2 of 6 (12 of 30 over all 15 objects). The failures
+// insert where the truth misses by 3.2-7.6 mm, mostly on beliefs that said fit with
+// probability 0.8 or more: the belief is over-confident (README, "Insertion missions"). Run it
+// with --gtest_also_run_disabled_tests.
 TEST(MissionEndToEnd, DISABLED_IdealSensingInsertsAtLeastFiveOfSixWithinTheBudget) {
   int successes = 0;
   std::ostringstream record;
