@@ -1,6 +1,8 @@
 #include "cli_args.hpp"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 namespace tactex::cli {
 
@@ -13,6 +15,17 @@ std::uint64_t ParsedArgs::count(const std::string& flag, std::uint64_t fallback)
     throw UsageError(flag + " expects a non-negative integer, got '" + *text + "'");
   }
   return n;
+}
+
+double ParsedArgs::real(const std::string& flag, double fallback) const {
+  auto text = value(flag);
+  if (!text) return fallback;
+  char* end = nullptr;
+  const double number = std::strtod(text->c_str(), &end);
+  if (end == text->c_str() || *end != '\0' || !std::isfinite(number)) {
+    throw UsageError(flag + " expects a finite number, got '" + *text + "'");
+  }
+  return number;
 }
 
 ParsedArgs parseArgs(const std::vector<std::string>& args, const std::set<std::string>& with_value,

@@ -34,6 +34,9 @@ struct ParsedArgs {
     return it == values.end() ? std::vector<std::string>{} : it->second;
   }
   [[nodiscard]] std::uint64_t count(const std::string& flag, std::uint64_t fallback) const;
+  // The flag's value as a finite number, or `fallback` when absent; UsageError names the flag
+  // and the text otherwise.
+  [[nodiscard]] double real(const std::string& flag, double fallback) const;
 };
 
 // with_value: flags that take a value; without_value: switches.

@@ -54,22 +54,9 @@ const char* const kRunHelp =
 
 namespace {
 
-double parseReal(const ParsedArgs& args, const std::string& flag, double fallback) {
-  const auto text = args.value(flag);
-  if (!text) return fallback;
-  try {
-    std::size_t used = 0;
-    const double value = std::stod(*text, &used);
-    if (used != text->size()) throw std::invalid_argument(*text);
-    return value;
-  } catch (const std::exception&) {
-    throw UsageError(flag + " '" + *text + "': expected a number");
-  }
-}
-
 // A noise level (m) from the command line: refused here, naming the flag, when negative.
 double parseNoise(const ParsedArgs& args, const std::string& flag) {
-  const double value = parseReal(args, flag, 0.0);
+  const double value = args.real(flag, 0.0);
   if (!std::isfinite(value) || value < 0.0) {
     throw UsageError(flag + " '" + *args.value(flag) + "': expected a noise level >= 0 (m)");
   }
@@ -349,7 +336,7 @@ int runRun(const std::vector<std::string>& args) {
   spec.mode = evaluation::parseSensingMode(parsed.value("--sim").value_or("dynamic"));
   spec.depth_noise = parseNoise(parsed, "--noise-depth");
   spec.cloud_noise = parseNoise(parsed, "--noise-cloud");
-  spec.slip = parseReal(parsed, "--slip", 0.0);
+  spec.slip = parsed.real("--slip", 0.0);
   spec.validate();
   // Built here rather than inside the mission, so the score map has its orientation grid.
   spec.scorer = evaluation::paperModeScorerModel(spec.task);

@@ -48,17 +48,6 @@ const char* const kSimHelp =
 
 namespace {
 
-double parseReal(const ParsedArgs& parsed, const std::string& flag, double fallback) {
-  const auto text = parsed.value(flag);
-  if (!text) return fallback;
-  char* end = nullptr;
-  const double value = std::strtod(text->c_str(), &end);
-  if (end == text->c_str() || *end != '\0' || !std::isfinite(value)) {
-    throw UsageError(flag + " expects a finite number, got '" + *text + "'");
-  }
-  return value;
-}
-
 std::string requireValue(const ParsedArgs& parsed, const std::string& flag) {
   const auto text = parsed.value(flag);
   if (!text) throw UsageError(flag + " is required");
@@ -175,12 +164,12 @@ int runRoll(const ParsedArgs& parsed) {
   const auto object = static_cast<int>(parsed.count("--object", 0));
   if (!parsed.value("--object")) throw UsageError("--object is required");
   if (object > 14) throw UsageError("--object expects 0..14, got " + std::to_string(object));
-  const double seconds = parseReal(parsed, "--seconds", -1.0);
+  const double seconds = parsed.real("--seconds", -1.0);
   if (!(seconds > 0.0)) throw UsageError("--seconds expects a positive number of seconds");
-  const double rate = parseReal(parsed, "--roll-rate", 3.14);
+  const double rate = parsed.real("--roll-rate", 3.14);
   sim::WorldConfig config;
-  config.slip.fraction = parseReal(parsed, "--slip", 0.0);
-  config.depth_noise_sigma = parseReal(parsed, "--depth-noise", 0.0);
+  config.slip.fraction = parsed.real("--slip", 0.0);
+  config.depth_noise_sigma = parsed.real("--depth-noise", 0.0);
   config.seed = parsed.count("--seed", 1);
   std::filesystem::create_directories(out);
 
