@@ -37,6 +37,8 @@ function(tactex_install)
 
   if(TARGET tactex)
     install(TARGETS tactex RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+    # `tactex run` looks for the shipped trees in <prefix>/share/tactex/trees.
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/trees/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tactex/trees)
   endif()
 
   install(EXPORT tactexTargets NAMESPACE tactex:: DESTINATION ${package_dir}
