@@ -88,12 +88,28 @@ endif()
 # machine's cores (PROCESSORS), so ctest -j does not run heavy suites beside it.
 if(NOT TACTEX_EXECUTIVE_ONLY)
   add_test(NAME install.find_package_outside
-           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DBUILD_DIR=${PROJECT_BINARY_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_outside
                    -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
                    -DBINDIR=${CMAKE_INSTALL_BINDIR} -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_build.cmake)
   set_tests_properties(install.find_package_outside PROPERTIES LABELS install TIMEOUT 900
-                       PROCESSORS 2 RESOURCE_LOCK tactex_install_prefix)
+                       PROCESSORS 2)
+endif()
+
+# `tactex run` refuses bad input (files, trees, values) before anything moves.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_test(NAME apps.run_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/run_command_test.sh $<TARGET_FILE:tactex>)
+  set_tests_properties(apps.run_command PROPERTIES LABELS apps TIMEOUT 300)
+endif()
+
+# The score map `tactex score` and `tactex run` share is program code (apps/tools/); its test in
+# tests/apps/ compiles it in.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  target_sources(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/tools/orientation_score_map.cpp)
+  target_include_directories(tactex_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/tools)
+  target_link_libraries(tactex_apps_tests PRIVATE tactex::estimation)
 endif()

@@ -1,8 +1,10 @@
 // `tactex run`: one insertion mission, a behavior tree over the simulated roller grasper, from
 // the first grasp to the insertion, with a live progress display and a report folder.
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,10 +14,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "cli_args.hpp"
+#include "orientation_score_map.hpp"
+#include "tactex/evaluation/paper_mode_mission.hpp"
 #include "tactex/evaluation/simulated_mission.hpp"
 #include "tactex/executive/sqlite_logger.hpp"
 #include "tactex/figures/reconstruction_plot.hpp"
@@ -46,21 +49,18 @@ const char* const kRunHelp =
     "  --noise-cloud M     noise on the ideal mode's points (m, default 0)\n"
     "  --slip F            share of the roll not transmitted (kinematic/ideal, default 0)\n"
     "  --out DIR           report folder (default: tactex_run): report.json, run.sqlite,\n"
-    "                      cloud.ply, mean_mesh.ply, reconstruction.png\n";
+    "                      cloud.ply, mean_mesh.ply, reconstruction.png, score_map.png (the\n"
+    "                      last scoring step)\n";
 
 namespace {
 
-double parseReal(const ParsedArgs& args, const std::string& flag, double fallback) {
-  const auto text = args.value(flag);
-  if (!text) return fallback;
-  try {
-    std::size_t used = 0;
-    const double value = std::stod(*text, &used);
-    if (used != text->size()) throw std::invalid_argument(*text);
-    return value;
-  } catch (const std::exception&) {
-    throw UsageError(flag + " '" + *text + "': expected a number");
+// A noise level (m) from the command line: refused here, naming the flag, when negative.
+double parseNoise(const ParsedArgs& args, const std::string& flag) {
+  const double value = args.real(flag, 0.0);
+  if (!std::isfinite(value) || value < 0.0) {
+    throw UsageError(flag + " '" + *args.value(flag) + "': expected a noise level >= 0 (m)");
   }
+  return value;
 }
 
 std::string defaultTree() {
@@ -130,10 +130,11 @@ class StepRecorder final : public nodes::MissionListener {
     if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) {
       throw std::runtime_error("cannot open " + path + ": " + sqlite3_errmsg(db_));
     }
-    exec("CREATE TABLE IF NOT EXISTS exploration_steps(step INTEGER, section_axis TEXT, "
-         "points INTEGER, length_scale REAL, signal_variance REAL, noise_variance REAL, "
-         "best_orientation INTEGER, best_fit_probability REAL, chosen_orientation INTEGER, "
-         "chosen_policy TEXT, chosen_mean REAL, chosen_stddev REAL, chosen_acquisition REAL)");
+    exec(
+        "CREATE TABLE IF NOT EXISTS exploration_steps(step INTEGER, section_axis TEXT, "
+        "points INTEGER, length_scale REAL, signal_variance REAL, noise_variance REAL, "
+        "best_orientation INTEGER, best_fit_probability REAL, chosen_orientation INTEGER, "
+        "chosen_policy TEXT, chosen_mean REAL, chosen_stddev REAL, chosen_acquisition REAL)");
     exec("CREATE TABLE IF NOT EXISTS mission_notes(node TEXT, failed INTEGER, text TEXT)");
   }
   ~StepRecorder() override {
@@ -193,13 +194,22 @@ class StepRecorder final : public nodes::MissionListener {
   }
   void flushStep() {
     if (row_.empty()) return;
-    static const char* const kColumns[] = {
-        "step", "section_axis", "points", "length_scale", "signal_variance", "noise_variance",
-        "best_orientation", "best_fit_probability", "chosen_orientation", "chosen_policy",
-        "chosen_mean", "chosen_stddev", "chosen_acquisition"};
+    static const char* const kColumns[] = {"step",
+                                           "section_axis",
+                                           "points",
+                                           "length_scale",
+                                           "signal_variance",
+                                           "noise_variance",
+                                           "best_orientation",
+                                           "best_fit_probability",
+                                           "chosen_orientation",
+                                           "chosen_policy",
+                                           "chosen_mean",
+                                           "chosen_stddev",
+                                           "chosen_acquisition"};
     sqlite3_stmt* statement = nullptr;
-    sqlite3_prepare_v2(db_, "INSERT INTO exploration_steps VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)",
-                       -1, &statement, nullptr);
+    sqlite3_prepare_v2(db_, "INSERT INTO exploration_steps VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)", -1,
+                       &statement, nullptr);
     int index = 1;
     for (const char* column : kColumns) {
       const auto it = row_.find(column);
@@ -221,6 +231,41 @@ class StepRecorder final : public nodes::MissionListener {
   sqlite3* db_ = nullptr;
   nlohmann::json row_ = nlohmann::json::object();
 };
+
+// The last scoring pass, for the score map: per orientation its mean, spread and fit
+// probability (not the per-sample scores, which are megabytes per pass).
+class LastScoring final : public nodes::MissionListener {
+ public:
+  void scored(int step, const estimation::OrientationScores& scores, int best) override {
+    step_ = step;
+    best_ = best;
+    samples_ = static_cast<int>(scores.per_sample.cols());
+    scores_.mean = scores.mean;
+    scores_.stddev = scores.stddev;
+    scores_.fit_probability = scores.fit_probability;
+  }
+  [[nodiscard]] bool any() const { return best_ >= 0; }
+  [[nodiscard]] int step() const { return step_; }
+  [[nodiscard]] int best() const { return best_; }
+  [[nodiscard]] int samples() const { return samples_; }
+  [[nodiscard]] const estimation::OrientationScores& scores() const { return scores_; }
+
+ private:
+  int step_ = 0;
+  int best_ = -1;
+  int samples_ = 0;
+  estimation::OrientationScores scores_;
+};
+
+void writeScoreMap(const std::filesystem::path& out, const evaluation::MissionSpec& spec,
+                   const std::string& hole_name, const LastScoring& last) {
+  if (!last.any()) return;
+  std::ostringstream title;
+  title << "Orientation scores at step " << last.step() << " (" << evaluation::toString(spec.mode)
+        << ") against " << hole_name << ", " << last.samples() << " samples";
+  writeOrientationScoreMap(spec.scorer->orientations(), last.scores(), last.best(), title.str(),
+                           (out / "score_map.png").string());
+}
 
 void writeOutputs(const std::filesystem::path& out, const evaluation::MissionSpec& spec,
                   const evaluation::MissionOutcome& outcome) {
@@ -263,42 +308,47 @@ void writeOutputs(const std::filesystem::path& out, const evaluation::MissionSpe
 
 }  // namespace
 
-int runRun(const std::vector<std::string>& raw) {
-  const ParsedArgs args =
-      parseArgs(raw,
-                {"--object", "--mesh", "--hole", "--grasp", "--seed", "--sim", "--noise-depth",
-                 "--noise-cloud", "--slip", "--out"},
-                {});
-  if (args.positional.size() > 1) throw UsageError("at most one TREE.xml");
+int runRun(const std::vector<std::string>& args) {
+  const ParsedArgs parsed = parseArgs(args,
+                                      {"--object", "--mesh", "--hole", "--grasp", "--seed", "--sim",
+                                       "--noise-depth", "--noise-cloud", "--slip", "--out"},
+                                      {});
+  if (parsed.positional.size() > 1) throw UsageError("at most one TREE.xml");
   evaluation::MissionSpec spec;
-  spec.tree_path = args.positional.empty() ? defaultTree() : args.positional[0];
-  if (args.has("--mesh") != args.has("--hole")) {
+  spec.tree_path = parsed.positional.empty() ? defaultTree() : parsed.positional[0];
+  if (parsed.has("--mesh") != parsed.has("--hole")) {
     throw UsageError("--mesh and --hole go together");
   }
-  if (args.has("--mesh")) {
-    if (args.has("--object")) throw UsageError("--object or --mesh/--hole, not both");
-    spec.task.mesh = geometry::loadObjectMesh(*args.value("--mesh"));
-    spec.task.hole = robot::readHoleFile(*args.value("--hole"));
+  std::string hole_name;
+  if (parsed.has("--mesh")) {
+    if (parsed.has("--object")) throw UsageError("--object or --mesh/--hole, not both");
+    spec.task.mesh = geometry::loadObjectMesh(*parsed.value("--mesh"));
+    spec.task.hole = robot::readHoleFile(*parsed.value("--hole"));
+    hole_name = std::filesystem::path(*parsed.value("--hole")).filename().string();
   } else {
-    const std::uint64_t object = args.count("--object", 0);
+    const std::uint64_t object = parsed.count("--object", 0);
     if (object > 14) throw UsageError("--object " + std::to_string(object) + ": expected 0..14");
     spec.task = sim::canonicalTask(static_cast<int>(object));
+    hole_name = "object " + std::to_string(object) + "'s hole";
   }
-  spec.grasp = static_cast<int>(args.count("--grasp", 0));
-  spec.seed = args.count("--seed", 1);
-  spec.mode = evaluation::parseSensingMode(args.value("--sim").value_or("dynamic"));
-  spec.depth_noise = parseReal(args, "--noise-depth", 0.0);
-  spec.cloud_noise = parseReal(args, "--noise-cloud", 0.0);
-  spec.slip = parseReal(args, "--slip", 0.0);
+  spec.grasp = static_cast<int>(parsed.count("--grasp", 0));
+  spec.seed = parsed.count("--seed", 1);
+  spec.mode = evaluation::parseSensingMode(parsed.value("--sim").value_or("dynamic"));
+  spec.depth_noise = parseNoise(parsed, "--noise-depth");
+  spec.cloud_noise = parseNoise(parsed, "--noise-cloud");
+  spec.slip = parsed.real("--slip", 0.0);
   spec.validate();
+  // Built here rather than inside the mission, so the score map has its orientation grid.
+  spec.scorer = evaluation::paperModeScorerModel(spec.task);
 
-  const std::filesystem::path out = args.value("--out").value_or("tactex_run");
+  const std::filesystem::path out = parsed.value("--out").value_or("tactex_run");
   std::filesystem::create_directories(out);
   const std::string database = (out / "run.sqlite").string();
   std::filesystem::remove(database);
   auto progress = std::make_shared<RunProgress>(isatty(STDERR_FILENO) != 0);
   auto recorder = std::make_shared<StepRecorder>(database);
-  spec.listeners = {progress, recorder};
+  auto last_scoring = std::make_shared<LastScoring>();
+  spec.listeners = {progress, recorder, last_scoring};
   spec.attach_to_tree = [&database](bt::Tree& tree) -> std::shared_ptr<void> {
     return std::make_shared<bt::SqliteLogger>(tree, database);
   };
@@ -307,6 +357,7 @@ int runRun(const std::vector<std::string>& raw) {
   recorder.reset();
   spec.listeners.clear();
   writeOutputs(out, spec, outcome);
+  writeScoreMap(out, spec, hole_name, *last_scoring);
   std::cout << outcome.summary() << "\n";
   return outcome.success ? 0 : 1;
 }

@@ -29,8 +29,7 @@ Eigen::Matrix3Xd subsample(const Eigen::Matrix3Xd& points, int count, std::mt199
 
 }  // namespace
 
-UpdateBelief::UpdateBelief(const std::string& name, bt::NodeConfig config,
-                           MissionContext& context)
+UpdateBelief::UpdateBelief(const std::string& name, bt::NodeConfig config, MissionContext& context)
     : bt::ActionNode(name, std::move(config)), context_(context) {
   detail::checkLiteralParameters(*this, estimation::ShapeBeliefOptions::parameters());
 }
@@ -41,8 +40,7 @@ bt::PortList UpdateBelief::providedPorts() {
       bt::InputPort<BeliefHandle>("previous", "the belief to warm-start the fit from"),
       bt::InputPort<int>("max_points", "600",
                          "points the belief keeps at most (a random subset beyond), >= 16"),
-      bt::OutputPort<BeliefHandle>("belief", "the fitted shape belief"),
-      detail::reasonPort()};
+      bt::OutputPort<BeliefHandle>("belief", "the fitted shape belief"), detail::reasonPort()};
   detail::addParameterPorts(ports, estimation::ShapeBeliefOptions::parameters());
   return ports;
 }
@@ -69,8 +67,8 @@ bt::NodeStatus UpdateBelief::tick() {
   context_.log.beliefUpdated(context_.log.step(), *belief);
   const estimation::GpHyperparameters& hyper = belief->hyperparameters();
   std::ostringstream text;
-  text << belief->pointCount() << " points, length scale " << hyper.length_scale
-       << ", signal sd " << std::sqrt(hyper.signal_variance) * 1e3 << " mm, noise sd "
+  text << belief->pointCount() << " points, length scale " << hyper.length_scale << ", signal sd "
+       << std::sqrt(hyper.signal_variance) * 1e3 << " mm, noise sd "
        << std::sqrt(hyper.noise_variance) * 1e3 << " mm";
   detail::noteNode(*this, context_, text.str());
   setOutput("belief", BeliefHandle(std::move(belief)));
@@ -84,6 +82,9 @@ ScoreOrientations::ScoreOrientations(const std::string& name, bt::NodeConfig con
 bt::PortList ScoreOrientations::providedPorts() {
   return {bt::Required(bt::InputPort<BeliefHandle>("belief", "the shape belief to sample")),
           bt::InputPort<int>("samples", "64", "joint surface samples per scoring pass, >= 2"),
+          bt::InputPort<double>("fit_error",
+                                "insertion error a sample must stay below to count as a fit "
+                                "[m], > 0; default: the scorer's success error"),
           bt::OutputPort<ScoresHandle>("scores", "the belief, its samples and every score"),
           bt::OutputPort<TargetHandle>("best", "the orientation most likely to fit"),
           bt::OutputPort<double>("best_fit_probability", "its fit probability, in [0, 1]"),
@@ -94,8 +95,8 @@ bt::NodeStatus ScoreOrientations::tick() {
   const auto belief = requireInput<BeliefHandle>("belief");
   const int samples = requireInput<int>("samples");
   if (samples < 2) {
-    throw bt::RuntimeError("node " + describe() + ": port 'samples' = " +
-                           std::to_string(samples) + ", expected >= 2");
+    throw bt::RuntimeError("node " + describe() + ": port 'samples' = " + std::to_string(samples) +
+                           ", expected >= 2");
   }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief to score");
   if (!scorer_) scorer_ = std::make_unique<estimation::FitScorer>(context_.scorer);
@@ -104,6 +105,17 @@ bt::NodeStatus ScoreOrientations::tick() {
   scored->samples = belief->sample(context_.scorer->sharedGrid(), samples, context_.rng);
   scored->samples.holdRadiiAtLeast();
   scorer_->scoreOrientations(scored->samples, scored->scores);
+  if (const auto fit_error = getInput<double>("fit_error")) {
+    if (!(*fit_error > 0.0)) {
+      throw bt::RuntimeError("node " + describe() + ": port 'fit_error' = " +
+                             robot::formatParameterValue(*fit_error) + ", expected > 0");
+    }
+    // A fit is a sample whose orientation score keeps the error below the bound.
+    const Eigen::MatrixXf& per_sample = scored->scores.per_sample;
+    const auto bound = static_cast<float>(-*fit_error);
+    scored->scores.fit_probability =
+        (per_sample.array() > bound).cast<double>().rowwise().mean().matrix();
+  }
   scored->best = estimation::bestOrientation(scored->scores);
   const int step = context_.log.step();
   context_.log.scored(step, scored->scores, scored->best);
@@ -144,8 +156,8 @@ bt::NodeStatus SelectSection::tick() {
   if (!scored) return detail::failNode(*this, context_, "no scores to choose from");
   const auto settings =
       detail::optionsFromPorts(*this, estimation::AcquisitionSettings::parameters());
-  const estimation::SectionChoice choice =
-      estimation::acquire(*context_.scorer, scored->scores, scored->samples, settings, context_.rng);
+  const estimation::SectionChoice choice = estimation::acquire(
+      *context_.scorer, scored->scores, scored->samples, settings, context_.rng);
   context_.log.selected(context_.log.step(), choice);
   auto target = std::make_shared<OrientationTarget>();
   target->purpose = OrientationTarget::Purpose::kExplore;

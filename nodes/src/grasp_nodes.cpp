@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "mission_geometry.hpp"
 #include "node_support.hpp"
 #include "tactex/control/grasp_width.hpp"
 #include "tactex/nodes/mission_values.hpp"
@@ -11,14 +12,10 @@
 namespace tactex::nodes {
 namespace {
 
-bool bothRollersTouch(const robot::SensorFrame& frame) {
-  return frame.tactile[0].contactPixelCount() > 0 && frame.tactile[1].contactPixelCount() > 0;
-}
-
 double requirePositive(const bt::TreeNode& node, const std::string& port, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {
-    throw bt::RuntimeError("node " + node.describe() + ": port '" + port + "' = " +
-                           robot::formatParameterValue(value) + ", expected > 0");
+    throw bt::RuntimeError("node " + node.describe() + ": port '" + port +
+                           "' = " + robot::formatParameterValue(value) + ", expected > 0");
   }
   return value;
 }
@@ -26,12 +23,17 @@ double requirePositive(const bt::TreeNode& node, const std::string& port, double
 }  // namespace
 
 void keepGrip(robot::RollerGrasper& grasper, double squeeze) {
-  const robot::JointLimits& limits = grasper.model().limits;
+  const robot::GripperModel& model = grasper.model();
+  // A finger that has lost the object follows its own reading inward, squeeze by squeeze; it
+  // stops where its roller's surface would reach the grasp centre (a contact off the sensor's
+  // arc shows no pixels, so a missing map alone cannot tell a lost object).
+  const double innermost =
+      std::max(model.limits.finger_min, model.roller_radius + 1e-3 - model.finger_offset);
   const robot::SensorFrame& frame = grasper.latest();
   for (robot::Side side : robot::kBothSides) {
     const double reading = frame.joints[robot::fingerJoint(side)];
     grasper.commandFingerSetpoint(
-        side, std::clamp(reading - squeeze, limits.finger_min, limits.finger_max));
+        side, std::clamp(reading - squeeze, innermost, model.limits.finger_max));
   }
 }
 
@@ -39,11 +41,11 @@ Grasp::Grasp(const std::string& name, bt::NodeConfig config, MissionContext& con
     : bt::StatefulActionNode(name, std::move(config)), context_(context) {}
 
 bt::PortList Grasp::providedPorts() {
-  return {bt::InputPort<double>("squeeze", "0.005",
-                                "finger setpoints this far inside the readings [m], > 0"),
-          bt::InputPort<double>("timeout", "2.0",
-                                "longest wait for both rollers to touch [s], > 0"),
-          detail::reasonPort()};
+  return {
+      bt::InputPort<double>("squeeze", "0.005",
+                            "finger setpoints this far inside the readings [m], > 0"),
+      bt::InputPort<double>("timeout", "2.0", "longest wait for both rollers to touch [s], > 0"),
+      detail::reasonPort()};
 }
 
 bt::NodeStatus Grasp::onStart() {
@@ -51,6 +53,10 @@ bt::NodeStatus Grasp::onStart() {
   timeout_ = requirePositive(*this, "timeout", requireInput<double>("timeout"));
   elapsed_ = 0.0;
   frames_in_contact_ = 0;
+  for (robot::Side side : robot::kBothSides) {
+    previous_fingers_[robot::index(side)] =
+        context_.grasper->latest().joints[robot::fingerJoint(side)];
+  }
   robot::stopAllMotion(*context_.grasper);
   return onRunning();
 }
@@ -59,18 +65,31 @@ bt::NodeStatus Grasp::onRunning() {
   keepGrip(*context_.grasper, squeeze_);
   const robot::SensorFrame frame = context_.grasper->step(context_.control_period);
   elapsed_ += context_.control_period;
-  frames_in_contact_ = bothRollersTouch(frame) ? frames_in_contact_ + 1 : 0;
+  // A finger squeezed toward a setpoint inside its reading and not moving is held by the
+  // object, even when the contact lies off its sensor's arc and the map shows nothing.
+  const double innermost = detail::leverFromFingers(context_.grasper->model(), frame);
+  bool held = innermost > 1e-3;
+  for (robot::Side side : robot::kBothSides) {
+    const int s = robot::index(side);
+    const double finger = frame.joints[robot::fingerJoint(side)];
+    const bool still = std::abs(finger - previous_fingers_[s]) < 1e-4;
+    previous_fingers_[s] = finger;
+    held = held && (frame.tactile[s].contactPixelCount() > 0 || (still && elapsed_ > 0.05));
+  }
+  frames_in_contact_ = held ? frames_in_contact_ + 1 : 0;
   // A few consecutive readings, so one noisy pixel does not count as a grasp.
   if (frames_in_contact_ >= 5) {
     std::ostringstream text;
-    text << "both rollers touch the object (" << frame.tactile[0].contactPixelCount() << " and "
+    text << "both fingers hold the object (" << frame.tactile[0].contactPixelCount() << " and "
          << frame.tactile[1].contactPixelCount() << " contact pixels)";
     detail::noteNode(*this, context_, text.str());
     return bt::NodeStatus::kSuccess;
   }
   if (elapsed_ >= timeout_) {
     std::ostringstream reason;
-    reason << "no grasp: after " << elapsed_ << " s the rollers show "
+    reason << "no grasp: after " << elapsed_ << " s the fingers still move or have closed ("
+           << frame.joints[robot::kLeftFinger] * 1e3 << " and "
+           << frame.joints[robot::kRightFinger] * 1e3 << " mm), the rollers show "
            << frame.tactile[0].contactPixelCount() << " (left) and "
            << frame.tactile[1].contactPixelCount() << " (right) contact pixels";
     return detail::failNode(*this, context_, reason.str());
@@ -87,38 +106,54 @@ ExploreSection::ExploreSection(const std::string& name, bt::NodeConfig config,
     : bt::StatefulActionNode(name, std::move(config)), context_(context) {}
 
 bt::PortList ExploreSection::providedPorts() {
-  return {bt::InputPort<double>("roll_rate", "2.0", "rate of each roller [rad/s], > 0"),
-          bt::InputPort<double>("turns", "1.05",
-                                "object turns to roll; a little over one closes the loop, > 0"),
-          bt::InputPort<double>("squeeze", "0.005",
-                                "finger setpoints this far inside the readings [m], > 0"),
-          bt::OutputPort<PointsHandle>("points", "every surface point sensed so far (object frame)"),
-          bt::OutputPort<Eigen::Vector3d>("axis", "the explored section's axis (object frame)"),
-          bt::OutputPort<int>("step", "the exploration step just finished (1 for the first)"),
-          detail::reasonPort()};
+  return {
+      bt::InputPort<double>("roll_rate", "2.0", "rate of each roller [rad/s], > 0"),
+      bt::InputPort<double>("turns", "1.05",
+                            "object turns to roll; a little over one closes the loop, > 0"),
+      bt::InputPort<double>("squeeze", "0.005",
+                            "finger setpoints this far inside the readings [m], > 0"),
+      bt::OutputPort<PointsHandle>("points", "every surface point sensed so far (object frame)"),
+      bt::OutputPort<Eigen::Vector3d>("axis", "the explored section's axis (object frame)"),
+      bt::OutputPort<int>("step", "the exploration step just finished (1 for the first)"),
+      detail::reasonPort()};
 }
 
 bt::NodeStatus ExploreSection::onStart() {
   roll_rate_ = requirePositive(*this, "roll_rate", requireInput<double>("roll_rate"));
   turns_ = requirePositive(*this, "turns", requireInput<double>("turns"));
   squeeze_ = requirePositive(*this, "squeeze", requireInput<double>("squeeze"));
-  const robot::GripperModel& model = context_.grasper->model();
-  roll_rate_ = std::min(roll_rate_, model.limits.roll_rate_max);
-  const robot::SensorFrame& frame = context_.grasper->latest();
-  // The object turns r / d radians per roller radian (d the contact half-separation).
-  const std::optional<double> lever = control::measuredHalfSeparation(model, frame);
-  if (!lever) {
-    return detail::failNode(*this, context_,
-                            "lost grasp: a roller shows no contact before exploring");
-  }
-  duration_ = turns_ * 2.0 * M_PI * *lever / (model.roller_radius * roll_rate_);
+  roll_rate_ = std::min(roll_rate_, context_.grasper->model().limits.roll_rate_max);
+  duration_ = 0.0;
   elapsed_ = 0.0;
-  context_.log.beginStep();
-  context_.sensing->beginSection();
   return onRunning();
 }
 
+bool ExploreSection::startRolling() {
+  const robot::GripperModel& model = context_.grasper->model();
+  const robot::SensorFrame& frame = context_.grasper->latest();
+  // The object turns r / d radians per roller radian (d the contact half-separation), d from
+  // the tactile maps; when a contact lies off a sensor's arc, from the finger readings as if
+  // both contacts were on the grasp axis.
+  std::optional<double> lever = control::measuredHalfSeparation(model, frame);
+  if (!lever) {
+    const double from_fingers = detail::leverFromFingers(model, frame);
+    if (!(from_fingers > 0.0)) return false;
+    lever = from_fingers;
+    context_.log.note(name(), "a roller shows no contact; lever from the fingers: " +
+                                  robot::formatParameterValue(from_fingers) + " m");
+  }
+  duration_ = turns_ * 2.0 * M_PI * *lever / (model.roller_radius * roll_rate_);
+  context_.log.beginStep();
+  context_.sensing->beginSection();
+  return true;
+}
+
 bt::NodeStatus ExploreSection::onRunning() {
+  if (duration_ <= 0.0) {
+    if (startRolling()) return bt::NodeStatus::kRunning;
+    return detail::failNode(*this, context_,
+                            "lost grasp: the fingers have closed past the grasp centre");
+  }
   if (elapsed_ >= duration_) return finish();
   keepGrip(*context_.grasper, squeeze_);
   robot::JointRates rates;
@@ -150,7 +185,7 @@ bt::NodeStatus ExploreSection::finish() {
 
 void ExploreSection::onHalted() {
   robot::stopAllMotion(*context_.grasper);
-  context_.sensing->endSection();
+  if (duration_ > 0.0) (void)context_.sensing->endSection();
 }
 
 }  // namespace tactex::nodes

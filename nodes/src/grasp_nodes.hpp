@@ -3,6 +3,7 @@
 // gathers the section.
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "tactex/executive/tree_node.hpp"
@@ -10,9 +11,9 @@
 
 namespace tactex::nodes {
 
-// Keeps both finger setpoints `squeeze` (m) inside the fingers' readings, clamped to the
-// limits: the compliant fingers keep pressing on the object whatever its width under the
-// rollers now.
+// Keeps each finger setpoint `squeeze` (m) inside the finger's reading: the compliant fingers
+// keep pressing on the object whatever its width under the rollers now. Never closer than
+// where the roller's surface reaches the grasp centre.
 void keepGrip(robot::RollerGrasper& grasper, double squeeze);
 
 class Grasp final : public bt::StatefulActionNode {
@@ -30,6 +31,7 @@ class Grasp final : public bt::StatefulActionNode {
   double timeout_ = 2.0;
   double elapsed_ = 0.0;
   int frames_in_contact_ = 0;
+  std::array<double, 2> previous_fingers_{0.0, 0.0};
 };
 
 class ExploreSection final : public bt::StatefulActionNode {
@@ -42,12 +44,14 @@ class ExploreSection final : public bt::StatefulActionNode {
   bt::NodeStatus onRunning() override;
   void onHalted() override;
   bt::NodeStatus finish();
+  // Measures the lever and starts the revolution; false when there is no lever at all.
+  bool startRolling();
 
   MissionContext& context_;
-  double roll_rate_ = 2.0;   // rad/s of each roller
-  double turns_ = 1.05;      // object turns to roll (a little past one, so the loop closes)
+  double roll_rate_ = 2.0;  // rad/s of each roller
+  double turns_ = 1.05;     // object turns to roll (a little past one, so the loop closes)
   double squeeze_ = 0.005;
-  double duration_ = 0.0;    // s of rolling for the wanted turns, from the measured lever
+  double duration_ = 0.0;  // s of rolling for the wanted turns, from the measured lever
   double elapsed_ = 0.0;
 };
 

@@ -24,27 +24,30 @@ PlanReorientation::PlanReorientation(const std::string& name, bt::NodeConfig con
 
 bt::PortList PlanReorientation::providedPorts() {
   return {bt::Required(bt::InputPort<TargetHandle>("target", "the orientation to reach")),
-          bt::InputPort<double>("half_separation", "0.02",
-                                "lever to assume when a roller shows no contact [m], > 0"),
+          bt::InputPort<double>("half_separation",
+                                "lever to assume when a roller shows no contact [m], > 0; "
+                                "default: from the finger readings"),
           bt::OutputPort<PlanHandle>("plan", "the plan, with the flange target it reaches"),
           detail::reasonPort()};
 }
 
 bt::NodeStatus PlanReorientation::tick() {
   const auto target = requireInput<TargetHandle>("target");
-  const double half_separation = requireInput<double>("half_separation");
+  robot::RollerGrasper& grasper = *context_.grasper;
+  const double half_separation =
+      getInput<double>("half_separation")
+          .value_or(detail::leverFromFingers(grasper.model(), grasper.latest()));
   if (!(half_separation > 0.0)) {
     throw bt::RuntimeError("node " + describe() + ": port 'half_separation' = " +
                            robot::formatParameterValue(half_separation) + ", expected > 0");
   }
   if (!target) return detail::failNode(*this, context_, "no target orientation");
-  robot::RollerGrasper& grasper = *context_.grasper;
   if (!motion_) motion_.emplace(grasper.model());
   const Eigen::Quaterniond estimate = detail::flangeFromObject(grasper, *context_.sensing);
   const Eigen::Quaterniond flange_target =
       target->purpose == OrientationTarget::Purpose::kInsert
-          ? detail::flangeTargetForInsertion(grasper, context_.cell.requirePlate("PlanReorientation"),
-                                             target->orientation)
+          ? detail::flangeTargetForInsertion(
+                grasper, context_.cell.requirePlate("PlanReorientation"), target->orientation)
           : detail::flangeTargetForExploration(grasper, *context_.sensing, target->orientation);
   const control::ReorientationRequest request =
       motion_->planRequest(grasper.latest(), flange_target, estimate, half_separation);
@@ -58,8 +61,8 @@ bt::NodeStatus PlanReorientation::tick() {
   planned->target = *target;
   planned->half_separation = request.half_separation;
   std::ostringstream text;
-  text << "plan over " << angleBetween(estimate, flange_target) * kDegrees << " deg: "
-       << planned->plan.motionDuration() << " s of rolling, "
+  text << "plan over " << angleBetween(estimate, flange_target) * kDegrees
+       << " deg: " << planned->plan.motionDuration() << " s of rolling, "
        << planned->plan.pitchChanges().size() << " presses, solved in " << outcome.solve_seconds
        << " s";
   detail::noteNode(*this, context_, text.str());
@@ -89,7 +92,8 @@ bt::NodeStatus ReorientWithSurfacePress::onStart() {
 bt::NodeStatus ReorientWithSurfacePress::onRunning() {
   // The sensing must know when pitching leaves the object still (while pressed).
   context_.sensing->setObjectPressed(motion_->pressing());
-  const Eigen::Quaterniond estimate = detail::flangeFromObject(*context_.grasper, *context_.sensing);
+  const Eigen::Quaterniond estimate =
+      detail::flangeFromObject(*context_.grasper, *context_.sensing);
   const control::MotionStatus status = motion_->tick(estimate);
   if (status == control::MotionStatus::kRunning) return bt::NodeStatus::kRunning;
   context_.sensing->setObjectPressed(false);
