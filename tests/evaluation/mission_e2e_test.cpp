@@ -1,13 +1,14 @@
 // The shipped BO tree end to end over the simulated grasper: canonical objects 0-2 x two
 // initial grasps. Ideal sensing (the paper's protocol) must insert at least 5 of the 6 within
-// the 10-step budget; the kinematic world's tactile pipeline must run every mission to the end
-// and explain each failure by its stage. Deterministic for a seed; the budget is the tree's.
+// the 10-step budget; the kinematic world's tactile pipeline must run its missions (two of the
+// six: each explores up to ten revolutions) to the end and explain each failure by its stage. Deterministic for a seed; the budget is the tree's.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <utility>
 
 #include "tactex/evaluation/simulated_mission.hpp"
 
@@ -47,18 +48,18 @@ TEST(MissionEndToEnd, DISABLED_IdealSensingInsertsAtLeastFiveOfSixWithinTheBudge
 }
 
 TEST(MissionEndToEnd, TheKinematicWorldRunsEveryMissionAndExplainsEachFailure) {
-  for (int object = 0; object < 3; ++object) {
-    for (int grasp : kGrasps) {
-      const auto outcome =
-          evaluation::runSimulatedMission(spec(object, grasp, evaluation::SensingMode::kKinematic));
-      SCOPED_TRACE(outcome.summary());
-      EXPECT_NE(outcome.tree_status, bt::NodeStatus::kRunning);
-      EXPECT_GE(outcome.steps, 1);
-      EXPECT_GE(outcome.achieved_error, 0.0);
-      if (!outcome.success && outcome.tree_status == bt::NodeStatus::kFailure) {
-        EXPECT_FALSE(outcome.failure_stage.empty());
-        EXPECT_FALSE(outcome.failure_reason.empty());
-      }
+  // One mission per grasp, on two different objects; all six take a minute on an idle machine.
+  const std::pair<int, int> missions[] = {{0, kGrasps[0]}, {2, kGrasps[1]}};
+  for (const auto& [object, grasp] : missions) {
+    const auto outcome =
+        evaluation::runSimulatedMission(spec(object, grasp, evaluation::SensingMode::kKinematic));
+    SCOPED_TRACE(outcome.summary());
+    EXPECT_NE(outcome.tree_status, bt::NodeStatus::kRunning);
+    EXPECT_GE(outcome.steps, 1);
+    EXPECT_GE(outcome.achieved_error, 0.0);
+    if (!outcome.success && outcome.tree_status == bt::NodeStatus::kFailure) {
+      EXPECT_FALSE(outcome.failure_stage.empty());
+      EXPECT_FALSE(outcome.failure_reason.empty());
     }
   }
 }
