@@ -25,13 +25,18 @@ while (($#)); do
 done
 
 # The packages of debian-packages.txt that are not installed, one dpkg-query for all of them
-# (a package dpkg does not know at all prints nothing and so counts as missing).
+# (a package dpkg does not know at all prints nothing and so counts as missing; on a bare
+# system that is every one of them).
 missing_packages() {
-  local wanted
+  local wanted package status
   mapfile -t wanted < <(grep -v -E '^\s*(#|$)' "$root_dir/scripts/debian-packages.txt")
-  { dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' "${wanted[@]}" 2>/dev/null || true; } |
-    awk 'NR == FNR { if ($2 == "ii") installed[$1] = 1; next } !($1 in installed)' \
-      - <(printf '%s\n' "${wanted[@]}")
+  local -A installed=()
+  while read -r package status; do
+    [[ $status == ii ]] && installed[$package]=1
+  done < <(dpkg-query -W -f='${Package} ${db:Status-Abbrev}\n' "${wanted[@]}" 2>/dev/null || true)
+  for package in "${wanted[@]}"; do
+    [[ -n ${installed[$package]:-} ]] || echo "$package"
+  done
 }
 
 install_missing() {
