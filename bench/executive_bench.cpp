@@ -2,6 +2,8 @@
 // BehaviorTree.CPP 4.10 (Release, this machine): ~210 ns per node per tick for a flat Sequence
 // of 1000 AlwaysSuccess, ~240 ns per node for a balanced Sequence/Fallback tree of ~3000 nodes,
 // ~620 ns per ScriptCondition in a ReactiveSequence of 100, ~8 ms to load a 1000-node file.
+// And the script limits' bar (issue 17): the 257-byte tree whose 32 chained `s += s` double a
+// string fails its Script node well within 100 ms.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -9,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "tactex/executive/errors.hpp"
 #include "tactex/executive/factory.hpp"
 
 namespace {
@@ -103,6 +106,29 @@ void BM_ReactiveScriptConditions100(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// Each run builds the tree anew, so every iteration doubles the string from 'x' again until
+// max_string_length (1 MiB) stops it.
+void BM_DoublingScriptFailsAtItsLimit(benchmark::State& state) {
+  const std::string xml = document(
+      "<Script code=\"s:='x'; " + [] {
+        std::string chain;
+        for (int i = 0; i < 32; ++i)
+          chain += "s += ";
+        return chain;
+      }() + "'x'\"/>");
+  Factory factory;
+  for (auto _ : state) {
+    Tree tree = factory.createTreeFromText(xml);
+    try {
+      tree.tickWhileRunning();
+      state.SkipWithError("the doubling script ran to its end: no limit stopped it");
+      break;
+    } catch (const tactex::bt::NodeExecutionError&) {
+    }
+  }
+  state.counters["tree_bytes"] = static_cast<double>(xml.size());
+}
+
 void loadBench(benchmark::State& state, const std::string& xml) {
   const auto path = std::filesystem::temp_directory_path() /
                     ("tactex_bench_" + std::to_string(std::hash<std::string>{}(xml)) + ".xml");
@@ -130,6 +156,7 @@ void BM_LoadMixed1000(benchmark::State& state) {
 BENCHMARK(BM_FlatSequence1000);
 BENCHMARK(BM_BalancedSequenceFallback);
 BENCHMARK(BM_ReactiveScriptConditions100);
+BENCHMARK(BM_DoublingScriptFailsAtItsLimit)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadFlat1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadMixed1000)->Unit(benchmark::kMillisecond);
 
