@@ -1,7 +1,8 @@
 // The shipped BO tree end to end over the simulated grasper: canonical objects 0-2 x two
 // initial grasps. Ideal sensing (the paper's protocol) must insert at least 5 of the 6 within
-// the 10-step budget; the kinematic world's tactile pipeline must run its missions (two of the
-// six: each explores up to ten revolutions) to the end and explain each failure by its stage. Deterministic for a seed; the budget is the tree's.
+// the 10-step budget; the kinematic world's tactile pipeline must run every mission to the end
+// and explain each failure by its stage (one test per mission, so ctest spreads them over the
+// cores). Deterministic for a seed; the budget is the tree's.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -47,22 +48,26 @@ TEST(MissionEndToEnd, DISABLED_IdealSensingInsertsAtLeastFiveOfSixWithinTheBudge
   EXPECT_GE(successes, 5) << record.str();
 }
 
-TEST(MissionEndToEnd, TheKinematicWorldRunsEveryMissionAndExplainsEachFailure) {
-  // One mission per grasp, on two different objects; all six take a minute on an idle machine.
-  const std::pair<int, int> missions[] = {{0, kGrasps[0]}, {2, kGrasps[1]}};
-  for (const auto& [object, grasp] : missions) {
-    const auto outcome =
-        evaluation::runSimulatedMission(spec(object, grasp, evaluation::SensingMode::kKinematic));
-    SCOPED_TRACE(outcome.summary());
-    EXPECT_NE(outcome.tree_status, bt::NodeStatus::kRunning);
-    EXPECT_GE(outcome.steps, 1);
-    EXPECT_GE(outcome.achieved_error, 0.0);
-    if (!outcome.success && outcome.tree_status == bt::NodeStatus::kFailure) {
-      EXPECT_FALSE(outcome.failure_stage.empty());
-      EXPECT_FALSE(outcome.failure_reason.empty());
-    }
+class KinematicMission : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(KinematicMission, RunsToTheEndAndExplainsAFailure) {
+  const auto [object, grasp] = GetParam();
+  const auto outcome =
+      evaluation::runSimulatedMission(spec(object, grasp, evaluation::SensingMode::kKinematic));
+  SCOPED_TRACE(outcome.summary());
+  EXPECT_NE(outcome.tree_status, bt::NodeStatus::kRunning);
+  EXPECT_GE(outcome.steps, 1);
+  EXPECT_GE(outcome.achieved_error, 0.0);
+  if (!outcome.success && outcome.tree_status == bt::NodeStatus::kFailure) {
+    EXPECT_FALSE(outcome.failure_stage.empty());
+    EXPECT_FALSE(outcome.failure_reason.empty());
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicMission,
+                         ::testing::Values(std::pair{0, kGrasps[0]}, std::pair{0, kGrasps[1]},
+                                           std::pair{1, kGrasps[0]}, std::pair{1, kGrasps[1]},
+                                           std::pair{2, kGrasps[0]}, std::pair{2, kGrasps[1]}));
 
 TEST(MissionEndToEnd, TheSameSeedGivesTheSameMission) {
   const auto first = evaluation::runSimulatedMission(spec(1, 0, evaluation::SensingMode::kIdeal));
