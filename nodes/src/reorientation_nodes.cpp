@@ -1,6 +1,7 @@
 #include "reorientation_nodes.hpp"
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "mission_geometry.hpp"
@@ -34,12 +35,20 @@ bt::PortList PlanReorientation::providedPorts() {
 bt::NodeStatus PlanReorientation::tick() {
   const auto target = requireInput<TargetHandle>("target");
   robot::RollerGrasper& grasper = *context_.grasper;
-  const double half_separation =
-      getInput<double>("half_separation")
-          .value_or(detail::leverFromFingers(grasper.model(), grasper.latest()));
-  if (!(half_separation > 0.0)) {
+  const std::optional<double> given = getInput<double>("half_separation");
+  // A bad value in the tree is the author's mistake; fingers closed to nothing are the robot's
+  // state (the object has left the hand) and fail the node like any lost grasp.
+  if (given && !(*given > 0.0)) {
     throw bt::RuntimeError("node " + describe() + ": port 'half_separation' = " +
-                           robot::formatParameterValue(half_separation) + ", expected > 0");
+                           robot::formatParameterValue(*given) + ", expected > 0");
+  }
+  const double half_separation =
+      given.value_or(detail::leverFromFingers(grasper.model(), grasper.latest()));
+  if (!(half_separation > 0.0)) {
+    return detail::failNode(*this, context_,
+                            "lost grasp: the fingers are closed to a lever of " +
+                                robot::formatParameterValue(half_separation) +
+                                " m, so no object lies between the rollers");
   }
   if (!target) return detail::failNode(*this, context_, "no target orientation");
   if (!motion_) motion_.emplace(grasper.model());

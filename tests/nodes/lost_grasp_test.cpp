@@ -1,0 +1,122 @@
+// A hand whose fingers have closed to nothing (the object has left it) is the robot's state,
+// not the tree author's mistake: PlanReorientation fails with a reason instead of throwing
+// out of the tree, while a bad half_separation written in the XML still throws.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "tactex/estimation/reconstruction/tactile_object_sensing.hpp"
+#include "tactex/evaluation/paper_mode_mission.hpp"
+#include "tactex/evaluation/simulated_mission.hpp"
+#include "tactex/executive/errors.hpp"
+#include "tactex/executive/factory.hpp"
+#include "tactex/nodes/mission_context.hpp"
+#include "tactex/nodes/mission_values.hpp"
+#include "tactex/nodes/register_insertion_nodes.hpp"
+#include "tactex/sim/canonical_objects.hpp"
+#include "tactex/sim/kinematic_world.hpp"
+
+namespace tactex {
+namespace {
+
+// Passes commands through and reports both fingers fully closed, whatever the world does.
+class ClosedFingerReadings final : public robot::RollerGrasper {
+ public:
+  explicit ClosedFingerReadings(robot::RollerGrasper& inner) : inner_(inner) {
+    close(inner_.latest());
+  }
+  [[nodiscard]] const robot::GripperModel& model() const override { return inner_.model(); }
+  void commandJointRates(const robot::JointRates& rates) override {
+    inner_.commandJointRates(rates);
+  }
+  void commandFingerSetpoint(robot::Side side, double position) override {
+    inner_.commandFingerSetpoint(side, position);
+  }
+  void commandFlangeTwist(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) override {
+    inner_.commandFlangeTwist(linear, angular);
+  }
+  robot::SensorFrame step(double dt) override {
+    close(inner_.step(dt));
+    return frame_;
+  }
+  [[nodiscard]] const robot::SensorFrame& latest() const override { return frame_; }
+
+ private:
+  void close(const robot::SensorFrame& reading) {
+    frame_ = reading;
+    frame_.joints[robot::kLeftFinger] = inner_.model().limits.finger_min;
+    frame_.joints[robot::kRightFinger] = inner_.model().limits.finger_min;
+  }
+  robot::RollerGrasper& inner_;
+  robot::SensorFrame frame_;
+};
+
+struct EmptyHandMission {
+  EmptyHandMission()
+      : task(sim::canonicalTask(0)),
+        world(config(task), sim::KinematicOptions{}, task.mesh, evaluation::initialGraspInHand(0)),
+        closed(world.grasper()),
+        sensing(world.grasper().model()),
+        grasper(closed, sensing) {
+    context.grasper = &grasper;
+    context.sensing = &sensing;
+    context.cell = config(task).cell;
+    context.scorer = evaluation::paperModeScorerModel(task);
+    context.requireComplete();
+  }
+  static sim::WorldConfig config(const sim::InsertionTask& task) {
+    sim::WorldConfig config;
+    config.cell.plate->hole = task.hole;
+    return config;
+  }
+
+  sim::InsertionTask task;
+  sim::KinematicWorld world;
+  ClosedFingerReadings closed;
+  estimation::TactileObjectSensing sensing;
+  robot::ObservedGrasper grasper;
+  nodes::MissionContext context;
+};
+
+bt::Tree planTree(bt::Factory& factory, const std::string& extra_attributes) {
+  bt::Tree tree = factory.createTreeFromText(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><PlanReorientation target=\"{target}\" "
+      "plan=\"{plan}\" reason=\"{reason}\" " +
+      extra_attributes + "/></BehaviorTree></root>");
+  auto target = std::make_shared<nodes::OrientationTarget>();
+  target->purpose = nodes::OrientationTarget::Purpose::kExplore;
+  tree.rootBlackboard()->set("target", bt::toValue(nodes::TargetHandle(target)));
+  return tree;
+}
+
+TEST(LostGrasp, ClosedFingersFailPlanReorientationWithTheReason) {
+  EmptyHandMission mission;
+  const robot::GripperModel& model = mission.grasper.model();
+  // The lever the fingers imply: finger_offset - roller_radius + finger_min, below zero.
+  ASSERT_LT(model.finger_offset - model.roller_radius + model.limits.finger_min, 0.0);
+  bt::Factory factory;
+  nodes::registerInsertionNodes(factory, mission.context);
+  bt::Tree tree = planTree(factory, "");
+  EXPECT_EQ(tree.tickWhileRunning(), bt::NodeStatus::kFailure);
+  const std::string reason =
+      tree.rootBlackboard()->get<std::string>("reason").value_or("(no reason written)");
+  EXPECT_NE(reason.find("lost grasp"), std::string::npos) << reason;
+}
+
+TEST(LostGrasp, ANegativeLeverWrittenInTheTreeIsTheAuthorsMistake) {
+  EmptyHandMission mission;
+  bt::Factory factory;
+  nodes::registerInsertionNodes(factory, mission.context);
+  bt::Tree tree = planTree(factory, "half_separation=\"-0.01\"");
+  try {
+    tree.tickWhileRunning();
+    ADD_FAILURE() << "a negative half_separation in the XML was accepted";
+  } catch (const bt::RuntimeError& error) {
+    EXPECT_NE(std::string(error.what()).find("'half_separation' = -0.01"), std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace tactex
