@@ -62,7 +62,11 @@ install_missing() {
     grep -c '^Inst ' || true)
   echo "setup.sh: installing ${#missing[@]} packages" \
     "(${with_dependencies} in all, with their dependencies)"
-  "${apt[@]}" "${style[@]}" install -y --no-install-recommends "${missing[@]}"
+  # Unpacking, not downloading, is what takes the time on a bare system (937 packages, 3.6 GB
+  # from 0.8 GB of archives fetched in seconds), so dpkg skips the sync after every file. A
+  # power cut during the install can then leave a package half written; rerunning apt repairs it.
+  "${apt[@]}" "${style[@]}" -o Dpkg::Options::=--force-unsafe-io \
+    install -y --no-install-recommends "${missing[@]}"
 }
 
 install_missing
