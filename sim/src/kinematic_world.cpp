@@ -12,6 +12,7 @@
 
 #include "kinematic_attitude.hpp"
 #include "kinematic_commands.hpp"
+#include "kinematic_mismatch.hpp"
 #include "kinematic_support.hpp"
 #include "tactex/sim/tactile_renderer.hpp"
 
@@ -127,6 +128,7 @@ class Simulation {
   kinematic::SupportFinder support_;
   kinematic::AttitudeIntegrator attitude_;
   std::mt19937_64 rng_;
+  kinematic::Mismatch mismatch_;
   kinematic::Commands commands_;
 
   double time_ = 0.0;
@@ -150,6 +152,7 @@ Simulation::Simulation(const WorldConfig& config, const KinematicOptions& option
       support_(mesh_),
       attitude_(options_.integrator_tolerance, 1e-3 * options_.integrator_tolerance),
       rng_(config_.seed),
+      mismatch_(config_),
       commands_(config_, options_) {
   place(object_in_hand);
 }
@@ -191,7 +194,8 @@ void Simulation::place(const Eigen::Quaterniond& object_in_hand) {
     throw std::invalid_argument("KinematicWorld: object_in_hand is not a finite rotation");
   }
   const Eigen::Quaterniond rotation = object_in_hand.normalized();
-  const Grip placed = grip(rotation, Eigen::Vector3d(0.0, 0.0, -options_.hang_below_axes), joints_);
+  const Grip placed = grip(
+      rotation, Eigen::Vector3d(0.0, mismatch_.axialOffset(), -options_.hang_below_axes), joints_);
   const robot::JointLimits& limits = config_.gripper.limits;
   if (placed.finger > limits.finger_max) {
     throw std::invalid_argument(
@@ -309,7 +313,8 @@ void Simulation::advanceFlange(double h) {
 }
 
 void Simulation::updateGrip(const Eigen::Quaterniond& rotation) {
-  const Eigen::Vector3d free_position(grip_.position.x(), 0.0, -options_.hang_below_axes);
+  const Eigen::Vector3d free_position(grip_.position.x(), mismatch_.axialOffset(),
+                                      -options_.hang_below_axes);
   press_ = surfacePush(rotation, free_position);
   const Eigen::Vector3d up_in_hand = worldFromHand().linear().transpose().col(2);
   const Grip next = grip(rotation, free_position + press_ * up_in_hand, joints_);
@@ -340,9 +345,12 @@ void Simulation::substep(double h) {
   // No slip at both contacts, the fingers free along the grasp axis: the object's rotation is
   // fixed by the roller surface speeds perpendicular to that axis (r w cos(phi) at each
   // contact) over the contacts' separation along it.
+  // The mismatch (off: both factors exactly 1) scales each contact's share by the slip at its
+  // contact and the whole rolling part by the rolling-ratio error.
+  const std::array<double, 2> contact_shares = mismatch_.contactShares(field.joints);
   for (Side side : robot::kBothSides) {
     const int i = robot::index(side);
-    field.rolling.roll[i] = grip_.across_share[i] * effective.roll[i];
+    field.rolling.roll[i] = grip_.across_share[i] * effective.roll[i] * contact_shares[i];
   }
   field.pitching.pitch = effective.pitch;
   field.half_separation = grip_.halfSeparation();
@@ -352,7 +360,9 @@ void Simulation::substep(double h) {
   if (slip.noise_sigma > 0.0) {
     field.transmitted += std::normal_distribution<double>(0.0, slip.noise_sigma)(rng_);
   }
+  field.transmitted *= mismatch_.rollingRatio();
   const Eigen::Quaterniond rotation = attitude_.advance(rotation_, h, field);
+  if (mismatch_.wobbles()) mismatch_.addTurn(rotation.angularDistance(rotation_));
   updateGrip(rotation);
 }
 
@@ -365,12 +375,15 @@ void Simulation::record() {
     for (int j = 0; j < robot::kJointCount; ++j)
       latest_.joints[j] += encoder(rng_);
   }
+  mismatch_.perturbJoints(latest_.joints);
   const Eigen::Isometry3d hand_from_object = handFromObject();
   for (Side side : robot::kBothSides) {
     const Eigen::Isometry3d roller_from_object =
         config_.gripper.rollerFrame(side, joints_).inverse() * hand_from_object;
-    renderer_.render(roller_from_object, config_.depth_noise_sigma, rng_,
-                     latest_.tactile[robot::index(side)]);
+    robot::TactileMap& map = latest_.tactile[robot::index(side)];
+    // Rendered even when the mismatch then drops it, so the depth noise draws stay the same.
+    renderer_.render(roller_from_object, config_.depth_noise_sigma, rng_, map);
+    mismatch_.perturbMap(map);
   }
 }
 

@@ -357,6 +357,8 @@ SimbodyWorld::SimbodyWorld(const WorldConfig& config, geometry::TriangleMesh obj
         "WorldConfig.slip.fraction = " + robot::formatParameterValue(config.slip.fraction) +
         ", expected below 1 in the Simbody world");
   }
+  // The kinematic world's mismatch fields would be silently ignored here: refuse them.
+  config.requireNoKinematicMismatch("the Simbody world");
   impl_ = std::make_unique<Impl>(config, std::move(object_mesh), object_in_hand, options);
 }
 

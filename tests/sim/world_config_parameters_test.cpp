@@ -32,7 +32,9 @@ geometry::TriangleMesh smallSphere() {
 
 TEST(SlipModelParameters, DefaultsValidateAndBadValuesAreNamedWhereTheyAreSet) {
   EXPECT_NO_THROW(SlipModel{}.validate());
-  EXPECT_EQ(SlipModel::parameters().names(), (std::vector<std::string>{"fraction", "noise_sigma"}));
+  EXPECT_EQ(
+      SlipModel::parameters().names(),
+      (std::vector<std::string>{"fraction", "noise_sigma", "variation", "rolling_ratio_error"}));
   EXPECT_EQ(SlipModel::parameters().info("fraction").range_text, "in [0, 1]");
   SlipModel slip;
   SlipModel::parameters().set(slip, "fraction", "0.25");
@@ -54,7 +56,9 @@ TEST(WorldConfigParameters, DefaultsValidateAndTheWorldsGiveTheSameMessage) {
   const WorldConfig defaults;
   EXPECT_NO_THROW(defaults.validate());
   EXPECT_EQ(WorldConfig::parameters().names(),
-            (std::vector<std::string>{"encoder_noise_sigma", "depth_noise_sigma", "frame_period"}));
+            (std::vector<std::string>{"encoder_noise_sigma", "depth_noise_sigma", "frame_period",
+                                      "revolute_encoder_noise_sigma", "axial_wobble",
+                                      "contact_dropout"}));
   EXPECT_EQ(WorldConfig::parameters().info("encoder_noise_sigma").default_text, "1e-04");
   EXPECT_EQ(WorldConfig::parameters().info("frame_period").unit, "s");
 

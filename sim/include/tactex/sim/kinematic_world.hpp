@@ -16,6 +16,12 @@
 //    passes and the contact leaves the grasp axis); its rolling part is scaled by the
 //    transmitted share 1 - slip.fraction + noise, drawn per step. The hand's own wrist
 //    rotation carries the object with the hand.
+//  - That is the model the estimator assumes. The configurable mismatch (WorldConfig, all off
+//    by default) departs from it: each contact's slip varies with the gel's stiffness under it
+//    (slip.variation), the rolling part is scaled by 1 + slip.rolling_ratio_error, the centroid
+//    oscillates along the roller axes as the object turns (axial_wobble), the revolute readings
+//    get extra noise (revolute_encoder_noise_sigma) and a roller's map can come back empty
+//    (contact_dropout). Its draws come from a stream of their own seeded from the seed.
 //  - Lowering the object onto the support surface pushes it up in the hand (toward the axes
 //    plane), which wedges the rollers apart: the finger readings widen. While pressed, pitch
 //    changes leave the object still. Pushing further than `max_press_travel` stops the arm.
