@@ -44,7 +44,15 @@ const char* const kSimHelp =
     "  --roll-rate RAD_PER_S       roller rate (default 3.14)\n"
     "  --slip FRACTION             share of roll not transmitted (kinematic; default 0)\n"
     "  --depth-noise METRES        tactile depth noise sigma (default 0)\n"
-    "  --seed S                    seed of the initial grasp and the noise (default 1)\n";
+    "  --seed S                    seed of the initial grasp and the noise (default 1)\n"
+    "  --mismatch none|realistic   the kinematic world's departure from the estimator's model\n"
+    "                              (default none; realistic: mean slip 0.1 varying +-30% with\n"
+    "                              the contact, rolling ratio +3%, 0.5 degree revolute encoder\n"
+    "                              noise, 0.5 mm axial wobble, 2% of maps without contact)\n"
+    "  --slip-variation, --slip-rolling-ratio-error, --revolute-encoder-noise-sigma,\n"
+    "  --axial-wobble, --contact-dropout VALUE\n"
+    "                              one mismatch field (WorldConfig's parameter list), after\n"
+    "                              --mismatch and --slip\n";
 
 namespace {
 
@@ -143,6 +151,46 @@ RollWorld makeWorld(const std::string& kind, const sim::WorldConfig& config,
   return world;
 }
 
+// The world's settings from the flags: the mismatch preset, then --slip, then single mismatch
+// fields by their parameter-list names (so a bad value gets the list's message).
+sim::WorldConfig worldConfigFrom(const ParsedArgs& parsed) {
+  sim::WorldConfig config;
+  if (const auto preset = parsed.value("--mismatch")) {
+    try {
+      config = config.withMismatch(*preset);
+    } catch (const robot::InvalidParameter& refusal) {
+      throw UsageError(std::string("--mismatch: ") + refusal.what());
+    }
+  }
+  if (parsed.value("--slip")) config.slip.fraction = parsed.real("--slip", 0.0);
+  config.depth_noise_sigma = parsed.real("--depth-noise", 0.0);
+  config.seed = parsed.count("--seed", 1);
+  auto set = [&](const std::string& flag, const auto& list, const std::string& name,
+                 auto& options) {
+    const auto text = parsed.value(flag);
+    if (!text) return;
+    try {
+      list.set(options, name, *text);
+    } catch (const robot::InvalidParameter& refusal) {
+      throw UsageError(flag + ": " + refusal.what());
+    }
+  };
+  set("--slip-variation", sim::SlipModel::parameters(), "variation", config.slip);
+  set("--slip-rolling-ratio-error", sim::SlipModel::parameters(), "rolling_ratio_error",
+      config.slip);
+  for (const char* name : {"revolute_encoder_noise_sigma", "axial_wobble", "contact_dropout"}) {
+    std::string flag = std::string("--") + name;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    set(flag, sim::WorldConfig::parameters(), name, config);
+  }
+  try {
+    config.validate();
+  } catch (const robot::InvalidParameter& refusal) {
+    throw UsageError(refusal.what());
+  }
+  return config;
+}
+
 // Touched points in the object frame, placed with the true pose (ground truth).
 void collectContacts(const robot::SensorFrame& frame, const robot::GripperModel& model,
                      const Eigen::Isometry3d& object_from_hand, std::vector<Eigen::Vector3d>& out) {
@@ -167,10 +215,7 @@ int runRoll(const ParsedArgs& parsed) {
   const double seconds = parsed.real("--seconds", -1.0);
   if (!(seconds > 0.0)) throw UsageError("--seconds expects a positive number of seconds");
   const double rate = parsed.real("--roll-rate", 3.14);
-  sim::WorldConfig config;
-  config.slip.fraction = parsed.real("--slip", 0.0);
-  config.depth_noise_sigma = parsed.real("--depth-noise", 0.0);
-  config.seed = parsed.count("--seed", 1);
+  const sim::WorldConfig config = worldConfigFrom(parsed);
   std::filesystem::create_directories(out);
 
   const sim::InsertionTask task = sim::canonicalTask(object);
@@ -206,10 +251,12 @@ int runRoll(const ParsedArgs& parsed) {
 int runSim(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError("expected a sub-command: objects or roll");
   const std::vector<std::string> rest(args.begin() + 1, args.end());
-  const ParsedArgs parsed = parseArgs(rest,
-                                      {"--out", "--count", "--seed", "--object", "--seconds",
-                                       "--world", "--roll-rate", "--slip", "--depth-noise"},
-                                      {});
+  const ParsedArgs parsed = parseArgs(
+      rest,
+      {"--out", "--count", "--seed", "--object", "--seconds", "--world", "--roll-rate", "--slip",
+       "--depth-noise", "--mismatch", "--slip-variation", "--slip-rolling-ratio-error",
+       "--revolute-encoder-noise-sigma", "--axial-wobble", "--contact-dropout"},
+      {});
   if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
   if (args[0] == "objects") return runObjects(parsed);
   if (args[0] == "roll") return runRoll(parsed);
