@@ -344,9 +344,9 @@ void Simulation::substep(double h) {
   }
   // No slip at both contacts, the fingers free along the grasp axis: the object's rotation is
   // fixed by the roller surface speeds perpendicular to that axis (r w cos(phi) at each
-  // contact) over the contacts' separation along it.
-  // The mismatch (off: both factors exactly 1) scales each contact's share by the slip at its
-  // contact and the whole rolling part by the rolling-ratio error.
+  // contact) over the contacts' separation along it. The mismatch (off: its factors are exactly
+  // 1) scales each contact's part by the slip at that contact and the whole rolling part by the
+  // rolling-ratio error.
   const std::array<double, 2> contact_shares = mismatch_.contactShares(field.joints);
   for (Side side : robot::kBothSides) {
     const int i = robot::index(side);
