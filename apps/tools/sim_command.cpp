@@ -14,14 +14,15 @@
 #include <vector>
 
 #include "cli_args.hpp"
+#include "tactex/evaluation/grasp_grid.hpp"
+#include "tactex/evaluation/section_roll.hpp"
 #include "tactex/executive/json.hpp"
 #include "tactex/figures/task_picture.hpp"
 #include "tactex/geometry/mesh_file.hpp"
 #include "tactex/robot/frame_log.hpp"
 #include "tactex/sim/canonical_objects.hpp"
-#include "tactex/sim/kinematic_world.hpp"
 #include "tactex/sim/object_generator.hpp"
-#include "tactex/sim/simbody_world.hpp"
+#include "tactex/sim/uniform_draws.hpp"
 #include "tool_commands.hpp"
 
 namespace tactex::cli {
@@ -44,7 +45,11 @@ const char* const kSimHelp =
     "  --roll-rate RAD_PER_S       roller rate (default 3.14)\n"
     "  --slip FRACTION             share of roll not transmitted (kinematic; default 0)\n"
     "  --depth-noise METRES        tactile depth noise sigma (default 0)\n"
-    "  --seed S                    seed of the initial grasp and the noise (default 1)\n";
+    "  --grasp K                   initial grasp K of the paper's grid (0..71, the grid\n"
+    "                              `tactex run --grasp` and `tactex evaluate` use); without\n"
+    "                              it the initial grasp is drawn uniformly from --seed\n"
+    "  --seed S                    seed of the noise, and of the initial grasp without --grasp\n"
+    "                              (default 1)\n";
 
 namespace {
 
@@ -120,83 +125,46 @@ int runObjects(const ParsedArgs& parsed) {
   return 0;
 }
 
-// Both simulators behind one pair of references, so the recording loop does not care which.
-struct RollWorld {
-  std::unique_ptr<sim::KinematicWorld> kinematic;
-  std::unique_ptr<sim::SimbodyWorld> simbody;
-  robot::RollerGrasper& grasper() { return kinematic ? kinematic->grasper() : simbody->grasper(); }
-  const sim::Oracle& oracle() const { return kinematic ? kinematic->oracle() : simbody->oracle(); }
-};
-
-RollWorld makeWorld(const std::string& kind, const sim::WorldConfig& config,
-                    const sim::InsertionTask& task, const Eigen::Quaterniond& in_hand) {
-  RollWorld world;
-  if (kind == "kinematic") {
-    world.kinematic = std::make_unique<sim::KinematicWorld>(config, task.mesh, in_hand);
-  } else if (kind == "simbody") {
-    sim::WorldConfig with_hole = config;
-    with_hole.cell.plate->hole = task.hole;
-    world.simbody = std::make_unique<sim::SimbodyWorld>(with_hole, task.mesh, in_hand);
-  } else {
-    throw UsageError("--world expects 'kinematic' or 'simbody', got '" + kind + "'");
-  }
-  return world;
-}
-
-// Touched points in the object frame, placed with the true pose (ground truth).
-void collectContacts(const robot::SensorFrame& frame, const robot::GripperModel& model,
-                     const Eigen::Isometry3d& object_from_hand, std::vector<Eigen::Vector3d>& out) {
-  for (robot::Side side : robot::kBothSides) {
-    const robot::TactileMap& map = frame.tactile[static_cast<std::size_t>(robot::index(side))];
-    const Eigen::Isometry3d object_from_roller =
-        object_from_hand * model.rollerFrame(side, frame.joints);
-    for (int row = 0; row < map.depth.rows(); ++row) {
-      for (int col = 0; col < map.depth.cols(); ++col) {
-        if (map.valid(row, col) == 0) continue;
-        out.push_back(object_from_roller * model.pixelPoint(row, col, map.depth(row, col)));
-      }
-    }
-  }
-}
-
 int runRoll(const ParsedArgs& parsed) {
   const std::filesystem::path out = requireValue(parsed, "--out");
   const auto object = static_cast<int>(parsed.count("--object", 0));
   if (!parsed.value("--object")) throw UsageError("--object is required");
   if (object > 14) throw UsageError("--object expects 0..14, got " + std::to_string(object));
-  const double seconds = parsed.real("--seconds", -1.0);
-  if (!(seconds > 0.0)) throw UsageError("--seconds expects a positive number of seconds");
-  const double rate = parsed.real("--roll-rate", 3.14);
-  sim::WorldConfig config;
+  evaluation::SectionRollSpec spec;
+  spec.seconds = parsed.real("--seconds", -1.0);
+  if (!(spec.seconds > 0.0)) throw UsageError("--seconds expects a positive number of seconds");
+  spec.roll_rate = parsed.real("--roll-rate", 3.14);
+  try {
+    spec.world.kind = evaluation::parseRollWorld(parsed.value("--world").value_or("kinematic"));
+  } catch (const std::invalid_argument& refusal) {
+    throw UsageError(std::string("--world: ") + refusal.what());
+  }
+  sim::WorldConfig& config = spec.world.config;
   config.slip.fraction = parsed.real("--slip", 0.0);
   config.depth_noise_sigma = parsed.real("--depth-noise", 0.0);
   config.seed = parsed.count("--seed", 1);
+  if (parsed.value("--grasp")) {
+    const std::uint64_t grasp = parsed.count("--grasp", 0);
+    if (grasp >= static_cast<std::uint64_t>(evaluation::graspGridSize())) {
+      throw UsageError("--grasp expects 0.." + std::to_string(evaluation::graspGridSize() - 1) +
+                       ", got " + std::to_string(grasp));
+    }
+    spec.object_in_hand = evaluation::initialGraspInHand(static_cast<int>(grasp));
+  } else {
+    std::mt19937_64 rng(config.seed);
+    spec.object_in_hand = sim::uniformRotation(rng);
+  }
   std::filesystem::create_directories(out);
 
   const sim::InsertionTask task = sim::canonicalTask(object);
-  std::mt19937_64 rng(config.seed);
-  const Eigen::Quaterniond in_hand = sim::uniformRotation(rng);
-  RollWorld world = makeWorld(parsed.value("--world").value_or("kinematic"), config, task, in_hand);
-  robot::RollerGrasper& grasper = world.grasper();
-  robot::FrameLogWriter log((out / "frames.bin").string(), grasper.model());
-  robot::JointRates rates;
-  rates.roll = {rate, rate};
-  grasper.commandJointRates(rates);
-  std::vector<Eigen::Vector3d> contacts;
-  const int steps = std::max(1, static_cast<int>(std::lround(seconds / config.frame_period)));
-  for (int i = 0; i < steps; ++i) {
-    const robot::SensorFrame& frame = grasper.step(config.frame_period);
-    log.append(frame);
-    collectContacts(frame, grasper.model(), world.oracle().objectInHand().inverse(), contacts);
-  }
-  Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(contacts.size()));
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
-    points.col(static_cast<Eigen::Index>(i)) = contacts[i];
-  }
-  geometry::writePly((out / "contacts_truth.ply").string(), points);
+  // Both worlds sense with the configured gripper; frames stream to disk as they come.
+  robot::FrameLogWriter log((out / "frames.bin").string(), config.gripper);
+  const evaluation::SectionRoll roll = evaluation::rollSection(
+      task, spec, [&log](const robot::SensorFrame& frame) { log.append(frame); });
+  geometry::writePly((out / "contacts_truth.ply").string(), roll.truth.contacts);
   std::cout << "{\"command\": \"sim roll\", \"object\": " << object
             << ", \"frames\": " << log.framesWritten()
-            << ", \"contact_points\": " << contacts.size()
+            << ", \"contact_points\": " << roll.truth.contacts.cols()
             << ", \"out\": " << bt::jsonQuote(out.string()) << "}\n";
   return 0;
 }
@@ -206,10 +174,11 @@ int runRoll(const ParsedArgs& parsed) {
 int runSim(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError("expected a sub-command: objects or roll");
   const std::vector<std::string> rest(args.begin() + 1, args.end());
-  const ParsedArgs parsed = parseArgs(rest,
-                                      {"--out", "--count", "--seed", "--object", "--seconds",
-                                       "--world", "--roll-rate", "--slip", "--depth-noise"},
-                                      {});
+  const ParsedArgs parsed =
+      parseArgs(rest,
+                {"--out", "--count", "--seed", "--object", "--seconds", "--world", "--roll-rate",
+                 "--slip", "--depth-noise", "--grasp"},
+                {});
   if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
   if (args[0] == "objects") return runObjects(parsed);
   if (args[0] == "roll") return runRoll(parsed);

@@ -158,15 +158,6 @@ void MissionSpec::validate() const {
   if (task.mesh.vertexCount() == 0) throw std::invalid_argument("the task has no object mesh");
 }
 
-Eigen::Quaterniond initialGraspInHand(int k) {
-  const auto sections = estimation::initialSections();
-  // initialSections' orientation puts the section axis along world z; the rollers turn the
-  // object about hand y at zero pitch, and Rx(-pi/2) takes z to y.
-  return (Eigen::Quaterniond(Eigen::AngleAxisd(-M_PI / 2.0, Eigen::Vector3d::UnitX())) *
-          sections.at(static_cast<std::size_t>(k)).orientation)
-      .normalized();
-}
-
 std::string stageOf(const std::string& id) {
   static const std::map<std::string, std::string> stages{
       {"Grasp", "grasp"},

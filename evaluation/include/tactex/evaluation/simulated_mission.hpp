@@ -21,6 +21,7 @@
 
 #include "tactex/estimation/belief/shape_belief.hpp"
 #include "tactex/estimation/scoring/fit_scorer_model.hpp"
+#include "tactex/evaluation/grasp_grid.hpp"  // initialGraspInHand, for the grasp index below
 #include "tactex/executive/tree.hpp"
 #include "tactex/nodes/mission_context.hpp"
 #include "tactex/sim/canonical_objects.hpp"
@@ -89,10 +90,6 @@ struct MissionOutcome {
 // reads the truth. Bad input (see MissionSpec::validate, a tree that does not load, a port out
 // of range) throws before anything moves; whatever the tree does is an outcome.
 [[nodiscard]] MissionOutcome runSimulatedMission(const MissionSpec& spec);
-
-// Hand <- object of initial grasp k: the section of estimation::initialSections()[k] under the
-// rollers at zero pitch.
-[[nodiscard]] Eigen::Quaterniond initialGraspInHand(int k);
 
 // The stage a node ID belongs to ("other" for nodes outside the mission).
 [[nodiscard]] std::string stageOf(const std::string& registration_id);
