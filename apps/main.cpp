@@ -25,6 +25,9 @@ constexpr const char* kHelp =
     "  sim objects|roll    write the canonical objects and holes, or record a simulated roll\n"
     "  reconstruct         fit the shape belief to a point cloud or to recorded frames\n"
     "  score               score orientations of a belief against a hole\n"
+    "  evaluate reconstruction\n"
+    "                      the tactile reconstruction against the simulator's truth over\n"
+    "                      objects and initial grasps\n"
 #endif
     "\n"
     "'tactex COMMAND --help' describes a command.\n";
@@ -35,17 +38,23 @@ struct Command {
   const char* help;
 };
 
-const Command kCommands[] = {
+// Built on first use, from main(): some help texts are assembled at start-up (kEvaluateHelp),
+// and another translation unit's static initialization has no order relative to this one's.
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list {
     {"exec", tactex::cli::runExec, tactex::cli::kExecHelp},
-    {"validate", tactex::cli::runValidate, tactex::cli::kValidateHelp},
-    {"nodes", tactex::cli::runNodes, tactex::cli::kNodesHelp},
+        {"validate", tactex::cli::runValidate, tactex::cli::kValidateHelp},
+        {"nodes", tactex::cli::runNodes, tactex::cli::kNodesHelp},
 #if TACTEX_WITH_ROBOT_TOOLS
-    {"run", tactex::cli::runRun, tactex::cli::kRunHelp},
-    {"sim", tactex::cli::runSim, tactex::cli::kSimHelp},
-    {"reconstruct", tactex::cli::runReconstruct, tactex::cli::kReconstructHelp},
-    {"score", tactex::cli::runScore, tactex::cli::kScoreHelp},
+        {"run", tactex::cli::runRun, tactex::cli::kRunHelp},
+        {"sim", tactex::cli::runSim, tactex::cli::kSimHelp},
+        {"reconstruct", tactex::cli::runReconstruct, tactex::cli::kReconstructHelp},
+        {"score", tactex::cli::runScore, tactex::cli::kScoreHelp},
+        {"evaluate", tactex::cli::runEvaluate, tactex::cli::kEvaluateHelp},
 #endif
-};
+  };
+  return list;
+}
 
 }  // namespace
 
@@ -60,7 +69,7 @@ int main(int argc, char** argv) {
     std::cout << kHelp;
     return args.empty() ? 64 : 0;
   }
-  for (const Command& command : kCommands) {
+  for (const Command& command : commands()) {
     if (args[0] != command.name) continue;
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     for (const std::string& arg : rest) {

@@ -1,5 +1,9 @@
 # tactex::evaluation - EVALUATION code, the one library besides the tests that may read the
 # simulator's ground truth: paper-mode missions (oracle sensing, true insertion error) for
-# tuning and comparing exploration policies. The robot side never links it.
+# tuning and comparing exploration policies, simulated rolls with their truth, and the
+# reconstruction evaluation against that truth (PCL's ICP and kd-tree, inside src/ only).
 tactex_add_folder_library(evaluation)
-target_link_libraries(tactex_evaluation PUBLIC tactex::estimation tactex::sim tactex::nodes)
+target_link_libraries(tactex_evaluation PUBLIC tactex::estimation tactex::sim tactex::nodes
+                      PRIVATE ${PCL_LIBRARIES})
+target_include_directories(tactex_evaluation SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(tactex_evaluation PRIVATE ${PCL_DEFINITIONS})

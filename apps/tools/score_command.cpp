@@ -17,6 +17,7 @@
 
 #include "cli_args.hpp"
 #include "orientation_score_map.hpp"
+#include "parameter_flags.hpp"
 #include "tactex/estimation/belief/direction_grid.hpp"
 #include "tactex/estimation/belief/point_cloud_io.hpp"
 #include "tactex/estimation/belief/shape_belief.hpp"
@@ -89,35 +90,6 @@ double parseDegrees(const ParsedArgs& parsed, const std::string& flag, double fa
     throw UsageError(flag + " expects a positive number of degrees, got '" + *text + "'");
   }
   return value;
-}
-
-// "--slab-width" for the parameter slab_width.
-std::string flagOf(const std::string& parameter) {
-  std::string flag = "--" + parameter;
-  std::replace(flag.begin(), flag.end(), '_', '-');
-  return flag;
-}
-
-template <typename Options>
-void addFlags(const robot::ParameterList<Options>& list, std::set<std::string>& flags) {
-  for (const std::string& name : list.names())
-    flags.insert(flagOf(name));
-}
-
-// Options with every flag given on the command line set through the options' parameter list.
-template <typename Options>
-Options optionsFrom(const ParsedArgs& parsed, const robot::ParameterList<Options>& list) {
-  Options options;
-  for (const std::string& name : list.names()) {
-    if (const auto text = parsed.value(flagOf(name))) {
-      try {
-        list.set(options, name, *text);
-      } catch (const robot::InvalidParameter& refusal) {
-        throw UsageError(flagOf(name) + ": " + refusal.what());
-      }
-    }
-  }
-  return options;
 }
 
 void printNextSection(const estimation::SectionChoice& next) {

@@ -1,5 +1,5 @@
 // The robot-side tools of the tactex program (full build only): simulate objects and rolls,
-// reconstruct beliefs, score orientations.
+// reconstruct beliefs, score orientations, evaluate the reconstruction against the truth.
 #pragma once
 
 #include <string>
@@ -11,10 +11,14 @@ int runSim(const std::vector<std::string>& args);
 int runRun(const std::vector<std::string>& args);
 int runReconstruct(const std::vector<std::string>& args);
 int runScore(const std::vector<std::string>& args);
+int runEvaluate(const std::vector<std::string>& args);
 
 extern const char* const kSimHelp;
 extern const char* const kRunHelp;
 extern const char* const kReconstructHelp;
 extern const char* const kScoreHelp;
+// Built at start-up (it lists the world parameters from their lists): read it from main() on,
+// not from another translation unit's static initializer.
+extern const char* const kEvaluateHelp;
 
 }  // namespace tactex::cli

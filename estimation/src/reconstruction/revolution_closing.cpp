@@ -104,7 +104,8 @@ LoopClosureRecord addClosure(const LoopCandidate& candidate, bool full_turn,
       result.status,
       geometry::rotationAngle((result.target_from_source * seed.inverse()).linear()),
       result.rms_residual,
-      full_turn};
+      full_turn,
+      result.target_from_source};
   if (result.status == RegistrationStatus::kRejected && !full_turn) return record;
   if (full_turn) {
     result.information += revolutionInformation(state.keyframes[e].contacts.midpoint(), options);

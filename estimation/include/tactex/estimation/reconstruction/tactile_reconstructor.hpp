@@ -51,6 +51,9 @@ struct LoopClosureRecord {
   double rms = 0.0;
   // Found by the contact signature (ContactSignature): in the graph even when ICP rejected it.
   bool full_turn = false;
+  // What the closure measured: the later keyframe's hand frame to the earlier one's, for the
+  // same object points (the registration's result; its seed when ICP rejected it).
+  Eigen::Isometry3d earlier_from_later = Eigen::Isometry3d::Identity();
 };
 
 struct RevolutionSummary {

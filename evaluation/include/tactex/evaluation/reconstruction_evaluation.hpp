@@ -1,0 +1,150 @@
+// EVALUATION code: it reads the simulator's ground truth, and only after the reconstruction is
+// done. One case is one canonical object, one initial grasp of the paper's grid and one
+// simulated world: roll one section (section_roll.hpp, what `tactex sim roll` records), feed
+// the frames to the tactile reconstruction as `tactex reconstruct --frames` does
+// (estimation::reconstructFromFrames), then judge the result against the truth:
+//  - the cloud: after the best rigid alignment onto the true contacts (PCL ICP from several
+//    seeds), per reconstructed point the distance to the nearest true contact (PCL kd-tree):
+//    median, 90th percentile, share beyond 3 mm;
+//  - the pose: the orientation drift of the last keyframe's estimated pose against the true
+//    pose, in the frame of that alignment;
+//  - the loop closures: each one the pose graph took, checked against the true poses.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "tactex/estimation/reconstruction/reconstructor_options.hpp"
+#include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
+#include "tactex/evaluation/section_roll.hpp"
+#include "tactex/sim/canonical_objects.hpp"
+
+namespace tactex::evaluation {
+
+struct TruthComparisonOptions {
+  double beyond_distance = 0.003;  // m: a point farther from the truth counts as beyond
+  // ICP passes of the alignment, each with this maximum correspondence distance (m): a wide
+  // pass pulls a smeared cloud in, the tight ones fit it to the points that agree with the
+  // truth rather than to its outliers.
+  std::vector<double> alignment_distances = {0.01, 0.004, 0.002};
+  int alignment_iterations = 50;  // per pass
+  // A full-turn closure is false when the true rotation between its two keyframes is farther
+  // than this from a full turn (rad). 0.12 rad moves a point 25 mm from the rotation centre
+  // (half the widest extent the object set allows, 50 mm) by 3 mm, the distance the cloud
+  // statistics count as beyond: a closure off by more misplaces the far side of the object by
+  // more than the error the evaluation tolerates. A true full turn matched to the nearest
+  // keyframe (keyframes every 0.05 rad of odometry) and refined by ICP (corrections up to
+  // 0.08 rad) stays well inside it.
+  double full_turn_tolerance = 0.12;
+  // A footprint revisit measures where the later keyframe's patches lie relative to the
+  // earlier keyframe (LoopClosureRecord::earlier_from_later). It is false when that measurement,
+  // applied to the later keyframe's true contacts with the earlier keyframe's true pose, puts
+  // them farther from the true surface (the roll's true contacts) than this, by the median
+  // over the patch (m). Sliding along a surface that does not pin the slide down (a cylinder
+  // about its axis) moves no point off it: the registration keeps its seed there and the graph
+  // gives it no weight, so it is not counted against the closure. The bound is the median a
+  // whole reconstruction may have and still hold (hold_median): a closure that misplaces its
+  // patch by more cannot be part of a reconstruction that holds.
+  double revisit_max_distance = 0.0015;
+  // A case holds when the median distance is at most hold_median and the share beyond
+  // beyond_distance at most hold_beyond_share (the bar).
+  double hold_median = 0.0015;  // m
+  double hold_beyond_share = 0.10;
+
+  // Throws std::invalid_argument naming the field for a non-positive distance, tolerance or
+  // iteration count, no alignment pass, or a share outside [0, 1].
+  void validate() const;
+};
+
+struct CloudComparison {
+  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Index points = 0;  // reconstructed points compared
+  double median = kNone;    // m, NaN without points
+  double p90 = kNone;       // m, 90th percentile (linear between order statistics)
+  double beyond_share = kNone;
+  // The best rigid alignment found: truth frame <- reconstruction frame.
+  Eigen::Isometry3d truth_from_reconstruction = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd distances;  // m, per reconstructed point, after the alignment
+};
+
+// Aligns `reconstructed` onto `truth` by ICP from each seed (truth <- reconstruction), and keeps
+// the alignment whose median distance is smallest; then the statistics of the per-point
+// distances to the nearest truth point. An empty reconstruction gives 0 points and NaN
+// statistics. Throws std::invalid_argument for an empty truth, no seed, or bad options.
+[[nodiscard]] CloudComparison compareCloud(const Eigen::Matrix3Xd& reconstructed,
+                                           const Eigen::Matrix3Xd& truth,
+                                           const std::vector<Eigen::Isometry3d>& seeds,
+                                           const TruthComparisonOptions& options = {});
+
+// Angle (rad) between the true orientation in the hand and the estimated one expressed for
+// the true object frame through the alignment: hand <- estimated object <- truth.
+[[nodiscard]] double orientationDrift(const Eigen::Isometry3d& estimated_in_hand,
+                                      const Eigen::Isometry3d& true_in_hand,
+                                      const Eigen::Isometry3d& truth_from_reconstruction);
+
+// Whether the comparison meets the options' bar (false without points).
+[[nodiscard]] bool holds(const CloudComparison& comparison, const TruthComparisonOptions& options);
+
+// One loop-closure record of the reconstruction against the truth.
+struct ClosureCheck {
+  int earlier = 0;  // keyframe indices
+  int later = 0;
+  bool full_turn = false;
+  bool in_graph = false;   // what the pose graph took: ICP accepted it, or a full turn
+  double true_turn = 0.0;  // rad the object truly turned about the roll axis between the two
+  // Full turns: the angle of the true rotation between the two keyframes' poses in the hand
+  // (0 for an exact full turn). NaN for revisits.
+  double full_turn_error = CloudComparison::kNone;
+  // Revisits: the median distance (m) from the true surface at which the closure's
+  // measurement puts the later keyframe's true contacts. NaN for full turns.
+  double revisit_distance = CloudComparison::kNone;
+  bool is_false = false;  // only closures in the graph can be false
+};
+
+// Checks every closure record against the truth of the roll the frames came from. `frames`
+// are the reconstruction's frame records, one per rolled frame in order (their keyframe
+// indices say which frame each keyframe was). Throws
+// std::invalid_argument when the records do not match the truth's frames or name a keyframe
+// that no frame record holds.
+[[nodiscard]] std::vector<ClosureCheck> checkClosures(
+    const std::vector<estimation::LoopClosureRecord>& loops,
+    const std::vector<estimation::FrameRecord>& frames, const SectionRollTruth& truth,
+    const TruthComparisonOptions& options = {});
+
+// The settings every case of a run shares.
+struct ReconstructionSettings {
+  RollWorldSettings world;  // its config.seed seeds the world's noise
+  double seconds = 4.0;     // simulated roll
+  double roll_rate = 3.14;  // rad/s
+  estimation::ReconstructorOptions reconstructor;
+  TruthComparisonOptions comparison;
+};
+
+struct ReconstructionEvaluation {
+  int grasp = 0;
+  double grasp_polar = 0.0;    // rad, the grid's polar angle of the section axis
+  double grasp_azimuth = 0.0;  // rad, its azimuth
+  int frames = 0;
+  int keyframes = 0;
+  CloudComparison cloud;
+  double drift = CloudComparison::kNone;  // rad, orientationDrift at the last keyframe
+  std::vector<ClosureCheck> closures;
+  int closures_in_graph = 0;
+  int false_closures = 0;
+  bool holds = false;
+  Eigen::Matrix3Xd cloud_in_truth;  // the reconstructed cloud after the alignment (m)
+  double roll_seconds = 0.0;        // wall time of the simulation
+  double reconstruction_seconds = 0.0;
+  double comparison_seconds = 0.0;
+};
+
+// Rolls `task`'s object from initial grasp `grasp` (0..71, grasp_grid.hpp), reconstructs, then
+// compares with the truth. Throws std::invalid_argument for a grasp out of range or settings out
+// of range (naming the field), and what the world's constructor throws.
+[[nodiscard]] ReconstructionEvaluation evaluateReconstruction(
+    const sim::InsertionTask& task, int grasp, const ReconstructionSettings& settings);
+
+}  // namespace tactex::evaluation
