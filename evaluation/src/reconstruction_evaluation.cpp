@@ -82,22 +82,9 @@ double median(const Eigen::VectorXd& values) {
   return quantile(std::vector<double>(values.data(), values.data() + values.size()), 0.5);
 }
 
-// ICP of `source` onto the target already set in `icp`, pass after pass, from `seed`.
-Eigen::Isometry3d align(pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ, double>& icp,
-                        const Eigen::Isometry3d& seed, const TruthComparisonOptions& options) {
-  Eigen::Matrix4d current = seed.matrix();
-  Cloud aligned;
-  for (double distance : options.alignment_distances) {
-    icp.setMaxCorrespondenceDistance(distance);
-    icp.setMaximumIterations(options.alignment_iterations);
-    icp.align(aligned, current);
-    // A pass without enough correspondences leaves the estimate where it was.
-    if (icp.hasConverged()) current = icp.getFinalTransformation();
-  }
-  Eigen::Isometry3d result(current);
-  // Accumulated float-free but not exactly orthonormal: project onto a rotation.
-  const Eigen::Quaterniond q(result.linear());
-  result.linear() = q.normalized().toRotationMatrix();
+Eigen::Isometry3d nearestRigid(const Eigen::Matrix4d& matrix) {
+  Eigen::Isometry3d result(matrix);
+  result.linear() = Eigen::Quaterniond(result.linear()).normalized().toRotationMatrix();
   return result;
 }
 
@@ -221,14 +208,30 @@ CloudComparison compareCloud(const Eigen::Matrix3Xd& reconstructed, const Eigen:
   // step), or the mean squared distance changes by less than a millionth of itself.
   icp.setTransformationEpsilon(1e-12);
   icp.setEuclideanFitnessEpsilon(1e-6);
-  for (const Eigen::Isometry3d& seed : seeds) {
-    const Eigen::Isometry3d alignment = align(icp, seed, options);
+  // Every seed, and every pass from it, is a candidate: a tight pass can also slide a cloud
+  // whose errors exceed its distance onto the few points it still pairs (a sphere grown by
+  // 2 mm against a 2 mm pass), so the candidate with the smallest median wins, not the last.
+  const auto consider = [&](const Eigen::Matrix4d& candidate) {
+    const Eigen::Isometry3d alignment = nearestRigid(candidate);
     const Eigen::VectorXd distances = nearestDistances(tree, alignment * reconstructed);
     const double m = median(distances);
     if (!(m >= best.median)) {  // also true while best.median is NaN
       best.median = m;
       best.truth_from_reconstruction = alignment;
       best.distances = distances;
+    }
+  };
+  Cloud aligned;
+  for (const Eigen::Isometry3d& seed : seeds) {
+    Eigen::Matrix4d current = seed.matrix();
+    consider(current);
+    for (double distance : options.alignment_distances) {
+      icp.setMaxCorrespondenceDistance(distance);
+      icp.setMaximumIterations(options.alignment_iterations);
+      icp.align(aligned, current);
+      // A pass without enough correspondences leaves the estimate where it was.
+      if (icp.hasConverged()) current = icp.getFinalTransformation();
+      consider(current);
     }
   }
   const std::vector<double> values(best.distances.data(),
@@ -240,12 +243,12 @@ CloudComparison compareCloud(const Eigen::Matrix3Xd& reconstructed, const Eigen:
   return best;
 }
 
-double orientationDrift(const Eigen::Isometry3d& estimated_in_hand,
-                        const Eigen::Isometry3d& true_in_hand,
-                        const Eigen::Isometry3d& truth_from_reconstruction) {
-  const Eigen::Matrix3d estimated =
-      estimated_in_hand.linear() * truth_from_reconstruction.linear().transpose();
-  return geometry::angularDistance(true_in_hand.linear(), estimated);
+double orientationDrift(const Eigen::Isometry3d& estimated_start,
+                        const Eigen::Isometry3d& true_start, const Eigen::Isometry3d& estimated_end,
+                        const Eigen::Isometry3d& true_end) {
+  const Eigen::Matrix3d start = true_start.linear().transpose() * estimated_start.linear();
+  const Eigen::Matrix3d end = true_end.linear().transpose() * estimated_end.linear();
+  return geometry::angularDistance(start, end);
 }
 
 bool holds(const CloudComparison& comparison, const TruthComparisonOptions& options) {
@@ -346,11 +349,12 @@ ReconstructionEvaluation evaluateReconstruction(const sim::InsertionTask& task, 
     }
     result.cloud = compareCloud(reconstruction.cloud, truth.contacts, seeds, settings.comparison);
     result.cloud_in_truth = result.cloud.truth_from_reconstruction * reconstruction.cloud;
-    const int last = result.keyframes - 1;
-    result.drift = orientationDrift(
-        reconstruction.keyframe_poses.back(),
-        truth.object_in_hand[frameOf(of_keyframe, last, reconstruction.frames.size())],
-        result.cloud.truth_from_reconstruction);
+    const auto true_at = [&](int keyframe) -> const Eigen::Isometry3d& {
+      return truth.object_in_hand[frameOf(of_keyframe, keyframe, reconstruction.frames.size())];
+    };
+    result.drift =
+        orientationDrift(reconstruction.keyframe_poses.front(), true_at(0),
+                         reconstruction.keyframe_poses.back(), true_at(result.keyframes - 1));
     result.closures =
         checkClosures(reconstruction.loops, reconstruction.frames, truth, settings.comparison);
   }

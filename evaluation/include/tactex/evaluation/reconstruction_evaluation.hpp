@@ -6,8 +6,8 @@
 //  - the cloud: after the best rigid alignment onto the true contacts (PCL ICP from several
 //    seeds), per reconstructed point the distance to the nearest true contact (PCL kd-tree):
 //    median, 90th percentile, share beyond 3 mm;
-//  - the pose: the orientation drift of the last keyframe's estimated pose against the true
-//    pose, in the frame of that alignment;
+//  - the pose: the orientation drift of the estimated pose against the true pose from the
+//    first keyframe to the last;
 //  - the loop closures: each one the pose graph took, checked against the true poses.
 #pragma once
 
@@ -70,20 +70,26 @@ struct CloudComparison {
   Eigen::VectorXd distances;  // m, per reconstructed point, after the alignment
 };
 
-// Aligns `reconstructed` onto `truth` by ICP from each seed (truth <- reconstruction), and keeps
-// the alignment whose median distance is smallest; then the statistics of the per-point
-// distances to the nearest truth point. An empty reconstruction gives 0 points and NaN
-// statistics. Throws std::invalid_argument for an empty truth, no seed, or bad options.
+// Aligns `reconstructed` onto `truth` by ICP from each seed (truth <- reconstruction), pass
+// after pass, and keeps the alignment (any seed itself, or after any of its passes) whose
+// median distance is smallest: the best rigid alignment by the statistic reported. Then the
+// statistics of the per-point distances to the nearest truth point. An empty reconstruction gives 0
+// points and NaN statistics. Throws std::invalid_argument for an empty truth, no seed, or bad
+// options.
 [[nodiscard]] CloudComparison compareCloud(const Eigen::Matrix3Xd& reconstructed,
                                            const Eigen::Matrix3Xd& truth,
                                            const std::vector<Eigen::Isometry3d>& seeds,
                                            const TruthComparisonOptions& options = {});
 
-// Angle (rad) between the true orientation in the hand and the estimated one expressed for
-// the true object frame through the alignment: hand <- estimated object <- truth.
-[[nodiscard]] double orientationDrift(const Eigen::Isometry3d& estimated_in_hand,
-                                      const Eigen::Isometry3d& true_in_hand,
-                                      const Eigen::Isometry3d& truth_from_reconstruction);
+// How far (rad) the estimated orientation turned away from the true one between two instants:
+// the estimate's relation to the truth (true object <- estimated object, both from their
+// poses in the hand) at the start against that at the end. Independent of the frame the
+// reconstruction chose and of how well its cloud aligns: 0 whenever the estimate follows
+// every true turn.
+[[nodiscard]] double orientationDrift(const Eigen::Isometry3d& estimated_start,
+                                      const Eigen::Isometry3d& true_start,
+                                      const Eigen::Isometry3d& estimated_end,
+                                      const Eigen::Isometry3d& true_end);
 
 // Whether the comparison meets the options' bar (false without points).
 [[nodiscard]] bool holds(const CloudComparison& comparison, const TruthComparisonOptions& options);
@@ -130,7 +136,7 @@ struct ReconstructionEvaluation {
   int frames = 0;
   int keyframes = 0;
   CloudComparison cloud;
-  double drift = CloudComparison::kNone;  // rad, orientationDrift at the last keyframe
+  double drift = CloudComparison::kNone;  // rad, orientationDrift, first to last keyframe
   std::vector<ClosureCheck> closures;
   int closures_in_graph = 0;
   int false_closures = 0;
