@@ -89,6 +89,14 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   set_tests_properties(apps.run_command PROPERTIES LABELS apps TIMEOUT 300)
 endif()
 
+# `tactex evaluate reconstruction` refuses bad arguments by name, and a one-pair run writes its
+# results, closures, summary and figure.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_test(NAME apps.evaluate_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/evaluate_command_test.sh $<TARGET_FILE:tactex>)
+  set_tests_properties(apps.evaluate_command PROPERTIES LABELS apps TIMEOUT 300)
+endif()
+
 # The score map `tactex score` and `tactex run` share is program code (apps/tools/); its test in
 # tests/apps/ compiles it in.
 if(NOT TACTEX_EXECUTIVE_ONLY)
