@@ -66,8 +66,10 @@ std::string buildHelp() {
       "  --seed S         seed of the worlds' noise: the pair (object o, grasp g) seeds its\n"
       "                   world with std::seed_seq{S, o, g} (default 1)\n"
       "  --figures N      draw the N worst pairs (largest median; default 3)\n"
-      "  --out DIR        results.csv (one row per pair), closures.csv (every closure\n"
-      "                   checked), summary.json, worst_NN_object_OO_grasp_GG.png (the\n"
+      "  --out DIR        results.csv (one row per pair, with the object's true turn and the\n"
+      "                   share of the true contacts its cloud covers within 3 mm),\n"
+      "                   closures.csv (every closure checked), summary.json, "
+      "worst_NN_object_OO_grasp_GG.png (the\n"
       "                   reconstructed cloud, aligned, over the true mesh)\n"
       "\n"
       "World settings, by their parameter names (WorldConfig):\n";
@@ -159,10 +161,12 @@ std::string progressLine(std::size_t done, std::size_t total, const PairResult& 
        << fixed(e.grasp_azimuth / kDegree, 0) << " deg, " << world << "): " << e.cloud.points
        << " points, median " << fixed(e.cloud.median * 1e3, 2) << " mm, p90 "
        << fixed(e.cloud.p90 * 1e3, 2) << " mm, beyond 3 mm " << fixed(e.cloud.beyond_share, 3)
-       << ", drift " << fixed(e.drift / kDegree, 2) << " deg, closures " << e.closures_in_graph
-       << " (" << e.false_closures << " false), " << (e.holds ? "holds" : "FAILS") << ", "
-       << fixed(pair.seconds, 1) << " s (roll " << fixed(e.roll_seconds, 1) << ", reconstruction "
-       << fixed(e.reconstruction_seconds, 1) << ", truth " << fixed(e.comparison_seconds, 1) << ")";
+       << ", drift " << fixed(e.drift / kDegree, 2) << " deg, turned "
+       << fixed(e.true_turn / kDegree, 0) << " deg, coverage " << fixed(e.cloud.coverage, 2)
+       << ", closures " << e.closures_in_graph << " (" << e.false_closures << " false), "
+       << (e.holds ? "holds" : "FAILS") << ", " << fixed(pair.seconds, 1) << " s (roll "
+       << fixed(e.roll_seconds, 1) << ", reconstruction " << fixed(e.reconstruction_seconds, 1)
+       << ", truth " << fixed(e.comparison_seconds, 1) << ")";
   return line.str();
 }
 
@@ -170,7 +174,8 @@ void writeResults(const std::filesystem::path& file, const std::vector<PairResul
                   const std::string& world) {
   std::ofstream out(file);
   out << "object,grasp,grasp_polar_deg,grasp_azimuth_deg,world,points,median_mm,p90_mm,"
-         "beyond_3mm_share,drift_deg,closures,false_closures,holds,seconds\n";
+         "beyond_3mm_share,drift_deg,closures,false_closures,holds,seconds,true_turn_deg,"
+         "coverage\n";
   for (const PairResult& pair : pairs) {
     const evaluation::ReconstructionEvaluation& e = pair.evaluation;
     out << pair.object << "," << e.grasp << "," << fixed(e.grasp_polar / kDegree, 1) << ","
@@ -178,7 +183,8 @@ void writeResults(const std::filesystem::path& file, const std::vector<PairResul
         << fixed(e.cloud.median * 1e3, 3) << "," << fixed(e.cloud.p90 * 1e3, 3) << ","
         << fixed(e.cloud.beyond_share, 4) << "," << fixed(e.drift / kDegree, 3) << ","
         << e.closures_in_graph << "," << e.false_closures << "," << (e.holds ? 1 : 0) << ","
-        << fixed(pair.seconds, 2) << "\n";
+        << fixed(pair.seconds, 2) << "," << fixed(e.true_turn / kDegree, 1) << ","
+        << fixed(e.cloud.coverage, 3) << "\n";
   }
   if (!out) throw std::runtime_error(file.string() + ": write failed");
 }
@@ -341,12 +347,17 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   const std::vector<std::string> figures = drawWorst(out, pairs, order, figure_count, world);
 
   int holding = 0;
+  int turned_full = 0;  // the object truly turned one revolution or more
+  int holding_turned_full = 0;
   int closures = 0;
   int false_closures = 0;
   int full_turns = 0;
   int false_full_turns = 0;
   for (const PairResult& pair : pairs) {
     holding += pair.evaluation.holds ? 1 : 0;
+    const bool full = pair.evaluation.true_turn >= 2.0 * M_PI;
+    turned_full += full ? 1 : 0;
+    holding_turned_full += full && pair.evaluation.holds ? 1 : 0;
     closures += pair.evaluation.closures_in_graph;
     false_closures += pair.evaluation.false_closures;
     for (const evaluation::ClosureCheck& c : pair.evaluation.closures) {
@@ -360,6 +371,8 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   summary["pairs"] = pairs.size();
   summary["holding"] = holding;
   summary["holding_share"] = pairs.empty() ? 0.0 : static_cast<double>(holding) / pairs.size();
+  summary["turned_full_revolution"] = turned_full;
+  summary["holding_and_turned_full_revolution"] = holding_turned_full;
   summary["closures"] = closures;
   summary["false_closures"] = false_closures;
   summary["full_turn_closures"] = full_turns;
@@ -371,7 +384,9 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
                      {"grasp", pair.evaluation.grasp},
                      {"median_mm", jsonNumber(pair.evaluation.cloud.median * 1e3)},
                      {"beyond_3mm_share", jsonNumber(pair.evaluation.cloud.beyond_share)},
-                     {"drift_deg", jsonNumber(pair.evaluation.drift / kDegree)}});
+                     {"drift_deg", jsonNumber(pair.evaluation.drift / kDegree)},
+                     {"true_turn_deg", pair.evaluation.true_turn / kDegree},
+                     {"coverage", jsonNumber(pair.evaluation.cloud.coverage)}});
   }
   summary["worst"] = worst;
   summary["figures"] = figures;

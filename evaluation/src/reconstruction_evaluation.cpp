@@ -240,6 +240,12 @@ CloudComparison compareCloud(const Eigen::Matrix3Xd& reconstructed, const Eigen:
   best.beyond_share =
       static_cast<double>((best.distances.array() > options.beyond_distance).count()) /
       static_cast<double>(best.distances.size());
+  pcl::KdTreeFLANN<pcl::PointXYZ> aligned_tree;
+  aligned_tree.setInputCloud(toCloud(best.truth_from_reconstruction * reconstructed));
+  const Eigen::VectorXd truth_distances = nearestDistances(aligned_tree, truth);
+  best.coverage =
+      static_cast<double>((truth_distances.array() <= options.beyond_distance).count()) /
+      static_cast<double>(truth.cols());
   return best;
 }
 
@@ -334,6 +340,8 @@ ReconstructionEvaluation evaluateReconstruction(const sim::InsertionTask& task, 
   // ---- the truth, now that the reconstruction is done ----
   started = Clock::now();
   const SectionRollTruth& truth = roll.truth;
+  if (!truth.object_in_hand.empty())
+    result.true_turn = trueTurn(truth, 0, truth.object_in_hand.size() - 1);
   if (result.keyframes > 0 && truth.contacts.cols() > 0) {
     requireTruthMatches(reconstruction.frames, truth);
     const std::vector<std::size_t> of_keyframe = keyframeFrames(reconstruction.frames);

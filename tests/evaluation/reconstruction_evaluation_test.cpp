@@ -69,6 +69,7 @@ TEST(ReconstructionEvaluation, ThePerfectCloudHasNoErrorAndNoDrift) {
   EXPECT_LT(comparison.median, 1e-6);
   EXPECT_LT(comparison.p90, 1e-6);
   EXPECT_EQ(comparison.beyond_share, 0.0);
+  EXPECT_EQ(comparison.coverage, 1.0);
   EXPECT_TRUE(holds(comparison, {}));
   // The true poses as the estimate.
   const SectionRollTruth& truth = roll.truth;
@@ -137,6 +138,18 @@ TEST(ReconstructionEvaluation, ADisplacedRollAlignsBackToItsContacts) {
   EXPECT_LT(in_place.median, 2e-4);
   EXPECT_LT(moved.median, in_place.median + 5e-5);
   EXPECT_EQ(moved.beyond_share, 0.0);
+}
+
+TEST(ReconstructionEvaluation, APatchOnTheTruthCoversLittleOfIt) {
+  // One frame's contacts: right on the truth, a small part of the section.
+  const SectionRoll& roll = shortRoll();
+  const Eigen::Matrix3Xd patch = roll.truth.frameContacts(roll.truth.object_in_hand.size() / 2);
+  ASSERT_GT(patch.cols(), 10);
+  const CloudComparison comparison =
+      compareCloud(patch, roll.truth.contacts, {Eigen::Isometry3d::Identity()});
+  EXPECT_LT(comparison.median, 1e-6);
+  EXPECT_LT(comparison.coverage, 0.2);
+  EXPECT_GT(comparison.coverage, 0.0);
 }
 
 TEST(ReconstructionEvaluation, AKnownRadialErrorIsTheMedian) {
@@ -396,6 +409,9 @@ TEST(ReconstructionEvaluation, OneCaseEndToEndIsDeterministic) {
   EXPECT_GT(first.cloud.points, 100);
   EXPECT_EQ(first.cloud_in_truth.cols(), first.cloud.points);
   EXPECT_TRUE(std::isfinite(first.drift));
+  // 2.5 s at 3.14 rad/s per roller turn object 2 more than once.
+  EXPECT_GT(first.true_turn, 2.0 * M_PI);
+  EXPECT_GT(first.cloud.coverage, 0.5);
   int in_graph = 0;
   for (const ClosureCheck& check : first.closures)
     in_graph += check.in_graph ? 1 : 0;

@@ -65,6 +65,10 @@ struct CloudComparison {
   double median = kNone;    // m, NaN without points
   double p90 = kNone;       // m, 90th percentile (linear between order statistics)
   double beyond_share = kNone;
+  // The other way round: the share of the true contacts within beyond_distance of an aligned
+  // reconstructed point. A cloud of a few patches can lie right on the truth and still miss
+  // most of the section.
+  double coverage = kNone;
   // The best rigid alignment found: truth frame <- reconstruction frame.
   Eigen::Isometry3d truth_from_reconstruction = Eigen::Isometry3d::Identity();
   Eigen::VectorXd distances;  // m, per reconstructed point, after the alignment
@@ -135,6 +139,9 @@ struct ReconstructionEvaluation {
   double grasp_azimuth = 0.0;  // rad, its azimuth
   int frames = 0;
   int keyframes = 0;
+  // rad the object truly turned about the roll axis over the roll: below 2 pi the section was
+  // not explored all the way round, whatever the cloud's distances say.
+  double true_turn = 0.0;
   CloudComparison cloud;
   double drift = CloudComparison::kNone;  // rad, orientationDrift, first to last keyframe
   std::vector<ClosureCheck> closures;
