@@ -12,7 +12,6 @@
 #include "tactex/executive/factory.hpp"
 #include "tactex/nodes/register_insertion_nodes.hpp"
 #include "tactex/sim/ideal_object_sensing.hpp"
-#include "tactex/sim/insertion_error.hpp"
 #include "tactex/sim/kinematic_world.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
@@ -155,6 +154,10 @@ void MissionSpec::validate() const {
   if (!(success_error > 0.0)) {
     throw std::invalid_argument("success error must be > 0 m");
   }
+  if (!(max_wall_seconds >= 0.0)) {
+    throw std::invalid_argument("time limit = " + std::to_string(max_wall_seconds) +
+                                " s, expected >= 0 (0: none)");
+  }
   if (task.mesh.vertexCount() == 0) throw std::invalid_argument("the task has no object mesh");
 }
 
@@ -175,6 +178,7 @@ std::string stageOf(const std::string& id) {
       {"ScoreOrientations", "scoring"},
       {"SelectSection", "scoring"},
       {"FitLikely", "scoring"},
+      {"TrulyFits", "scoring"},
       {"PlanReorientation", "reorientation"},
       {"ReorientWithSurfacePress", "reorientation"},
       {"PlanApproach", "insertion"},
@@ -188,6 +192,7 @@ std::string MissionOutcome::summary() const {
   std::ostringstream line;
   line << (success ? "SUCCESS" : "FAILURE") << " (" << mode << "): tree "
        << bt::toString(tree_status) << " after " << steps << " steps";
+  if (timed_out) line << " (halted: out of time)";
   if (achieved_error >= 0.0) line << ", insertion error " << achieved_error * 1e3 << " mm";
   if (chosen_error >= 0.0) line << " (chosen orientation's " << chosen_error * 1e3 << " mm)";
   line << ", fit probability " << best_fit_probability << ", " << wall_seconds << " s wall";
@@ -224,6 +229,8 @@ MissionOutcome runSimulatedMission(const MissionSpec& spec) {
 
   bt::Factory factory;
   nodes::registerInsertionNodes(factory, context);
+  const MissionTruth truth(world.oracle(), *sensing, spec.task, *scorer);
+  if (spec.prepare) spec.prepare(factory, truth, context.log);
   bt::Tree tree = factory.createTreeFromFile(spec.tree_path);
   StageClock stages;
   tree.context().addObserver([&stages](const bt::Transition& t) { stages.observe(t); });
@@ -234,7 +241,22 @@ MissionOutcome runSimulatedMission(const MissionSpec& spec) {
 
   MissionOutcome outcome;
   outcome.mode = toString(spec.mode);
-  outcome.tree_status = tree.tickWhileRunning(std::chrono::milliseconds(0));
+  if (spec.max_wall_seconds > 0.0) {
+    // Ticks in small batches so that the clock is read often but not on every tick.
+    constexpr std::uint64_t kTicksBetweenChecks = 16;
+    const auto deadline = started + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(spec.max_wall_seconds));
+    do {
+      outcome.tree_status =
+          tree.tickWhileRunning(std::chrono::milliseconds(0), kTicksBetweenChecks);
+    } while (outcome.tree_status == bt::NodeStatus::kRunning && Clock::now() < deadline);
+    if (outcome.tree_status == bt::NodeStatus::kRunning) {
+      tree.haltTree();
+      outcome.timed_out = true;
+    }
+  } else {
+    outcome.tree_status = tree.tickWhileRunning(std::chrono::milliseconds(0));
+  }
   robot::stopAllMotion(grasper);
   attachment.reset();
 
@@ -255,26 +277,16 @@ MissionOutcome runSimulatedMission(const MissionSpec& spec) {
 
   // ---- the truth, now that the tree is done ----
   const sim::Oracle& oracle = world.oracle();
-  const Eigen::Isometry3d true_in_hand = oracle.objectInHand();
-  outcome.estimated_from_true = sensing->objectInHand().inverse() * true_in_hand;
+  outcome.estimated_from_true = truth.estimatedFromTrue();
   const robot::HolePlate& plate = *cell.plate;
   // The nodes put the belief's centre on the hole axis (as the scorer assumes), not the true
-  // centroid: judge the object placed that way.
-  geometry::TriangleMesh placed = spec.task.mesh;
-  if (outcome.belief) {
-    placed.vertices.colwise() -= outcome.estimated_from_true.inverse() * outcome.belief->centre();
-  }
-  sim::InsertionErrorEvaluator truth(placed, spec.task.hole);
+  // centroid: MissionTruth judges the object placed that way.
   const Eigen::Matrix3d plate_from_object =
       plate.pose.rotation().transpose() * oracle.objectPose().rotation();
-  outcome.achieved_error = truth.insertionError(plate_from_object);
-  if (trace->best >= 0) {
-    // The chosen orientation is of the sensing's object frame; the truth's differs by the
-    // estimate's frame (identity for the ideal mode, the reconstruction's origin otherwise).
-    const Eigen::Matrix3d chosen =
-        scorer->orientations().rotation(trace->best) * outcome.estimated_from_true.rotation();
-    outcome.chosen_error = truth.insertionError(chosen);
-  }
+  std::optional<Eigen::Vector3d> centre;
+  if (outcome.belief) centre = outcome.belief->centre();
+  outcome.achieved_error = truth.errorIn(plate_from_object, centre);
+  if (trace->best >= 0) outcome.chosen_error = truth.candidateError(trace->best, centre);
   if (auto* tactile = dynamic_cast<estimation::TactileObjectSensing*>(sensing.get())) {
     outcome.cloud = tactile->reconstructor().cloud();
   } else if (outcome.belief) {

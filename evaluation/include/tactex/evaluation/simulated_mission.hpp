@@ -21,6 +21,8 @@
 
 #include "tactex/estimation/belief/shape_belief.hpp"
 #include "tactex/estimation/scoring/fit_scorer_model.hpp"
+#include "tactex/evaluation/mission_truth.hpp"
+#include "tactex/executive/factory.hpp"
 #include "tactex/executive/tree.hpp"
 #include "tactex/nodes/mission_context.hpp"
 #include "tactex/sim/canonical_objects.hpp"
@@ -50,9 +52,18 @@ struct MissionSpec {
   // Called with the built tree before the first tick (loggers, progress observers); what it
   // returns is kept alive while the tree runs and released before the tree is destroyed.
   std::function<std::shared_ptr<void>(bt::Tree&)> attach_to_tree;
+  // EVALUATION: called once the world is built, before the tree is loaded, with the factory
+  // the tree is built from (the insertion nodes already registered), the mission's truth and
+  // its event log. Campaigns register the paper protocol's oracle stop here and add listeners
+  // that record the truth per step; both references live until the mission returns.
+  std::function<void(bt::Factory&, const MissionTruth&, nodes::MissionLog&)> prepare;
+  // Wall seconds the tree may run; past them it is halted and the outcome says timed_out
+  // (checked between ticks). 0: no limit.
+  double max_wall_seconds = 0.0;
 
   // Throws std::invalid_argument naming the field: a missing tree file, a grasp out of range,
-  // a negative or non-finite noise, a slip outside [0, 1), a bad success error.
+  // a negative or non-finite noise, a slip outside [0, 1), a bad success error, a negative
+  // time limit.
   void validate() const;
 };
 
@@ -75,6 +86,7 @@ struct MissionOutcome {
   double chosen_error = -1.0;    // m, true error of the best orientation, -1 if none
   double achieved_error = -1.0;  // m, true error of the orientation the object is in now
   bool success = false;          // the tree succeeded and achieved_error < success_error
+  bool timed_out = false;        // halted at MissionSpec::max_wall_seconds
   double wall_seconds = 0.0;
   double simulated_seconds = 0.0;
   StageSeconds stage_seconds;
