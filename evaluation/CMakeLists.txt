@@ -1,5 +1,8 @@
 # tactex::evaluation - EVALUATION code, the one library besides the tests that may read the
 # simulator's ground truth: paper-mode missions (oracle sensing, true insertion error) for
-# tuning and comparing exploration policies. The robot side never links it.
+# tuning and comparing exploration policies, simulated missions judged by the truth, and
+# campaigns of them (their SQLite database, workers and statistics). The robot side never
+# links it.
 tactex_add_folder_library(evaluation)
-target_link_libraries(tactex_evaluation PUBLIC tactex::estimation tactex::sim tactex::nodes)
+target_link_libraries(tactex_evaluation PUBLIC tactex::estimation tactex::sim tactex::nodes
+                      PRIVATE SQLite::SQLite3 Threads::Threads)

@@ -1,0 +1,29 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Test policy: the shipped mission's exploration (random) with a budget of 2 and no insertion,
+     so that a campaign test runs its missions in a fraction of a second each. -->
+<root BTCPP_format="4" main_tree_to_execute="ShortExploration">
+  <include path="../../../trees/subtrees/reorient_to_target.xml"/>
+  <include path="../../../trees/subtrees/exploration_step.xml"/>
+
+  <BehaviorTree ID="ShortExploration">
+    <Sequence>
+      <Script code="budget := 2; has_section := false"/>
+      <Grasp reason="{reason}"/>
+      <RetryUntilSuccessful num_attempts="{budget}">
+        <Sequence>
+          <SubTree ID="ExplorationStep" _autoremap="true"/>
+          <Fallback>
+            <FitLikely fit_probability="{best_fit_probability}" threshold="0.8"/>
+            <ForceFailure>
+              <Sequence>
+                <SelectSection scores="{scores}" target="{section}" policy="random" lambda="1"
+                               reason="{reason}"/>
+                <Script code="has_section := true"/>
+              </Sequence>
+            </ForceFailure>
+          </Fallback>
+        </Sequence>
+      </RetryUntilSuccessful>
+    </Sequence>
+  </BehaviorTree>
+</root>
