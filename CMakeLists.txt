@@ -84,6 +84,8 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   find_package(PNG REQUIRED)
   # Figures with axes, legends and colour bars: PLplot's C API, drawing through pngcairo.
   pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+  # Statistics of campaign reports: Boost.Math (header-only).
+  find_package(Boost 1.71 REQUIRED)
 endif()
 
 if(TACTEX_BUILD_TESTS)

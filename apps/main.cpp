@@ -25,6 +25,7 @@ constexpr const char* kHelp =
     "  sim objects|roll    write the canonical objects and holes, or record a simulated roll\n"
     "  reconstruct         fit the shape belief to a point cloud or to recorded frames\n"
     "  score               score orientations of a belief against a hole\n"
+    "  campaign            run, merge and report evaluation campaigns of many missions\n"
 #endif
     "\n"
     "'tactex COMMAND --help' describes a command.\n";
@@ -44,6 +45,7 @@ const Command kCommands[] = {
     {"sim", tactex::cli::runSim, tactex::cli::kSimHelp},
     {"reconstruct", tactex::cli::runReconstruct, tactex::cli::kReconstructHelp},
     {"score", tactex::cli::runScore, tactex::cli::kScoreHelp},
+    {"campaign", tactex::cli::runCampaign, tactex::cli::kCampaignHelp},
 #endif
 };
 

@@ -18,6 +18,7 @@
 
 #include "cli_args.hpp"
 #include "orientation_score_map.hpp"
+#include "shipped_trees.hpp"
 #include "tactex/evaluation/paper_mode_mission.hpp"
 #include "tactex/evaluation/simulated_mission.hpp"
 #include "tactex/executive/sqlite_logger.hpp"
@@ -64,23 +65,7 @@ double parseNoise(const ParsedArgs& args, const std::string& flag) {
 }
 
 std::string defaultTree() {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> candidates;
-  if (const char* env = std::getenv("TACTEX_TREES")) candidates.emplace_back(env);
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    candidates.push_back(exe.parent_path() / "../share/tactex/trees");
-    candidates.push_back(exe.parent_path() / "../../trees");  // the build tree's bin/
-  }
-  candidates.emplace_back(TACTEX_SOURCE_TREES);
-  for (const fs::path& dir : candidates) {
-    const fs::path tree = dir / "insert_unknown_object.xml";
-    if (fs::is_regular_file(tree)) return fs::weakly_canonical(tree).string();
-  }
-  throw std::runtime_error(
-      "cannot find the shipped trees (insert_unknown_object.xml); set TACTEX_TREES or pass "
-      "TREE.xml");
+  return (shippedTreesDirectory() / "insert_unknown_object.xml").string();
 }
 
 // Progress: one updating line on a terminal, plain lines otherwise.
