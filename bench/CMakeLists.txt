@@ -25,7 +25,3 @@ foreach(source ${library_benches})
   target_link_libraries(tactex_${stem} PRIVATE ${bench_libraries_${name}} benchmark::benchmark)
   target_compile_definitions(tactex_${stem} PRIVATE TACTEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
-
-# Evaluation programs (they read ground truth through tactex::evaluation).
-add_executable(tactex_lambda_sweep lambda_sweep.cpp)
-target_link_libraries(tactex_lambda_sweep PRIVATE tactex::evaluation)

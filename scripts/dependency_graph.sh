@@ -17,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 # (tactex_x -> x); tests, benchmarks and examples are left out.
 sed -n 's|.*// \(tactex[a-z_]*\) -> \(tactex[a-z_]*\).*|\1 \2|p' "$work/graph.dot" |
   sed 's/tactex_//g' |
-  awk '$1 != $2 && $1 !~ /(_tests|_bench)$|^example_|^lambda_sweep$/' |
+  awk '$1 != $2 && $1 !~ /(_tests|_bench)$|^example_/' |
   sort -u >"$work/edges"
 
 if ! tsort "$work/edges" >/dev/null 2>"$work/tsort.err"; then

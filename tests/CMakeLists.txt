@@ -106,6 +106,13 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   set_tests_properties(apps.run_command PROPERTIES LABELS apps TIMEOUT 300)
 endif()
 
+# `tactex campaign`: refusals, SIGKILL and resume, a killed worker, shards and merges, the report.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_test(NAME apps.campaign_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/campaign_command_test.sh $<TARGET_FILE:tactex>)
+  set_tests_properties(apps.campaign_command PROPERTIES LABELS apps TIMEOUT 600 PROCESSORS 2)
+endif()
+
 # The score map `tactex score` and `tactex run` share is program code (apps/tools/); its test in
 # tests/apps/ compiles it in.
 if(NOT TACTEX_EXECUTIVE_ONLY)
