@@ -183,10 +183,13 @@ CampaignReportFiles writeCampaignReport(const std::filesystem::path& dir,
   }
 
   std::map<std::string, int> outcomes;
+  std::map<std::string, double> stage_seconds;
   double wall = 0.0;
   for (const ev::MissionRecord& r : records) {
     ++outcomes[r.outcome];
     wall += r.wall_seconds;
+    for (const auto& [stage, seconds] : r.stage_wall_seconds)
+      stage_seconds[stage] += seconds;
   }
 
   std::ofstream md(files.markdown);
@@ -276,6 +279,16 @@ CampaignReportFiles writeCampaignReport(const std::filesystem::path& dir,
      << "- The mean steps of the paper are the authors' preliminary runs as DESIGN.md records "
         "them; the paper's Fig. 6 shows their quartiles over the 15 objects, here the box plot "
         "is over missions.\n\n";
+
+  md << "## Where the time goes\n\n"
+     << "Wall seconds per mission by stage, over all missions (a stage's time is that of its "
+        "nodes' ticks; the rest of a mission is building the world and reading the truth).\n\n"
+     << "| stage | seconds per mission | share of the mission's wall time |\n| --- | --- | --- |\n";
+  for (const auto& [stage, seconds] : stage_seconds) {
+    md << "| " << stage << " | " << fixed(seconds / static_cast<double>(records.size()), 3) << " | "
+       << percent(seconds / wall) << " |\n";
+  }
+  md << "\n";
 
   md << "## Configuration\n\n| field | value |\n| --- | --- |\n";
   for (const auto& [key, value] : fields)

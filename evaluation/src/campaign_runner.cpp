@@ -513,6 +513,7 @@ MissionRecord runCampaignMission(const CampaignConfig& config, const CampaignMis
     record.failure_stage = outcome.failure_stage;
     record.best_fit_probability = outcome.best_fit_probability;
     record.simulated_seconds = outcome.simulated_seconds;
+    record.stage_wall_seconds = outcome.stage_seconds;
     if (outcome.timed_out) {
       record.outcome = "timeout";
       std::ostringstream detail;

@@ -7,8 +7,10 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <map>
+#include <sstream>
 
 namespace tactex::evaluation {
 namespace {
@@ -26,7 +28,8 @@ constexpr const char* kSchema =
     " chosen_error REAL, wall_seconds REAL NOT NULL, outcome TEXT NOT NULL, detail TEXT,"
     " tree_status TEXT, failure_stage TEXT, stopping_rule TEXT NOT NULL, stops INTEGER NOT NULL,"
     " stopped_at_step INTEGER, truth_agreed_at_stop INTEGER, best_fit_probability REAL,"
-    " simulated_seconds REAL, UNIQUE(object, grasp, policy, depth_noise, cloud_noise));"
+    " simulated_seconds REAL, stage_wall_seconds TEXT,"
+    " UNIQUE(object, grasp, policy, depth_noise, cloud_noise));"
     "CREATE TABLE IF NOT EXISTS exploration_steps(mission INTEGER NOT NULL"
     " REFERENCES missions(mission), step INTEGER NOT NULL, points INTEGER,"
     " best_orientation INTEGER, best_fit_probability REAL, best_true_error REAL,"
@@ -123,6 +126,25 @@ class Statement {
   std::unique_ptr<sqlite3_stmt, StatementFinalizer> statement_;
 };
 
+std::string formatStages(const std::map<std::string, double>& stages) {
+  std::string text;
+  for (const auto& [stage, seconds] : stages)
+    text += (text.empty() ? "" : ";") + stage + "=" + formatNumber(seconds);
+  return text;
+}
+
+std::map<std::string, double> parseStages(const std::string& text) {
+  std::map<std::string, double> stages;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ';')) {
+    const std::size_t equals = item.find('=');
+    if (equals == std::string::npos) continue;
+    stages[item.substr(0, equals)] = std::strtod(item.c_str() + equals + 1, nullptr);
+  }
+  return stages;
+}
+
 std::string describeMission(const MissionRecord& record) {
   return "mission " + std::to_string(record.mission.index) + " (object " +
          std::to_string(record.mission.object) + ", grasp " + std::to_string(record.mission.grasp) +
@@ -210,7 +232,7 @@ struct CampaignStore::Impl {
       throw CampaignMismatch(path.string() + " already holds " + describeMission(r));
     }
     Statement mission =
-        statement("INSERT INTO missions VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+        statement("INSERT INTO missions VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     mission.bind(1, r.mission.index)
         .bind(2, static_cast<std::int64_t>(r.mission.object))
         .bind(3, r.mission.grasp)
@@ -240,7 +262,9 @@ struct CampaignStore::Impl {
     } else {
       mission.bindNull(21);
     }
-    mission.bind(22, r.best_fit_probability).bind(23, r.simulated_seconds);
+    mission.bind(22, r.best_fit_probability)
+        .bind(23, r.simulated_seconds)
+        .bind(24, formatStages(r.stage_wall_seconds));
     mission.run();
     Statement step = statement("INSERT INTO exploration_steps VALUES(?,?,?,?,?,?,?,?,?,?,?,?)");
     for (const StepRecord& s : r.step_records) {
@@ -349,7 +373,8 @@ std::vector<MissionRecord> CampaignStore::missions() const {
       "SELECT mission, object, grasp, policy, depth_noise, cloud_noise, seed, steps,"
       " step1_success, success, insertion_error, chosen_error, wall_seconds, outcome, detail,"
       " tree_status, failure_stage, stopping_rule, stops, stopped_at_step, truth_agreed_at_stop,"
-      " best_fit_probability, simulated_seconds FROM missions ORDER BY mission");
+      " best_fit_probability, simulated_seconds, stage_wall_seconds FROM missions"
+      " ORDER BY mission");
   while (select.step()) {
     MissionRecord r;
     r.mission.index = static_cast<int>(select.integer(0));
@@ -375,6 +400,7 @@ std::vector<MissionRecord> CampaignStore::missions() const {
     if (!select.isNull(20)) r.truth_agreed_at_stop = select.integer(20) != 0;
     r.best_fit_probability = select.real(21);
     r.simulated_seconds = select.real(22);
+    r.stage_wall_seconds = parseStages(select.text(23));
     by_index[r.mission.index] = records.size();
     records.push_back(std::move(r));
   }

@@ -24,7 +24,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 campaign=(--trees "bo=$trees/short_ucb.xml,random=$trees/short_random.xml" --objects 0-1
           --grasps 2 --budget 2 --sim ideal)
 
-# The database's contents but the wall times and the runs table, one line per row.
+# The database's contents but the wall times (wall_seconds, stage_wall_seconds) and the runs
+# table, one line per row.
 dump() {
   python3 - "$1/campaign.sqlite" << 'EOF'
 import sqlite3, sys
@@ -32,7 +33,7 @@ db = sqlite3.connect(sys.argv[1])
 for table, order in (("configuration", "position"), ("missions", "mission"),
                      ("exploration_steps", "mission, step")):
     columns = [row[1] for row in db.execute(f"PRAGMA table_info({table})")
-               if row[1] != "wall_seconds"]
+               if not row[1].endswith("wall_seconds")]
     for row in db.execute(f"SELECT {', '.join(columns)} FROM {table} ORDER BY {order}"):
         print(table, repr(row))
 EOF

@@ -274,6 +274,7 @@ TEST(CampaignStore, RecordsReadBackWholeAndAMissionOnlyOnce) {
   record.truth_agreed_at_stop = false;
   record.stopped_at_step = 2;
   record.chosen_error = -1.0;  // none
+  record.stage_wall_seconds = {{"belief", 0.25}, {"insertion", 1.5}};
   StepRecord second;
   second.step = 2;
   second.chosen_orientation = 17;
@@ -291,6 +292,7 @@ TEST(CampaignStore, RecordsReadBackWholeAndAMissionOnlyOnce) {
   EXPECT_LT(back[0].chosen_error, 0.0);
   EXPECT_EQ(back[0].truth_agreed_at_stop, std::optional<bool>(false));
   EXPECT_EQ(back[0].stopped_at_step, std::optional<int>(2));
+  EXPECT_EQ(back[0].stage_wall_seconds, record.stage_wall_seconds);
   ASSERT_EQ(back[0].step_records.size(), 2U);
   EXPECT_EQ(back[0].step_records[0].chosen_orientation, -1);
   EXPECT_EQ(back[0].step_records[1].chosen_orientation, 17);

@@ -4,7 +4,8 @@
 //   missions(mission, object, grasp, policy, depth_noise, cloud_noise, seed, steps,
 //            step1_success, success, insertion_error, chosen_error, wall_seconds, outcome,
 //            detail, tree_status, failure_stage, stopping_rule, stops, stopped_at_step,
-//            truth_agreed_at_stop, best_fit_probability, simulated_seconds)
+//            truth_agreed_at_stop, best_fit_probability, simulated_seconds,
+//            stage_wall_seconds)
 //   exploration_steps(mission, step, points, best_orientation, best_fit_probability,
 //            best_true_error, chosen_orientation, chosen_policy, chosen_mean, chosen_stddev,
 //            chosen_acquisition, wall_seconds)
@@ -17,6 +18,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -73,6 +75,9 @@ struct MissionRecord {
   std::optional<bool> truth_agreed_at_stop;  // the best orientation truly fit at the last stop
   double best_fit_probability = 0.0;
   double simulated_seconds = 0.0;
+  // Wall seconds per stage of the mission (grasp, exploration, belief, scoring, reorientation,
+  // insertion, other); stored as "stage=seconds;..." text.
+  std::map<std::string, double> stage_wall_seconds;
   std::vector<StepRecord> step_records;
 };
 
