@@ -113,6 +113,15 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   set_tests_properties(apps.campaign_command PROPERTIES LABELS apps TIMEOUT 600 PROCESSORS 2)
 endif()
 
+# The shipped Slurm scripts (scripts/slurm/) on a single-node Slurm the test starts and stops;
+# skipped (exit 77) without root or without slurm-wlm and munge.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_test(NAME apps.slurm_campaign
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_campaign_test.sh $<TARGET_FILE:tactex>)
+  set_tests_properties(apps.slurm_campaign PROPERTIES LABELS apps TIMEOUT 900 PROCESSORS 2
+                       SKIP_RETURN_CODE 77)
+endif()
+
 # The score map `tactex score` and `tactex run` share is program code (apps/tools/); its test in
 # tests/apps/ compiles it in.
 if(NOT TACTEX_EXECUTIVE_ONLY)
