@@ -5,7 +5,7 @@
 # links it.
 tactex_add_folder_library(evaluation)
 target_link_libraries(tactex_evaluation PUBLIC tactex::estimation tactex::sim tactex::nodes
-                      PRIVATE SQLite::SQLite3 Threads::Threads)
+                      PRIVATE SQLite::SQLite3)
 # Boost.Math's Student's t for the campaign's paired t-tests: header-only, used inside src/, so
 # nothing of Boost reaches the installed package.
 target_link_libraries(tactex_evaluation PRIVATE $<BUILD_INTERFACE:Boost::headers>)

@@ -172,14 +172,14 @@ CampaignReportFiles writeCampaignReport(const std::filesystem::path& dir,
     files.figures.push_back(out / "success_vs_depth_noise.png");
     writeNoiseFigure(depth_curves,
                      "Success against tactile depth noise (" + field(fields, "sim") + ")",
-                     "depth noise sigma (mm)", files.figures.back());
+                     "depth noise σ (mm)", files.figures.back());
   }
   if (cloud_levels.size() > 1) {
     cloud_curves = ev::successAgainstNoise(records, policies, ev::NoiseKind::kCloud);
     files.figures.push_back(out / "success_vs_cloud_noise.png");
     writeNoiseFigure(cloud_curves,
                      "Success against point-cloud noise (" + field(fields, "sim") + ")",
-                     "point-cloud noise sigma (mm)", files.figures.back());
+                     "point-cloud noise σ (mm)", files.figures.back());
   }
 
   std::map<std::string, int> outcomes;

@@ -15,8 +15,6 @@
 #include <cstdio>
 #include <cstring>
 #include <iterator>
-#include <map>
-#include <mutex>
 #include <new>
 #include <set>
 #include <sstream>
@@ -593,6 +591,8 @@ CampaignRunSummary runCampaign(const CampaignConfig& config, const std::filesyst
           count(mission, event.outcome, event.steps);
           break;
         case WorkerEvent::kDied: {
+          // Stopped because another worker could not write: the mission is left to a rerun.
+          if (!fatal.empty()) break;
           // The worker died inside this mission: that is the mission's outcome.
           const MissionRecord record = errorRecord(config, mission, event.text, 0.0);
           try {
