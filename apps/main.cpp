@@ -28,6 +28,7 @@ constexpr const char* kHelp =
     "  evaluate reconstruction\n"
     "                      the tactile reconstruction against the simulator's truth over\n"
     "                      objects and initial grasps\n"
+    "  campaign            run, merge and report evaluation campaigns of many missions\n"
 #endif
     "\n"
     "'tactex COMMAND --help' describes a command.\n";
@@ -51,6 +52,7 @@ const std::vector<Command>& commands() {
         {"reconstruct", tactex::cli::runReconstruct, tactex::cli::kReconstructHelp},
         {"score", tactex::cli::runScore, tactex::cli::kScoreHelp},
         {"evaluate", tactex::cli::runEvaluate, tactex::cli::kEvaluateHelp},
+        {"campaign", tactex::cli::runCampaign, tactex::cli::kCampaignHelp},
 #endif
   };
   return list;

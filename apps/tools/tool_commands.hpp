@@ -12,6 +12,7 @@ int runRun(const std::vector<std::string>& args);
 int runReconstruct(const std::vector<std::string>& args);
 int runScore(const std::vector<std::string>& args);
 int runEvaluate(const std::vector<std::string>& args);
+int runCampaign(const std::vector<std::string>& args);
 
 extern const char* const kSimHelp;
 extern const char* const kRunHelp;
@@ -20,5 +21,6 @@ extern const char* const kScoreHelp;
 // Built at start-up (it lists the world parameters from their lists): read it from main() on,
 // not from another translation unit's static initializer.
 extern const char* const kEvaluateHelp;
+extern const char* const kCampaignHelp;
 
 }  // namespace tactex::cli
