@@ -78,11 +78,13 @@ set -e
 echo "tactex run refuses the paper protocol's trees"
 
 # ---- one uninterrupted run ----
+whole_start=$(date +%s.%N)
 "$tactex" campaign "${campaign[@]}" --jobs 2 --out "$work/whole" 2> "$work/whole.err" ||
   fail "the campaign failed: $(tail -3 "$work/whole.err")"
 [[ $(missions "$work/whole") == 8 ]] || fail "the whole run recorded $(missions "$work/whole") missions"
 grep -q "8/8 missions" "$work/whole.err" || fail "no progress line: $(cat "$work/whole.err")"
 dump "$work/whole" > "$work/whole.dump"
+whole_seconds=$(awk -v a="$whole_start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
 
 # ---- killed at a random moment after its first mission, then run again ----
 "$tactex" campaign "${campaign[@]}" --jobs 2 --out "$work/killed" 2> "$work/killed.err" &
@@ -92,14 +94,21 @@ for _ in $(seq 600); do
   [[ $(missions "$work/killed") -ge 1 ]] && break
   sleep 0.1
 done
-sleep "$(awk -v r=$RANDOM 'BEGIN { printf "%.2f", r / 32767 * 1.5 }')"
+# A random moment within the first quarter of what a whole run takes here, so the kill lands
+# before the last mission however busy the machine is.
+sleep "$(awk -v r=$RANDOM -v t="$whole_seconds" 'BEGIN { printf "%.2f", r / 32767 * t / 4 }')"
 kill -KILL "$background"
 while kill -0 "$background" 2> /dev/null; do sleep 0.05; done
 background=""
 done_at_kill=$(missions "$work/killed")
 echo "killed with $done_at_kill of 8 missions recorded"
 (( done_at_kill >= 1 && done_at_kill < 8 )) || fail "the kill came too late ($done_at_kill recorded)"
-sleep 0.5
+# Workers get SIGKILL from the kernel when their coordinator dies; on a busy machine they may
+# take a moment to go.
+for _ in $(seq 100); do
+  pgrep -f -- "--out $work/killed" > /dev/null || break
+  sleep 0.1
+done
 if pgrep -f -- "--out $work/killed" > /dev/null; then
   fail "workers outlived their coordinator: $(pgrep -af -- "--out $work/killed")"
 fi
