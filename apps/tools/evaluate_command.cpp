@@ -66,6 +66,10 @@ std::string buildHelp() {
       "  --seed S         seed of the worlds' noise: the pair (object o, grasp g) seeds its\n"
       "                   world with std::seed_seq{S, o, g} (default 1)\n"
       "  --figures N      draw the N worst pairs (largest median; default 3)\n"
+      "  --mismatch none|realistic\n"
+      "                   the kinematic world's departure from the estimator's model\n"
+      "                   (sim::WorldConfig::withMismatch; default none), before the single\n"
+      "                   settings below\n"
       "  --out DIR        results.csv (one row per pair, with the object's true turn and the\n"
       "                   share of the true contacts its cloud covers within 3 mm),\n"
       "                   closures.csv (every closure checked), summary.json, "
@@ -266,8 +270,8 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   addFlags(sim::KinematicOptions::parameters(), generic, kKinematicPrefix);
   addFlags(sim::SimbodyWorldOptions::parameters(), generic, kSimbodyPrefix);
   addFlags(estimation::ReconstructorOptions::parameters(), generic, kReconstructorPrefix);
-  std::set<std::string> flags{"--objects",   "--grasps", "--world",   "--seconds",
-                              "--roll-rate", "--seed",   "--figures", "--out"};
+  std::set<std::string> flags{"--objects", "--grasps",  "--world",    "--seconds", "--roll-rate",
+                              "--seed",    "--figures", "--mismatch", "--out"};
   flags.insert(generic.begin(), generic.end());
   const ParsedArgs parsed = parseArgs(args, flags, {});
   if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
@@ -303,6 +307,14 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   }
   const std::uint64_t seed = parsed.count("--seed", 1);
   const auto figure_count = static_cast<int>(parsed.count("--figures", 3));
+  // The mismatch preset first, so that single fields given by name refine it.
+  if (const auto preset = parsed.value("--mismatch")) {
+    try {
+      settings.world.config = settings.world.config.withMismatch(*preset);
+    } catch (const robot::InvalidParameter& refusal) {
+      throw UsageError(std::string("--mismatch: ") + refusal.what());
+    }
+  }
   setFromFlags(parsed, sim::WorldConfig::parameters(), settings.world.config);
   setFromFlags(parsed, sim::SlipModel::parameters(), settings.world.config.slip, kSlipPrefix);
   setFromFlags(parsed, sim::KinematicOptions::parameters(), settings.world.kinematic,
@@ -317,6 +329,9 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
     settings.world.config.validate();
     settings.world.kinematic.validate();
     settings.world.simbody.validate();
+    if (settings.world.kind == evaluation::RollWorld::kSimbody) {
+      settings.world.config.requireNoKinematicMismatch("the Simbody world");
+    }
   } catch (const std::invalid_argument& refusal) {
     throw UsageError(refusal.what());
   }
@@ -396,6 +411,7 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
                        {"world", world},
                        {"seconds", settings.seconds},
                        {"roll_rate", settings.roll_rate},
+                       {"mismatch", parsed.value("--mismatch").value_or("none")},
                        {"seed", seed},
                        {"parameters", parameterValues(parsed, generic)},
                        {"hold",

@@ -49,7 +49,15 @@ const char* const kSimHelp =
     "                              `tactex run --grasp` and `tactex evaluate` use); without\n"
     "                              it the initial grasp is drawn uniformly from --seed\n"
     "  --seed S                    seed of the noise, and of the initial grasp without --grasp\n"
-    "                              (default 1)\n";
+    "                              (default 1)\n"
+    "  --mismatch none|realistic   the kinematic world's departure from the estimator's model\n"
+    "                              (default none; realistic: mean slip 0.1 varying +-30% with\n"
+    "                              the contact, rolling ratio +3%, 0.5 degree revolute encoder\n"
+    "                              noise, 0.5 mm axial wobble, 2% of maps without contact)\n"
+    "  --slip-variation, --slip-rolling-ratio-error, --revolute-encoder-noise-sigma,\n"
+    "  --axial-wobble, --contact-dropout VALUE\n"
+    "                              one mismatch field (WorldConfig's parameter list), after\n"
+    "                              --mismatch and --slip\n";
 
 namespace {
 
@@ -125,6 +133,46 @@ int runObjects(const ParsedArgs& parsed) {
   return 0;
 }
 
+// The world's settings from the flags: the mismatch preset, then --slip, then single mismatch
+// fields by their parameter-list names (so a bad value gets the list's message).
+sim::WorldConfig worldConfigFrom(const ParsedArgs& parsed) {
+  sim::WorldConfig config;
+  if (const auto preset = parsed.value("--mismatch")) {
+    try {
+      config = config.withMismatch(*preset);
+    } catch (const robot::InvalidParameter& refusal) {
+      throw UsageError(std::string("--mismatch: ") + refusal.what());
+    }
+  }
+  if (parsed.value("--slip")) config.slip.fraction = parsed.real("--slip", 0.0);
+  config.depth_noise_sigma = parsed.real("--depth-noise", 0.0);
+  config.seed = parsed.count("--seed", 1);
+  auto set = [&](const std::string& flag, const auto& list, const std::string& name,
+                 auto& options) {
+    const auto text = parsed.value(flag);
+    if (!text) return;
+    try {
+      list.set(options, name, *text);
+    } catch (const robot::InvalidParameter& refusal) {
+      throw UsageError(flag + ": " + refusal.what());
+    }
+  };
+  set("--slip-variation", sim::SlipModel::parameters(), "variation", config.slip);
+  set("--slip-rolling-ratio-error", sim::SlipModel::parameters(), "rolling_ratio_error",
+      config.slip);
+  for (const char* name : {"revolute_encoder_noise_sigma", "axial_wobble", "contact_dropout"}) {
+    std::string flag = std::string("--") + name;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    set(flag, sim::WorldConfig::parameters(), name, config);
+  }
+  try {
+    config.validate();
+  } catch (const robot::InvalidParameter& refusal) {
+    throw UsageError(refusal.what());
+  }
+  return config;
+}
+
 int runRoll(const ParsedArgs& parsed) {
   const std::filesystem::path out = requireValue(parsed, "--out");
   const auto object = static_cast<int>(parsed.count("--object", 0));
@@ -139,10 +187,8 @@ int runRoll(const ParsedArgs& parsed) {
   } catch (const std::invalid_argument& refusal) {
     throw UsageError(std::string("--world: ") + refusal.what());
   }
-  sim::WorldConfig& config = spec.world.config;
-  config.slip.fraction = parsed.real("--slip", 0.0);
-  config.depth_noise_sigma = parsed.real("--depth-noise", 0.0);
-  config.seed = parsed.count("--seed", 1);
+  spec.world.config = worldConfigFrom(parsed);
+  const sim::WorldConfig& config = spec.world.config;
   if (parsed.value("--grasp")) {
     const std::uint64_t grasp = parsed.count("--grasp", 0);
     if (grasp >= static_cast<std::uint64_t>(evaluation::graspGridSize())) {
@@ -174,11 +220,12 @@ int runRoll(const ParsedArgs& parsed) {
 int runSim(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError("expected a sub-command: objects or roll");
   const std::vector<std::string> rest(args.begin() + 1, args.end());
-  const ParsedArgs parsed =
-      parseArgs(rest,
-                {"--out", "--count", "--seed", "--object", "--seconds", "--world", "--roll-rate",
-                 "--slip", "--depth-noise", "--grasp"},
-                {});
+  const ParsedArgs parsed = parseArgs(
+      rest,
+      {"--out", "--count", "--seed", "--object", "--seconds", "--world", "--roll-rate", "--slip",
+       "--depth-noise", "--mismatch", "--slip-variation", "--slip-rolling-ratio-error",
+       "--revolute-encoder-noise-sigma", "--axial-wobble", "--contact-dropout", "--grasp"},
+      {});
   if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
   if (args[0] == "objects") return runObjects(parsed);
   if (args[0] == "roll") return runRoll(parsed);
