@@ -52,13 +52,32 @@ Options optionsFrom(const ParsedArgs& parsed, const robot::ParameterList<Options
   return options;
 }
 
-// One help line per parameter: flag, meaning with unit and range, default.
+// `words` wrapped to lines of at most `width` characters, each starting with `indent`.
+inline std::string wrapped(const std::string& words, const std::string& indent, std::size_t width) {
+  std::string text;
+  std::string line = indent;
+  std::size_t start = 0;
+  while (start < words.size()) {
+    std::size_t end = words.find(' ', start);
+    if (end == std::string::npos) end = words.size();
+    const std::string word = words.substr(start, end - start);
+    if (line.size() > indent.size() && line.size() + 1 + word.size() > width) {
+      text += line + "\n";
+      line = indent;
+    }
+    line += (line.size() > indent.size() ? " " : "") + word;
+    start = end + 1;
+  }
+  return text + line + "\n";
+}
+
+// Help for every parameter: the flag, then its meaning with unit, range and default.
 template <typename Options>
 std::string flagHelp(const robot::ParameterList<Options>& list, const std::string& prefix = "") {
   std::string text;
   for (const robot::ParameterInfo& info : list.describe()) {
-    text += "  " + flagOf(info.name, prefix) + " VALUE\n      " + info.summary() + " (default " +
-            info.default_text + ")\n";
+    text += "  " + flagOf(info.name, prefix) + " VALUE\n" +
+            wrapped(info.summary() + " (default " + info.default_text + ")", "      ", 92);
   }
   return text;
 }
