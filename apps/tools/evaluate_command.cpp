@@ -50,12 +50,11 @@ std::string buildHelp() {
       "true contacts, per point the distance to the nearest true contact (median, 90th\n"
       "percentile, share beyond 3 mm), the orientation drift of the estimated pose against\n"
       "the true pose from the first keyframe to the last, and every loop closure the pose\n"
-      "graph took checked against the true poses (a full turn is false when the true rotation "
-      "between its keyframes is more\n"
-      "than 0.12 rad from a full turn; a revisit when its measurement puts the later patch's\n"
-      "true contacts, by their median, more than 1.5 mm off the true surface). A pair holds\n"
-      "when its median is <= 1.5 mm and <= 10% of its points lie beyond 3 mm. Progress goes\n"
-      "to stderr, one line per pair.\n"
+      "graph took checked against the true poses (a full turn is false when the true rotation\n"
+      "between its keyframes is more than 0.12 rad from a full turn; a revisit when its\n"
+      "measurement puts the later patch's true contacts, by their median, more than 1.5 mm\n"
+      "off the true surface). A pair holds when its median is <= 1.5 mm and <= 10% of its\n"
+      "points lie beyond 3 mm. Progress goes to stderr, one line per pair.\n"
       "  --objects LIST   canonical objects, e.g. 0-14 (default), 3, 0,2,5-7\n"
       "  --grasps K       K of the paper's 72 initial grasps (12 azimuths x 6 polar angles of\n"
       "                   the first section's axis), spread evenly, the same K for every\n"
@@ -66,11 +65,15 @@ std::string buildHelp() {
       "  --seed S         seed of the worlds' noise: the pair (object o, grasp g) seeds its\n"
       "                   world with std::seed_seq{S, o, g} (default 1)\n"
       "  --figures N      draw the N worst pairs (largest median; default 3)\n"
+      "  --mismatch none|realistic\n"
+      "                   the kinematic world's departure from the estimator's model\n"
+      "                   (sim::WorldConfig::withMismatch; default none), before the single\n"
+      "                   settings below\n"
       "  --out DIR        results.csv (one row per pair, with the object's true turn and the\n"
       "                   share of the true contacts its cloud covers within 3 mm),\n"
-      "                   closures.csv (every closure checked), summary.json, "
-      "worst_NN_object_OO_grasp_GG.png (the\n"
-      "                   reconstructed cloud, aligned, over the true mesh)\n"
+      "                   closures.csv (every closure checked), summary.json, and\n"
+      "                   worst_NN_object_OO_grasp_GG.png (the reconstructed cloud, aligned,\n"
+      "                   over the true mesh)\n"
       "\n"
       "World settings, by their parameter names (WorldConfig):\n";
   text += flagHelp(sim::WorldConfig::parameters());
@@ -266,8 +269,8 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   addFlags(sim::KinematicOptions::parameters(), generic, kKinematicPrefix);
   addFlags(sim::SimbodyWorldOptions::parameters(), generic, kSimbodyPrefix);
   addFlags(estimation::ReconstructorOptions::parameters(), generic, kReconstructorPrefix);
-  std::set<std::string> flags{"--objects",   "--grasps", "--world",   "--seconds",
-                              "--roll-rate", "--seed",   "--figures", "--out"};
+  std::set<std::string> flags{"--objects", "--grasps",  "--world",    "--seconds", "--roll-rate",
+                              "--seed",    "--figures", "--mismatch", "--out"};
   flags.insert(generic.begin(), generic.end());
   const ParsedArgs parsed = parseArgs(args, flags, {});
   if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
@@ -303,6 +306,14 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   }
   const std::uint64_t seed = parsed.count("--seed", 1);
   const auto figure_count = static_cast<int>(parsed.count("--figures", 3));
+  // The mismatch preset first, so that single fields given by name refine it.
+  if (const auto preset = parsed.value("--mismatch")) {
+    try {
+      settings.world.config = settings.world.config.withMismatch(*preset);
+    } catch (const robot::InvalidParameter& refusal) {
+      throw UsageError(std::string("--mismatch: ") + refusal.what());
+    }
+  }
   setFromFlags(parsed, sim::WorldConfig::parameters(), settings.world.config);
   setFromFlags(parsed, sim::SlipModel::parameters(), settings.world.config.slip, kSlipPrefix);
   setFromFlags(parsed, sim::KinematicOptions::parameters(), settings.world.kinematic,
@@ -317,6 +328,9 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
     settings.world.config.validate();
     settings.world.kinematic.validate();
     settings.world.simbody.validate();
+    if (settings.world.kind == evaluation::RollWorld::kSimbody) {
+      settings.world.config.requireNoKinematicMismatch("the Simbody world");
+    }
   } catch (const std::invalid_argument& refusal) {
     throw UsageError(refusal.what());
   }
@@ -396,6 +410,7 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
                        {"world", world},
                        {"seconds", settings.seconds},
                        {"roll_rate", settings.roll_rate},
+                       {"mismatch", parsed.value("--mismatch").value_or("none")},
                        {"seed", seed},
                        {"parameters", parameterValues(parsed, generic)},
                        {"hold",

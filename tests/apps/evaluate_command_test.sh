@@ -46,6 +46,8 @@ refused slip_out_of_range "--slip-fraction" "WorldConfig.slip.fraction = 1.5" "e
   --slip-fraction 1.5
 refused noise_not_a_number "--encoder-noise-sigma" "expected a number" -- --encoder-noise-sigma lots
 refused unknown_flag "unknown option --slip" -- --slip 0.1
+refused unknown_mismatch "--mismatch" "known: none, realistic" -- --mismatch strong
+refused simbody_mismatch "the Simbody world" -- --world simbody --mismatch realistic
 refused no_sub_command_argument "unexpected argument extra" -- extra
 set +e
 "$tactex" evaluate reconstruction --objects 0 > /dev/null 2> "$work/no_out.err"
