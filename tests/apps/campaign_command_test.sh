@@ -26,18 +26,7 @@ campaign=(--trees "bo=$trees/short_ucb.xml,random=$trees/short_random.xml" --obj
 
 # The database's contents but the wall times (wall_seconds, stage_wall_seconds) and the runs
 # table, one line per row.
-dump() {
-  python3 - "$1/campaign.sqlite" << 'EOF'
-import sqlite3, sys
-db = sqlite3.connect(sys.argv[1])
-for table, order in (("configuration", "position"), ("missions", "mission"),
-                     ("exploration_steps", "mission, step")):
-    columns = [row[1] for row in db.execute(f"PRAGMA table_info({table})")
-               if not row[1].endswith("wall_seconds")]
-    for row in db.execute(f"SELECT {', '.join(columns)} FROM {table} ORDER BY {order}"):
-        print(table, repr(row))
-EOF
-}
+dump() { python3 "$(dirname "$0")/campaign_dump.py" "$1/campaign.sqlite"; }
 missions() { python3 -c "import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute('SELECT COUNT(*) FROM missions').fetchone()[0])" "$1/campaign.sqlite" 2> /dev/null || echo 0; }
 
 # refused NAME EXPECTED -- ARGS: `tactex campaign ARGS` fails within 5 s naming EXPECTED.

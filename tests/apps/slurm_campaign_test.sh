@@ -130,18 +130,7 @@ echo "the array and the merge job ran in $(( $(date +%s) - started )) s"
 
 "$tactex" campaign "${campaign[@]}" --jobs 2 --out "$work/unsharded" > /dev/null 2>&1 ||
   fail "the unsharded campaign failed"
-dump() {
-  python3 - "$1/campaign.sqlite" << 'EOF'
-import sqlite3, sys
-db = sqlite3.connect(sys.argv[1])
-for table, order in (("configuration", "position"), ("missions", "mission"),
-                     ("exploration_steps", "mission, step")):
-    columns = [row[1] for row in db.execute(f"PRAGMA table_info({table})")
-               if not row[1].endswith("wall_seconds")]
-    for row in db.execute(f"SELECT {', '.join(columns)} FROM {table} ORDER BY {order}"):
-        print(table, repr(row))
-EOF
-}
+dump() { python3 "$(dirname "$0")/campaign_dump.py" "$1/campaign.sqlite"; }
 [[ $(dump "$work/out/merged" | grep -c '^missions ') == 8 ]] ||
   fail "the merged database holds $(dump "$work/out/merged" | grep -c '^missions ') missions"
 diff <(dump "$work/out/merged") <(dump "$work/unsharded") > /dev/null ||

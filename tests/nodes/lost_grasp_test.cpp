@@ -6,16 +6,11 @@
 #include <memory>
 #include <string>
 
-#include "tactex/estimation/reconstruction/tactile_object_sensing.hpp"
-#include "tactex/evaluation/paper_mode_mission.hpp"
-#include "tactex/evaluation/simulated_mission.hpp"
+#include "mission_fixture.hpp"
 #include "tactex/executive/errors.hpp"
 #include "tactex/executive/factory.hpp"
-#include "tactex/nodes/mission_context.hpp"
 #include "tactex/nodes/mission_values.hpp"
 #include "tactex/nodes/register_insertion_nodes.hpp"
-#include "tactex/sim/canonical_objects.hpp"
-#include "tactex/sim/kinematic_world.hpp"
 
 namespace tactex {
 namespace {
@@ -52,31 +47,14 @@ class ClosedFingerReadings final : public robot::RollerGrasper {
   robot::SensorFrame frame_;
 };
 
+// The fixture's mission with the nodes driving the closed-finger readings instead.
 struct EmptyHandMission {
-  EmptyHandMission()
-      : task(sim::canonicalTask(0)),
-        world(config(task), sim::KinematicOptions{}, task.mesh, evaluation::initialGraspInHand(0)),
-        closed(world.grasper()),
-        sensing(world.grasper().model()),
-        grasper(closed, sensing) {
-    context.grasper = &grasper;
-    context.sensing = &sensing;
-    context.cell = config(task).cell;
-    context.scorer = evaluation::paperModeScorerModel(task);
-    context.requireComplete();
+  EmptyHandMission() : closed(mission.world.grasper()), grasper(closed, mission.sensing) {
+    mission.context.grasper = &grasper;
   }
-  static sim::WorldConfig config(const sim::InsertionTask& task) {
-    sim::WorldConfig config;
-    config.cell.plate->hole = task.hole;
-    return config;
-  }
-
-  sim::InsertionTask task;
-  sim::KinematicWorld world;
+  test::KinematicMission mission;
   ClosedFingerReadings closed;
-  estimation::TactileObjectSensing sensing;
   robot::ObservedGrasper grasper;
-  nodes::MissionContext context;
 };
 
 bt::Tree planTree(bt::Factory& factory, const std::string& extra_attributes) {
@@ -91,12 +69,12 @@ bt::Tree planTree(bt::Factory& factory, const std::string& extra_attributes) {
 }
 
 TEST(LostGrasp, ClosedFingersFailPlanReorientationWithTheReason) {
-  EmptyHandMission mission;
-  const robot::GripperModel& model = mission.grasper.model();
+  EmptyHandMission empty;
+  const robot::GripperModel& model = empty.grasper.model();
   // The lever the fingers imply: finger_offset - roller_radius + finger_min, below zero.
   ASSERT_LT(model.finger_offset - model.roller_radius + model.limits.finger_min, 0.0);
   bt::Factory factory;
-  nodes::registerInsertionNodes(factory, mission.context);
+  nodes::registerInsertionNodes(factory, empty.mission.context);
   bt::Tree tree = planTree(factory, "");
   EXPECT_EQ(tree.tickWhileRunning(), bt::NodeStatus::kFailure);
   const std::string reason =
@@ -105,9 +83,9 @@ TEST(LostGrasp, ClosedFingersFailPlanReorientationWithTheReason) {
 }
 
 TEST(LostGrasp, ANegativeLeverWrittenInTheTreeIsTheAuthorsMistake) {
-  EmptyHandMission mission;
+  EmptyHandMission empty;
   bt::Factory factory;
-  nodes::registerInsertionNodes(factory, mission.context);
+  nodes::registerInsertionNodes(factory, empty.mission.context);
   bt::Tree tree = planTree(factory, "half_separation=\"-0.01\"");
   try {
     tree.tickWhileRunning();
