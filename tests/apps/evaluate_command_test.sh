@@ -9,29 +9,18 @@ tactex=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
+command_prefix=("$tactex" evaluate reconstruction)
+# shellcheck source=tests/apps/refusal_lib.sh
+source "$(dirname "$0")/refusal_lib.sh"
 
 # refused NAME EXPECTED... -- ARGS: `tactex evaluate reconstruction ARGS` must exit 64 without
 # writing results and print every EXPECTED text (fixed strings) on stderr.
 refused() {
   local name=$1
-  shift
-  local expected=()
-  while [[ $1 != -- ]]; do expected+=("$1"); shift; done
-  shift
-  local out="$work/out_$name"
-  set +e
-  "$tactex" evaluate reconstruction "$@" --out "$out" > "$work/$name.out" 2> "$work/$name.err"
-  local code=$?
-  set -e
-  local message  # up to the usage text a usage error adds
-  message=$(awk 'NF == 0 { exit } { print }' "$work/$name.err")
-  [[ $code == 64 ]] || fail "$name: exit $code, expected 64: $message"
-  [[ ! -e $out/results.csv ]] || fail "$name: an evaluation ran (results.csv written)"
-  for text in "${expected[@]}"; do
-    grep -qF -- "$text" "$work/$name.err" || fail "$name: the message lacks '$text': $message"
-  done
-  echo "$name: $message"
+  run_refusing "$@"
+  [[ $refusal_code == 64 ]] || fail "$name: exit $refusal_code, expected 64: $refusal_message"
+  [[ ! -e $refusal_out/results.csv ]] || fail "$name: an evaluation ran (results.csv written)"
+  echo "$name: $refusal_message"
 }
 
 refused object_out_of_range "--objects '0-20'" "object 20 out of range" "0..14" -- --objects 0-20

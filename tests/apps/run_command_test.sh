@@ -11,35 +11,22 @@ trees=$(cd "$(dirname "$0")/../../trees" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-fail() { echo "FAIL: $*" >&2; exit 1; }
+command_prefix=("$tactex" run)
+# shellcheck source=tests/apps/refusal_lib.sh
+source "$(dirname "$0")/refusal_lib.sh"
 
 # refused NAME EXPECTED... -- ARGS: runs `tactex run ARGS`, which must fail quickly, write no
 # report.json, and print every EXPECTED text (fixed strings) on stderr.
 refused() {
   local name=$1
-  shift
-  local expected=()
-  while [[ $1 != -- ]]; do expected+=("$1"); shift; done
-  shift
-  local out="$work/out_$name"
-  local start end code
-  start=$(date +%s.%N)
-  set +e
-  "$tactex" run "$@" --out "$out" > "$work/$name.out" 2> "$work/$name.err"
-  code=$?
-  set -e
-  end=$(date +%s.%N)
-  local message  # up to the usage text a usage error adds
-  message=$(awk 'NF == 0 { exit } { print }' "$work/$name.err")
-  [[ $code != 0 ]] || fail "$name: tactex run succeeded"
-  (( code < 128 )) || fail "$name: tactex run died with signal $((code - 128)): $message"
-  awk -v s="$start" -v e="$end" 'BEGIN { exit !(e - s < 5) }' ||
-    fail "$name: took $(awk -v s="$start" -v e="$end" 'BEGIN { print e - s }') s, expected < 5"
-  [[ ! -e $out/report.json ]] || fail "$name: a mission ran (report.json written)"
-  for text in "${expected[@]}"; do
-    grep -qF -- "$text" "$work/$name.err" || fail "$name: the message lacks '$text': $message"
-  done
-  echo "$name: exit $code: $message"
+  run_refusing "$@"
+  [[ $refusal_code != 0 ]] || fail "$name: tactex run succeeded"
+  ((refusal_code < 128)) ||
+    fail "$name: tactex run died with signal $((refusal_code - 128)): $refusal_message"
+  awk -v t="$refusal_seconds" 'BEGIN { exit !(t < 5) }' ||
+    fail "$name: took $refusal_seconds s, expected < 5"
+  [[ ! -e $refusal_out/report.json ]] || fail "$name: a mission ran (report.json written)"
+  echo "$name: exit $refusal_code: $refusal_message"
 }
 
 "$tactex" sim objects --out "$work/objects" --count 1 > /dev/null
