@@ -285,8 +285,11 @@ std::vector<ClosureCheck> checkClosures(const std::vector<estimation::LoopClosur
     const Eigen::Isometry3d& true_later = truth.object_in_hand[l];
     if (loop.full_turn) {
       // After one full turn about the roll axis the object is back in the same pose in the
-      // hand: what is left of the true relative rotation is the closure's error.
-      check.full_turn_error = geometry::angularDistance(true_earlier.linear(), true_later.linear());
+      // hand, and it got there by turning 2 pi: both must hold. The pose alone cannot tell a
+      // full turn from a stall.
+      check.full_turn_error =
+          std::max(std::abs(check.true_turn - 2.0 * M_PI),
+                   geometry::angularDistance(true_earlier.linear(), true_later.linear()));
       check.is_false = check.in_graph && check.full_turn_error > options.full_turn_tolerance;
     } else {
       const Eigen::Matrix3Xd later_contacts = truth.frameContacts(l);

@@ -218,7 +218,16 @@ struct SyntheticRoll {
   int stride = 5;
 };
 
+// `step(f)`: rad the object turns before frame f.
+template <typename Step>
+SyntheticRoll syntheticRoll(int frames, Step step);
+
 SyntheticRoll syntheticRoll(int frames, double step) {
+  return syntheticRoll(frames, [step](int f) { return f > 0 ? step : 0.0; });
+}
+
+template <typename Step>
+SyntheticRoll syntheticRoll(int frames, Step step) {
   Eigen::Matrix3Xd surface = spherePoints(20000, 1.0);
   surface.row(0) *= 0.020;
   surface.row(1) *= 0.015;
@@ -226,8 +235,10 @@ SyntheticRoll syntheticRoll(int frames, double step) {
   SyntheticRoll roll;
   std::vector<Eigen::Vector3d> contacts;
   roll.truth.contact_offsets.push_back(0);
+  double turned = 0.0;
   for (int f = 0; f < frames; ++f) {
-    const Eigen::Isometry3d in_hand(Eigen::AngleAxisd(step * f, Eigen::Vector3d::UnitY()));
+    turned += step(f);
+    const Eigen::Isometry3d in_hand(Eigen::AngleAxisd(turned, Eigen::Vector3d::UnitY()));
     roll.truth.times.push_back(0.01 * f);
     roll.truth.object_in_hand.push_back(in_hand);
     for (Eigen::Index i = 0; i < surface.cols(); ++i) {
@@ -281,6 +292,19 @@ TEST(ReconstructionEvaluation, AFullTurnIsFalseWhenTheTrueTurnIsNotOne) {
   EXPECT_NEAR(checks[1].true_turn / kDegree, 330.0, 1e-6);
   EXPECT_NEAR(checks[1].full_turn_error / kDegree, 30.0, 1e-6);
   EXPECT_TRUE(checks[1].is_false);
+}
+
+TEST(ReconstructionEvaluation, AFullTurnOfAStalledObjectIsFalse) {
+  // The object turns 40 degrees in the first 20 frames, then stalls while the rollers turn on:
+  // its contacts repeat, and its pose in the hand is what it was, after no turn at all.
+  const SyntheticRoll roll =
+      syntheticRoll(200, [](int f) { return f > 0 && f <= 20 ? 2.0 * kDegree : 0.0; });
+  const std::vector<ClosureCheck> checks = checkClosures(
+      {closure(roll, 5, 36, true, Eigen::Isometry3d::Identity())}, roll.records, roll.truth);
+  ASSERT_EQ(checks.size(), 1U);
+  EXPECT_NEAR(checks[0].true_turn, 0.0, 1e-9);
+  EXPECT_NEAR(checks[0].full_turn_error, 2.0 * M_PI, 1e-9);
+  EXPECT_TRUE(checks[0].is_false);
 }
 
 TEST(ReconstructionEvaluation, ARevisitIsFalseWhenItsMeasurementLeavesTheSurface) {

@@ -32,12 +32,15 @@ struct TruthComparisonOptions {
   std::vector<double> alignment_distances = {0.01, 0.004, 0.002};
   int alignment_iterations = 50;  // per pass
   // A full-turn closure is false when the true rotation between its two keyframes is farther
-  // than this from a full turn (rad). 0.12 rad moves a point 25 mm from the rotation centre
-  // (half the widest extent the object set allows, 50 mm) by 3 mm, the distance the cloud
-  // statistics count as beyond: a closure off by more misplaces the far side of the object by
-  // more than the error the evaluation tolerates. A true full turn matched to the nearest
-  // keyframe (keyframes every 0.05 rad of odometry) and refined by ICP (corrections up to
-  // 0.08 rad) stays well inside it.
+  // than this from a full turn (rad): either the object's true turn about the roll axis
+  // between them is not 2 pi within it (an object that stalled while the rollers turned shows
+  // the same contacts again after no turn at all, and a rotation of 0 and one of 2 pi look the
+  // same in the hand), or the remaining rotation between the two poses in the hand exceeds it. 0.12
+  // rad moves a point 25 mm from the rotation centre (half the widest extent the object set allows,
+  // 50 mm) by 3 mm, the distance the cloud statistics count as beyond: a closure off by more
+  // misplaces the far side of the object by more than the error the evaluation tolerates. A true
+  // full turn matched to the nearest keyframe (keyframes every 0.05 rad of odometry) and refined by
+  // ICP (corrections up to 0.08 rad) stays well inside it.
   double full_turn_tolerance = 0.12;
   // A footprint revisit measures where the later keyframe's patches lie relative to the
   // earlier keyframe (LoopClosureRecord::earlier_from_later). It is false when that measurement,
@@ -105,8 +108,9 @@ struct ClosureCheck {
   bool full_turn = false;
   bool in_graph = false;   // what the pose graph took: ICP accepted it, or a full turn
   double true_turn = 0.0;  // rad the object truly turned about the roll axis between the two
-  // Full turns: the angle of the true rotation between the two keyframes' poses in the hand
-  // (0 for an exact full turn). NaN for revisits.
+  // Full turns: how far the true rotation between the two keyframes is from one full turn
+  // (rad): the larger of |true_turn - 2 pi| and the angle between the two true poses in the
+  // hand; 0 for an exact full turn. NaN for revisits.
   double full_turn_error = CloudComparison::kNone;
   // Revisits: the median distance (m) from the true surface at which the closure's
   // measurement puts the later keyframe's true contacts. NaN for full turns.
