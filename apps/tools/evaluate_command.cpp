@@ -62,6 +62,9 @@ std::string buildHelp() {
       "  --world W        kinematic (default) or simbody\n"
       "  --seconds T      simulated roll per pair (default 4)\n"
       "  --roll-rate R    both rollers' rate, rad/s (default 3.14)\n"
+      "  --grip-squeeze M finger setpoints re-aimed M metres inside their readings every\n"
+      "                   frame, as a robot holds what it rolls (default 0.005; 0 leaves\n"
+      "                   them where the grasp put them)\n"
       "  --seed S         seed of the worlds' noise: the pair (object o, grasp g) seeds its\n"
       "                   world with std::seed_seq{S, o, g} (default 1)\n"
       "  --figures N      draw the N worst pairs (largest median; default 3)\n"
@@ -269,8 +272,9 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   addFlags(sim::KinematicOptions::parameters(), generic, kKinematicPrefix);
   addFlags(sim::SimbodyWorldOptions::parameters(), generic, kSimbodyPrefix);
   addFlags(estimation::ReconstructorOptions::parameters(), generic, kReconstructorPrefix);
-  std::set<std::string> flags{"--objects", "--grasps",  "--world",    "--seconds", "--roll-rate",
-                              "--seed",    "--figures", "--mismatch", "--out"};
+  std::set<std::string> flags{"--objects",   "--grasps",       "--world", "--seconds",
+                              "--roll-rate", "--grip-squeeze", "--seed",  "--figures",
+                              "--mismatch",  "--out"};
   flags.insert(generic.begin(), generic.end());
   const ParsedArgs parsed = parseArgs(args, flags, {});
   if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
@@ -303,6 +307,11 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   if (!(settings.roll_rate > 0.0)) {
     throw UsageError("--roll-rate " + *parsed.value("--roll-rate") +
                      ": expected a positive rate (rad/s)");
+  }
+  settings.grip_squeeze = parsed.real("--grip-squeeze", 0.005);
+  if (!(settings.grip_squeeze >= 0.0)) {
+    throw UsageError("--grip-squeeze " + *parsed.value("--grip-squeeze") +
+                     ": expected a distance >= 0 (m)");
   }
   const std::uint64_t seed = parsed.count("--seed", 1);
   const auto figure_count = static_cast<int>(parsed.count("--figures", 3));
@@ -410,6 +419,7 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
                        {"world", world},
                        {"seconds", settings.seconds},
                        {"roll_rate", settings.roll_rate},
+                       {"grip_squeeze", settings.grip_squeeze},
                        {"mismatch", parsed.value("--mismatch").value_or("none")},
                        {"seed", seed},
                        {"parameters", parameterValues(parsed, generic)},

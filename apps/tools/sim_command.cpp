@@ -45,6 +45,9 @@ const char* const kSimHelp =
     "         (ground truth, for evaluation).\n"
     "  --world kinematic|simbody   which simulator (default kinematic)\n"
     "  --roll-rate RAD_PER_S       roller rate (default 3.14)\n"
+    "  --grip-squeeze METRES       finger setpoints re-aimed this far inside their readings\n"
+    "                              every frame (default 0.005; 0 leaves them where the grasp\n"
+    "                              put them, and a lumpy object may slip out)\n"
     "  --slip FRACTION             share of roll not transmitted (kinematic; default 0)\n"
     "  --depth-noise METRES        tactile depth noise sigma (default 0)\n"
     "  --grasp K                   initial grasp K of the paper's grid (0..71, the grid\n"
@@ -169,6 +172,8 @@ int runRoll(const ParsedArgs& parsed) {
   spec.seconds = parsed.real("--seconds", -1.0);
   if (!(spec.seconds > 0.0)) throw UsageError("--seconds expects a positive number of seconds");
   spec.roll_rate = parsed.real("--roll-rate", 3.14);
+  spec.grip_squeeze = parsed.real("--grip-squeeze", 0.005);
+  if (!(spec.grip_squeeze >= 0.0)) throw UsageError("--grip-squeeze expects a distance >= 0");
   try {
     spec.world.kind = evaluation::parseRollWorld(parsed.value("--world").value_or("kinematic"));
   } catch (const std::invalid_argument& refusal) {
@@ -207,9 +212,9 @@ int runRoll(const ParsedArgs& parsed) {
 int runSim(const std::vector<std::string>& args) {
   if (args.empty()) throw UsageError("expected a sub-command: objects or roll");
   const std::vector<std::string> rest(args.begin() + 1, args.end());
-  std::set<std::string> flags = {"--out",         "--count", "--seed",      "--object",
-                                 "--seconds",     "--world", "--roll-rate", "--slip",
-                                 "--depth-noise", "--grasp", "--mismatch"};
+  std::set<std::string> flags = {"--out",     "--count",       "--seed",      "--object",
+                                 "--seconds", "--world",       "--roll-rate", "--grip-squeeze",
+                                 "--slip",    "--depth-noise", "--grasp",     "--mismatch"};
   addFlags(sim::WorldConfig::parameters(), flags);
   addFlags(sim::SlipModel::parameters(), flags, "slip");
   const ParsedArgs parsed = parseArgs(rest, flags, {});

@@ -320,6 +320,7 @@ ReconstructionEvaluation evaluateReconstruction(const sim::InsertionTask& task, 
   spec.object_in_hand = initialGraspInHand(grasp);  // throws for a grasp out of range
   spec.seconds = settings.seconds;
   spec.roll_rate = settings.roll_rate;
+  spec.grip_squeeze = settings.grip_squeeze;
   estimation::ReconstructorOptions::parameters().validate(settings.reconstructor);
 
   ReconstructionEvaluation result;

@@ -6,6 +6,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "tactex/control/grip_hold.hpp"
+
 namespace tactex::evaluation {
 namespace {
 
@@ -70,6 +72,10 @@ void SectionRollSpec::validate() const {
     throw std::invalid_argument("roll rate " + std::to_string(roll_rate) +
                                 " rad/s: expected a positive rate");
   }
+  if (!(std::isfinite(grip_squeeze) && grip_squeeze >= 0.0)) {
+    throw std::invalid_argument("grip squeeze " + std::to_string(grip_squeeze) +
+                                " m: expected a finite value >= 0");
+  }
   world.config.validate();
   if (world.kind == RollWorld::kKinematic) {
     world.kinematic.validate();
@@ -99,6 +105,7 @@ SectionRoll rollSection(const sim::InsertionTask& task, const SectionRollSpec& s
   std::vector<Eigen::Vector3d> contacts;
   roll.truth.contact_offsets.push_back(0);
   for (int i = 0; i < steps; ++i) {
+    if (spec.grip_squeeze > 0.0) control::holdGrip(grasper, spec.grip_squeeze);
     const robot::SensorFrame& frame = grasper.step(period);
     const Eigen::Isometry3d in_hand = world.oracle().objectInHand();
     roll.truth.times.push_back(frame.time);

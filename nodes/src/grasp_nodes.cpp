@@ -7,6 +7,7 @@
 #include "mission_geometry.hpp"
 #include "node_support.hpp"
 #include "tactex/control/grasp_width.hpp"
+#include "tactex/control/grip_hold.hpp"
 #include "tactex/nodes/mission_values.hpp"
 
 namespace tactex::nodes {
@@ -21,21 +22,6 @@ double requirePositive(const bt::TreeNode& node, const std::string& port, double
 }
 
 }  // namespace
-
-void keepGrip(robot::RollerGrasper& grasper, double squeeze) {
-  const robot::GripperModel& model = grasper.model();
-  // A finger that has lost the object follows its own reading inward, squeeze by squeeze; it
-  // stops where its roller's surface would reach the grasp centre (a contact off the sensor's
-  // arc shows no pixels, so a missing map alone cannot tell a lost object).
-  const double innermost =
-      std::max(model.limits.finger_min, model.roller_radius + 1e-3 - model.finger_offset);
-  const robot::SensorFrame& frame = grasper.latest();
-  for (robot::Side side : robot::kBothSides) {
-    const double reading = frame.joints[robot::fingerJoint(side)];
-    grasper.commandFingerSetpoint(
-        side, std::clamp(reading - squeeze, innermost, model.limits.finger_max));
-  }
-}
 
 Grasp::Grasp(const std::string& name, bt::NodeConfig config, MissionContext& context)
     : bt::StatefulActionNode(name, std::move(config)), context_(context) {}
@@ -62,7 +48,7 @@ bt::NodeStatus Grasp::onStart() {
 }
 
 bt::NodeStatus Grasp::onRunning() {
-  keepGrip(*context_.grasper, squeeze_);
+  control::holdGrip(*context_.grasper, squeeze_);
   const robot::SensorFrame frame = context_.grasper->step(context_.control_period);
   elapsed_ += context_.control_period;
   // A finger squeezed toward a setpoint inside its reading and not moving is held by the
@@ -155,7 +141,7 @@ bt::NodeStatus ExploreSection::onRunning() {
                             "lost grasp: the fingers have closed past the grasp centre");
   }
   if (elapsed_ >= duration_) return finish();
-  keepGrip(*context_.grasper, squeeze_);
+  control::holdGrip(*context_.grasper, squeeze_);
   robot::JointRates rates;
   rates.roll = {roll_rate_, roll_rate_};
   context_.grasper->commandJointRates(rates);

@@ -11,11 +11,6 @@
 
 namespace tactex::nodes {
 
-// Keeps each finger setpoint `squeeze` (m) inside the finger's reading: the compliant fingers
-// keep pressing on the object whatever its width under the rollers now. Never closer than
-// where the roller's surface reaches the grasp centre.
-void keepGrip(robot::RollerGrasper& grasper, double squeeze);
-
 class Grasp final : public bt::StatefulActionNode {
  public:
   Grasp(const std::string& name, bt::NodeConfig config, MissionContext& context);

@@ -133,6 +133,7 @@ struct ReconstructionSettings {
   RollWorldSettings world;  // its config.seed seeds the world's noise
   double seconds = 4.0;     // simulated roll
   double roll_rate = 3.14;  // rad/s
+  double grip_squeeze = 0.005;  // m, SectionRollSpec::grip_squeeze
   estimation::ReconstructorOptions reconstructor;
   TruthComparisonOptions comparison;
 };

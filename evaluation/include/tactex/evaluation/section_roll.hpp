@@ -37,9 +37,13 @@ struct SectionRollSpec {
   Eigen::Quaterniond object_in_hand = Eigen::Quaterniond::Identity();  // hand <- object at start
   double seconds = 4.0;     // simulated, rounded to whole frame periods (at least one frame)
   double roll_rate = 3.14;  // rad/s, both rollers
+  // Finger setpoints re-aimed this far (m) inside their readings before every step, as a robot
+  // holds what it rolls (control::holdGrip); 0 leaves them where the grasp put them, and a
+  // lumpy object that narrows as it turns is then let go while the rollers spin on.
+  double grip_squeeze = 0.005;
 
   // Throws std::invalid_argument naming the field: a duration or rate that is not a positive
-  // finite number, or a world setting out of its range.
+  // finite number, a negative squeeze, or a world setting out of its range.
   void validate() const;
 };
 
