@@ -173,6 +173,7 @@ std::string progressLine(std::size_t done, std::size_t total, const PairResult& 
        << (e.holds ? "holds" : "FAILS") << ", " << fixed(pair.seconds, 1) << " s (roll "
        << fixed(e.roll_seconds, 1) << ", reconstruction " << fixed(e.reconstruction_seconds, 1)
        << ", truth " << fixed(e.comparison_seconds, 1) << ")";
+  if (!e.error.empty()) line << ": " << e.error;
   return line.str();
 }
 
@@ -181,7 +182,7 @@ void writeResults(const std::filesystem::path& file, const std::vector<PairResul
   std::ofstream out(file);
   out << "object,grasp,grasp_polar_deg,grasp_azimuth_deg,world,points,median_mm,p90_mm,"
          "beyond_3mm_share,drift_deg,closures,false_closures,holds,seconds,true_turn_deg,"
-         "coverage\n";
+         "coverage,error\n";
   for (const PairResult& pair : pairs) {
     const evaluation::ReconstructionEvaluation& e = pair.evaluation;
     out << pair.object << "," << e.grasp << "," << fixed(e.grasp_polar / kDegree, 1) << ","
@@ -190,7 +191,7 @@ void writeResults(const std::filesystem::path& file, const std::vector<PairResul
         << fixed(e.cloud.beyond_share, 4) << "," << fixed(e.drift / kDegree, 3) << ","
         << e.closures_in_graph << "," << e.false_closures << "," << (e.holds ? 1 : 0) << ","
         << fixed(pair.seconds, 2) << "," << fixed(e.true_turn / kDegree, 1) << ","
-        << fixed(e.cloud.coverage, 3) << "\n";
+        << fixed(e.cloud.coverage, 3) << "," << bt::jsonQuote(e.error) << "\n";
   }
   if (!out) throw std::runtime_error(file.string() + ": write failed");
 }
@@ -356,7 +357,12 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
       PairResult pair;
       pair.object = object;
       pair.mesh = task.mesh;
-      pair.evaluation = evaluation::evaluateReconstruction(task, grasp, pair_settings);
+      try {
+        pair.evaluation = evaluation::evaluateReconstruction(task, grasp, pair_settings);
+      } catch (const std::exception& failure) {
+        pair.evaluation.grasp = grasp;
+        pair.evaluation.error = failure.what();
+      }
       pair.seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       pairs.push_back(std::move(pair));
@@ -400,6 +406,9 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   summary["false_closures"] = false_closures;
   summary["full_turn_closures"] = full_turns;
   summary["false_full_turn_closures"] = false_full_turns;
+  summary["errors"] = std::count_if(pairs.begin(), pairs.end(), [](const PairResult& pair) {
+    return !pair.evaluation.error.empty();
+  });
   nlohmann::json worst = nlohmann::json::array();
   for (std::size_t rank = 0; rank < order.size() && rank < 10; ++rank) {
     const PairResult& pair = pairs[order[rank]];

@@ -130,9 +130,9 @@ struct ClosureCheck {
 
 // The settings every case of a run shares.
 struct ReconstructionSettings {
-  RollWorldSettings world;  // its config.seed seeds the world's noise
-  double seconds = 4.0;     // simulated roll
-  double roll_rate = 3.14;  // rad/s
+  RollWorldSettings world;      // its config.seed seeds the world's noise
+  double seconds = 4.0;         // simulated roll
+  double roll_rate = 3.14;      // rad/s
   double grip_squeeze = 0.005;  // m, SectionRollSpec::grip_squeeze
   estimation::ReconstructorOptions reconstructor;
   TruthComparisonOptions comparison;
@@ -157,6 +157,10 @@ struct ReconstructionEvaluation {
   double roll_seconds = 0.0;        // wall time of the simulation
   double reconstruction_seconds = 0.0;
   double comparison_seconds = 0.0;
+  // Set instead of the numbers when the roll or the reconstruction threw (a frame the estimator
+  // refuses, such as an object gone from between the rollers): the pair fails, and an
+  // evaluation over many pairs records it and goes on.
+  std::string error;
 };
 
 // Rolls `task`'s object from initial grasp `grasp` (0..71, grasp_grid.hpp), reconstructs, then
