@@ -12,7 +12,13 @@
 namespace tactex::estimation {
 
 struct ReconstructorOptions {
-  int min_contact_pixels = 20;          // fewer on a roller: that roller is not touching
+  // Fewer on a roller: that roller is not touching. A contact of a handful of pixels (a corner
+  // or an edge brushing the gel, a contact leaving the map) still locates itself to a fraction
+  // of a millimetre by its depth-weighted centre, and without it the odometry has to guess
+  // that contact (it mirrors the other one onto the grasp axis); with 20 the kinematic world's
+  // lumpy objects had a roller "not touching" in half their frames and the odometry ran up to twice
+  // the true rate there.
+  int min_contact_pixels = 5;
   double keyframe_angle = 0.05;         // rad of odometric rotation between keyframes (~3 deg)
   double keyframe_translation = 0.002;  // m
   // Whether pitching the rollers turns the object (free in the grasp) or not (pressed on a
