@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "pose_graph_edges.hpp"
+#include "still_object.hpp"
 #include "tactex/estimation/reconstruction/rolling_odometry.hpp"
 #include "tactex/geometry/se3.hpp"
 
@@ -171,6 +172,47 @@ ContactSignature makeSignature(double turned, const ContactEstimate& completed,
   return signature;
 }
 
+// Whether the object has stood still since the still-object reference (still_object.hpp): the
+// frame's patches repeat the reference's, and either it was already found still or the turn
+// tracked since (within still_max_turn) would have moved the reference's surface visibly. The
+// turn is taken about its own axis (rolling turns the object about the rollers' axes, pitching
+// about the grasp axis, which leaves contacts on that axis in place) through the learnt
+// rotation centre, else the reference's contact midpoint. Along the grasp axis the contacts
+// must also have moved by less than half the predicted change: a part round about a point off
+// the rotation centre (a sphere primitive) turns under fixed contacts across the axis, and
+// only the fingers' opening, noisy as their encoders, shows that it turns.
+bool standsStill(const ReconstructorOptions& options, const ReconstructorState& state,
+                 const Eigen::Isometry3d& tracked, const std::array<bool, 2>& touching) {
+  if (!options.detect_still_object || state.still_reference < 0) return false;
+  const Keyframe& reference = state.keyframes[static_cast<std::size_t>(state.still_reference)];
+  const double along = options.still_grasp_axis_distance;
+  if (!patchesUnchanged(state.scratch, touching, reference, along, options)) return false;
+  if (state.still) return true;
+  const Eigen::AngleAxisd turn((tracked * reference.pose.inverse()).linear());
+  if (turn.angle() > options.still_max_turn || turn.angle() <= 0.0) return false;
+  const Eigen::Vector3d centre = state.centre_known ? state.centre : reference.contacts.midpoint();
+  const double change =
+      turn.angle() * surfaceSweepRate(reference.patches, reference.touching, turn.axis(), centre);
+  return change > options.still_visible_change &&
+         patchesUnchanged(state.scratch, touching, reference, std::min(along, 0.5 * change),
+                          options);
+}
+
+// The still-object reference after `added` joined the keyframes: kept while the new keyframe's
+// patches repeat it, it is in this revolution and within still_max_turn; else the new one.
+int stillReferenceAfter(const ReconstructorOptions& options, const ReconstructorState& state,
+                        const Keyframe& added, int added_index) {
+  const int reference = state.still_reference;
+  if (reference < 0 || reference < state.revolution_first) return added_index;
+  const Keyframe& kept = state.keyframes[static_cast<std::size_t>(reference)];
+  const double turned = geometry::rotationAngle((added.pose * kept.pose.inverse()).linear());
+  if (turned > options.still_max_turn) return added_index;
+  return patchesUnchanged(added.patches, added.touching, kept, options.still_grasp_axis_distance,
+                          options)
+             ? reference
+             : added_index;
+}
+
 }  // namespace
 
 void validateFrame(const robot::SensorFrame& frame, const robot::GripperModel& model,
@@ -223,6 +265,16 @@ FrameUpdate trackFrame(const robot::GripperModel& model, const ReconstructorOpti
   update.tracked = geometry::nearestRigid(tracked_step * state.tracked);
   update.odometry = geometry::nearestRigid(step * state.odometry);
   update.turned = state.turned + geometry::rotationAngle(step.linear());
+  if (standsStill(options, state, update.tracked, contacts.from_tactile)) {
+    const Keyframe& reference = state.keyframes[static_cast<std::size_t>(state.still_reference)];
+    update.record.use = FrameUse::kStill;
+    update.tracked = reference.pose;
+    update.turned = reference.turned;
+    update.still = true;
+    update.still_since = state.still_reference;
+    update.contacts = completeContacts(contacts, state.last_contacts);
+    return update;
+  }
 
   const Keyframe& newest = state.keyframes.back();
   const Eigen::Vector3d pivot = mean.midpoint();
@@ -249,10 +301,13 @@ void addKeyframe(const ReconstructorOptions& options, const robot::SensorFrame& 
   state.signatures.push_back(makeSignature(update.turned, update.contacts, state.scratch,
                                            frame.joints, options.signature_min_pixels));
   LoopCandidate match;
-  state.full_turn_detected =
-      state.full_turn_detected ||
+  if (!state.full_turn_detected &&
       matchFullTurn(state.signatures, state.revolution_first, update.record.keyframe,
-                    options.revolution_search, match);
+                    options.revolution_search, match)) {
+    state.full_turn_detected = true;
+    state.full_turn_keyframe = update.record.keyframe;
+  }
+  state.still_reference = stillReferenceAfter(options, state, keyframe, update.record.keyframe);
   state.keyframes.push_back(std::move(keyframe));
   state.chain_edges.insert(state.chain_edges.end(), update.chain_edges.begin(),
                            update.chain_edges.end());
@@ -261,8 +316,10 @@ void addKeyframe(const ReconstructorOptions& options, const robot::SensorFrame& 
                                    update.chain_from_odometry.end());
 }
 
-void commitFrame(const robot::SensorFrame& frame, const FrameUpdate& update,
-                 ReconstructorState& state) {
+void commitFrame(const ReconstructorOptions& options, const robot::SensorFrame& frame,
+                 const FrameUpdate& update, ReconstructorState& state) {
+  if (update.still) dropKeyframesAfter(update.still_since, options, state);
+  state.still = update.still;
   state.started = true;
   state.tracked = update.tracked;
   state.odometry = update.odometry;

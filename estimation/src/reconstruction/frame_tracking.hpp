@@ -1,9 +1,10 @@
 // The per-frame steps of TactileReconstructor::addFrame: validation, back-projection, the
 // odometry step (with the slip and rotation centre learnt from closed revolutions), the
-// keyframe decision, sequential registration and the chain edges, and the keyframe itself.
+// still-object test (still_object.hpp), the keyframe decision, sequential registration and the
+// chain edges, and the keyframe itself.
 // What can throw runs before the state changes: trackFrame() changes nothing but the
 // registration's buffers, addKeyframe() builds its registration target first, commitFrame()
-// only assigns and appends.
+// only assigns, appends and drops the keyframes a still object repeated.
 // Poses are hand <- object; the hand frame is GripperModel's.
 #pragma once
 
@@ -29,8 +30,14 @@ struct FrameUpdate {
   // Chain edges from the newest keyframe to this frame, when it becomes a keyframe.
   std::vector<PoseGraphEdge> chain_edges;
   std::vector<bool> chain_from_odometry;  // per edge: odometry (not a registration)
+  // The object stands still (still_object.hpp) since keyframe `still_since`: the keyframes after
+  // it are dropped when the frame is committed.
+  bool still = false;
+  int still_since = -1;
 
-  [[nodiscard]] bool isKeyframe() const { return record.use != FrameUse::kOdometry; }
+  [[nodiscard]] bool isKeyframe() const {
+    return record.use != FrameUse::kOdometry && record.use != FrameUse::kStill;
+  }
 };
 
 // Throws std::invalid_argument when the frame fails robot::validateSensorFrame, or once
@@ -59,12 +66,14 @@ void backProjectFrame(const robot::GripperModel& model, const robot::SensorFrame
                                      const ContactEstimate& contacts);
 
 // Makes the keyframe of `update` (a keyframe update) and adds it with its chain edges and
-// signature to the state; notes when its contacts repeat those of one full turn before.
+// signature to the state; notes when its contacts repeat those of one full turn before, and
+// makes it the still-object reference unless its contacts repeat the current one's.
 void addKeyframe(const ReconstructorOptions& options, const robot::SensorFrame& frame,
                  const ContactEstimate& contacts, FrameUpdate& update, ReconstructorState& state);
 
-// The tracker's state after the frame, and its record.
-void commitFrame(const robot::SensorFrame& frame, const FrameUpdate& update,
-                 ReconstructorState& state);
+// The tracker's state after the frame, and its record; a still frame drops the keyframes made
+// since the object stopped.
+void commitFrame(const ReconstructorOptions& options, const robot::SensorFrame& frame,
+                 const FrameUpdate& update, ReconstructorState& state);
 
 }  // namespace tactex::estimation::detail

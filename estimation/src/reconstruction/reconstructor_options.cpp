@@ -103,6 +103,18 @@ List buildParameters() {
             "motion of the contact midpoint between keyframes")
       .boolean("pitch_drags_object", &O::pitch_drags_object,
                "pitching the rollers turns the object (free in the grasp)")
+      .boolean("detect_still_object", &O::detect_still_object,
+               "notice an object that does not turn although the rollers do")
+      .real("still_contact_distance", &O::still_contact_distance, "m", ValueRange::positive(),
+            "still object: largest motion of a contact across the grasp axis")
+      .real("still_grasp_axis_distance", &O::still_grasp_axis_distance, "m", ValueRange::positive(),
+            "still object: largest motion of a contact along the grasp axis")
+      .real("still_pixel_change", &O::still_pixel_change, "", ValueRange::nonNegative(),
+            "still object: largest change of a patch's pixel count, as a share")
+      .real("still_visible_change", &O::still_visible_change, "m", ValueRange::positive(),
+            "still object: surface motion the tracked turn must predict before it is disbelieved")
+      .real("still_max_turn", &O::still_max_turn, "rad", ValueRange::positive(),
+            "still object: turn after which an unchanged reference counts as round, not still")
       .real("odometry_relative_sigma", &O::odometry_relative_sigma, "", ValueRange::nonNegative(),
             "odometry uncertainty as a share of the keyframe-to-keyframe rotation")
       .real("odometry_rotation_sigma", &O::odometry_rotation_sigma, "rad", ValueRange::positive(),

@@ -40,6 +40,11 @@ struct ReconstructorState {
   bool started = false;
   int revolution_first = 0;  // first keyframe after the previous closeRevolution()
   bool full_turn_detected = false;
+  int full_turn_keyframe = -1;  // the keyframe whose match set full_turn_detected
+  // The keyframe whose contacts the newest frames repeat (still_object.hpp), -1: none; and
+  // whether the object has been found standing still since it.
+  int still_reference = -1;
+  bool still = false;
   bool centre_known = false;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // hand frame, see rotation_centre.hpp
   // Object turn per odometric turn while rolling, from the full-turn closures (1: not known).

@@ -243,6 +243,10 @@ RevolutionSummary commitRevolutionClosure(RevolutionClosure closure, Reconstruct
   state.centre = closure.centre;
   state.revolutions = std::move(closure.revolutions);
   state.full_turn_detected = false;
+  state.full_turn_keyframe = -1;
+  // The still-object test restarts in the next revolution (its keyframes are not dropped).
+  state.still_reference = -1;
+  state.still = false;
   state.loops.insert(state.loops.end(), closure.loops.begin(), closure.loops.end());
   return summary;
 }

@@ -1,5 +1,7 @@
 // The reconstruction pipeline. Per frame (frame_tracking.hpp): validate, back-project, locate
-// the contacts, odometry step; per keyframe (every few degrees) the chain edges for the pose
+// the contacts, odometry step, and whether the object stands still although the rollers turn
+// (then the pose stays and the repeated keyframes go); per keyframe (every few degrees) the
+// chain edges for the pose
 // graph (odometry, and sequential ICP when on and accepted). Per revolution
 // (revolution_closing.hpp): full-turn closures from the contact signatures and footprint
 // revisits, ICP against a submap of earlier keyframes, then the pose graph
@@ -32,6 +34,8 @@ const char* toString(FrameUse use) {
       return "icp partial";
     case FrameUse::kOdometryFallback:
       return "odometry fallback";
+    case FrameUse::kStill:
+      return "still";
   }
   return "unknown";
 }
@@ -62,7 +66,7 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
                                    ? detail::trackFrame(model_, options_, state, frame, contacts)
                                    : detail::firstFrame(frame.time, contacts, state.turned);
   if (update.isKeyframe()) detail::addKeyframe(options_, frame, contacts, update, state);
-  detail::commitFrame(frame, update, state);
+  detail::commitFrame(options_, frame, update, state);
 }
 
 RevolutionSummary TactileReconstructor::closeRevolution() {

@@ -25,6 +25,19 @@ struct ReconstructorOptions {
   // support surface). The caller knows which phase it is in; see setPitchDragsObject().
   bool pitch_drags_object = true;
 
+  // A still object (still_object.hpp): the rollers turn, the object does not (dropped, jammed,
+  // slipping completely). Detected when every touching patch has stayed within these
+  // distances (and pixel counts) of a keyframe's while the rotation tracked since would have
+  // moved that keyframe's surface along its normals by more than still_visible_change. The
+  // prediction is to first order in the angle, so a reference is given up after still_max_turn: its
+  // surface is round enough about the axis that turning and standing still look alike.
+  bool detect_still_object = true;
+  double still_contact_distance = 2.5e-4;   // m, across the grasp axis (hand y, z)
+  double still_grasp_axis_distance = 5e-4;  // m, along it (finger encoder noise moves it)
+  double still_pixel_change = 0.2;          // share of the pixels in contact
+  double still_visible_change = 5e-4;       // m
+  double still_max_turn = 0.35;             // rad (20 deg)
+
   // Odometry edge uncertainty: slip makes the turned angle uncertain in proportion to it.
   double odometry_relative_sigma = 0.2;      // share of the keyframe-to-keyframe rotation
   double odometry_rotation_sigma = 0.003;    // rad, floor and off-axis components

@@ -30,6 +30,9 @@ enum class FrameUse {
   kIcp,               // keyframe registered by ICP in all directions
   kIcpPartial,        // ICP where the geometry constrains it, odometry elsewhere
   kOdometryFallback,  // keyframe where ICP was rejected: odometry only
+  // The object stands still although the rollers turn (its contacts repeat a keyframe's while
+  // the turn tracked since would have moved them): the pose stays at that keyframe's.
+  kStill,
 };
 
 [[nodiscard]] const char* toString(FrameUse use);
