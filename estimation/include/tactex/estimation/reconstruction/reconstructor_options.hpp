@@ -12,12 +12,31 @@
 namespace tactex::estimation {
 
 struct ReconstructorOptions {
-  int min_contact_pixels = 20;          // fewer on a roller: that roller is not touching
+  // Fewer on a roller: that roller is not touching. A contact of a handful of pixels (a corner
+  // or an edge brushing the gel, a contact leaving the map) still locates itself to a fraction
+  // of a millimetre by its depth-weighted centre, and without it the odometry has to guess
+  // that contact (it mirrors the other one onto the grasp axis); with 20 the kinematic world's
+  // lumpy objects had a roller "not touching" in half their frames and the odometry ran up to twice
+  // the true rate there.
+  int min_contact_pixels = 5;
   double keyframe_angle = 0.05;         // rad of odometric rotation between keyframes (~3 deg)
   double keyframe_translation = 0.002;  // m
   // Whether pitching the rollers turns the object (free in the grasp) or not (pressed on a
   // support surface). The caller knows which phase it is in; see setPitchDragsObject().
   bool pitch_drags_object = true;
+
+  // A still object (still_object.hpp): the rollers turn, the object does not (dropped, jammed,
+  // slipping completely). Detected when every touching patch has stayed within these
+  // distances (and pixel counts) of a keyframe's while the rotation tracked since would have
+  // moved that keyframe's surface along its normals by more than still_visible_change. The
+  // prediction is to first order in the angle, so a reference is given up after still_max_turn: its
+  // surface is round enough about the axis that turning and standing still look alike.
+  bool detect_still_object = true;
+  double still_contact_distance = 2.5e-4;   // m, across the grasp axis (hand y, z)
+  double still_grasp_axis_distance = 5e-4;  // m, along it (finger encoder noise moves it)
+  double still_pixel_change = 0.2;          // share of the pixels in contact
+  double still_visible_change = 5e-4;       // m
+  double still_max_turn = 0.35;             // rad (20 deg)
 
   // Odometry edge uncertainty: slip makes the turned angle uncertain in proportion to it.
   double odometry_relative_sigma = 0.2;      // share of the keyframe-to-keyframe rotation
