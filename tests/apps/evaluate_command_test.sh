@@ -56,7 +56,7 @@ for f in results.csv closures.csv summary.json; do
   [[ -s $out/$f ]] || fail "the run did not write $f"
 done
 [[ $(wc -l < "$out/results.csv") == 2 ]] || fail "results.csv: $(cat "$out/results.csv")"
-head -1 "$out/results.csv" | grep -q '^object,grasp,grasp_polar_deg,grasp_azimuth_deg,world,points,median_mm,p90_mm,beyond_3mm_share,drift_deg,closures,false_closures,holds,seconds,true_turn_deg,coverage$' ||
+head -1 "$out/results.csv" | grep -q '^object,grasp,grasp_polar_deg,grasp_azimuth_deg,world,points,median_mm,p90_mm,beyond_3mm_share,drift_deg,closures,false_closures,holds,seconds,true_turn_deg,coverage,error$' ||
   fail "results.csv header: $(head -1 "$out/results.csv")"
 # object 2, grasp 0 (polar 15, azimuth 0), kinematic, a cloud with numbers in every column.
 sed -n 2p "$out/results.csv" | grep -Eq '^2,0,15\.0,0\.0,kinematic,[1-9][0-9]*,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9]+,[0-9]+,[01],[0-9.]+,[0-9.]+,[0-9.]+$' ||
