@@ -58,8 +58,8 @@ done
 [[ $(wc -l < "$out/results.csv") == 2 ]] || fail "results.csv: $(cat "$out/results.csv")"
 head -1 "$out/results.csv" | grep -q '^object,grasp,grasp_polar_deg,grasp_azimuth_deg,world,points,median_mm,p90_mm,beyond_3mm_share,drift_deg,closures,false_closures,holds,seconds,true_turn_deg,coverage,error$' ||
   fail "results.csv header: $(head -1 "$out/results.csv")"
-# object 2, grasp 0 (polar 15, azimuth 0), kinematic, a cloud with numbers in every column.
-sed -n 2p "$out/results.csv" | grep -Eq '^2,0,15\.0,0\.0,kinematic,[1-9][0-9]*,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9]+,[0-9]+,[01],[0-9.]+,[0-9.]+,[0-9.]+$' ||
+# object 2, grasp 0 (polar 15, azimuth 0), kinematic, a cloud with numbers in every column and no error.
+sed -n 2p "$out/results.csv" | grep -Eq '^2,0,15\.0,0\.0,kinematic,[1-9][0-9]*,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9]+,[0-9]+,[01],[0-9.]+,[0-9.]+,[0-9.]+,""$' ||
   fail "results.csv row: $(sed -n 2p "$out/results.csv")"
 [[ $(grep -c '^\[1/1\] object 2 grasp 0 ' "$work/one.err") == 1 ]] ||
   fail "progress on stderr: $(cat "$work/one.err")"
