@@ -109,13 +109,12 @@ void BM_ReactiveScriptConditions100(benchmark::State& state) {
 // Each run builds the tree anew, so every iteration doubles the string from 'x' again until
 // max_string_length (1 MiB) stops it.
 void BM_DoublingScriptFailsAtItsLimit(benchmark::State& state) {
-  const std::string xml = document(
-      "<Script code=\"s:='x'; " + [] {
-        std::string chain;
-        for (int i = 0; i < 32; ++i)
-          chain += "s += ";
-        return chain;
-      }() + "'x'\"/>");
+  const std::string xml = document("<Script code=\"s:='x'; " + [] {
+    std::string chain;
+    for (int i = 0; i < 32; ++i)
+      chain += "s += ";
+    return chain;
+  }() + "'x'\"/>");
   Factory factory;
   for (auto _ : state) {
     Tree tree = factory.createTreeFromText(xml);
