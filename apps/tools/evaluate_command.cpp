@@ -26,6 +26,7 @@
 #include "tactex/figures/reconstruction_plot.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tool_commands.hpp"
+#include "world_flags.hpp"
 
 namespace tactex::cli {
 namespace {
@@ -34,7 +35,6 @@ constexpr double kDegree = M_PI / 180.0;
 constexpr int kCanonicalObjects = 15;
 
 // The option groups a user sets by parameter name, with their flag prefixes.
-const char* const kSlipPrefix = "slip";
 const char* const kKinematicPrefix = "kinematic";
 const char* const kSimbodyPrefix = "simbody";
 const char* const kReconstructorPrefix = "reconstructor";
@@ -81,7 +81,7 @@ std::string buildHelp() {
       "World settings, by their parameter names (WorldConfig):\n";
   text += flagHelp(sim::WorldConfig::parameters());
   text += "Slip (WorldConfig.slip):\n";
-  text += flagHelp(sim::SlipModel::parameters(), kSlipPrefix);
+  text += flagHelp(sim::SlipModel::parameters(), kSlipFlagPrefix);
   text += "Kinematic world (KinematicOptions; --world kinematic):\n";
   text += flagHelp(sim::KinematicOptions::parameters(), kKinematicPrefix);
   text += "Simbody world (SimbodyWorldOptions; --world simbody):\n";
@@ -269,7 +269,7 @@ nlohmann::json parameterValues(const ParsedArgs& parsed, const std::set<std::str
 int runReconstructionEvaluation(const std::vector<std::string>& args) {
   std::set<std::string> generic;
   addFlags(sim::WorldConfig::parameters(), generic);
-  addFlags(sim::SlipModel::parameters(), generic, kSlipPrefix);
+  addFlags(sim::SlipModel::parameters(), generic, kSlipFlagPrefix);
   addFlags(sim::KinematicOptions::parameters(), generic, kKinematicPrefix);
   addFlags(sim::SimbodyWorldOptions::parameters(), generic, kSimbodyPrefix);
   addFlags(estimation::ReconstructorOptions::parameters(), generic, kReconstructorPrefix);
@@ -317,15 +317,8 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
   const std::uint64_t seed = parsed.count("--seed", 1);
   const auto figure_count = static_cast<int>(parsed.count("--figures", 3));
   // The mismatch preset first, so that single fields given by name refine it.
-  if (const auto preset = parsed.value("--mismatch")) {
-    try {
-      settings.world.config = settings.world.config.withMismatch(*preset);
-    } catch (const robot::InvalidParameter& refusal) {
-      throw UsageError(std::string("--mismatch: ") + refusal.what());
-    }
-  }
-  setFromFlags(parsed, sim::WorldConfig::parameters(), settings.world.config);
-  setFromFlags(parsed, sim::SlipModel::parameters(), settings.world.config.slip, kSlipPrefix);
+  applyMismatchPreset(parsed, settings.world.config);
+  applyWorldFieldFlags(parsed, settings.world.config);
   setFromFlags(parsed, sim::KinematicOptions::parameters(), settings.world.kinematic,
                kKinematicPrefix);
   setFromFlags(parsed, sim::SimbodyWorldOptions::parameters(), settings.world.simbody,

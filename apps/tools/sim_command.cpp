@@ -26,6 +26,7 @@
 #include "tactex/sim/object_generator.hpp"
 #include "tactex/sim/uniform_draws.hpp"
 #include "tool_commands.hpp"
+#include "world_flags.hpp"
 
 namespace tactex::cli {
 
@@ -143,18 +144,11 @@ int runObjects(const ParsedArgs& parsed) {
 // any field by its parameter-list flag (so a bad value gets the list's message).
 sim::WorldConfig worldConfigFrom(const ParsedArgs& parsed) {
   sim::WorldConfig config;
-  if (const auto preset = parsed.value("--mismatch")) {
-    try {
-      config = config.withMismatch(*preset);
-    } catch (const robot::InvalidParameter& refusal) {
-      throw UsageError(std::string("--mismatch: ") + refusal.what());
-    }
-  }
+  applyMismatchPreset(parsed, config);
   if (parsed.value("--slip")) config.slip.fraction = parsed.real("--slip", 0.0);
   config.depth_noise_sigma = parsed.real("--depth-noise", 0.0);
   config.seed = parsed.count("--seed", 1);
-  setFromFlags(parsed, sim::WorldConfig::parameters(), config);
-  setFromFlags(parsed, sim::SlipModel::parameters(), config.slip, "slip");
+  applyWorldFieldFlags(parsed, config);
   try {
     config.validate();
   } catch (const robot::InvalidParameter& refusal) {
@@ -216,7 +210,7 @@ int runSim(const std::vector<std::string>& args) {
                                  "--seconds", "--world",       "--roll-rate", "--grip-squeeze",
                                  "--slip",    "--depth-noise", "--grasp",     "--mismatch"};
   addFlags(sim::WorldConfig::parameters(), flags);
-  addFlags(sim::SlipModel::parameters(), flags, "slip");
+  addFlags(sim::SlipModel::parameters(), flags, kSlipFlagPrefix);
   const ParsedArgs parsed = parseArgs(rest, flags, {});
   if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
   if (args[0] == "objects") return runObjects(parsed);
