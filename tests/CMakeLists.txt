@@ -2,8 +2,13 @@
 # GoogleTest's header (and Eigen's, PRECOMPILE) took a fifth of a test file's compile time and
 # is precompiled once, or shared with the suite REUSE_PCH_FROM (same options and definitions).
 # -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON compiles each file alone, which checks its includes.
+# COST (seconds, default 1) is what ctest -j schedules by on a clone with no timing history yet:
+# the costliest tests start first, so the few long missions do not end a run on one core.
 function(tactex_add_test_suite name)
-  cmake_parse_arguments(ARG "" "LABEL;REUSE_PCH_FROM" "SOURCES;LIBS;PRECOMPILE" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;REUSE_PCH_FROM;COST" "SOURCES;LIBS;PRECOMPILE" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 1)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   # Absolute paths: __FILE__ may be relative (compiler caches rewrite paths below their base).
@@ -14,7 +19,7 @@ function(tactex_add_test_suite name)
   else()
     tactex_precompile_headers(${name} HEADERS <gtest/gtest.h> ${ARG_PRECOMPILE})
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} COST ${ARG_COST} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 tactex_add_test_suite(tactex_executive_tests LABEL executive
@@ -45,7 +50,9 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   # Every robot-side suite speaks Eigen: the first one precompiles GoogleTest and Eigen, the
   # others reuse that header (their options and definitions are the same).
   set(folder_suite_pch "")
+  # tactex_add_folder_suite(name folder label [COST seconds] libraries...)
   function(tactex_add_folder_suite name folder label)
+    cmake_parse_arguments(SUITE "" "COST" "" ${ARGN})
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
     if(sources)
       if(folder_suite_pch)
@@ -54,7 +61,8 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
         set(pch PRECOMPILE <Eigen/Core> <Eigen/Geometry>)
         set(folder_suite_pch ${name} PARENT_SCOPE)
       endif()
-      tactex_add_test_suite(${name} LABEL ${label} SOURCES ${sources} LIBS ${ARGN} ${pch})
+      tactex_add_test_suite(${name} LABEL ${label} COST ${SUITE_COST} SOURCES ${sources}
+                            LIBS ${SUITE_UNPARSED_ARGUMENTS} ${pch})
       target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     endif()
   endfunction()
@@ -69,7 +77,9 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   tactex_add_folder_suite(tactex_control_tests control control tactex::control tactex::estimation
                           tactex::sim)
   tactex_add_folder_suite(tactex_nodes_tests nodes nodes tactex::nodes tactex::evaluation)
-  tactex_add_folder_suite(tactex_evaluation_tests evaluation evaluation tactex::evaluation)
+  tactex_add_folder_suite(tactex_evaluation_tests evaluation evaluation tactex::evaluation COST 5)
+  # Whole missions over the simulated grasper, 10-50 s each: started before everything else.
+  tactex_add_folder_suite(tactex_mission_tests missions evaluation tactex::evaluation COST 60)
 endif()
 
 # The command-line tools' own pieces: the figures (read back with libpng; PLplot directly for
@@ -96,7 +106,7 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
                    -DBINDIR=${CMAKE_INSTALL_BINDIR} -DINCLUDEDIR=${CMAKE_INSTALL_INCLUDEDIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_build.cmake)
   set_tests_properties(install.find_package_outside PROPERTIES LABELS install TIMEOUT 900
-                       PROCESSORS 2)
+                       PROCESSORS 2 COST 30)
 endif()
 
 # `tactex run` refuses bad input (files, trees, values) before anything moves.
@@ -118,7 +128,7 @@ endif()
 if(NOT TACTEX_EXECUTIVE_ONLY)
   add_test(NAME apps.campaign_command
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/campaign_command_test.sh $<TARGET_FILE:tactex>)
-  set_tests_properties(apps.campaign_command PROPERTIES LABELS apps TIMEOUT 600 PROCESSORS 2)
+  set_tests_properties(apps.campaign_command PROPERTIES LABELS apps TIMEOUT 600 PROCESSORS 2 COST 30)
 endif()
 
 # The shipped Slurm scripts (scripts/slurm/) on a single-node Slurm the test starts and stops;
@@ -127,7 +137,7 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   add_test(NAME apps.slurm_campaign
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/slurm_campaign_test.sh $<TARGET_FILE:tactex>)
   set_tests_properties(apps.slurm_campaign PROPERTIES LABELS apps TIMEOUT 900 PROCESSORS 2
-                       SKIP_RETURN_CODE 77)
+                       SKIP_RETURN_CODE 77 COST 30)
 endif()
 
 # The score map `tactex score` and `tactex run` share is program code (apps/tools/); its test in
