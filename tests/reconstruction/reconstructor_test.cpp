@@ -121,6 +121,37 @@ TEST(TactileReconstructor, NanFrameIsRefusedAndLeavesTheStateIntact) {
   EXPECT_EQ(with_bad_frame.keyframePoses().size(), reference.keyframePoses().size());
 }
 
+// A dropped object: the rollers keep turning, the fingers close past each other (the
+// contacts cross, so nothing can be between them) and the maps go blank. The estimate must
+// neither throw nor turn with the rollers.
+TEST(TactileReconstructor, FramesWithTheRollersClosedOnNothingLeaveThePose) {
+  const robot::GripperModel model;
+  test::ScanSettings scan;
+  scan.turn = 0.6;
+  const test::SyntheticScan frames = test::rollEllipsoid(model, test::Ellipsoid{}, scan, 3);
+  TactileReconstructor reconstructor(model);
+  const std::size_t half = frames.frames.size() / 2;
+  for (std::size_t k = 0; k < half; ++k)
+    reconstructor.addFrame(frames.frames[k]);
+  const Eigen::Isometry3d pose_before = reconstructor.currentPose();
+  const double turned_before = reconstructor.turnedAngle();
+  // At finger_min each roller's surface lies past the grasp centre.
+  ASSERT_LT(model.finger_offset + model.limits.finger_min, model.roller_radius);
+  for (std::size_t k = half; k < frames.frames.size(); ++k) {
+    robot::SensorFrame empty = frames.frames[k];
+    for (robot::Side side : robot::kBothSides) {
+      empty.joints[robot::fingerJoint(side)] = model.limits.finger_min;
+      empty.tactile[robot::index(side)].valid.setZero();
+      empty.tactile[robot::index(side)].depth.setZero();
+    }
+    ASSERT_NO_THROW(reconstructor.addFrame(empty)) << "frame " << k;
+    EXPECT_EQ(reconstructor.frameRecords().back().use, FrameUse::kEmptyGrasp) << "frame " << k;
+  }
+  EXPECT_TRUE(reconstructor.currentPose().isApprox(pose_before, 0.0));
+  EXPECT_EQ(reconstructor.turnedAngle(), turned_before);
+  EXPECT_STREQ(toString(FrameUse::kEmptyGrasp), "empty grasp");
+}
+
 TEST(TactileReconstructor, TimeGoingBackwardsIsRefused) {
   const robot::GripperModel model;
   test::ScanSettings scan;

@@ -241,6 +241,17 @@ FrameRecord noContactRecord(double time) {
   return record;
 }
 
+void skipEmptyGrasp(const robot::SensorFrame& frame, ReconstructorState& state) {
+  FrameRecord record;
+  record.time = frame.time;
+  record.use = FrameUse::kEmptyGrasp;
+  state.records.push_back(record);
+  if (state.started) {
+    state.last_time = frame.time;
+    state.last_joints = frame.joints;
+  }
+}
+
 FrameUpdate firstFrame(double time, const ContactEstimate& contacts, double turned) {
   FrameUpdate update;
   update.record.time = time;

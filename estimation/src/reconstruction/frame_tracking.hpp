@@ -52,6 +52,11 @@ void backProjectFrame(const robot::GripperModel& model, const robot::SensorFrame
 // The record of a frame before tracking started in which neither roller touches.
 [[nodiscard]] FrameRecord noContactRecord(double time);
 
+// A frame whose rollers closed past each other's contact: recorded as an empty grasp, and once
+// tracking the next frame's odometry step starts from this frame's joints, so the roll of
+// frames with nothing in the hand does not turn the estimate.
+void skipEmptyGrasp(const robot::SensorFrame& frame, ReconstructorState& state);
+
 // The first frame in contact: it defines the object frame (origin at the contact midpoint, axes
 // of the hand) and becomes the first keyframe.
 [[nodiscard]] FrameUpdate firstFrame(double time, const ContactEstimate& contacts, double turned);

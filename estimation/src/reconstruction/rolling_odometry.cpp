@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
 
 namespace tactex::estimation {
 
@@ -23,14 +21,7 @@ ContactEstimate estimateContacts(const robot::GripperModel& model, const robot::
       contacts.point[s] = roller.translation() + model.roller_radius * roller.linear().col(0);
     }
   }
-  const double separation = contacts.point[1].x() - contacts.point[0].x();
-  if (!(separation > 0.0)) {
-    std::ostringstream message;
-    message << "estimateContacts: contact separation along the grasp axis = " << separation
-            << " m, expected > 0 (left contact left of the right one)";
-    throw std::invalid_argument(message.str());
-  }
-  contacts.half_separation = 0.5 * separation;
+  contacts.half_separation = 0.5 * (contacts.point[1].x() - contacts.point[0].x());
   return contacts;
 }
 

@@ -36,6 +36,8 @@ const char* toString(FrameUse use) {
       return "odometry fallback";
     case FrameUse::kStill:
       return "still";
+    case FrameUse::kEmptyGrasp:
+      return "empty grasp";
   }
   return "unknown";
 }
@@ -58,6 +60,10 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
   detail::backProjectFrame(model_, frame, state.scratch);
   const ContactEstimate contacts =
       estimateContacts(model_, frame.joints, state.scratch, options_.min_contact_pixels);
+  if (!contacts.holdsSomething()) {
+    detail::skipEmptyGrasp(frame, state);
+    return;
+  }
   if (!state.started && !contacts.from_tactile[0] && !contacts.from_tactile[1]) {
     state.records.push_back(detail::noContactRecord(frame.time));
     return;

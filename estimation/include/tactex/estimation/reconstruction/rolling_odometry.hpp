@@ -19,12 +19,15 @@ struct ContactEstimate {
   double half_separation = 0.0;
 
   [[nodiscard]] Eigen::Vector3d midpoint() const { return 0.5 * (point[0] + point[1]); }
+  // False when the rollers closed past each other's contact: nothing can be between them (a
+  // dropped object, or fingers that closed on air).
+  [[nodiscard]] bool holdsSomething() const { return half_separation > 0.0; }
 };
 
 // A side's contact is its patch's depth-weighted centre when the patch has at least
 // `min_pixels` points; otherwise the undeformed roller surface point nearest the grasp centre
-// (where the finger joints put it). Throws std::invalid_argument when the contacts imply a
-// non-positive separation (rollers crossed), naming the value.
+// (where the finger joints put it). A non-positive separation (rollers crossed) is returned as
+// it is: see holdsSomething().
 [[nodiscard]] ContactEstimate estimateContacts(const robot::GripperModel& model,
                                                const robot::JointVector& joints,
                                                const std::array<TactilePatch, 2>& patches,

@@ -33,6 +33,9 @@ enum class FrameUse {
   // The object stands still although the rollers turn (its contacts repeat a keyframe's while
   // the turn tracked since would have moved them): the pose stays at that keyframe's.
   kStill,
+  // The rollers closed past each other's contact, so nothing is between them (the object
+  // dropped out): the pose stays, and the roll of these frames never enters the odometry.
+  kEmptyGrasp,
 };
 
 [[nodiscard]] const char* toString(FrameUse use);
