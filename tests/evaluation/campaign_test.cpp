@@ -387,7 +387,9 @@ TEST(CampaignRun, AnExceptionAndATimeoutAreOutcomesAndTheCampaignGoesOn) {
                      {"sleeps", (kTestTrees / "sleeps.xml").string()}};
   config.objects = {0};
   config.grasps = 1;
-  config.mission_timeout = 0.5;
+  // Long enough for the throwing mission to reach its scoring pass on a loaded machine (it
+  // took over 0.5 s beside the kinematic missions), far below the sleeping one's 20 s.
+  config.mission_timeout = 5.0;
   const CampaignRunSummary summary = runCampaign(config, dir.path(), {});
   EXPECT_EQ(summary.ran, 2);
   EXPECT_EQ(summary.errors, 2);
@@ -398,7 +400,7 @@ TEST(CampaignRun, AnExceptionAndATimeoutAreOutcomesAndTheCampaignGoesOn) {
   EXPECT_EQ(records[0].steps, 1);
   EXPECT_EQ(records[1].outcome, "timeout");
   EXPECT_EQ(records[1].tree_status, "RUNNING");
-  EXPECT_LT(records[1].wall_seconds, 10.0);
+  EXPECT_LT(records[1].wall_seconds, 15.0);
   EXPECT_FALSE(records[0].success || records[1].success);
 }
 
