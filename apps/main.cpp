@@ -25,9 +25,9 @@ constexpr const char* kHelp =
     "  sim objects|roll    write the canonical objects and holes, or record a simulated roll\n"
     "  reconstruct         fit the shape belief to a point cloud or to recorded frames\n"
     "  score               score orientations of a belief against a hole\n"
-    "  evaluate reconstruction\n"
-    "                      the tactile reconstruction against the simulator's truth over\n"
-    "                      objects and initial grasps\n"
+    "  evaluate reconstruction|belief\n"
+    "                      the tactile reconstruction, or the shape belief's calibration,\n"
+    "                      against the simulator's truth\n"
     "  campaign            run, merge and report evaluation campaigns of many missions\n"
 #endif
     "\n"

@@ -89,7 +89,8 @@ std::string buildHelp() {
   text +=
       "Reconstruction: --reconstructor-NAME VALUE sets ReconstructorOptions' parameter NAME\n"
       "(dashes for underscores, e.g. --reconstructor-keyframe-angle 0.03); by default the\n"
-      "options `tactex reconstruct` uses.\n";
+      "options `tactex reconstruct` uses.\n\n";
+  text += evaluateBeliefHelp();
   return text;
 }
 
@@ -448,9 +449,12 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
 const char* const kEvaluateHelp = helpText().c_str();
 
 int runEvaluate(const std::vector<std::string>& args) {
-  if (args.empty()) throw UsageError("expected a sub-command: reconstruction");
+  if (args.empty()) throw UsageError("expected a sub-command: reconstruction or belief");
+  if (args[0] == "belief") {
+    return runBeliefEvaluation(std::vector<std::string>(args.begin() + 1, args.end()));
+  }
   if (args[0] != "reconstruction") {
-    throw UsageError("unknown sub-command '" + args[0] + "', expected reconstruction");
+    throw UsageError("unknown sub-command '" + args[0] + "', expected reconstruction or belief");
   }
   return runReconstructionEvaluation(std::vector<std::string>(args.begin() + 1, args.end()));
 }

@@ -13,6 +13,9 @@ int runReconstruct(const std::vector<std::string>& args);
 int runScore(const std::vector<std::string>& args);
 int runEvaluate(const std::vector<std::string>& args);
 int runCampaign(const std::vector<std::string>& args);
+// `tactex evaluate belief` (evaluate_belief_command.cpp), reached through runEvaluate.
+int runBeliefEvaluation(const std::vector<std::string>& args);
+const std::string& evaluateBeliefHelp();
 
 extern const char* const kSimHelp;
 extern const char* const kRunHelp;
