@@ -10,7 +10,7 @@ target_link_libraries(tactex_estimation
           ${CMAKE_DL_LIBS})  # dlsym finds OpenBLAS's thread setter (linear_algebra_threads.cpp)
 target_include_directories(tactex_estimation SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(tactex_estimation PRIVATE ${PCL_DEFINITIONS})
-# Vector exponentials for the kernel (see src/belief/scaled_exponential.cpp); this file only, so it
-# cannot use the Eigen header the library shares precompiled without -ffast-math.
-set_source_files_properties(src/belief/scaled_exponential.cpp PROPERTIES COMPILE_OPTIONS -ffast-math
+# Vector exponentials and square roots for the kernels (see src/belief/kernel_values.cpp); this
+# file only, so it cannot use the Eigen header the library shares precompiled without -ffast-math.
+set_source_files_properties(src/belief/kernel_values.cpp PROPERTIES COMPILE_OPTIONS -ffast-math
                                                                          SKIP_PRECOMPILE_HEADERS ON)

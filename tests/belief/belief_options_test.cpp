@@ -28,7 +28,9 @@ TEST(ShapeBeliefOptions, DefaultsValidateAndEveryScalarFieldIsListed) {
   const auto& list = ShapeBeliefOptions::parameters();
   EXPECT_EQ(list.names(),
             (std::vector<std::string>{"profile_mean_and_scale_on_update", "exact_sample_limit",
-                                      "fourier_features", "sample_jitter"}));
+                                      "fourier_features", "sample_jitter", "kernel", "noise",
+                                      "known_noise_sd", "noise_floor_sd"}));
+  EXPECT_EQ(list.info("kernel").range_text, "one of: squared_exponential, matern52, matern32");
   EXPECT_EQ(list.info("fourier_features").default_text, "1024");
   EXPECT_EQ(list.info("sample_jitter").range_text, ">= 0");
 }

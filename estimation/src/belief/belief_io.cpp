@@ -35,7 +35,9 @@ Eigen::VectorXd standardDeviationAt(const ShapeBelief& belief, const Eigen::Matr
 void writeHyperparametersJson(const std::string& path, const ShapeBelief& belief) {
   const GpHyperparameters& h = belief.hyperparameters();
   std::ofstream out = openForWriting(path);
-  out << "{\n  \"kernel\": \"squared exponential on chordal distance of unit directions\",\n"
+  out << "{\n  \"kernel\": \"" << toString(belief.model().kernel) << "\",\n"
+      << "  \"kernel_distance\": \"chordal distance of unit directions\",\n"
+      << "  \"noise\": \"" << belief.options().noise << "\",\n"
       << "  \"length_scale\": " << h.length_scale << ",\n"
       << "  \"signal_variance_m2\": " << h.signal_variance << ",\n"
       << "  \"noise_variance_m2\": " << h.noise_variance << ",\n"

@@ -16,18 +16,25 @@ constexpr Eigen::Index kPointBlock = 64;
 
 }  // namespace
 
-FourierPrior::FourierPrior(int features, double length_scale, double signal_variance,
-                           std::mt19937_64& rng) {
+FourierPrior::FourierPrior(int features, GpKernel kernel, double length_scale,
+                           double signal_variance, std::mt19937_64& rng) {
   if (features < 2 || features % 2 != 0) {
     throw std::invalid_argument("FourierPrior: " + std::to_string(features) +
                                 " features, expected an even count >= 2 (sine-cosine pairs)");
   }
   const int pairs = features / 2;
+  // Degrees of freedom 2 nu of the Student t; 0 for the squared exponential's normal.
+  const double freedom = kernel == GpKernel::kMatern52   ? 5.0
+                         : kernel == GpKernel::kMatern32 ? 3.0
+                                                         : 0.0;
   std::normal_distribution<double> normal;
+  std::chi_squared_distribution<double> chi_squared(freedom > 0.0 ? freedom : 1.0);
   frequencies_.resize(3, pairs);
   for (int j = 0; j < pairs; ++j) {
+    const double spread =
+        (freedom > 0.0 ? std::sqrt(freedom / chi_squared(rng)) : 1.0) / length_scale;
     for (int k = 0; k < 3; ++k)
-      frequencies_(k, j) = static_cast<float>(normal(rng) / length_scale);
+      frequencies_(k, j) = static_cast<float>(normal(rng) * spread);
   }
   amplitude_ = static_cast<float>(std::sqrt(signal_variance / pairs));
 }

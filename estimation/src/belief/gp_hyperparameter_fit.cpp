@@ -24,10 +24,56 @@ using Ipopt::Number;
 // A search level extrapolates its curvature and optimum to at most this many times its points.
 constexpr int kMaxLevelRatio = 4;
 
-// Ipopt searches log length scale and log noise-to-signal ratio; the mean and the common scale
-// of the variances are maximized in closed form at every point (evaluateProfiled). Besides
-// halving the dimension this removes the worst conditioning: in metres the mean's curvature is
-// ~N / noise variance, orders of magnitude above that of the log coordinates.
+// The two coordinates Ipopt searches, and the likelihood at a point of them. With the noise
+// fitted: log length scale and log noise-to-signal ratio, the mean and the common scale of the
+// variances maximized in closed form at every point (evaluateProfiled). Besides halving the
+// dimension this removes the worst conditioning: in metres the mean's curvature is ~N / noise
+// variance, orders of magnitude above that of the log coordinates. With the noise known: log
+// length scale and log signal variance, the mean in closed form (evaluateKnownNoise).
+class SearchSpace {
+ public:
+  explicit SearchSpace(std::optional<double> known_noise) : known_noise_(known_noise) {}
+
+  [[nodiscard]] Eigen::Vector2d lower(const GpHyperparameterBounds& b) const {
+    if (known_noise_) return {std::log(b.min_length_scale), std::log(b.min_signal_variance)};
+    return {std::log(b.min_length_scale), std::log(b.min_noise_variance / b.max_signal_variance)};
+  }
+  [[nodiscard]] Eigen::Vector2d upper(const GpHyperparameterBounds& b) const {
+    if (known_noise_) return {std::log(b.max_length_scale), std::log(b.max_signal_variance)};
+    return {std::log(b.max_length_scale), std::log(b.max_noise_variance / b.min_signal_variance)};
+  }
+  [[nodiscard]] Eigen::Vector2d coordinates(const GpHyperparameters& h) const {
+    if (known_noise_) return {std::log(h.length_scale), std::log(h.signal_variance)};
+    return {std::log(h.length_scale), std::log(h.noise_variance / h.signal_variance)};
+  }
+
+  // The likelihood at `x` (and its gradient by the two coordinates when asked); `best`
+  // receives the hyperparameters with the profiled ones filled in.
+  bool evaluate(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
+                const Eigen::Vector2d& x, bool with_gradient, double& value,
+                Eigen::Vector2d& gradient, GpHyperparameters& best) const {
+    GpLikelihood result;
+    if (known_noise_) {
+      if (!workspace.evaluateKnownNoise(std::exp(x(0)), std::exp(x(1)), *known_noise_, bounds,
+                                        with_gradient, result, best)) {
+        return false;
+      }
+      gradient = {result.gradient(0), result.gradient(1)};
+    } else {
+      if (!workspace.evaluateProfiled(std::exp(x(0)), std::exp(x(1)), bounds, with_gradient, result,
+                                      best)) {
+        return false;
+      }
+      gradient = {result.gradient(0), result.gradient(2)};
+    }
+    value = result.value;
+    return true;
+  }
+
+ private:
+  std::optional<double> known_noise_;
+};
+
 class NegativeLikelihood : public Ipopt::TNLP {
  public:
   // `curvature` (optional, positive definite): the negative likelihood's Hessian in these
@@ -35,16 +81,13 @@ class NegativeLikelihood : public Ipopt::TNLP {
   // H = L L^T, where the Hessian is close to the identity its limited-memory approximation
   // starts from, so the first steps are nearly Newton steps even along the curved valley in
   // which length scale and noise trade off. The box bounds on x become two linear constraints.
-  NegativeLikelihood(GpLikelihoodWorkspace& workspace, const GpHyperparameterBounds& bounds,
-                     const GpHyperparameters& start,
+  NegativeLikelihood(GpLikelihoodWorkspace& workspace, const SearchSpace& space,
+                     const GpHyperparameterBounds& bounds, const GpHyperparameters& start,
                      const std::optional<Eigen::Matrix2d>& curvature = std::nullopt)
-      : workspace_(workspace), bounds_(bounds) {
-    const GpHyperparameters s = bounds.clamp(start);
-    lower_ = {std::log(bounds.min_length_scale),
-              std::log(bounds.min_noise_variance / bounds.max_signal_variance)};
-    upper_ = {std::log(bounds.max_length_scale),
-              std::log(bounds.max_noise_variance / bounds.min_signal_variance)};
-    start_ = {std::log(s.length_scale), std::log(s.noise_variance / s.signal_variance)};
+      : workspace_(workspace), space_(space), bounds_(bounds) {
+    lower_ = space.lower(bounds);
+    upper_ = space.upper(bounds);
+    start_ = space.coordinates(bounds.clamp(start));
     if (curvature) {
       const Eigen::Matrix2d lower_factor = curvature->llt().matrixL();
       transform_ = lower_factor.transpose().inverse();
@@ -85,17 +128,18 @@ class NegativeLikelihood : public Ipopt::TNLP {
   }
 
   bool eval_f(Index /*n*/, const Number* x, bool /*new_x*/, Number& obj_value) override {
-    GpLikelihood result;
-    if (!evaluate(x, false, result)) return false;
-    obj_value = -result.value;
+    double value = 0.0;
+    Eigen::Vector2d gradient;
+    if (!evaluate(x, false, value, gradient)) return false;
+    obj_value = -value;
     return true;
   }
 
   bool eval_grad_f(Index /*n*/, const Number* x, bool /*new_x*/, Number* grad_f) override {
-    GpLikelihood result;
-    if (!evaluate(x, true, result)) return false;
-    // Profiled derivatives: by log length scale and by log noise-to-signal ratio.
-    Eigen::Vector2d gradient(-result.gradient(0), -result.gradient(2));
+    double value = 0.0;
+    Eigen::Vector2d gradient;
+    if (!evaluate(x, true, value, gradient)) return false;
+    gradient = -gradient;
     if (transform_) gradient = transform_->transpose() * gradient;
     grad_f[0] = gradient(0);
     grad_f[1] = gradient(1);
@@ -144,24 +188,24 @@ class NegativeLikelihood : public Ipopt::TNLP {
     return transform_ ? Eigen::Vector2d(start_ + *transform_ * variables) : variables;
   }
 
-  bool evaluate(const Number* x, bool with_gradient, GpLikelihood& result) {
+  bool evaluate(const Number* x, bool with_gradient, double& value, Eigen::Vector2d& gradient) {
     const Eigen::Vector2d point = toSearch(x);
     // Ipopt keeps the linear constraints within their bounds only up to its tolerances.
     const Eigen::Vector2d clamped = point.cwiseMax(lower_).cwiseMin(upper_);
     GpHyperparameters h;
     ++evaluations_;
-    if (!workspace_.evaluateProfiled(std::exp(clamped(0)), std::exp(clamped(1)), bounds_,
-                                     with_gradient, result, h)) {
+    if (!space_.evaluate(workspace_, bounds_, clamped, with_gradient, value, gradient, h)) {
       return false;
     }
-    if (result.value > best_value_) {
-      best_value_ = result.value;
+    if (value > best_value_) {
+      best_value_ = value;
       best_ = h;
     }
     return true;
   }
 
   GpLikelihoodWorkspace& workspace_;
+  SearchSpace space_;
   GpHyperparameterBounds bounds_;
   std::optional<Eigen::Matrix2d> transform_;
   Eigen::Vector2d lower_, upper_, start_;
@@ -197,11 +241,11 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> makeApplication() {
 }
 
 RunResult runIpopt(Ipopt::IpoptApplication& app, GpLikelihoodWorkspace& workspace,
-                   const GpHyperparameterBounds& bounds, const GpHyperparameters& start,
-                   int max_iterations, double tolerance,
+                   const SearchSpace& space, const GpHyperparameterBounds& bounds,
+                   const GpHyperparameters& start, int max_iterations, double tolerance,
                    const std::optional<Eigen::Matrix2d>& curvature = std::nullopt) {
   Ipopt::SmartPtr<NegativeLikelihood> problem =
-      new NegativeLikelihood(workspace, bounds, start, curvature);
+      new NegativeLikelihood(workspace, space, bounds, start, curvature);
   app.Options()->SetIntegerValue("max_iter", max_iterations);
   app.Options()->SetNumericValue("tol", tolerance);
   app.Options()->SetNumericValue("acceptable_tol", 10.0 * tolerance);
@@ -262,24 +306,24 @@ std::vector<Eigen::Index> randomSubset(Eigen::Index n, Eigen::Index count, std::
   return order;
 }
 
-// The negative profiled likelihood's Hessian at h in Ipopt's coordinates (log length scale, log
-// noise ratio), by forward differences of the analytic gradient on `workspace`, multiplied by
-// `growth` (a likelihood's curvature grows about with the number of points). Empty when it is
-// not positive definite there (at a bound, or outside the basin's convex part).
+// The negative profiled likelihood's Hessian at h in Ipopt's coordinates (SearchSpace), by
+// forward differences of the analytic gradient on `workspace`, multiplied by `growth` (a
+// likelihood's curvature grows about with the number of points). Empty when it is not positive
+// definite there (at a bound, or outside the basin's convex part).
 std::optional<Eigen::Matrix2d> curvatureAt(GpLikelihoodWorkspace& workspace,
+                                           const SearchSpace& space,
                                            const GpHyperparameterBounds& bounds,
                                            const GpHyperparameters& h, double growth) {
   constexpr double kStep = 1e-2;
-  const double log_length = std::log(h.length_scale);
-  const double log_ratio = std::log(h.noise_variance / h.signal_variance);
+  const Eigen::Vector2d at_point = space.coordinates(h);
   GpHyperparameters ignored;
   auto gradient = [&](double dl, double dr, Eigen::Vector2d& g) {
-    GpLikelihood out;
-    if (!workspace.evaluateProfiled(std::exp(log_length + dl), std::exp(log_ratio + dr), bounds,
-                                    true, out, ignored)) {
+    double value = 0.0;
+    if (!space.evaluate(workspace, bounds, at_point + Eigen::Vector2d(dl, dr), true, value, g,
+                        ignored)) {
       return false;
     }
-    g = {-out.gradient(0), -out.gradient(2)};
+    g = -g;
     return true;
   };
   Eigen::Vector2d at, length_step, ratio_step;
@@ -301,10 +345,11 @@ std::optional<Eigen::Matrix2d> curvatureAt(GpLikelihoodWorkspace& workspace,
 // add less than independent ones, so p is often well below 1).
 std::optional<Eigen::Matrix2d> extrapolatedCurvature(GpLikelihoodWorkspace& subset,
                                                      GpLikelihoodWorkspace& halved,
+                                                     const SearchSpace& space,
                                                      const GpHyperparameterBounds& bounds,
                                                      const GpHyperparameters& at, double n) {
-  const auto whole = curvatureAt(subset, bounds, at, 1.0);
-  const auto part = curvatureAt(halved, bounds, at, 1.0);
+  const auto whole = curvatureAt(subset, space, bounds, at, 1.0);
+  const auto part = curvatureAt(halved, space, bounds, at, 1.0);
   if (!whole) return std::nullopt;
   double exponent = 1.0;
   if (part) {
@@ -328,6 +373,21 @@ void requireInput(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& rad
   if (!directions.allFinite() || !radii.allFinite()) {
     throw std::invalid_argument("fitGpHyperparameters: non-finite direction or radius");
   }
+}
+
+// The bounds with a known noise variance pinned: every start and result then carries it.
+GpHyperparameterBounds boundsFor(const GpModel& model, GpHyperparameterBounds bounds) {
+  if (!model.known_noise_variance) return bounds;
+  const double noise = *model.known_noise_variance;
+  if (!(noise > 0.0) || !std::isfinite(noise)) {
+    std::ostringstream message;
+    message << "fitGpHyperparameters: known noise variance " << noise
+            << " m^2, expected a positive finite value (add a jitter to a zero noise)";
+    throw std::invalid_argument(message.str());
+  }
+  bounds.min_noise_variance = noise;
+  bounds.max_noise_variance = noise;
+  return bounds;
 }
 
 GpFitResult finish(const RunResult& best_run, GpFitResult result) {
@@ -374,11 +434,15 @@ void GpFitOptions::validate() const {
 }
 
 GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
-                                 const GpHyperparameterBounds& bounds,
+                                 const GpHyperparameterBounds& given_bounds,
                                  const std::optional<GpHyperparameters>& warm_start,
-                                 const GpFitOptions& options, std::mt19937_64& rng) {
+                                 const GpFitOptions& options, std::mt19937_64& rng,
+                                 const GpModel& model) {
   detail::requireValidOptions("fitGpHyperparameters", options);
   requireInput(directions, radii);
+  const GpHyperparameterBounds bounds = boundsFor(model, given_bounds);
+  const SearchSpace space(model.known_noise_variance);
+  const GpKernel kernel = model.kernel;
   std::vector<GpHyperparameters> starts{warm_start ? bounds.clamp(*warm_start)
                                                    : defaultStart(radii, bounds)};
   for (int i = 0; i < options.restarts; ++i)
@@ -389,10 +453,10 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = makeApplication();
   if (n <= options.subset_size) {
     RunResult best_run;
-    GpLikelihoodWorkspace full(directions, radii);
+    GpLikelihoodWorkspace full(directions, radii, kernel);
     for (const auto& start : starts) {
       const RunResult run =
-          runIpopt(*app, full, bounds, start, options.max_iterations, options.tolerance);
+          runIpopt(*app, full, space, bounds, start, options.max_iterations, options.tolerance);
       result.evaluations += run.evaluations;
       if (run.found && run.value > best_run.value) best_run = run;
     }
@@ -409,16 +473,16 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
     sub_directions.col(i) = directions.col(subset[static_cast<size_t>(i)]);
     sub_radii(i) = radii(subset[static_cast<size_t>(i)]);
   }
-  GpLikelihoodWorkspace partial(sub_directions, sub_radii);
+  GpLikelihoodWorkspace partial(sub_directions, sub_radii, kernel);
   const Eigen::Index half = options.subset_size / 2;
-  GpLikelihoodWorkspace halved(sub_directions.leftCols(half), sub_radii.head(half));
+  GpLikelihoodWorkspace halved(sub_directions.leftCols(half), sub_radii.head(half), kernel);
   GpHyperparameters polish_start = starts.front();
   if (starts.size() > 1) {
     // Restarts on half the subset pick the basin; the subset refines the winner.
     double best = -std::numeric_limits<double>::infinity();
     for (const auto& start : starts) {
-      const RunResult run = runIpopt(*app, halved, bounds, start, options.restart_max_iterations,
-                                     options.restart_tolerance);
+      const RunResult run = runIpopt(*app, halved, space, bounds, start,
+                                     options.restart_max_iterations, options.restart_tolerance);
       result.subset_evaluations += run.evaluations;
       if (run.found && run.value > best) {
         best = run.value;
@@ -428,15 +492,16 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
     // Curvature grows sublinearly with the count (extrapolatedCurvature estimates the
     // exponent; README "Performance" for what it is on scanned spheres): sqrt(2) for twice the
     // points.
-    const auto half_curvature = curvatureAt(halved, bounds, polish_start, std::sqrt(2.0));
+    const auto half_curvature = curvatureAt(halved, space, bounds, polish_start, std::sqrt(2.0));
     result.subset_evaluations += 3;
-    const RunResult refined = runIpopt(*app, partial, bounds, polish_start, options.max_iterations,
-                                       options.subset_tolerance, half_curvature);
+    const RunResult refined =
+        runIpopt(*app, partial, space, bounds, polish_start, options.max_iterations,
+                 options.subset_tolerance, half_curvature);
     result.subset_evaluations += refined.evaluations;
     if (refined.found) polish_start = refined.best;
   }
   auto curvature =
-      extrapolatedCurvature(partial, halved, bounds, polish_start, static_cast<double>(n));
+      extrapolatedCurvature(partial, halved, space, bounds, polish_start, static_cast<double>(n));
   result.subset_evaluations += 6;
   if (n > static_cast<Eigen::Index>(kMaxLevelRatio) * options.subset_size) {
     // Far more points than the subset: its optimum may lie far from theirs. A middle level of
@@ -451,21 +516,22 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
       middle_directions.col(i) = directions.col(middle_subset[static_cast<size_t>(i)]);
       middle_radii(i) = radii(middle_subset[static_cast<size_t>(i)]);
     }
-    GpLikelihoodWorkspace middle(middle_directions, middle_radii);
-    const auto middle_curvature = extrapolatedCurvature(partial, halved, bounds, polish_start,
-                                                        static_cast<double>(middle_size));
-    const RunResult run = runIpopt(*app, middle, bounds, polish_start, options.max_iterations,
-                                   options.subset_tolerance, middle_curvature);
+    GpLikelihoodWorkspace middle(middle_directions, middle_radii, kernel);
+    const auto middle_curvature = extrapolatedCurvature(
+        partial, halved, space, bounds, polish_start, static_cast<double>(middle_size));
+    const RunResult run =
+        runIpopt(*app, middle, space, bounds, polish_start, options.max_iterations,
+                 options.subset_tolerance, middle_curvature);
     result.subset_evaluations += run.evaluations + 6;
     if (run.found) {
       polish_start = run.best;
-      curvature =
-          extrapolatedCurvature(middle, partial, bounds, polish_start, static_cast<double>(n));
+      curvature = extrapolatedCurvature(middle, partial, space, bounds, polish_start,
+                                        static_cast<double>(n));
     }
   }
-  GpLikelihoodWorkspace full(directions, radii);
+  GpLikelihoodWorkspace full(directions, radii, kernel);
   const RunResult best_run =
-      runIpopt(*app, full, bounds, polish_start, options.final_max_iterations,
+      runIpopt(*app, full, space, bounds, polish_start, options.final_max_iterations,
                options.final_tolerance, curvature);
   result.evaluations += best_run.evaluations;
   return finish(best_run, result);

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "gp_lapack.hpp"
-#include "scaled_exponential.hpp"
+#include "kernel_values.hpp"
 
 namespace tactex::estimation {
 namespace {
@@ -27,15 +27,7 @@ bool sameBounds(const GpHyperparameterBounds& a, const GpHyperparameterBounds& b
 void squaredExponentialCovariance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
                                   double length_scale, double signal_variance,
                                   Eigen::Ref<Eigen::MatrixXd> out) {
-  if (out.rows() != a.cols() || out.cols() != b.cols()) {
-    throw std::invalid_argument("squaredExponentialCovariance: output has the wrong size");
-  }
-  const double inverse_square = 1.0 / (length_scale * length_scale);
-  out.noalias() = a.transpose() * b;
-  for (Eigen::Index j = 0; j < out.cols(); ++j) {
-    detail::scaledExponential(out.col(j).data(), out.col(j).data(), out.rows(), signal_variance,
-                              inverse_square, -1.0);
-  }
+  gpCovariance(GpKernel::kSquaredExponential, a, b, length_scale, signal_variance, out);
 }
 
 void invertFromCholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> factor_then_inverse) {
@@ -48,8 +40,8 @@ void invertFromCholeskyInPlace(Eigen::Ref<Eigen::MatrixXd> factor_then_inverse) 
 }
 
 GpLikelihoodWorkspace::GpLikelihoodWorkspace(const Eigen::Matrix3Xd& directions,
-                                             const Eigen::VectorXd& radii)
-    : radii_(radii) {
+                                             const Eigen::VectorXd& radii, GpKernel kernel)
+    : radii_(radii), kernel_(kernel) {
   if (directions.cols() != radii.size()) {
     throw std::invalid_argument("GpLikelihoodWorkspace: directions and radii differ in count");
   }
@@ -75,12 +67,11 @@ Eigen::ArrayXd::SegmentReturnType GpLikelihoodWorkspace::halfSquaredDistances(Ei
 
 bool GpLikelihoodWorkspace::factorize(const GpHyperparameters& h) {
   const Eigen::Index n = radii_.size();
-  const double inverse_square = 1.0 / (h.length_scale * h.length_scale);
   // Only the lower triangle: the Cholesky reads nothing else.
   for (Eigen::Index j = 0; j < n; ++j) {
     const auto distance = halfSquaredDistances(j, n - j);
-    detail::scaledExponential(distance.data(), factor_.col(j).tail(n - j).data(), n - j,
-                              h.signal_variance, -inverse_square);
+    detail::kernelValues(kernel_, distance.data(), factor_.col(j).tail(n - j).data(), n - j,
+                         h.length_scale, h.signal_variance);
   }
   factor_.diagonal().array() += h.noise_variance;
   return detail::choleskyLowerInPlace(factor_);
@@ -114,21 +105,69 @@ bool GpLikelihoodWorkspace::evaluate(const GpHyperparameters& h, bool with_gradi
   return gradientAtFactor(h, out);
 }
 
+bool GpLikelihoodWorkspace::profiledAt(double length_scale, double second,
+                                       const std::optional<double>& noise,
+                                       const GpHyperparameterBounds& bounds) const {
+  return state_ != FactorState::kNone && profiled_ && profiled_->length_scale == length_scale &&
+         profiled_->second == second && profiled_->noise == noise &&
+         sameBounds(profiled_->bounds, bounds);
+}
+
 bool GpLikelihoodWorkspace::evaluateProfiled(double length_scale, double noise_ratio,
                                              const GpHyperparameterBounds& bounds,
                                              bool with_gradient, GpLikelihood& out,
                                              GpHyperparameters& best) {
   // An optimizer asks for the value and then the gradient at the same point: keep the factor.
-  const bool same_point =
-      state_ != FactorState::kNone && profiled_ && profiled_->length_scale == length_scale &&
-      profiled_->noise_ratio == noise_ratio && sameBounds(profiled_->bounds, bounds);
-  if (!same_point && !profile(length_scale, noise_ratio, bounds)) return false;
+  if (!profiledAt(length_scale, noise_ratio, std::nullopt, bounds) &&
+      !profile(length_scale, noise_ratio, bounds)) {
+    return false;
+  }
   best = factored_at_;
   out.value = value_;
   if (!with_gradient) return true;
   const bool on_noise_bound = profiled_->on_noise_bound;
   if (!gradientAtFactor(best, out)) return false;
   if (on_noise_bound) out.gradient(2) -= out.gradient(1) + out.gradient(2);
+  return true;
+}
+
+bool GpLikelihoodWorkspace::evaluateKnownNoise(double length_scale, double signal_variance,
+                                               double noise_variance,
+                                               const GpHyperparameterBounds& bounds,
+                                               bool with_gradient, GpLikelihood& out,
+                                               GpHyperparameters& best) {
+  if (!profiledAt(length_scale, signal_variance, noise_variance, bounds) &&
+      !profileMean(length_scale, signal_variance, noise_variance, bounds)) {
+    return false;
+  }
+  best = factored_at_;
+  out.value = value_;
+  if (!with_gradient) return true;
+  return gradientAtFactor(best, out);
+}
+
+bool GpLikelihoodWorkspace::profileMean(double length_scale, double signal_variance,
+                                        double noise_variance,
+                                        const GpHyperparameterBounds& bounds) {
+  const Eigen::Index n = radii_.size();
+  state_ = FactorState::kNone;
+  profiled_.reset();
+  if (!factorize({length_scale, signal_variance, noise_variance, 0.0})) return false;
+  const auto lower = factor_.triangularView<Eigen::Lower>();
+  alpha_ = lower.solve(radii_);
+  residual_ = lower.solve(Eigen::VectorXd::Ones(n));
+  const double mean =
+      std::clamp(residual_.dot(alpha_) / residual_.squaredNorm(), bounds.min_mean, bounds.max_mean);
+  alpha_ -= mean * residual_;
+  const double log_determinant = 2.0 * factor_.diagonal().array().log().sum();
+  value_ = -0.5 * alpha_.squaredNorm() - 0.5 * log_determinant -
+           0.5 * static_cast<double>(n) * kLogTwoPi;
+  factor_.transpose().triangularView<Eigen::Upper>().solveInPlace(alpha_);
+  residual_ = radii_.array() - mean;
+  if (!std::isfinite(value_)) return false;
+  state_ = FactorState::kFactor;
+  factored_at_ = {length_scale, signal_variance, noise_variance, mean};
+  profiled_ = ProfiledPoint{length_scale, signal_variance, noise_variance, bounds, false};
   return true;
 }
 
@@ -162,7 +201,7 @@ bool GpLikelihoodWorkspace::profile(double length_scale, double noise_ratio,
   if (!std::isfinite(value_)) return false;
   state_ = FactorState::kFactor;
   factored_at_ = {length_scale, scale, scale * noise_ratio, mean};
-  profiled_ = ProfiledPoint{length_scale, noise_ratio, bounds, on_noise_bound};
+  profiled_ = ProfiledPoint{length_scale, noise_ratio, std::nullopt, bounds, on_noise_bound};
   return true;
 }
 
@@ -185,22 +224,21 @@ bool GpLikelihoodWorkspace::addGradient(const GpHyperparameters& h, GpLikelihood
   const Eigen::Index n = radii_.size();
   state_ = FactorState::kInverse;
   if (!detail::inverseFromCholeskyLowerInPlace(factor_)) return false;
-  const double inverse_square = 1.0 / (h.length_scale * h.length_scale);
-  // sum over i > j of (alpha_i alpha_j - Kinv_ij) k_ij (1 - u_i.u_j); the diagonal adds 0.
+  // sum over i > j of (alpha_i alpha_j - Kinv_ij) dk_ij / d log l; the diagonal adds 0.
   double length_sum = 0.0;
   for (Eigen::Index j = 0; j + 1 < n; ++j) {
     const Eigen::Index m = n - j - 1;
     const auto one_minus_gram = halfSquaredDistances(j, m);
-    auto signal = signal_.head(m);
-    detail::scaledExponential(one_minus_gram.data(), signal.data(), m, h.signal_variance,
-                              -inverse_square);
+    auto derivative = signal_.head(m);
+    detail::kernelLengthDerivatives(kernel_, one_minus_gram.data(), derivative.data(), m,
+                                    h.length_scale, h.signal_variance);
     const auto outer = alpha_(j) * alpha_.tail(m).array() - factor_.col(j).tail(m).array();
-    length_sum += (outer * signal * one_minus_gram).sum();
+    length_sum += (outer * derivative).sum();
   }
   const double trace = factor_.diagonal().sum();
   const double alpha_squared = alpha_.squaredNorm();
   const double alpha_residual = alpha_.dot(residual_);
-  out.gradient(0) = 2.0 * inverse_square * length_sum;
+  out.gradient(0) = length_sum;
   out.gradient(1) = 0.5 * ((alpha_residual - h.noise_variance * alpha_squared) -
                            (static_cast<double>(n) - h.noise_variance * trace));
   out.gradient(2) = 0.5 * h.noise_variance * (alpha_squared - trace);

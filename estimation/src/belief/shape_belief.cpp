@@ -92,12 +92,12 @@ Eigen::Index grownCapacity(Eigen::Index n) {
 }
 
 // Lower Cholesky factor of K for the given rays, in a square buffer of `capacity` columns.
-Eigen::MatrixXd factorCovariance(const Eigen::Matrix3Xd& directions, const GpHyperparameters& h,
-                                 Eigen::Index capacity) {
+Eigen::MatrixXd factorCovariance(GpKernel kernel, const Eigen::Matrix3Xd& directions,
+                                 const GpHyperparameters& h, Eigen::Index capacity) {
   const Eigen::Index n = directions.cols();
   Eigen::MatrixXd buffer(capacity, capacity);
   auto block = buffer.topLeftCorner(n, n);
-  squaredExponentialCovariance(directions, directions, h.length_scale, h.signal_variance, block);
+  gpCovariance(kernel, directions, directions, h.length_scale, h.signal_variance, block);
   block.diagonal().array() += h.noise_variance;
   if (!detail::choleskyLowerInPlace(block)) {
     throw std::invalid_argument(
@@ -130,14 +130,37 @@ const robot::ParameterList<ShapeBeliefOptions>& ShapeBeliefOptions::parameters()
         .integer("fourier_features", &ShapeBeliefOptions::fourier_features, "",
                  ValueRange::atLeast(2), "random Fourier features of pathwise samples, even")
         .real("sample_jitter", &ShapeBeliefOptions::sample_jitter, "", ValueRange::nonNegative(),
-              "diagonal jitter before sampling, relative to the signal variance");
+              "diagonal jitter before sampling, relative to the signal variance")
+        .choice("kernel", &ShapeBeliefOptions::kernel, gpKernelNames(),
+                "covariance family of the radius over directions (squared_exponential: the "
+                "paper's)")
+        .choice("noise", &ShapeBeliefOptions::noise, {"fitted", "known"},
+                "observation noise: a fitted hyperparameter, or known_noise_sd with the floor")
+        .real("known_noise_sd", &ShapeBeliefOptions::known_noise_sd, "m", ValueRange::nonNegative(),
+              "the sensing's noise on a point, when noise is known")
+        .real("noise_floor_sd", &ShapeBeliefOptions::noise_floor_sd, "m", ValueRange::nonNegative(),
+              "jitter added in quadrature to a known noise");
     return built;
   }();
   return list;
 }
 
+GpModel ShapeBeliefOptions::model() const {
+  GpModel model;
+  model.kernel = parseGpKernel(kernel);
+  if (noise == "known") {
+    model.known_noise_variance = known_noise_sd * known_noise_sd + noise_floor_sd * noise_floor_sd;
+  }
+  return model;
+}
+
 void ShapeBeliefOptions::validate() const {
   parameters().validate(*this);
+  if (noise == "known" && !(known_noise_sd > 0.0 || noise_floor_sd > 0.0)) {
+    throw robot::InvalidParameter(
+        "ShapeBeliefOptions.noise = known with known_noise_sd = 0 m and noise_floor_sd = 0 m, "
+        "expected a positive noise or floor (a noise-free GP does not factor)");
+  }
   if (fourier_features % 2 != 0) {
     throw robot::InvalidParameter(
         "ShapeBeliefOptions.fourier_features = " + std::to_string(fourier_features) +
@@ -155,6 +178,7 @@ void ShapeBeliefOptions::validate() const {
 ShapeBelief::ShapeBelief(ShapeBeliefOptions options) : options_(std::move(options)) {
   detail::requireValidOptions("ShapeBelief", options_.fit);
   detail::requireValidOptions("ShapeBelief", options_);
+  model_ = options_.model();
 }
 
 void ShapeBelief::requireFitted(const char* what) const {
@@ -168,7 +192,7 @@ void ShapeBelief::adopt(const Eigen::Vector3d& centre, Eigen::Matrix3Xd directio
   const Eigen::Index n = radii.size();
   // Room for later addPoints calls, so that they write into place instead of copying the
   // factor (untouched pages of the spare room cost nothing until an update writes them).
-  Eigen::MatrixXd factor = factorCovariance(directions, hyper, grownCapacity(n));
+  Eigen::MatrixXd factor = factorCovariance(model_.kernel, directions, hyper, grownCapacity(n));
   const auto block = factor.topLeftCorner(n, n);
   Eigen::VectorXd whitened =
       block.triangularView<Eigen::Lower>().solve((radii.array() - hyper.mean).matrix());
@@ -192,11 +216,14 @@ void ShapeBelief::fit(const Eigen::Matrix3Xd& points, std::mt19937_64& rng) {
   Eigen::Matrix3Xd directions;
   Eigen::VectorXd radii;
   toRays(points, centre, "ShapeBelief::fit", directions, radii);
-  const auto bounds = GpHyperparameterBounds::forRadii(radii);
+  GpHyperparameterBounds bounds = GpHyperparameterBounds::forRadii(radii);
+  if (model_.known_noise_variance) {
+    bounds.min_noise_variance = bounds.max_noise_variance = *model_.known_noise_variance;
+  }
   std::optional<GpHyperparameters> warm;
   if (!empty()) warm = hyper_;
   const GpFitResult fitted =
-      fitGpHyperparameters(directions, radii, bounds, warm, options_.fit, rng);
+      fitGpHyperparameters(directions, radii, bounds, warm, options_.fit, rng, model_);
   adopt(centre, std::move(directions), std::move(radii), fitted.hyperparameters, bounds);
 }
 
@@ -221,7 +248,7 @@ void ShapeBelief::refitHyperparameters(std::mt19937_64& rng) {
   GpFitOptions warm_options = options_.fit;
   warm_options.restarts = 0;
   const GpFitResult fitted =
-      fitGpHyperparameters(directions(), radii(), bounds_, hyper_, warm_options, rng);
+      fitGpHyperparameters(directions(), radii(), bounds_, hyper_, warm_options, rng, model_);
   adopt(centre_, directions(), radii(), fitted.hyperparameters, bounds_);
 }
 
@@ -248,12 +275,12 @@ BeliefUpdateReport ShapeBelief::addPoints(const Eigen::Matrix3Xd& points) {
 
   // Block extension: L21 = K21 L11^-T, L22 = chol(K22 - L21 L21^T).
   Eigen::MatrixXd cross(n, k);
-  squaredExponentialCovariance(directions_, new_directions, hyper_.length_scale,
-                               hyper_.signal_variance, cross);
+  gpCovariance(model_.kernel, directions_, new_directions, hyper_.length_scale,
+               hyper_.signal_variance, cross);
   detail::solveLowerInPlace(factor_.topLeftCorner(n, n), cross);
   Eigen::MatrixXd corner(k, k);
-  squaredExponentialCovariance(new_directions, new_directions, hyper_.length_scale,
-                               hyper_.signal_variance, corner);
+  gpCovariance(model_.kernel, new_directions, new_directions, hyper_.length_scale,
+               hyper_.signal_variance, corner);
   corner.diagonal().array() += hyper_.noise_variance;
   detail::subtractGramLower(cross, corner);
   if (!detail::choleskyLowerInPlace(corner)) {
@@ -299,13 +326,16 @@ BeliefUpdateReport ShapeBelief::addPoints(const Eigen::Matrix3Xd& points) {
     hyper.mean = std::clamp(whitened_ones.dot(whitened_radii) / whitened_ones.squaredNorm(),
                             bounds_.min_mean, bounds_.max_mean);
     whitened = whitened_radii - hyper.mean * whitened_ones;
-    scale = whitened.squaredNorm() / static_cast<double>(total);
-    scale = std::clamp(scale, bounds_.min_signal_variance / hyper.signal_variance,
-                       bounds_.max_signal_variance / hyper.signal_variance);
-    scale = std::clamp(scale, bounds_.min_noise_variance / hyper.noise_variance,
-                       bounds_.max_noise_variance / hyper.noise_variance);
-    hyper.signal_variance *= scale;
-    hyper.noise_variance *= scale;
+    // A known noise fixes the scale: only the mean moves.
+    if (!model_.known_noise_variance) {
+      scale = whitened.squaredNorm() / static_cast<double>(total);
+      scale = std::clamp(scale, bounds_.min_signal_variance / hyper.signal_variance,
+                         bounds_.max_signal_variance / hyper.signal_variance);
+      scale = std::clamp(scale, bounds_.min_noise_variance / hyper.noise_variance,
+                         bounds_.max_noise_variance / hyper.noise_variance);
+      hyper.signal_variance *= scale;
+      hyper.noise_variance *= scale;
+    }
   }
   const double root = std::sqrt(scale);
   whitened /= root;
@@ -330,8 +360,8 @@ BeliefUpdateReport ShapeBelief::addPoints(const Eigen::Matrix3Xd& points) {
 
 Eigen::MatrixXd ShapeBelief::crossCovariance(const Eigen::Matrix3Xd& queries) const {
   Eigen::MatrixXd cross(count_, queries.cols());
-  squaredExponentialCovariance(directions_, queries, hyper_.length_scale, hyper_.signal_variance,
-                               cross);
+  gpCovariance(model_.kernel, directions_, queries, hyper_.length_scale, hyper_.signal_variance,
+               cross);
   return cross;
 }
 

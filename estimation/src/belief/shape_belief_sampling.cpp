@@ -56,8 +56,8 @@ SurfaceSamples ShapeBelief::sampleExact(std::shared_ptr<const DirectionGrid> gri
   const Eigen::VectorXd mean = (cross.transpose() * alpha_).array() + hyper_.mean;
   factor_.topLeftCorner(count_, count_).triangularView<Eigen::Lower>().solveInPlace(cross);
   Eigen::MatrixXd covariance(g, g);
-  squaredExponentialCovariance(queries, queries, hyper_.length_scale, hyper_.signal_variance,
-                               covariance);
+  gpCovariance(model_.kernel, queries, queries, hyper_.length_scale, hyper_.signal_variance,
+               covariance);
   covariance.selfadjointView<Eigen::Lower>().rankUpdate(cross.transpose(), -1.0);
   // The posterior covariance of nearby directions is nearly singular: add the smallest jitter
   // that makes it factor.
@@ -80,7 +80,7 @@ SurfaceSamples ShapeBelief::samplePathwise(std::shared_ptr<const DirectionGrid> 
                                            std::mt19937_64& rng) const {
   requireFitted("ShapeBelief::samplePathwise");
   requireSampleRequest(grid, count, "ShapeBelief::samplePathwise");
-  const detail::FourierPrior prior(options_.fourier_features, hyper_.length_scale,
+  const detail::FourierPrior prior(options_.fourier_features, model_.kernel, hyper_.length_scale,
                                    hyper_.signal_variance, rng);
   const Eigen::MatrixXf weights = prior.drawWeights(count, rng);
   // Posterior draw = prior draw + K(., X) K^-1 (r - mean - prior(X) - noise).

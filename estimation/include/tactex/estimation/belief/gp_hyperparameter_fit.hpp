@@ -2,7 +2,8 @@
 // analytic gradients (limited-memory Hessian), box bounds, random restarts and warm starts.
 // Ipopt searches the length scale and the noise-to-signal ratio (log coordinates); the mean and
 // the common scale of both variances are maximized in closed form at each point
-// (GpLikelihoodWorkspace::evaluateProfiled), so the result maximizes all four.
+// (GpLikelihoodWorkspace::evaluateProfiled), so the result maximizes all four. With a known
+// noise variance it searches the length scale and the signal variance, the mean in closed form.
 #pragma once
 
 #include <Eigen/Core>
@@ -44,20 +45,22 @@ struct GpFitResult {
   int subset_evaluations = 0;
 };
 
-// Maximizes the log marginal likelihood over `bounds`. Starts from `warm_start` when given (and
-// skips the restarts when `options.restarts` is 0), else from a data-driven guess; random
-// restarts are drawn log-uniformly within the bounds from `rng`. Up to options.subset_size
+// Maximizes the log marginal likelihood of `model`'s kernel over `bounds` (with the noise
+// variance pinned to model.known_noise_variance when that is set). Starts from `warm_start` when
+// given (and skips the restarts when `options.restarts` is 0), else from a data-driven guess;
+// random restarts are drawn log-uniformly within the bounds from `rng`. Up to options.subset_size
 // points every start runs on all of them. With more, a random subset of that size is drawn:
 // the restarts run on its first half, the best is refined on the whole subset, the curvature
 // on both extrapolates to all points, and one Ipopt run on all points in coordinates whitened
 // by that curvature polishes the result (a single warm start skips straight to the polish;
 // beyond 4 x subset_size points a middle level of sqrt(subset_size x N) points comes first).
-// Throws std::invalid_argument for fewer than 4 points or bad input (robot::InvalidParameter
-// for options that do not validate), and std::runtime_error when no start yields a
-// positive-definite covariance.
+// Throws std::invalid_argument for fewer than 4 points, bad input or a known noise variance that
+// is not positive and finite (robot::InvalidParameter for options that do not validate), and
+// std::runtime_error when no start yields a positive-definite covariance.
 GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
                                  const GpHyperparameterBounds& bounds,
                                  const std::optional<GpHyperparameters>& warm_start,
-                                 const GpFitOptions& options, std::mt19937_64& rng);
+                                 const GpFitOptions& options, std::mt19937_64& rng,
+                                 const GpModel& model = {});
 
 }  // namespace tactex::estimation

@@ -1,10 +1,13 @@
-// Hyperparameters of the shape belief's Gaussian process r = f(u) over unit directions u:
-// squared-exponential kernel on the chordal distance |u - v|, a constant prior mean and white
-// noise. On unit vectors |u - v|^2 = 2 - 2 u.v, so the kernel wraps in azimuth and has no
-// special poles.
+// Hyperparameters of the shape belief's Gaussian process r = f(u) over unit directions u: a
+// kernel on the chordal distance |u - v| (gp_kernel.hpp: the family is chosen, its length
+// scale and variance fitted), a constant prior mean and white noise. On unit vectors
+// |u - v|^2 = 2 - 2 u.v, so the kernel wraps in azimuth and has no special poles.
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
+
+#include "tactex/estimation/belief/gp_kernel.hpp"
 
 namespace tactex::estimation {
 
@@ -13,6 +16,15 @@ struct GpHyperparameters {
   double signal_variance = 1e-6;  // m^2, prior variance of the radius about the mean
   double noise_variance = 1e-6;   // m^2, variance of a measured radius about the surface
   double mean = 0.02;             // m, constant prior mean radius
+};
+
+// What the fit holds fixed: the kernel family and, when the sensing's noise is known, the
+// observation noise variance (m^2). A known noise makes a misfit of the model show as signal
+// variance (wide bands where the data disagree with a smooth radius) instead of being
+// absorbed as noise while the latent surface stays confident.
+struct GpModel {
+  GpKernel kernel = GpKernel::kSquaredExponential;
+  std::optional<double> known_noise_variance;
 };
 
 // Box bounds for the fit. Variances are searched in log space, the mean linearly.

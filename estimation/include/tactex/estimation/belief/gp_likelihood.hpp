@@ -10,7 +10,8 @@
 
 namespace tactex::estimation {
 
-// out(i, j) = s^2 exp(-(1 - a_i . b_j) / l^2), i.e. s^2 exp(-|a_i - b_j|^2 / (2 l^2)).
+// out(i, j) = s^2 exp(-(1 - a_i . b_j) / l^2), i.e. s^2 exp(-|a_i - b_j|^2 / (2 l^2)): the
+// paper's kernel, gpCovariance(GpKernel::kSquaredExponential, ...).
 void squaredExponentialCovariance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b,
                                   double length_scale, double signal_variance,
                                   Eigen::Ref<Eigen::MatrixXd> out);
@@ -27,8 +28,10 @@ struct GpLikelihood {
 // not allocate.
 class GpLikelihoodWorkspace {
  public:
-  GpLikelihoodWorkspace(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii);
+  GpLikelihoodWorkspace(const Eigen::Matrix3Xd& directions, const Eigen::VectorXd& radii,
+                        GpKernel kernel = GpKernel::kSquaredExponential);
   [[nodiscard]] int size() const { return static_cast<int>(radii_.size()); }
+  [[nodiscard]] GpKernel kernel() const { return kernel_; }
   [[nodiscard]] const Eigen::VectorXd& radii() const { return radii_; }
 
   // Log marginal likelihood at h; with_gradient adds the analytic gradient (three Cholesky
@@ -49,21 +52,37 @@ class GpLikelihoodWorkspace {
                         const GpHyperparameterBounds& bounds, bool with_gradient, GpLikelihood& out,
                         GpHyperparameters& best);
 
+  // The likelihood with a known noise variance, maximized in closed form over the mean (within
+  // `bounds`) at the given length scale and signal variance: one factorization. `best`
+  // receives the hyperparameters; out.gradient(0) and out.gradient(1) are the derivatives by
+  // log length scale and log signal variance (partials at the profiled mean).
+  bool evaluateKnownNoise(double length_scale, double signal_variance, double noise_variance,
+                          const GpHyperparameterBounds& bounds, bool with_gradient,
+                          GpLikelihood& out, GpHyperparameters& best);
+
  private:
   enum class FactorState { kNone, kFactor, kInverse };
-  // Where the current factor was profiled (evaluateProfiled's arguments).
+  // Where the current factor was profiled: evaluateProfiled's arguments (`second` the noise
+  // ratio), or evaluateKnownNoise's (`second` the signal variance, `noise` set).
   struct ProfiledPoint {
     double length_scale = 0.0;
-    double noise_ratio = 0.0;
+    double second = 0.0;
+    std::optional<double> noise;
     GpHyperparameterBounds bounds;
     bool on_noise_bound = false;
   };
   bool factorize(const GpHyperparameters& h);
   Eigen::ArrayXd::SegmentReturnType halfSquaredDistances(Eigen::Index j, Eigen::Index count);
   bool profile(double length_scale, double noise_ratio, const GpHyperparameterBounds& bounds);
+  bool profileMean(double length_scale, double signal_variance, double noise_variance,
+                   const GpHyperparameterBounds& bounds);
+  [[nodiscard]] bool profiledAt(double length_scale, double second,
+                                const std::optional<double>& noise,
+                                const GpHyperparameterBounds& bounds) const;
   bool gradientAtFactor(const GpHyperparameters& h, GpLikelihood& out);
   bool addGradient(const GpHyperparameters& h, GpLikelihood& out);
   Eigen::VectorXd radii_;
+  GpKernel kernel_;
   FactorState state_ = FactorState::kNone;
   GpHyperparameters factored_at_;
   std::optional<ProfiledPoint> profiled_;
@@ -71,7 +90,7 @@ class GpLikelihoodWorkspace {
   GpGradient gradient_ = GpGradient::Zero();  // at the factored point, once computed
   Eigen::MatrixX3d points_;                   // the unit directions as rows
   Eigen::ArrayXd half_distance_;              // scratch: 1 - u_i . u_j for one column
-  Eigen::ArrayXd signal_;                     // scratch: the signal covariance of one column
+  Eigen::ArrayXd signal_;                     // scratch: dK/d log l of one column
   Eigen::MatrixXd factor_;  // lower: Cholesky factor of K, or K^-1 after a gradient
   Eigen::VectorXd alpha_;
   Eigen::VectorXd residual_;

@@ -1,6 +1,7 @@
 // The shape belief: a Gaussian process over the object's surface seen from an estimated centre,
-// r = f(u) for unit directions u, with a squared-exponential kernel on the chordal distance,
-// a fitted constant mean and white noise (gp_hyperparameters.hpp). It grows with the cloud:
+// r = f(u) for unit directions u, with a kernel on the chordal distance chosen by name
+// (gp_kernel.hpp; the paper's squared exponential stays selectable), a fitted constant mean and
+// white noise, fitted or known (gp_hyperparameters.hpp). It grows with the cloud:
 // new points extend the Cholesky factor instead of refactoring it. Every operation that
 // throws leaves the belief as it was.
 #pragma once
@@ -9,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <string>
 
 #include "tactex/estimation/belief/direction_grid.hpp"
 #include "tactex/estimation/belief/gp_hyperparameter_fit.hpp"
@@ -21,6 +23,16 @@ namespace tactex::estimation {
 
 struct ShapeBeliefOptions {
   GpFitOptions fit;
+  // The covariance family, one of gpKernelNames(); "squared_exponential" is the paper's.
+  std::string kernel = "squared_exponential";
+  // "fitted": the noise variance is a hyperparameter. "known": it is the sensing's,
+  // known_noise_sd^2 + noise_floor_sd^2, not fitted, so that what the kernel cannot follow
+  // shows as posterior variance instead of being absorbed as noise.
+  std::string noise = "fitted";
+  double known_noise_sd = 0.0;  // m, the sensing's noise on a point (ideal mode: 0)
+  // m, added in quadrature to a known noise: the jitter that keeps the covariance of dense
+  // noise-free points factorizable.
+  double noise_floor_sd = 1e-5;
   // The centre the radii are measured from (m). Unset: the centroid of the first fitted cloud,
   // which lies inside any object whose surface the cloud samples evenly enough.
   std::optional<Eigen::Vector3d> centre;
@@ -37,6 +49,8 @@ struct ShapeBeliefOptions {
 
   // The scalar fields above (not `fit`, which has its own list, nor `centre`).
   static const robot::ParameterList<ShapeBeliefOptions>& parameters();
+  // What the fit holds fixed, from kernel, noise and the noise fields.
+  [[nodiscard]] GpModel model() const;
   // Throws robot::InvalidParameter for a field out of its range, an odd feature count, a
   // centre that is not finite, or fit options that do not validate.
   void validate() const;
@@ -59,8 +73,9 @@ class ShapeBelief {
   // Same with fixed hyperparameters: no optimization.
   void fit(const Eigen::Matrix3Xd& points, const GpHyperparameters& fixed);
   // Appends points with the current hyperparameters (block Cholesky extension: O(N^2 k) for k
-  // new points instead of O(N^3)), then profiles mean and scale if the options say so. On an
-  // empty belief this is fit() with default starts and no restarts.
+  // new points instead of O(N^3)), then profiles mean and scale if the options say so (the
+  // mean only with a known noise, whose scale is fixed). On an empty belief this is fit() with
+  // default starts and no restarts.
   BeliefUpdateReport addPoints(const Eigen::Matrix3Xd& points);
   // Full-data hyperparameter fit warm-started from the current values, then refactorization.
   void refitHyperparameters(std::mt19937_64& rng);
@@ -71,6 +86,7 @@ class ShapeBelief {
   [[nodiscard]] const GpHyperparameters& hyperparameters() const { return hyper_; }
   [[nodiscard]] double logMarginalLikelihood() const { return log_likelihood_; }
   [[nodiscard]] const ShapeBeliefOptions& options() const { return options_; }
+  [[nodiscard]] const GpModel& model() const { return model_; }
   // Points as (centre + radius * direction); directions are unit columns.
   [[nodiscard]] Eigen::Matrix3Xd directions() const { return directions_.leftCols(count_); }
   [[nodiscard]] Eigen::VectorXd radii() const { return radii_.head(count_); }
@@ -106,6 +122,7 @@ class ShapeBelief {
   [[nodiscard]] Eigen::MatrixXd crossCovariance(const Eigen::Matrix3Xd& queries) const;
 
   ShapeBeliefOptions options_;
+  GpModel model_;
   Eigen::Vector3d centre_ = Eigen::Vector3d::Zero();
   Eigen::Index count_ = 0;
   Eigen::Matrix3Xd directions_;  // columns [0, count_) valid
