@@ -24,11 +24,14 @@ Moments moments(const Eigen::MatrixXd& samples) {
   return m;
 }
 
-TEST(BeliefSampling, ExactAndPathwiseAgreeWithinMonteCarloError) {
+class SamplingOfKernel : public ::testing::TestWithParam<GpKernel> {};
+
+TEST_P(SamplingOfKernel, ExactAndPathwiseAgreeWithinMonteCarloError) {
   std::mt19937_64 rng(41);
   const Eigen::Matrix3Xd points =
       testing::sphereBands(Eigen::Vector3d::Zero(), 0.02, 40, 0.003, 0.001, rng);
   ShapeBeliefOptions options;
+  options.kernel = toString(GetParam());
   options.fourier_features = 4096;
   ShapeBelief belief(options);
   // Short length scale and visible signal, so the grid has both touched and untouched
@@ -63,6 +66,67 @@ TEST(BeliefSampling, ExactAndPathwiseAgreeWithinMonteCarloError) {
     EXPECT_NEAR(a.covariance(i, i), variance(i), 5.0 * std::sqrt(2.0 / count) * variance(i));
   }
 }
+
+// The closed forms, written from the distance itself (not from 1 - u.v as the library does).
+double kernelCorrelation(GpKernel kernel, double distance, double length_scale) {
+  const double r = distance / length_scale;
+  if (kernel == GpKernel::kMatern52) {
+    return (1.0 + std::sqrt(5.0) * r + 5.0 * r * r / 3.0) * std::exp(-std::sqrt(5.0) * r);
+  }
+  if (kernel == GpKernel::kMatern32)
+    return (1.0 + std::sqrt(3.0) * r) * std::exp(-std::sqrt(3.0) * r);
+  return std::exp(-0.5 * r * r);
+}
+
+// Far more noise than signal leaves the posterior at the prior, so the pathwise draws show the
+// covariance their random Fourier features imply. Pooling draws of many feature sets (each
+// call draws its own frequencies) averages the features' own error away: the pooled
+// covariance converges to the kernel itself, which tells a wrong spectral density (normal for
+// a Matern kernel, or a Student t of the wrong degrees) from the right one.
+TEST_P(SamplingOfKernel, PathwisePriorDrawsHaveTheKernelsCovariance) {
+  std::mt19937_64 rng(43);
+  ShapeBeliefOptions options;
+  options.kernel = toString(GetParam());
+  options.fourier_features = 256;
+  ShapeBelief belief(options);
+  const double length_scale = 0.4, variance = 1e-6;
+  belief.fit(testing::sphereBands(Eigen::Vector3d::Zero(), 0.02, 4, 0.003, 0.0, rng),
+             GpHyperparameters{length_scale, variance, 1e4, 0.02});
+  // Rings 10 degrees apart: the pole's chordal distances to ring j are 2 sin(5 (j + 1) deg),
+  // from 0.44 l to 2.5 l over the first six rings.
+  const int azimuths = 4, rings = 17;
+  const auto grid = std::make_shared<const DirectionGrid>(DirectionGrid::latLong(azimuths, rings));
+  const Eigen::Index pole = static_cast<Eigen::Index>(rings) * azimuths;
+  const Eigen::Index compared = 6 * azimuths;
+  const int calls = 64, per_call = 1000;
+  Eigen::VectorXd products = Eigen::VectorXd::Zero(compared);
+  double pole_squares = 0.0, pole_sum = 0.0;
+  for (int c = 0; c < calls; ++c) {
+    const SurfaceSamples samples = belief.samplePathwise(grid, per_call, rng);
+    const Eigen::MatrixXd centred = samples.radius.array() - 0.02;
+    const auto at_pole = centred.row(pole).array();
+    for (Eigen::Index i = 0; i < compared; ++i)
+      products(i) += (at_pole * centred.row(i).array()).sum();
+    pole_squares += at_pole.square().sum();
+    pole_sum += at_pole.sum();
+  }
+  const double total = static_cast<double>(calls) * per_call;
+  // Standard errors: Monte Carlo sqrt((1 + rho^2) / S) = 0.006 and the features'
+  // sqrt(0.5 / D) per call over sqrt(calls), D = 128 pairs: 0.008.
+  EXPECT_NEAR(pole_squares / total / variance, 1.0, 0.04);
+  EXPECT_NEAR(pole_sum / total, 0.0, 4.0 * std::sqrt(variance / total));
+  for (Eigen::Index i = 0; i < compared; ++i) {
+    const double distance = (grid->directions().col(i) - grid->directions().col(pole)).norm();
+    EXPECT_NEAR(products(i) / total / variance,
+                kernelCorrelation(GetParam(), distance, length_scale), 0.04)
+        << "chordal distance " << distance / length_scale << " l";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllKernels, SamplingOfKernel,
+                         ::testing::Values(GpKernel::kSquaredExponential, GpKernel::kMatern52,
+                                           GpKernel::kMatern32),
+                         [](const auto& info) { return toString(info.param); });
 
 TEST(BeliefSampling, SampleChoosesPathwiseForLargeGrids) {
   std::mt19937_64 rng(42);

@@ -30,13 +30,15 @@ TEST(GpLikelihood, InverseFromCholeskyMatchesDenseInverse) {
   }
 }
 
-TEST(GpLikelihood, GradientMatchesCentralDifferences) {
+class GpLikelihoodOfKernel : public ::testing::TestWithParam<GpKernel> {};
+
+TEST_P(GpLikelihoodOfKernel, GradientMatchesCentralDifferences) {
   std::mt19937_64 rng(4);
   const Eigen::Matrix3Xd points =
       testing::sphereBands(Eigen::Vector3d::Zero(), 0.02, 40, 0.003, 0.001, rng);
   const Eigen::Matrix3Xd d = points.colwise().normalized();
   const Eigen::VectorXd r = points.colwise().norm().transpose();
-  GpLikelihoodWorkspace workspace(d, r);
+  GpLikelihoodWorkspace workspace(d, r, GetParam());
   const GpHyperparameters h{0.35, 4e-6, 1.5e-6, 0.0195};
   GpLikelihood at;
   ASSERT_TRUE(workspace.evaluate(h, true, at));
@@ -61,6 +63,54 @@ TEST(GpLikelihood, GradientMatchesCentralDifferences) {
     EXPECT_NEAR(at.gradient(i), numeric, tolerance) << "coordinate " << i;
   }
 }
+
+// With the noise known, the mean is profiled in closed form: the value is the full likelihood
+// at the best mean, and the two derivatives are those of the profiled value.
+TEST_P(GpLikelihoodOfKernel, KnownNoiseProfilesTheMeanAndItsGradientMatchesDifferences) {
+  std::mt19937_64 rng(6);
+  const Eigen::Matrix3Xd points =
+      testing::sphereBands(Eigen::Vector3d::Zero(), 0.02, 40, 0.003, 0.001, rng);
+  const Eigen::Matrix3Xd d = points.colwise().normalized();
+  const Eigen::VectorXd r = points.colwise().norm().transpose();
+  GpLikelihoodWorkspace workspace(d, r, GetParam());
+  const auto bounds = GpHyperparameterBounds::forRadii(r);
+  const double l = 0.35, s2 = 4e-6, noise = 1e-6;
+  GpLikelihood at;
+  GpHyperparameters best;
+  ASSERT_TRUE(workspace.evaluateKnownNoise(l, s2, noise, bounds, true, at, best));
+  EXPECT_EQ(best.length_scale, l);
+  EXPECT_EQ(best.signal_variance, s2);
+  EXPECT_EQ(best.noise_variance, noise);
+  GpLikelihoodWorkspace full(d, r, GetParam());
+  GpLikelihood value;
+  ASSERT_TRUE(full.evaluate(best, false, value));
+  EXPECT_NEAR(value.value, at.value, 1e-10 * std::abs(at.value));
+  // The mean is the maximizer: moving it either way lowers the likelihood.
+  for (double step : {-1e-5, 1e-5}) {
+    GpHyperparameters moved = best;
+    moved.mean += step;
+    ASSERT_TRUE(full.evaluate(moved, false, value));
+    EXPECT_LT(value.value, at.value);
+  }
+  const double h = 1e-5;
+  auto profiled = [&](double dl, double ds) {
+    GpLikelihood out;
+    GpHyperparameters ignored;
+    EXPECT_TRUE(workspace.evaluateKnownNoise(l * std::exp(dl), s2 * std::exp(ds), noise, bounds,
+                                             false, out, ignored));
+    return out.value;
+  };
+  const double by_length = (profiled(h, 0.0) - profiled(-h, 0.0)) / (2.0 * h);
+  const double by_signal = (profiled(0.0, h) - profiled(0.0, -h)) / (2.0 * h);
+  const double tolerance = 1e-12 * std::abs(at.value) / h;
+  EXPECT_NEAR(at.gradient(0), by_length, 1e-7 * std::abs(by_length) + tolerance);
+  EXPECT_NEAR(at.gradient(1), by_signal, 1e-7 * std::abs(by_signal) + tolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllKernels, GpLikelihoodOfKernel,
+                         ::testing::Values(GpKernel::kSquaredExponential, GpKernel::kMatern52,
+                                           GpKernel::kMatern32),
+                         [](const auto& info) { return toString(info.param); });
 
 // An optimizer asks for the value and the gradient at the same point in either order; the
 // workspace serves the second from what the first computed, and must give what a fresh

@@ -478,27 +478,44 @@ GpFitResult fitGpHyperparameters(const Eigen::Matrix3Xd& directions, const Eigen
   GpLikelihoodWorkspace halved(sub_directions.leftCols(half), sub_radii.head(half), kernel);
   GpHyperparameters polish_start = starts.front();
   if (starts.size() > 1) {
-    // Restarts on half the subset pick the basin; the subset refines the winner.
+    // Restarts on half the subset pick the basin; the subset refines the winner. A few
+    // iterations can leave the warm or default start behind a restart that landed in a
+    // degenerate basin (all signal taken for noise), which the short runs cannot tell from a
+    // good one: the first start is refined too, and the better subset optimum goes on.
     double best = -std::numeric_limits<double>::infinity();
+    std::vector<GpHyperparameters> finalists;
     for (const auto& start : starts) {
       const RunResult run = runIpopt(*app, halved, space, bounds, start,
                                      options.restart_max_iterations, options.restart_tolerance);
       result.subset_evaluations += run.evaluations;
+      if (finalists.empty()) finalists.push_back(run.found ? run.best : start);
       if (run.found && run.value > best) {
         best = run.value;
         polish_start = run.best;
       }
     }
-    // Curvature grows sublinearly with the count (extrapolatedCurvature estimates the
-    // exponent; README "Performance" for what it is on scanned spheres): sqrt(2) for twice the
-    // points.
-    const auto half_curvature = curvatureAt(halved, space, bounds, polish_start, std::sqrt(2.0));
-    result.subset_evaluations += 3;
-    const RunResult refined =
-        runIpopt(*app, partial, space, bounds, polish_start, options.max_iterations,
-                 options.subset_tolerance, half_curvature);
-    result.subset_evaluations += refined.evaluations;
-    if (refined.found) polish_start = refined.best;
+    if (best > -std::numeric_limits<double>::infinity()) finalists.push_back(polish_start);
+    double refined_best = -std::numeric_limits<double>::infinity();
+    for (std::size_t f = 0; f < finalists.size(); ++f) {
+      if (f > 0 && finalists[f].length_scale == finalists[0].length_scale &&
+          finalists[f].noise_variance == finalists[0].noise_variance &&
+          finalists[f].signal_variance == finalists[0].signal_variance) {
+        continue;  // the first start won: refined already
+      }
+      // Curvature grows sublinearly with the count (extrapolatedCurvature estimates the
+      // exponent; README "Performance" for what it is on scanned spheres): sqrt(2) for twice
+      // the points.
+      const auto half_curvature = curvatureAt(halved, space, bounds, finalists[f], std::sqrt(2.0));
+      result.subset_evaluations += 3;
+      const RunResult refined =
+          runIpopt(*app, partial, space, bounds, finalists[f], options.max_iterations,
+                   options.subset_tolerance, half_curvature);
+      result.subset_evaluations += refined.evaluations;
+      if (refined.found && refined.value > refined_best) {
+        refined_best = refined.value;
+        polish_start = refined.best;
+      }
+    }
   }
   auto curvature =
       extrapolatedCurvature(partial, halved, space, bounds, polish_start, static_cast<double>(n));
