@@ -128,10 +128,12 @@ BENCHMARK(BM_Predict10k)->Arg(1000)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 // `added` new points into a belief of `existing` points, hyperparameters kept (mean and scale
 // profiled in closed form). The copy that restores the starting belief is not timed.
-void updateBenchmark(benchmark::State& state, int existing, int added) {
+void updateBenchmark(benchmark::State& state, int existing, int added,
+                     const std::string& kernel = "squared_exponential") {
   const Eigen::Matrix3Xd points = sphereBands(existing + added, 3000 + existing);
   ShapeBeliefOptions options;
   options.centre = kCentre;
+  options.kernel = kernel;
   ShapeBelief start(options);
   std::mt19937_64 rng(1);
   start.fit(points.leftCols(existing), rng);
@@ -160,12 +162,18 @@ void BM_Update500Into1500(benchmark::State& state) {
 BENCHMARK(BM_Update500Into1500)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // One exploration step at N = 2000: a 10-step budget reaching 2000 points adds 200 per
-// revolution; range(0) is the number added.
+// revolution; range(0) is the number added, range(1) the kernel (gpKernelNames(): 0 the
+// paper's squared exponential, 1 Matern 5/2, 2 Matern 3/2).
 void BM_PerStepUpdateTo2000(benchmark::State& state) {
   const int added = static_cast<int>(state.range(0));
-  updateBenchmark(state, 2000 - added, added);
+  updateBenchmark(state, 2000 - added, added,
+                  gpKernelNames().at(static_cast<std::size_t>(state.range(1))));
 }
-BENCHMARK(BM_PerStepUpdateTo2000)->Arg(200)->Arg(400)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_PerStepUpdateTo2000)
+    ->ArgNames({"added", "kernel"})
+    ->ArgsProduct({{200, 400}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 
 std::map<int, double> our_fit_lml;
 constexpr int kFitsPerMeasurement = 3;

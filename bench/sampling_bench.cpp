@@ -2,7 +2,8 @@
 // 2,050-direction grid (latLong(64, 32)), from a belief of N points on three sections of an
 // ellipsoid (semi-axes 25, 18 and 12 mm) with 0.5 mm noise, with the hyperparameters a fit finds
 // on them. (A sphere is a poor stand-in: its radius carries no signal, and the fit then settles
-// on a degenerate length scale.)
+// on a degenerate length scale.) The kernel argument indexes gpKernelNames(): 0 the paper's
+// squared exponential, 1 Matern 5/2, 2 Matern 3/2.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -29,6 +30,7 @@ void BM_JointSamplesOnDefaultGrid(benchmark::State& state) {
   ShapeBeliefOptions options;
   options.centre = Eigen::Vector3d::Zero();
   if (state.range(1) > 0) options.fourier_features = static_cast<int>(state.range(1));
+  options.kernel = gpKernelNames().at(static_cast<std::size_t>(state.range(2)));
   ShapeBelief belief(options);
   belief.fit(threeSections(static_cast<int>(state.range(0)), rng), rng);
   const auto grid = std::make_shared<const DirectionGrid>(DirectionGrid::latLong(64, 32));
@@ -41,16 +43,14 @@ void BM_JointSamplesOnDefaultGrid(benchmark::State& state) {
   state.counters["length_scale"] = belief.hyperparameters().length_scale;
   state.counters["features"] = belief.options().fourier_features;
 }
-// Points N with the default features (0), then the feature count F at N = 500.
+// Points N with the default features (0) for each kernel (600: the belief a mission keeps at
+// step 5, UpdateBelief's max_points), then the feature count F at N = 500.
 BENCHMARK(BM_JointSamplesOnDefaultGrid)
-    ->ArgNames({"points", "features"})
-    ->Args({150, 0})
-    ->Args({500, 0})
-    ->Args({1000, 0})
-    ->Args({2000, 0})
-    ->Args({500, 512})
-    ->Args({500, 2048})
-    ->Args({500, 4096})
+    ->ArgNames({"points", "features", "kernel"})
+    ->ArgsProduct({{150, 500, 600, 1000, 2000}, {0}, {0, 1, 2}})
+    ->Args({500, 512, 0})
+    ->Args({500, 2048, 0})
+    ->Args({500, 4096, 0})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

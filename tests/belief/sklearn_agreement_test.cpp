@@ -21,9 +21,13 @@ double relativeError(const Eigen::VectorXd& ours, const Eigen::VectorXd& theirs)
   return (ours - theirs).cwiseAbs().cwiseQuotient(theirs.cwiseAbs()).maxCoeff();
 }
 
-TEST(SklearnAgreement, PosteriorAndLikelihoodAtFixedHyperparameters) {
+class SklearnAgreementOfKernel : public ::testing::TestWithParam<GpKernel> {};
+
+TEST_P(SklearnAgreementOfKernel, PosteriorAndLikelihoodAtFixedHyperparameters) {
   std::mt19937_64 rng(21);
-  ShapeBelief belief;
+  ShapeBeliefOptions options;
+  options.kernel = toString(GetParam());
+  ShapeBelief belief(options);
   const GpHyperparameters fixed{0.4, 9e-6, 1e-6, 0.0201};
   belief.fit(sphereCloud(100, rng), fixed);
   const Eigen::Matrix3Xd queries = testing::randomDirections(200, rng);
@@ -31,8 +35,11 @@ TEST(SklearnAgreement, PosteriorAndLikelihoodAtFixedHyperparameters) {
   belief.predict(queries, mean, variance);
 
   testing::SklearnReference sklearn;
+  std::map<std::string, double> smoothness;
+  if (GetParam() == GpKernel::kMatern52) smoothness["nu"] = 2.5;
+  if (GetParam() == GpKernel::kMatern32) smoothness["nu"] = 1.5;
   sklearn.writeData(belief.directions(), belief.radii(), fixed,
-                    GpHyperparameterBounds::forRadii(belief.radii()));
+                    GpHyperparameterBounds::forRadii(belief.radii()), smoothness);
   sklearn.writeMatrix("queries.txt", queries.transpose());
   sklearn.run("fixed");
   const double their_lml = sklearn.result().at("log_marginal_likelihood");
@@ -80,19 +87,29 @@ TEST(SklearnAgreement, FittedLikelihoodAtLeastSklearnOptimum) {
 
 // 600 points: more than GpFitOptions::subset_size, so the fit searches a subset and polishes on
 // all points in whitened coordinates.
-TEST(SklearnAgreement, SubsetSearchAndPolishReachAtLeastSklearnOptimum) {
+TEST_P(SklearnAgreementOfKernel, SubsetSearchAndPolishReachAtLeastSklearnOptimum) {
   std::mt19937_64 rng(23);
-  ShapeBelief belief;
+  ShapeBeliefOptions options;
+  options.kernel = toString(GetParam());
+  ShapeBelief belief(options);
   belief.fit(sphereCloud(200, rng), rng);
   ASSERT_GT(belief.pointCount(), belief.options().fit.subset_size);
   const GpHyperparameters& ours = belief.hyperparameters();
   testing::SklearnReference sklearn;
   GpHyperparameters start{0.5, 1e-6, 1e-6, ours.mean};
+  std::map<std::string, double> smoothness;
+  if (GetParam() == GpKernel::kMatern52) smoothness["nu"] = 2.5;
+  if (GetParam() == GpKernel::kMatern32) smoothness["nu"] = 1.5;
   sklearn.writeData(belief.directions(), belief.radii(), start,
-                    GpHyperparameterBounds::forRadii(belief.radii()));
+                    GpHyperparameterBounds::forRadii(belief.radii()), smoothness);
   sklearn.run("fit");
   expectAtLeastSklearnOptimum(belief, sklearn.result());
 }
+
+INSTANTIATE_TEST_SUITE_P(AllKernels, SklearnAgreementOfKernel,
+                         ::testing::Values(GpKernel::kSquaredExponential, GpKernel::kMatern52,
+                                           GpKernel::kMatern32),
+                         [](const auto& info) { return toString(info.param); });
 
 }  // namespace
 }  // namespace tactex::estimation

@@ -3,7 +3,8 @@
 
 The tactex kernel, a squared exponential on the chordal distance of unit directions with a
 constant mean, equals ConstantKernel * RBF + WhiteKernel on the 3D unit vectors once the mean
-is subtracted from the radii (normalize_y=False, alpha=0).
+is subtracted from the radii (normalize_y=False, alpha=0); with `nu` in params.txt (1.5 or 2.5)
+the Matern kernel of that smoothness takes the RBF's place.
 
 usage: sklearn_reference.py MODE DIR
   DIR holds directions.txt (N x 3), radii.txt (N), params.txt (key value lines: length_scale,
@@ -22,7 +23,7 @@ import time
 try:
     import numpy as np
     from sklearn.gaussian_process import GaussianProcessRegressor
-    from sklearn.gaussian_process.kernels import RBF, ConstantKernel, WhiteKernel
+    from sklearn.gaussian_process.kernels import RBF, ConstantKernel, Matern, WhiteKernel
 except ImportError as error:  # the C++ side turns this exit code into a test failure
     sys.stderr.write("scikit-learn is not importable by %s (%s): install python3-sklearn\n"
                      % (sys.executable, error))
@@ -42,8 +43,13 @@ def kernel(params, fixed):
     bounds = "fixed" if fixed else None
     def b(name):
         return bounds or (params["min_" + name], params["max_" + name])
+    if "nu" in params:
+        shape = Matern(params["length_scale"], length_scale_bounds=b("length_scale"),
+                       nu=params["nu"])
+    else:
+        shape = RBF(params["length_scale"], length_scale_bounds=b("length_scale"))
     return (ConstantKernel(params["signal_variance"], constant_value_bounds=b("signal_variance"))
-            * RBF(params["length_scale"], length_scale_bounds=b("length_scale"))
+            * shape
             + WhiteKernel(params["noise_variance"], noise_level_bounds=b("noise_variance")))
 
 
