@@ -81,6 +81,26 @@ estimation::GpHyperparameters readHyperparameters(const std::string& file) {
   return h;
 }
 
+// The kernel the belief was fitted with; files from before the kernel was chosen by name
+// describe the squared exponential in words.
+std::string readKernel(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::smatch match;
+  const std::string content = text.str();
+  if (!std::regex_search(content, match, std::regex("\"kernel\"\\s*:\\s*\"([^\"]*)\""))) {
+    throw std::invalid_argument(file + ": no \"kernel\" entry");
+  }
+  const std::string name = match[1].str();
+  if (name.rfind("squared exponential", 0) == 0) return "squared_exponential";
+  try {
+    return estimation::toString(estimation::parseGpKernel(name));
+  } catch (const std::invalid_argument& unknown) {
+    throw std::invalid_argument(file + ": " + unknown.what());
+  }
+}
+
 double parseDegrees(const ParsedArgs& parsed, const std::string& flag, double fallback) {
   const auto text = parsed.value(flag);
   if (!text) return fallback;
@@ -124,7 +144,9 @@ int runScore(const std::vector<std::string>& args) {
   const robot::HoleContour hole = robot::readHoleFile(*hole_file);
   const std::filesystem::path dir(*belief_dir);
   const Eigen::Matrix3Xd cloud = estimation::readPointCloud((dir / "cloud.ply").string());
-  estimation::ShapeBelief belief;
+  estimation::ShapeBeliefOptions belief_options;
+  belief_options.kernel = readKernel((dir / "hyperparameters.json").string());
+  estimation::ShapeBelief belief(belief_options);
   belief.fit(cloud, readHyperparameters((dir / "hyperparameters.json").string()));
 
   auto grid =
