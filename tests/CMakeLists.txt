@@ -114,6 +114,14 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
   set_tests_properties(apps.evaluate_command PROPERTIES LABELS apps TIMEOUT 300)
 endif()
 
+# `tactex evaluate belief` refuses bad arguments by name, and a one-task run writes its rows and
+# summary.
+if(NOT TACTEX_EXECUTIVE_ONLY)
+  add_test(NAME apps.evaluate_belief
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/evaluate_belief_test.sh $<TARGET_FILE:tactex>)
+  set_tests_properties(apps.evaluate_belief PROPERTIES LABELS apps TIMEOUT 300)
+endif()
+
 # `tactex campaign`: refusals, SIGKILL and resume, a killed worker, shards and merges, the report.
 if(NOT TACTEX_EXECUTIVE_ONLY)
   add_test(NAME apps.campaign_command

@@ -31,6 +31,9 @@ TEST(ShapeBeliefOptions, DefaultsValidateAndEveryScalarFieldIsListed) {
                                       "fourier_features", "sample_jitter", "kernel", "noise",
                                       "known_noise_sd", "noise_floor_sd"}));
   EXPECT_EQ(list.info("kernel").range_text, "one of: squared_exponential, matern52, matern32");
+  EXPECT_EQ(list.info("kernel").default_text, "matern32");
+  EXPECT_EQ(list.info("noise").default_text, "fitted");
+  EXPECT_EQ(list.info("known_noise_sd").unit, "m");
   EXPECT_EQ(list.info("fourier_features").default_text, "1024");
   EXPECT_EQ(list.info("sample_jitter").range_text, ">= 0");
 }
@@ -51,6 +54,19 @@ TEST(ShapeBeliefOptions, ABadValueIsRefusedByTheOptionsAndTheBelief) {
   options.centre = Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
   EXPECT_NE(messageOf([&] { options.validate(); }).find("expected finite coordinates"),
             std::string::npos);
+  options = ShapeBeliefOptions{};
+  options.kernel = "rbf";
+  EXPECT_EQ(messageOf([&] { options.validate(); }),
+            "ShapeBeliefOptions.kernel = 'rbf', expected one of: squared_exponential, matern52, "
+            "matern32");
+  options = ShapeBeliefOptions{};
+  options.noise = "known";
+  options.noise_floor_sd = 0.0;
+  EXPECT_NE(messageOf([&] { options.validate(); }).find("expected a positive noise or floor"),
+            std::string::npos);
+  options.known_noise_sd = 0.0005;
+  EXPECT_NO_THROW(options.validate());
+  EXPECT_DOUBLE_EQ(*options.model().known_noise_variance, 0.0005 * 0.0005);
   options = ShapeBeliefOptions{};
   options.fit.restarts = -1;
   EXPECT_EQ(messageOf([&] { ShapeBelief belief(options); }),

@@ -71,7 +71,9 @@ void expectAtLeastSklearnOptimum(const ShapeBelief& belief,
 
 TEST(SklearnAgreement, FittedLikelihoodAtLeastSklearnOptimum) {
   std::mt19937_64 rng(22);
-  ShapeBelief belief;
+  ShapeBeliefOptions options;
+  options.kernel = "squared_exponential";  // the script's RBF
+  ShapeBelief belief(options);
   belief.fit(sphereCloud(100, rng), rng);
   const GpHyperparameters& ours = belief.hyperparameters();
 

@@ -24,7 +24,9 @@ namespace tactex::estimation {
 struct ShapeBeliefOptions {
   GpFitOptions fit;
   // The covariance family, one of gpKernelNames(); "squared_exponential" is the paper's.
-  std::string kernel = "squared_exponential";
+  // Matern 3/2 follows the outline's edges closer and is calibrated nearer 95% on the held-out
+  // tasks (docs/results/belief_calibration.md).
+  std::string kernel = "matern32";
   // "fitted": the noise variance is a hyperparameter. "known": it is the sensing's,
   // known_noise_sd^2 + noise_floor_sd^2, not fitted, so that what the kernel cannot follow
   // shows as posterior variance instead of being absorbed as noise.
