@@ -126,7 +126,7 @@ TEST_P(SamplingOfKernel, PathwisePriorDrawsHaveTheKernelsCovariance) {
 INSTANTIATE_TEST_SUITE_P(AllKernels, SamplingOfKernel,
                          ::testing::Values(GpKernel::kSquaredExponential, GpKernel::kMatern52,
                                            GpKernel::kMatern32),
-                         [](const auto& info) { return toString(info.param); });
+                         [](const auto& test) { return toString(test.param); });
 
 TEST(BeliefSampling, SampleChoosesPathwiseForLargeGrids) {
   std::mt19937_64 rng(42);

@@ -65,7 +65,7 @@ TEST_P(KernelFamily, NameRoundTrips) {
 INSTANTIATE_TEST_SUITE_P(AllKernels, KernelFamily,
                          ::testing::Values(GpKernel::kSquaredExponential, GpKernel::kMatern52,
                                            GpKernel::kMatern32),
-                         [](const auto& info) { return toString(info.param); });
+                         [](const auto& test) { return toString(test.param); });
 
 TEST(GpKernelNames, AnUnknownNameIsRefusedWithTheKnownOnes) {
   try {

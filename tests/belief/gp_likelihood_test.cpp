@@ -110,7 +110,7 @@ TEST_P(GpLikelihoodOfKernel, KnownNoiseProfilesTheMeanAndItsGradientMatchesDiffe
 INSTANTIATE_TEST_SUITE_P(AllKernels, GpLikelihoodOfKernel,
                          ::testing::Values(GpKernel::kSquaredExponential, GpKernel::kMatern52,
                                            GpKernel::kMatern32),
-                         [](const auto& info) { return toString(info.param); });
+                         [](const auto& test) { return toString(test.param); });
 
 // An optimizer asks for the value and the gradient at the same point in either order; the
 // workspace serves the second from what the first computed, and must give what a fresh

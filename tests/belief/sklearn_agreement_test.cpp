@@ -111,7 +111,7 @@ TEST_P(SklearnAgreementOfKernel, SubsetSearchAndPolishReachAtLeastSklearnOptimum
 INSTANTIATE_TEST_SUITE_P(AllKernels, SklearnAgreementOfKernel,
                          ::testing::Values(GpKernel::kSquaredExponential, GpKernel::kMatern52,
                                            GpKernel::kMatern32),
-                         [](const auto& info) { return toString(info.param); });
+                         [](const auto& test) { return toString(test.param); });
 
 }  // namespace
 }  // namespace tactex::estimation

@@ -65,8 +65,10 @@ TEST(TrueSurfacePoints, OutlinePointsAreTheLastCrossingOfTheirRay) {
   auto hidden_share = [&](const Eigen::Matrix3Xd& points) {
     const Eigen::Matrix3Xd rays = points.colwise().normalized();
     const Eigen::VectorXd outline = outermostCrossings(mesh, centre, rays);
-    const Eigen::VectorXd radii = points.colwise().norm().transpose();
-    return ((outline - radii).array() > 1e-7).cast<double>().mean();
+    int hidden = 0;
+    for (Eigen::Index i = 0; i < points.cols(); ++i)
+      hidden += outline(i) > points.col(i).norm() + 1e-7 ? 1 : 0;
+    return static_cast<double>(hidden) / static_cast<double>(points.cols());
   };
   const Eigen::Matrix3Xd surface =
       trueSurfacePoints(mesh, centre, CalibrationPoints::kSurface, 3000, rng);
