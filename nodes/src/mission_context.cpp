@@ -42,7 +42,7 @@ void MissionLog::selected(int step, const estimation::SectionChoice& choice) {
 void MissionContext::requireComplete() const {
   if (grasper == nullptr) throw std::invalid_argument("MissionContext: no grasper");
   if (sensing == nullptr) throw std::invalid_argument("MissionContext: no object sensing");
-  cell.requireSupport("the insertion mission (surface presses)");
+  (void)cell.requireSupport("the insertion mission (surface presses)");
   const robot::HolePlate& plate = cell.requirePlate("the insertion mission");
   if (!scorer) throw std::invalid_argument("MissionContext: no scorer model");
   // The scorer must score against the plate's hole: compare its radii with the hole's.
