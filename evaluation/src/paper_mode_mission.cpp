@@ -9,10 +9,9 @@
 #include <utility>
 
 #include "tactex/estimation/belief/shape_belief.hpp"
-#include "tactex/robot/gripper_model.hpp"
+#include "tactex/sim/ideal_object_sensing.hpp"
 #include "tactex/sim/insertion_error.hpp"
 #include "tactex/sim/oracle.hpp"
-#include "tactex/sim/oracle_slab_sensing.hpp"
 
 namespace tactex::evaluation {
 namespace {
@@ -54,14 +53,14 @@ void requireUsable(const PaperModeSettings& settings) {
   }
 }
 
-// The band the rollers sense while turning the object about world z at `section`, in the
-// object frame; `centre` is the belief's centre (the object frame's origin before any belief).
-sim::OracleSlab slabOf(const ExploredSection& section, const Eigen::Vector3d& centre) {
-  sim::OracleSlab slab;
-  slab.normal = section.orientation.conjugate() * Eigen::Vector3d::UnitZ();
-  slab.centre = slab.normal.dot(centre) + section.height;
-  slab.half_width = 0.5 * robot::GripperModel{}.sensor.axial_length;
-  return slab;
+// The section the rollers explore while turning the object about world z at `section`, in
+// the object frame (the plane's normal and its offset along it); `centre` is the belief's
+// centre (the object frame's origin before any belief). What it senses there is the ideal
+// mode's band (sim::idealSectionPoints with the default IdealSensingOptions).
+std::pair<Eigen::Vector3d, double> planeOf(const ExploredSection& section,
+                                           const Eigen::Vector3d& centre) {
+  const Eigen::Vector3d normal = section.orientation.conjugate() * Eigen::Vector3d::UnitZ();
+  return {normal, normal.dot(centre) + section.height};
 }
 
 // The robot puts the belief's centre on the hole axis, so the truth is judged for the mesh
@@ -136,6 +135,8 @@ const std::shared_ptr<const estimation::FitScorerModel>& PaperModeTask::model() 
 PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperModeSettings& settings,
                                    std::mt19937_64& rng) {
   requireUsable(settings);
+  sim::IdealSensingOptions sensing;
+  sensing.points_per_section = settings.points_per_section;
   estimation::ShapeBeliefOptions belief_options;
   if (settings.known_object_centre) belief_options.centre = Eigen::Vector3d::Zero();
   estimation::ShapeBelief belief(belief_options);
@@ -146,9 +147,8 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
     PaperModeStep record;
     record.explored = section;
     const Eigen::Vector3d centre = belief.empty() ? Eigen::Vector3d::Zero() : belief.centre();
-    impl_->update(belief,
-                  sim::oracleSlabSurfacePoints(impl_->oracle, slabOf(section, centre),
-                                               settings.points_per_section, rng),
+    const auto [normal, offset] = planeOf(section, centre);
+    impl_->update(belief, sim::idealSectionPoints(impl_->oracle, normal, offset, sensing, rng),
                   settings, rng);
     if (!truth) {
       truth = std::make_unique<sim::InsertionErrorEvaluator>(

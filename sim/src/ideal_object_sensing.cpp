@@ -14,10 +14,11 @@ namespace {
 
 constexpr int kSupportDirections = 360;
 
-// The columns of `band` within `depth` of the band's support line in some direction across
-// `axis` (unit): where a straight roller pressing from that direction would touch.
-Eigen::Matrix3Xd touchablePoints(const Eigen::Matrix3Xd& band, const Eigen::Vector3d& axis,
+}  // namespace
+
+Eigen::Matrix3Xd rollerReachable(const Eigen::Matrix3Xd& band, const Eigen::Vector3d& axis,
                                  double depth) {
+  if (band.cols() == 0) return Eigen::Matrix3Xd(3, 0);
   const Eigen::Vector3d u = axis.unitOrthogonal();
   const Eigen::Vector3d v = axis.cross(u);
   Eigen::Matrix<double, 2, Eigen::Dynamic> across(2, band.cols());
@@ -40,7 +41,29 @@ Eigen::Matrix3Xd touchablePoints(const Eigen::Matrix3Xd& band, const Eigen::Vect
   return out;
 }
 
-}  // namespace
+Eigen::Matrix3Xd idealSectionPoints(const Oracle& oracle, const Eigen::Vector3d& axis,
+                                    double centre, const IdealSensingOptions& options,
+                                    std::mt19937_64& rng) {
+  options.validate();
+  const OracleSlab slab{axis, centre, options.half_width};
+  Eigen::Matrix3Xd points;
+  if (!options.touchable_only) {
+    points = oracleSlabSurfacePoints(oracle, slab, options.points_per_section, rng);
+  } else {
+    const Eigen::Matrix3Xd band = oracleSlabSurfacePoints(
+        oracle, slab, options.points_per_section * options.candidates_per_point, rng);
+    const Eigen::Matrix3Xd touched = rollerReachable(band, axis, options.contact_depth);
+    // Keep points_per_section of them, spread like the draws (the band was sampled by area).
+    const Eigen::Index keep = std::min<Eigen::Index>(options.points_per_section, touched.cols());
+    points = touched.leftCols(keep);
+  }
+  if (options.noise_sigma > 0.0) {
+    std::normal_distribution<double> noise(0.0, options.noise_sigma);
+    for (Eigen::Index i = 0; i < points.size(); ++i)
+      points.data()[i] += noise(rng);
+  }
+  return points;
+}
 
 const robot::ParameterList<IdealSensingOptions>& IdealSensingOptions::parameters() {
   using robot::ValueRange;
@@ -49,7 +72,8 @@ const robot::ParameterList<IdealSensingOptions>& IdealSensingOptions::parameters
     robot::ParameterList<O> built("IdealSensingOptions");
     built
         .real("half_width", &O::half_width, "m", ValueRange::positive(),
-              "half-width of the band one revolution senses about the contact plane")
+              "half-width of the band one revolution senses about the contact plane (half a "
+              "scoring section)")
         .integer("points_per_section", &O::points_per_section, "", ValueRange::atLeast(8),
                  "true surface points per explored section")
         .real("noise_sigma", &O::noise_sigma, "m", ValueRange::nonNegative(),
@@ -90,35 +114,15 @@ robot::SensedSection IdealObjectSensing::endSection() {
   if (!in_section_) throw std::logic_error("IdealObjectSensing::endSection without beginSection");
   in_section_ = false;
   robot::SensedSection section;
-  OracleSlab slab = oracleExploredSlab(oracle_, model_, joints_);
-  slab.half_width = options_.half_width;
+  const OracleSlab slab = oracleExploredSlab(oracle_, model_, joints_);
   section.axis = slab.normal;
+  section.all_points = all_points_;
   try {
-    if (!options_.touchable_only) {
-      section.new_points =
-          oracleSlabSurfacePoints(oracle_, slab, options_.points_per_section, rng_);
-      return finishSection(std::move(section));
-    }
-    const Eigen::Matrix3Xd band = oracleSlabSurfacePoints(
-        oracle_, slab, options_.points_per_section * options_.candidates_per_point, rng_);
-    const Eigen::Matrix3Xd touched = touchablePoints(band, slab.normal, options_.contact_depth);
-    // Keep points_per_section of them, spread like the draws (the band was sampled by area).
-    const Eigen::Index keep = std::min<Eigen::Index>(options_.points_per_section, touched.cols());
-    section.new_points = touched.leftCols(keep);
+    section.new_points = idealSectionPoints(oracle_, slab.normal, slab.centre, options_, rng_);
   } catch (const std::invalid_argument& error) {
     section.status = robot::SectionStatus::kNoContact;
     section.reason = error.what();
-    section.all_points = all_points_;
     return section;
-  }
-  return finishSection(std::move(section));
-}
-
-robot::SensedSection IdealObjectSensing::finishSection(robot::SensedSection section) {
-  if (options_.noise_sigma > 0.0) {
-    std::normal_distribution<double> noise(0.0, options_.noise_sigma);
-    for (Eigen::Index i = 0; i < section.new_points.size(); ++i)
-      section.new_points.data()[i] += noise(rng_);
   }
   Eigen::Matrix3Xd grown(3, all_points_.cols() + section.new_points.cols());
   grown << all_points_, section.new_points;

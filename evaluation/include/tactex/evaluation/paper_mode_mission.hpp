@@ -2,9 +2,10 @@
 // insertion error). Nothing on the robot side (estimation, control, nodes) may include it.
 //
 // The paper's own evaluation loop ("paper mode", DESIGN.md "Stopping"): the GP is fed the true
-// surface points of each explored slab (the oracle sensing mode) and a mission counts the
-// exploration steps until the true insertion error of the belief's best orientation is below
-// the success threshold. Each step: sense the slab -> update the belief -> draw joint samples
+// surface points of each explored section (the ideal mode's band, sim::idealSectionPoints with
+// the default sim::IdealSensingOptions) and a mission counts the exploration steps until the
+// true insertion error of the belief's best orientation is below the success threshold. Each step:
+// sense the slab -> update the belief -> draw joint samples
 // -> score every orientation -> check the truth of the best one -> acquire the next section.
 #pragma once
 
@@ -40,7 +41,7 @@ struct PaperModeSettings {
 
 // Where a step explores: an orientation (world <- object, insertion axis world z) and the
 // height of the section's centre above the belief's centre (m). The rollers then turn the
-// object about world z and sense the band their axial coverage spans around that height.
+// object about world z and sense the ideal mode's band about that height.
 struct ExploredSection {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   double height = 0.0;
