@@ -200,6 +200,21 @@ geometry::TriangleMesh meshObjectSpec(const ObjectSpec& spec,
   throw std::runtime_error("meshObjectSpec: the meshed union is " + defect);
 }
 
+double windingNumber(const geometry::TriangleMesh& mesh, const Eigen::Vector3d& point) {
+  // Each face's signed solid angle seen from `point` (Van Oosterom and Strackee's formula).
+  double solid_angle = 0.0;
+  for (int f = 0; f < mesh.faceCount(); ++f) {
+    const Eigen::Vector3d a = mesh.vertices.col(mesh.faces(0, f)) - point;
+    const Eigen::Vector3d b = mesh.vertices.col(mesh.faces(1, f)) - point;
+    const Eigen::Vector3d c = mesh.vertices.col(mesh.faces(2, f)) - point;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double numerator = a.dot(b.cross(c));
+    const double denominator = la * lb * lc + a.dot(b) * lc + b.dot(c) * la + c.dot(a) * lb;
+    solid_angle += 2.0 * std::atan2(numerator, denominator);
+  }
+  return solid_angle / (4.0 * M_PI);
+}
+
 double widestExtent(const geometry::TriangleMesh& mesh) {
   double widest_squared = 0.0;
   const Eigen::Index n = mesh.vertices.cols();
@@ -223,9 +238,13 @@ GeneratedObject drawObject(std::mt19937_64& rng, const ObjectGeneratorOptions& o
       last_defect = error.what();
       continue;  // e.g. three primitives closing a loop (genus 1): draw again
     }
+    const Eigen::Vector3d centroid = object.mesh.volumeCentroid();
+    if (windingNumber(object.mesh, centroid) < 0.5) {
+      last_defect = "volume centroid outside the solid";
+      continue;
+    }
     const double widest = widestExtent(object.mesh);
     object.scale = std::min(1.0, options.max_extent / widest);
-    const Eigen::Vector3d centroid = object.mesh.volumeCentroid();
     object.mesh.vertices = (object.mesh.vertices.colwise() - centroid) * object.scale;
     return object;
   }

@@ -6,6 +6,9 @@
 #include <random>
 #include <set>
 
+#include "tactex/geometry/mesh_primitives.hpp"
+#include "tactex/sim/canonical_objects.hpp"
+
 namespace tactex::sim {
 namespace {
 
@@ -112,6 +115,7 @@ TEST_P(GeneratedMesh, IsAClosedGenusZeroSolidWithinTheSizeLimit) {
   EXPECT_LE(widestExtent(mesh), options.max_extent * (1.0 + 1e-9));
   EXPECT_GT(widestExtent(mesh), 10 * kMm);
   EXPECT_LT(mesh.volumeCentroid().norm(), 1e-9);
+  EXPECT_NEAR(windingNumber(mesh, Eigen::Vector3d::Zero()), 1.0, 1e-9);  // the centroid is inside
   EXPECT_GT(mesh.volume(), 0.0);
   EXPECT_GE(mesh.faceCount(), static_cast<int>(0.7 * options.target_faces));
   EXPECT_LE(mesh.faceCount(), static_cast<int>(1.3 * options.target_faces));
@@ -133,6 +137,59 @@ TEST(ObjectGenerator, MeshFollowsTheSignedDistanceZeroSet) {
   // Edges and corners are rounded by about a grid step, so the volume is slightly below
   // 30 x 20 x 16 mm^3.
   EXPECT_NEAR(mesh.volume(), 0.03 * 0.02 * 0.016, 0.03 * 0.03 * 0.02 * 0.016);
+}
+
+TEST(ObjectGenerator, WindingNumberIsOneInsideAndZeroOutside) {
+  // A 30 x 20 x 16 mm box about the origin: inside and outside, 0.1 mm from a face.
+  const geometry::TriangleMesh box = geometry::boxMesh(Eigen::Vector3d(0.03, 0.02, 0.016));
+  EXPECT_NEAR(windingNumber(box, Eigen::Vector3d::Zero()), 1.0, 1e-12);
+  EXPECT_NEAR(windingNumber(box, Eigen::Vector3d(0.0149, 0.0, 0.0)), 1.0, 1e-12);
+  EXPECT_NEAR(windingNumber(box, Eigen::Vector3d(0.0151, 0.0, 0.0)), 0.0, 1e-12);
+  EXPECT_NEAR(windingNumber(box, Eigen::Vector3d(0.0, 0.0, -0.05)), 0.0, 1e-12);
+}
+
+TEST(ObjectGenerator, AUShapedUnionHasItsCentroidOutsideTheSolid) {
+  // Two 30 mm arms with a 16 mm gap between them, joined by a bar near one end: the volume
+  // centroid (y = 2.3 mm) lies in the gap, 8 mm from each arm and 4.7 mm from the bar, and no
+  // radius about it can describe the shape.
+  ObjectSpec spec;
+  Primitive arm = makePrimitive(PrimitiveKind::kBox, {0.004, 0.015, 0.004});
+  arm.pose.translation() << -0.012, 0.0, 0.0;
+  spec.primitives.push_back(arm);
+  arm.pose.translation() << 0.012, 0.0, 0.0;
+  spec.primitives.push_back(arm);
+  Primitive bar = makePrimitive(PrimitiveKind::kBox, {0.016, 0.004, 0.004});
+  bar.pose.translation() << 0.0, 0.011, 0.0;
+  spec.primitives.push_back(bar);
+  const geometry::TriangleMesh mesh = meshObjectSpec(spec);
+  const Eigen::Vector3d centroid = mesh.volumeCentroid();
+  EXPECT_GT(spec.signedDistance(centroid), 0.004);
+  EXPECT_NEAR(windingNumber(mesh, centroid), 0.0, 1e-9);
+}
+
+TEST(ObjectGenerator, ADrawWhoseCentroidIsOutsideTheSolidIsDrawnAgain) {
+  // Held-out task 1019's object before the rule: the first spec drawn from its sub-seed
+  // (1019, 11) meshes into a closed genus-0 solid whose volume centroid lies outside it.
+  std::mt19937_64 rng = taskGenerator(1019, 11);
+  const ObjectSpec first = drawObjectSpec(rng);
+  const geometry::TriangleMesh bent = meshObjectSpec(first);
+  EXPECT_LT(windingNumber(bent, bent.volumeCentroid()), 0.5);
+  // drawObject from the same generator refuses it and returns a later draw.
+  std::mt19937_64 again = taskGenerator(1019, 11);
+  const GeneratedObject object = drawObject(again);
+  EXPECT_NEAR(windingNumber(object.mesh, Eigen::Vector3d::Zero()), 1.0, 1e-9);
+  EXPECT_NE(object.spec.primitives.size(), first.primitives.size());
+  // With a single draw allowed there is nothing else to return.
+  ObjectGeneratorOptions one_draw;
+  one_draw.max_draws = 1;
+  std::mt19937_64 once = taskGenerator(1019, 11);
+  try {
+    (void)drawObject(once, one_draw);
+    FAIL() << "the bent draw was accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("centroid outside the solid"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(ObjectGenerator, InvalidOptionsAreRejected) {

@@ -2,7 +2,10 @@
 // box, cylinder, sphere, ellipsoid, capsule). The union's signed distance is sampled on a grid
 // and meshed (zero level set, then decimation; geometry/implicit_surface.hpp) into one closed,
 // outward-oriented, genus-0 triangle mesh, scaled to a widest extent of at most 50 mm and shifted
-// so its origin is the volume centroid.
+// so its origin is the volume centroid. A union whose volume centroid lies outside the solid
+// (a bent arm, say) is drawn again: the shape belief is a radius about that centroid, and from
+// a point outside the solid some rays never meet the surface, so no such belief can describe
+// it.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -44,14 +47,21 @@ struct GeneratedObject {
   geometry::TriangleMesh mesh;  // origin at the volume centroid
 };
 
-// Draws specs until one meshes into a closed genus-0 manifold. Throws std::runtime_error after
-// max_draws failures.
+// Draws specs until one meshes into a closed genus-0 manifold whose volume centroid lies inside
+// the solid (winding number above 1/2). Throws std::runtime_error after max_draws failures,
+// naming the last draw's defect.
 [[nodiscard]] GeneratedObject drawObject(std::mt19937_64& rng,
                                          const ObjectGeneratorOptions& options = {});
 
 // drawObject with a generator seeded by `seed`: the same seed gives the same mesh.
 [[nodiscard]] geometry::TriangleMesh generateObject(std::uint64_t seed,
                                                     const ObjectGeneratorOptions& options = {});
+
+// The generalized winding number of a closed, outward-oriented mesh about `point`: the solid
+// angle its faces subtend there over 4 pi, 1 inside the solid and 0 outside (up to rounding),
+// away from the surface.
+[[nodiscard]] double windingNumber(const geometry::TriangleMesh& mesh,
+                                   const Eigen::Vector3d& point);
 
 // Largest distance between two vertices (the object's width in its widest direction).
 [[nodiscard]] double widestExtent(const geometry::TriangleMesh& mesh);
