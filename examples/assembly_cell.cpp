@@ -31,6 +31,7 @@
 #include "tactex/nodes/mission_context.hpp"
 #include "tactex/nodes/mission_values.hpp"
 #include "tactex/nodes/register_insertion_nodes.hpp"
+#include "tactex/robot/insertion_tolerance.hpp"
 #include "tactex/robot/observed_grasper.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 #include "tactex/sim/ideal_object_sensing.hpp"
@@ -166,8 +167,8 @@ class Station {
   nodes::MissionContext context_;
 };
 
-// A true insertion error below this counts as inserted (the paper's success bound).
-constexpr double kSuccessError = 0.003;  // m
+// A true insertion error below this counts as inserted (the bound the holes are unique by).
+constexpr double kSuccessError = tactex::robot::kInsertionTolerance;  // m
 
 int runCell(const std::string& tree_path) {
   const std::vector<PartOrder> order{{"A", 0, 0}, {"B", 1, 0}, {"C", 2, 0}};

@@ -43,6 +43,10 @@ void requireUsable(const PaperModeSettings& settings) {
   if (settings.samples < 2) {
     fail("samples " + std::to_string(settings.samples) + ", expected >= 2");
   }
+  if (!(settings.band_half_width > 0.0) || !std::isfinite(settings.band_half_width)) {
+    fail("band_half_width " + std::to_string(settings.band_half_width) +
+         " m, expected finite and > 0");
+  }
   if (!(settings.success_error > 0.0) || !std::isfinite(settings.success_error)) {
     fail("success_error " + std::to_string(settings.success_error) + " m, expected finite and > 0");
   }
@@ -56,7 +60,7 @@ void requireUsable(const PaperModeSettings& settings) {
 // The section the rollers explore while turning the object about world z at `section`, in
 // the object frame (the plane's normal and its offset along it); `centre` is the belief's
 // centre (the object frame's origin before any belief). What it senses there is the ideal
-// mode's band (sim::idealSectionPoints with the default IdealSensingOptions).
+// mode's band (sim::idealSectionPoints).
 std::pair<Eigen::Vector3d, double> planeOf(const ExploredSection& section,
                                            const Eigen::Vector3d& centre) {
   const Eigen::Vector3d normal = section.orientation.conjugate() * Eigen::Vector3d::UnitZ();
@@ -137,6 +141,8 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
   requireUsable(settings);
   sim::IdealSensingOptions sensing;
   sensing.points_per_section = settings.points_per_section;
+  sensing.half_width = settings.band_half_width;
+  sensing.touchable_only = settings.touchable_only;
   estimation::ShapeBeliefOptions belief_options;
   if (settings.known_object_centre) belief_options.centre = Eigen::Vector3d::Zero();
   estimation::ShapeBelief belief(belief_options);

@@ -7,9 +7,17 @@
 
 #include "tactex/executive/tree_node.hpp"
 #include "tactex/nodes/mission_values.hpp"
+#include "tactex/robot/insertion_tolerance.hpp"
 
 namespace tactex::evaluation {
 namespace {
+
+// robot::kInsertionTolerance as a port default: the success threshold the tasks were made for.
+std::string toleranceText() {
+  std::ostringstream text;
+  text << robot::kInsertionTolerance;
+  return text.str();
+}
 
 class TrulyFits final : public bt::ConditionNode {
  public:
@@ -20,7 +28,7 @@ class TrulyFits final : public bt::ConditionNode {
   static bt::PortList providedPorts() {
     return {bt::Required(bt::InputPort<nodes::ScoresHandle>(
                 "scores", "the scored belief whose best orientation is judged")),
-            bt::InputPort<double>("max_error", "0.003",
+            bt::InputPort<double>("max_error", toleranceText(),
                                   "true insertion error below which it fits [m], > 0")};
   }
 

@@ -72,10 +72,10 @@ InsertionTask generateTask(std::uint64_t seed, const TaskOptions& options) {
 }
 
 // The first 15 seeds from 11 on whose first draw (attempt 0) is accepted with the default
-// options; found by running generateTask over seeds 11-90.
+// options; found by running generateTask with max_attempts = 1 over seeds 11-169.
 const std::vector<std::uint64_t>& canonicalSeeds() {
-  static const std::vector<std::uint64_t> seeds = {14, 28, 30, 31, 38, 39, 41, 52,
-                                                   54, 55, 60, 63, 85, 89, 90};
+  static const std::vector<std::uint64_t> seeds = {14,  38,  39,  52,  54,  55,  101, 105,
+                                                   123, 127, 130, 145, 164, 168, 169};
   return seeds;
 }
 

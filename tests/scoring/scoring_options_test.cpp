@@ -31,7 +31,7 @@ TEST(ScoringOptions, DefaultsValidateAndEveryFieldIsListed) {
   EXPECT_EQ(infos[0].default_text, "360");
   EXPECT_EQ(infos[1].summary(),
             "slab width along the insertion axis (the height of one section) [m], > 0");
-  EXPECT_EQ(infos[2].default_text, "0.003");
+  EXPECT_EQ(infos[2].default_text, "0.002");
 }
 
 TEST(ScoringOptions, ABadValueGetsTheListsMessageWhereverItIsChecked) {

@@ -87,8 +87,8 @@ Roll rollOneRevolution(KinematicWorld& world) {
   return roll;
 }
 
-// Objects 2-4 narrow across the grasp by more than 2 x initial_squeeze within a revolution
-// (measured: object 2 from finger -8.0 mm to below -13.0 mm), so the fingers must follow.
+// Objects 1, 3 and 4 narrow across the grasp by more than 2 x initial_squeeze within a
+// revolution (with the placement setpoints they leave the grasp), so the fingers must follow.
 TEST(KinematicCanonicalRollTest, HeldGraspTurnsEachObjectAtItsNoSlipRate) {
   for (int index = 0; index < 5; ++index) {
     const InsertionTask task = canonicalTask(index);
@@ -100,9 +100,10 @@ TEST(KinematicCanonicalRollTest, HeldGraspTurnsEachObjectAtItsNoSlipRate) {
     // The reference differs from the world only by its vertex support (the world's is exact
     // on the faces: the contact moves by a fraction of an edge) and by the trapezoid rule
     // where another lobe takes over a contact within a frame (up to half a frame's turn,
-    // ~0.02 rad of ~6 rad, per take-over). Measured on objects 0-4: within 0.05 %; 2 % leaves
-    // room for a few take-overs. A grasp that lost the object falls short by the whole
-    // remaining turn (objects 2-4 stop after 0.7-1.5 rad with the placement setpoints).
+    // ~0.02 rad of ~6 rad, per take-over). Measured on the earlier canonical set: within
+    // 0.05 %; 2 % leaves room for a few take-overs. A grasp that lost the object falls short by the
+    // whole remaining turn (objects 1, 3 and 4 stop after 0.9-2.0 rad with the placement
+    // setpoints).
     EXPECT_GT(roll.predicted, 4.0) << "object " << index;  // r w T / (half width ~ 20 mm) ~ 6
     EXPECT_NEAR(roll.turned / roll.predicted, 1.0, 0.02)
         << "object " << index << ": turned " << roll.turned << " rad, no-slip " << roll.predicted;
@@ -111,7 +112,7 @@ TEST(KinematicCanonicalRollTest, HeldGraspTurnsEachObjectAtItsNoSlipRate) {
 }
 
 TEST(KinematicCanonicalRollTest, ObjectNarrowerThanTheFingerSetpointLeavesTheGrasp) {
-  const InsertionTask task = canonicalTask(2);
+  const InsertionTask task = canonicalTask(1);
   KinematicWorld world(quietConfig(), task.mesh, Eigen::Quaterniond::Identity());
   const double setpoint =
       world.grasper().latest().joints[robot::kLeftFinger] - kOptions.initial_squeeze;

@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- EVALUATION, the paper's protocol: the random baseline of trees/baselines/random.xml, stopping
      where the paper counted exploration steps, at the first step whose best orientation
-     truly fits (TrulyFits: the simulator's true insertion error below 3 mm), then inserting
+     truly fits (TrulyFits: the simulator's true insertion error below
+     robot::kInsertionTolerance, 2 mm, the margin the holes are unique by), then inserting
      in it; out of budget it inserts in the best orientation found. TrulyFits is registered
      only by `tactex campaign --protocol paper`: these trees do not load anywhere else. -->
 <root BTCPP_format="4" main_tree_to_execute="InsertUnknownObject">
@@ -19,7 +20,7 @@
             <SubTree ID="ExplorationStep" _autoremap="true"/>
             <Fallback>
               <Sequence>
-                <TrulyFits scores="{scores}" max_error="0.003"/>
+                <TrulyFits scores="{scores}"/>
                 <SubTree ID="InsertBestOrientation" _autoremap="true"/>
               </Sequence>
               <ForceFailure>

@@ -13,7 +13,7 @@
         <Sequence>
           <SubTree ID="ExplorationStep" _autoremap="true"/>
           <Fallback>
-            <TrulyFits scores="{scores}" max_error="0.003"/>
+            <TrulyFits scores="{scores}"/>
             <ForceFailure>
               <Sequence>
                 <SelectSection scores="{scores}" target="{section}" policy="ucb" lambda="1"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tactex/evaluation/simulated_mission.hpp"
+#include "tactex/robot/insertion_tolerance.hpp"
 
 namespace tactex::evaluation {
 
@@ -45,7 +46,7 @@ struct CampaignConfig {
   // "failures count as the budget" statistics.
   int budget = 10;
   double mission_timeout = 600.0;  // s of wall time per mission before it is halted (0: none)
-  double success_error = 0.003;    // m: a true insertion error below this is a success
+  double success_error = robot::kInsertionTolerance;  // m: a true error below this is a success
 
   // Throws std::invalid_argument naming the field and the value: no policy, a repeated or
   // malformed policy name, a missing tree file, no object, a canonical index above 14, a

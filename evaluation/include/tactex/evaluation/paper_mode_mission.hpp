@@ -2,11 +2,11 @@
 // insertion error). Nothing on the robot side (estimation, control, nodes) may include it.
 //
 // The paper's own evaluation loop ("paper mode", DESIGN.md "Stopping"): the GP is fed the true
-// surface points of each explored section (the ideal mode's band, sim::idealSectionPoints with
-// the default sim::IdealSensingOptions) and a mission counts the exploration steps until the
-// true insertion error of the belief's best orientation is below the success threshold. Each step:
-// sense the slab -> update the belief -> draw joint samples
-// -> score every orientation -> check the truth of the best one -> acquire the next section.
+// surface points of each explored section (the ideal mode's band, sim::idealSectionPoints) and
+// a mission counts the exploration steps until the true insertion error of the belief's best
+// orientation is below the success threshold. Each step: sense the section -> update the
+// belief -> draw joint samples -> score every orientation -> check the truth of the best one
+// -> acquire the next section.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -17,16 +17,22 @@
 #include "tactex/estimation/belief/direction_grid.hpp"
 #include "tactex/estimation/scoring/acquisition.hpp"
 #include "tactex/estimation/scoring/fit_scorer.hpp"
+#include "tactex/robot/insertion_tolerance.hpp"
 #include "tactex/sim/canonical_objects.hpp"
+#include "tactex/sim/ideal_object_sensing.hpp"
 
 namespace tactex::evaluation {
 
 struct PaperModeSettings {
   estimation::AcquisitionSettings acquisition;
   int budget = 10;               // exploration steps at most (the first grasp is step 1)
-  int points_per_section = 150;  // true surface points fed to the belief per explored slab
-  int samples = 64;              // joint surface samples per scoring pass
-  double success_error = 0.003;  // m; true insertion error that counts as inserted
+  int points_per_section = 150;  // true surface points fed to the belief per explored section
+  // The band a step senses about the section's plane, and whether only what a roller touches
+  // there (sim::IdealSensingOptions, whose defaults these are).
+  double band_half_width = sim::IdealSensingOptions{}.half_width;  // m
+  bool touchable_only = sim::IdealSensingOptions{}.touchable_only;
+  int samples = 64;                                   // joint surface samples per scoring pass
+  double success_error = robot::kInsertionTolerance;  // m; true error that counts as inserted
   // Hyperparameters are refitted on all points after each step while the belief holds at most
   // this many points; past it, new points extend the factor with the mean and scale
   // re-profiled (ShapeBelief::addPoints), which is what keeps long missions affordable.

@@ -26,6 +26,7 @@
 #include "tactex/executive/factory.hpp"
 #include "tactex/executive/tree.hpp"
 #include "tactex/nodes/mission_context.hpp"
+#include "tactex/robot/insertion_tolerance.hpp"
 #include "tactex/sim/canonical_objects.hpp"
 
 namespace tactex::evaluation {
@@ -42,11 +43,11 @@ struct MissionSpec {
   int grasp = 0;            // initial grasp, 0..71 (estimation::initialSections order)
   std::uint64_t seed = 1;   // the world's and the nodes' generators derive from it
   SensingMode mode = SensingMode::kDynamic;
-  double depth_noise = 0.0;      // m, tactile pixel noise (tactile modes)
-  double encoder_noise = 1e-4;   // rad or m, per joint reading
-  double cloud_noise = 0.0;      // m, noise on the ideal mode's surface points
-  double slip = 0.0;             // share of the roll not transmitted (kinematic and ideal)
-  double success_error = 0.003;  // m: a true insertion error below this is a success
+  double depth_noise = 0.0;     // m, tactile pixel noise (tactile modes)
+  double encoder_noise = 1e-4;  // rad or m, per joint reading
+  double cloud_noise = 0.0;     // m, noise on the ideal mode's surface points
+  double slip = 0.0;            // share of the roll not transmitted (kinematic and ideal)
+  double success_error = robot::kInsertionTolerance;  // m: a true error below this is a success
   // Scorer model for task.hole; built here when null (campaigns share one per hole).
   std::shared_ptr<const estimation::FitScorerModel> scorer;
   std::vector<std::shared_ptr<nodes::MissionListener>> listeners;

@@ -2,9 +2,10 @@
 // true insertion error of the belief's best orientation is below a bound: the oracle stop the
 // paper counted exploration steps with (DESIGN.md, "Stopping"). It reads the simulator's truth,
 // so only the campaign's paper protocol registers it; the shipped trees, `tactex run` and the
-// robot side never do, and a deployable tree that names it does not load.
+// robot side never do, and a deployable tree that names it does not load. max_error defaults
+// to robot::kInsertionTolerance, the margin the tasks' holes were made unique with.
 //
-//   <TrulyFits scores="{scores}" max_error="0.003"/>   in place of FitLikely
+//   <TrulyFits scores="{scores}"/>   in place of FitLikely
 #pragma once
 
 #include <string>

@@ -1,14 +1,16 @@
 // Holes for the insertion task: the object's outline projected along the insertion axis in a
 // target orientation, dilated radially by a clearance; and the check that such a hole admits
 // one orientation family only (every orientation more than 20 degrees from the target jams,
-// by at least min_far_error), so a mission must really know the shape to insert it. Why
-// min_far_error sits below the 3 mm success threshold: README, "Simulated objects and holes".
+// by at least min_far_error), so a mission must really know the shape to insert it.
+// min_far_error is the success threshold itself (robot::kInsertionTolerance): an orientation
+// that counts as inserted is always one of the target's family.
 #pragma once
 
 #include <Eigen/Core>
 
 #include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/hole_contour.hpp"
+#include "tactex/robot/insertion_tolerance.hpp"
 #include "tactex/sim/insertion_error.hpp"
 
 namespace tactex::sim {
@@ -30,7 +32,8 @@ struct HoleOptions {
 
 struct FitFamilyOptions {
   double family_angle = 0.3490658503988659;  // rad (20 degrees): the target's family
-  double min_far_error = 0.001;              // m, each far orientation must jam by this much
+  // m, each far orientation must jam by this much: the error below which an insertion counts
+  double min_far_error = robot::kInsertionTolerance;
   // Orientations checked: insertion-axis directions on latitude rings every tilt_step, times
   // turns about the axis every spin_step (rounded to whole outline bins).
   double tilt_step = 0.07853981633974483;  // rad (4.5 degrees)
