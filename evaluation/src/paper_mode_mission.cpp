@@ -154,8 +154,14 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
     record.explored = section;
     const Eigen::Vector3d centre = belief.empty() ? Eigen::Vector3d::Zero() : belief.centre();
     const auto [normal, offset] = planeOf(section, centre);
-    impl_->update(belief, sim::idealSectionPoints(impl_->oracle, normal, offset, sensing, rng),
-                  settings, rng);
+    const Eigen::Matrix3Xd sensed =
+        sim::idealSectionPoints(impl_->oracle, normal, offset, sensing, rng);
+    // A section chosen beyond the true object's ends senses nothing; the step still counts.
+    if (sensed.cols() > 0) impl_->update(belief, sensed, settings, rng);
+    if (belief.empty()) {
+      throw std::invalid_argument("PaperModeTask::run: the first section (height " +
+                                  std::to_string(section.height) + " m) misses the object");
+    }
     if (!truth) {
       truth = std::make_unique<sim::InsertionErrorEvaluator>(
           meshAbout(impl_->task.mesh, belief.centre()), impl_->task.hole);

@@ -45,13 +45,25 @@ Eigen::Matrix3Xd idealSectionPoints(const Oracle& oracle, const Eigen::Vector3d&
                                     double centre, const IdealSensingOptions& options,
                                     std::mt19937_64& rng) {
   options.validate();
+  if (!axis.allFinite() || std::abs(axis.norm() - 1.0) > 1e-9 || !std::isfinite(centre)) {
+    throw std::invalid_argument(
+        "idealSectionPoints: the section needs a unit axis and a finite centre");
+  }
   const OracleSlab slab{axis, centre, options.half_width};
+  // The band is well formed, so the only refusal left is a band that misses the object.
+  const auto drawBand = [&](int count) -> Eigen::Matrix3Xd {
+    try {
+      return oracleSlabSurfacePoints(oracle, slab, count, rng);
+    } catch (const std::invalid_argument&) {
+      return Eigen::Matrix3Xd(3, 0);
+    }
+  };
   Eigen::Matrix3Xd points;
   if (!options.touchable_only) {
-    points = oracleSlabSurfacePoints(oracle, slab, options.points_per_section, rng);
+    points = drawBand(options.points_per_section);
   } else {
-    const Eigen::Matrix3Xd band = oracleSlabSurfacePoints(
-        oracle, slab, options.points_per_section * options.candidates_per_point, rng);
+    const Eigen::Matrix3Xd band =
+        drawBand(options.points_per_section * options.candidates_per_point);
     const Eigen::Matrix3Xd touched = rollerReachable(band, axis, options.contact_depth);
     // Keep points_per_section of them, spread like the draws (the band was sampled by area).
     const Eigen::Index keep = std::min<Eigen::Index>(options.points_per_section, touched.cols());
@@ -117,11 +129,13 @@ robot::SensedSection IdealObjectSensing::endSection() {
   const OracleSlab slab = oracleExploredSlab(oracle_, model_, joints_);
   section.axis = slab.normal;
   section.all_points = all_points_;
-  try {
-    section.new_points = idealSectionPoints(oracle_, slab.normal, slab.centre, options_, rng_);
-  } catch (const std::invalid_argument& error) {
+  section.new_points = idealSectionPoints(oracle_, slab.normal, slab.centre, options_, rng_);
+  if (section.new_points.cols() == 0) {
+    std::ostringstream reason;
+    reason << "the band within " << options_.half_width << " m of the contact plane (at "
+           << slab.centre << " m along the roller axis) misses the object";
     section.status = robot::SectionStatus::kNoContact;
-    section.reason = error.what();
+    section.reason = reason.str();
     return section;
   }
   Eigen::Matrix3Xd grown(3, all_points_.cols() + section.new_points.cols());

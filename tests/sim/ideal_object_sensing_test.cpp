@@ -138,6 +138,17 @@ TEST(IdealObjectSensing, KnowsTheTrueCentreAndAccumulatesSections) {
   EXPECT_THROW((void)sensing.endSection(), std::logic_error);
 }
 
+TEST(IdealObjectSensing, ABandBeyondTheObjectSensesNothing) {
+  // The 30 mm cube spans |y| <= 15 mm; a 5 mm band about y = -20 mm misses it.
+  const CubeInHand cube(0.030);
+  std::mt19937_64 rng(3);
+  const IdealSensingOptions options;
+  EXPECT_EQ(idealSectionPoints(cube, Eigen::Vector3d::UnitY(), -0.020, options, rng).cols(), 0);
+  EXPECT_GT(idealSectionPoints(cube, Eigen::Vector3d::UnitY(), -0.014, options, rng).cols(), 0);
+  EXPECT_THROW((void)idealSectionPoints(cube, Eigen::Vector3d(0.0, 2.0, 0.0), 0.0, options, rng),
+               std::invalid_argument);
+}
+
 TEST(IdealObjectSensing, OptionsOutOfRangeAreRefusedByName) {
   const CubeInHand cube(0.030);
   IdealSensingOptions options;

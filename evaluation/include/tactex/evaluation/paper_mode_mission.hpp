@@ -88,9 +88,11 @@ class PaperModeTask {
 
   // One mission from `first` with `settings`; every random draw (sensing, GP restarts,
   // samples, the random policy) comes from `rng`. Throws std::invalid_argument for a budget
-  // below 1, fewer than 8 points per section, fewer than 2 samples or a bad success error, and
-  // robot::InvalidParameter for acquisition settings that do not validate (an unregistered
-  // policy, a lambda that is not finite and >= 0), before anything runs.
+  // below 1, fewer than 8 points per section, fewer than 2 samples, a bad band half-width or
+  // success error, and robot::InvalidParameter for acquisition settings that do not validate
+  // (an unregistered policy, a lambda that is not finite and >= 0), before anything runs; and
+  // std::invalid_argument when `first` misses the object. A later section that misses it
+  // (chosen beyond the true object's ends) senses nothing and still counts as a step.
   [[nodiscard]] PaperModeResult run(const ExploredSection& first, const PaperModeSettings& settings,
                                     std::mt19937_64& rng);
 

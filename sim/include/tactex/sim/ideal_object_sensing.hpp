@@ -52,8 +52,10 @@ struct IdealSensingOptions {
 // options.half_width of the plane {p : axis . p = centre}, uniform by area over what is kept
 // (with touchable_only, the part rollerReachable keeps), with options.noise_sigma of isotropic
 // Gaussian noise; options.points_per_section of them, or fewer when the reachable part holds
-// fewer of the candidates drawn. Throws std::invalid_argument when the band misses the object
-// or `axis` is not a unit vector. Paper-mode missions sense through it too.
+// fewer of the candidates drawn; none when the band misses the object (a section chosen beyond
+// the true object's ends). Throws std::invalid_argument when `axis` is not a unit vector or
+// `centre` is not finite, robot::InvalidParameter for options out of range. Paper-mode
+// missions sense through it too.
 [[nodiscard]] Eigen::Matrix3Xd idealSectionPoints(const Oracle& oracle, const Eigen::Vector3d& axis,
                                                   double centre, const IdealSensingOptions& options,
                                                   std::mt19937_64& rng);
