@@ -72,10 +72,10 @@ InsertionTask generateTask(std::uint64_t seed, const TaskOptions& options) {
 }
 
 // The first 15 seeds from 11 on whose first draw (attempt 0) is accepted with the default
-// options; found by running generateTask with max_attempts = 1 over seeds 11-169.
+// options; found by running generateTask with max_attempts = 1 over seeds 11-322.
 const std::vector<std::uint64_t>& canonicalSeeds() {
-  static const std::vector<std::uint64_t> seeds = {14,  38,  39,  52,  54,  55,  101, 105,
-                                                   123, 127, 130, 145, 164, 168, 169};
+  static const std::vector<std::uint64_t> seeds = {52,  54,  55,  127, 130, 145, 168, 169,
+                                                   216, 286, 299, 305, 316, 319, 322};
   return seeds;
 }
 

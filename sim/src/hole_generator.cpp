@@ -35,6 +35,90 @@ std::vector<Eigen::Vector3d> tiltDirections(double step) {
   return directions;
 }
 
+// A far orientation and its score (hole minus outline at worst; higher misses less).
+struct FarCandidate {
+  double score;
+  Eigen::Matrix3d orientation;
+};
+
+// The best far candidates in distinct basins: a new one within `separation` of a kept one
+// replaces it only when it scores higher, so neighbouring grid points of one minimum take one
+// place.
+class FarBasins {
+ public:
+  FarBasins(int capacity, double separation) : capacity_(capacity), separation_(separation) {}
+
+  // Scores at or below this cannot enter (so the scan may stop early below it).
+  [[nodiscard]] double entryScore() const {
+    if (capacity_ < 1) return std::numeric_limits<double>::infinity();  // none enters
+    if (static_cast<int>(kept_.size()) < capacity_) return -std::numeric_limits<double>::infinity();
+    return worst()->score;
+  }
+
+  void offer(double score, const Eigen::Matrix3d& orientation) {
+    if (capacity_ < 1) return;
+    for (FarCandidate& kept : kept_) {
+      if (geometry::angularDistance(kept.orientation, orientation) < separation_) {
+        if (score > kept.score) kept = {score, orientation};
+        return;
+      }
+    }
+    if (static_cast<int>(kept_.size()) < capacity_) {
+      kept_.push_back({score, orientation});
+    } else if (score > worst()->score) {
+      *worst() = {score, orientation};
+    }
+  }
+
+  [[nodiscard]] const std::vector<FarCandidate>& kept() const { return kept_; }
+
+ private:
+  [[nodiscard]] std::vector<FarCandidate>::const_iterator worst() const {
+    return std::min_element(
+        kept_.begin(), kept_.end(),
+        [](const FarCandidate& a, const FarCandidate& b) { return a.score < b.score; });
+  }
+  [[nodiscard]] std::vector<FarCandidate>::iterator worst() {
+    return std::min_element(
+        kept_.begin(), kept_.end(),
+        [](const FarCandidate& a, const FarCandidate& b) { return a.score < b.score; });
+  }
+
+  int capacity_;
+  double separation_;
+  std::vector<FarCandidate> kept_;
+};
+
+// Pattern search from `start` over small turns about the world axes, halving the step from
+// `first_step` to `last_step`, accepting a turn only when it raises the score and keeps the
+// orientation more than `family_angle` from the target. Counts its evaluations in `evaluated`.
+FarCandidate refineFar(InsertionErrorEvaluator& evaluator, const FarCandidate& start,
+                       const Eigen::Matrix3d& target, double family_angle, double first_step,
+                       double last_step, int& evaluated) {
+  FarCandidate best = start;
+  for (double step = first_step; step >= last_step; step *= 0.5) {
+    bool improved = true;
+    while (improved) {
+      improved = false;
+      for (int axis = 0; axis < 3; ++axis) {
+        for (const double sign : {1.0, -1.0}) {
+          const Eigen::Matrix3d turned =
+              Eigen::AngleAxisd(sign * step, Eigen::Vector3d::Unit(axis)).toRotationMatrix() *
+              best.orientation;
+          if (geometry::angularDistance(target, turned) <= family_angle) continue;
+          ++evaluated;
+          const double score = evaluator.orientationScore(turned);
+          if (score > best.score) {
+            best = {score, turned};
+            improved = true;
+          }
+        }
+      }
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 Eigen::Matrix3d orientationFromAxis(const Eigen::Vector3d& up, double spin) {
@@ -96,9 +180,10 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
   const Eigen::VectorXd& hole_radii = evaluator.holeRadii();
   PolarProjector& projector = evaluator.projector();
   Eigen::VectorXd outline;
-  // The largest score among far orientations; each new one only needs to beat it, so its
-  // scan stops as soon as it cannot.
+  // The largest score among far orientations, and the best far ones in distinct basins; a new
+  // orientation only needs to enter those, so its scan stops as soon as it cannot.
   double best_far_score = -std::numeric_limits<double>::infinity();
+  FarBasins basins(options.refine_count, 2.0 * options.tilt_step);
   const Eigen::Vector3d target_up = target_world_from_object.transpose().col(2);
   const double cos_family = std::cos(options.family_angle);
   // Rings around the target's own axis: the near misses (just beyond the family angle) come
@@ -117,7 +202,9 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
       const double angle = geometry::angularDistance(target_world_from_object, orientation);
       if (!all_far && angle <= options.family_angle) continue;
       ++report.orientations_checked;
-      const double score = shiftedContourScore(hole_radii, outline, shift, best_far_score);
+      const double give_up = std::min(best_far_score, basins.entryScore());
+      const double score = shiftedContourScore(hole_radii, outline, shift, give_up);
+      if (score > give_up) basins.offer(score, orientation);
       if (score > best_far_score) {
         best_far_score = score;
         report.closest_far_orientation = orientation;
@@ -127,6 +214,18 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
           return report;
         }
       }
+    }
+  }
+  // The grid found the basins; a local search finds how low each one goes.
+  for (const FarCandidate& start : basins.kept()) {
+    const FarCandidate refined =
+        refineFar(evaluator, start, target_world_from_object, options.family_angle,
+                  0.5 * options.tilt_step, options.refine_min_step, report.orientations_checked);
+    if (refined.score > best_far_score) {
+      best_far_score = refined.score;
+      report.closest_far_orientation = refined.orientation;
+      report.closest_far_angle =
+          geometry::angularDistance(target_world_from_object, refined.orientation);
     }
   }
   report.closest_far_error = std::max(0.0, -best_far_score);

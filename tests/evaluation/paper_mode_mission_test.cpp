@@ -38,20 +38,16 @@ TEST(PaperModeMission, StopsExactlyWhenTheBestOrientationTrulyFits) {
   EXPECT_EQ(last.points, result.steps * settings.points_per_section);
 }
 
-// With the object frame known, as in the paper, UCB finds a truly fitting orientation of an
-// evaluation task within the paper's budget from grasps spread over the sphere, each step
-// sensing one 5 mm section. Task 1, not 0: task 0's only candidate orientation under the 2 mm
-// tolerance misses by 1.6 mm, and the radial GP finds it from one of these three grasps only
-// (with the whole object sensed each step, as well): a limit of the belief (issue 16), not of
-// the loop.
-TEST(PaperModeMission, UcbInsertsAnEvaluationTaskWithinTheBudgetSensingOneSectionAStep) {
-  static PaperModeTask task(sim::canonicalTask(1));
+// With the object frame known, as in the paper, UCB finds a truly fitting orientation of the
+// first evaluation task within the paper's budget from grasps spread over the sphere, each
+// step sensing one 5 mm section.
+TEST(PaperModeMission, UcbInsertsTheFirstEvaluationTaskWithinTheBudget) {
   PaperModeSettings settings;
   settings.points_per_section = 100;
   const std::vector<ExploredSection> grasps = initialGrasps();
   for (const int grasp : {0, 30, 60}) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(grasp));
-    const PaperModeResult result = task.run(grasps.at(grasp), settings, rng);
+    const PaperModeResult result = canonicalTaskZero().run(grasps.at(grasp), settings, rng);
     EXPECT_TRUE(result.success) << "grasp " << grasp;
     EXPECT_LT(result.history.back().best_true_error, settings.success_error) << "grasp " << grasp;
   }

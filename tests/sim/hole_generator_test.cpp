@@ -74,6 +74,33 @@ TEST(HoleGenerator, FullScanFindsTheBoxHalfTurn) {
   EXPECT_EQ(evaluator.insertionError(report.closest_far_orientation), 0.0);
 }
 
+TEST(HoleGenerator, TheLocalSearchFindsAFarFitBetweenGridPoints) {
+  // A prism over a parallelogram (a 30 x 12 x 40 mm box sheared along x): its outline is
+  // symmetric under a half turn about the axis and under nothing else a 20 degree family
+  // excludes, so the half turn fits exactly. A grid that turns by 70 degrees steps about the
+  // axis passes 140 and 210 degrees, 30-40 degrees from it, and alone calls the hole unique;
+  // the local search from those grid points reaches the half turn.
+  geometry::TriangleMesh prism =
+      geometry::boxMesh(2.0 * Eigen::Vector3d(15 * kMm, 6 * kMm, 20 * kMm));
+  prism.vertices.row(0) += 0.8 * prism.vertices.row(1);
+  const robot::HoleContour hole = makeHole(prism, Eigen::Matrix3d::Identity());
+  FitFamilyOptions options;
+  options.tilt_step = 50.0 * M_PI / 180;
+  options.spin_step = 70.0 * M_PI / 180;
+  options.refine_count = 0;
+  const FitFamilyReport grid_only =
+      checkFitFamily(prism, hole, Eigen::Matrix3d::Identity(), options);
+  EXPECT_TRUE(grid_only.uniqueFamily()) << grid_only.closest_far_error;
+  options.refine_count = FitFamilyOptions{}.refine_count;
+  const FitFamilyReport refined = checkFitFamily(prism, hole, Eigen::Matrix3d::Identity(), options);
+  EXPECT_FALSE(refined.uniqueFamily());
+  EXPECT_EQ(refined.closest_far_error, 0.0);
+  // A half turn about the axis, to within where the 1 mm clearance lets it pass (a turn of
+  // 0.1 rad moves the corners, 27 mm out, by 2.7 mm).
+  EXPECT_GT(refined.closest_far_angle, M_PI - 0.1);
+  EXPECT_GT(refined.orientations_checked, grid_only.orientations_checked);
+}
+
 TEST(HoleGenerator, RotationHelpers) {
   for (const Eigen::Vector3d& up :
        {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 2, -0.5)}) {

@@ -87,7 +87,7 @@ Roll rollOneRevolution(KinematicWorld& world) {
   return roll;
 }
 
-// Objects 1, 3 and 4 narrow across the grasp by more than 2 x initial_squeeze within a
+// Objects 0, 1, 2 and 4 narrow across the grasp by more than 2 x initial_squeeze within a
 // revolution (with the placement setpoints they leave the grasp), so the fingers must follow.
 TEST(KinematicCanonicalRollTest, HeldGraspTurnsEachObjectAtItsNoSlipRate) {
   for (int index = 0; index < 5; ++index) {
@@ -102,7 +102,7 @@ TEST(KinematicCanonicalRollTest, HeldGraspTurnsEachObjectAtItsNoSlipRate) {
     // where another lobe takes over a contact within a frame (up to half a frame's turn,
     // ~0.02 rad of ~6 rad, per take-over). Measured on the earlier canonical set: within
     // 0.05 %; 2 % leaves room for a few take-overs. A grasp that lost the object falls short by the
-    // whole remaining turn (objects 1, 3 and 4 stop after 0.9-2.0 rad with the placement
+    // whole remaining turn (objects 0, 1, 2 and 4 stop after 0.4-2.0 rad with the placement
     // setpoints).
     EXPECT_GT(roll.predicted, 4.0) << "object " << index;  // r w T / (half width ~ 20 mm) ~ 6
     EXPECT_NEAR(roll.turned / roll.predicted, 1.0, 0.02)

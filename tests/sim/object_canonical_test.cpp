@@ -57,10 +57,16 @@ TEST_P(CanonicalTask, HoleAdmitsExactlyOneOrientationFamily) {
   EXPECT_GT(far, 2800);
   EXPECT_GE(closest_far_error, options.fit.min_far_error);
   // Within the family, small turns of the target still pass or nearly so: the fit is a
-  // family, not a single pose. A 2 degree turn moves points 25 mm out by under 1 mm.
-  const Eigen::Matrix3d nudged =
-      Eigen::AngleAxisd(2.0 * M_PI / 180, Eigen::Vector3d(1, 1, 0).normalized()) * target;
-  EXPECT_LT(evaluator.insertionError(nudged), 1e-3);
+  // family, not a single pose. The clearance is radial, so a thin arm's slot has only the
+  // lateral play of the hole's sampling (each sample widened by one 1 degree step either
+  // side): a half-degree turn, tilt or spin, stays within it, while 1-2 degrees jam some of
+  // these objects by 8-18 mm.
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d(1, 1, 0).normalized(), Eigen::Vector3d::UnitX(),
+                                  Eigen::Vector3d::UnitZ()};
+  for (const Eigen::Vector3d& axis : axes) {
+    const Eigen::Matrix3d nudged = Eigen::AngleAxisd(0.5 * M_PI / 180, axis) * target;
+    EXPECT_LT(evaluator.insertionError(nudged), 1e-3) << axis.transpose();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Evaluation, CanonicalTask, ::testing::Range(0, 15));

@@ -41,6 +41,12 @@ struct FitFamilyOptions {
   // Grid orientations must jam by min_far_error + margin, so orientations between the grid
   // points do not sneak under min_far_error.
   double margin = 0.00025;  // m
+  // Then the far grid orientations that miss least, in up to refine_count distinct basins
+  // (more than two tilt steps apart), are each refined by a local search that stays beyond
+  // family_angle: the margin alone does not cover a nearly symmetric object whose error grows
+  // slowly away from a minimum between grid points, or just outside the family's edge.
+  int refine_count = 8;
+  double refine_min_step = 0.0017453292519943296;  // rad (0.1 degrees), the search's last step
   int angle_bins = 720;
   // Stop at the first far orientation that misses by less than min_far_error + margin (the
   // answer is then "not unique", and closest_far_error is that orientation's error).
@@ -53,17 +59,18 @@ struct FitFamilyReport {
   // Smallest error over the orientations beyond family_angle (m); see stop_at_first_fit.
   double closest_far_error = 0.0;
   Eigen::Matrix3d closest_far_orientation = Eigen::Matrix3d::Identity();
-  double closest_far_angle = 0.0;  // its geodesic distance from the target (rad)
-  int orientations_checked = 0;
+  double closest_far_angle = 0.0;   // its geodesic distance from the target (rad)
+  int orientations_checked = 0;     // grid orientations and local-search evaluations
   double required_far_error = 0.0;  // min_far_error + margin
   [[nodiscard]] bool uniqueFamily() const {
     return target_error == 0.0 && closest_far_error >= required_far_error;
   }
 };
 
-// Evaluates the target and every grid orientation farther than family_angle from it. Uses the
-// fact that turning the object about the insertion axis turns its outline, so one projection per
-// axis direction serves all turns.
+// Evaluates the target and every grid orientation farther than family_angle from it, then
+// refines the closest far ones (FitFamilyOptions::refine_count). Uses the fact that turning the
+// object about the insertion axis turns its outline, so one projection per axis direction serves
+// all turns.
 [[nodiscard]] FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh,
                                              const robot::HoleContour& hole,
                                              const Eigen::Matrix3d& target_world_from_object,
