@@ -28,7 +28,9 @@ struct TaskOptions {
   HoleOptions hole;
   FitFamilyOptions fit;
   int target_candidates = 32;  // target orientations tried per object
-  int max_attempts = 200;
+  // About 1 object draw in 27 has a target whose hole admits one family at the default
+  // tolerance (held-out seeds 1000-1023 took 0-102 attempts), so 500 fail once in 10^8.
+  int max_attempts = 500;
 };
 
 // Draws (object, target orientation) from the sub-seed (seed, attempt) for attempt = 0, 1, ...

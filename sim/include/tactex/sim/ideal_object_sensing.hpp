@@ -4,24 +4,25 @@
 // it in; the nodes see it as any other robot::ObjectSensing and cannot tell it apart from the
 // tactile reconstruction. Its object frame is the true one (origin at the volume centroid).
 //
-// How it reads the paper: "an exploration step consists of a complete rotation of the object
-// along a selected cross section", and the cross sections are the ones the scoring cuts the
-// object into, "horizontal cross sections of uniform width" (its Fig. 3; here
-// ScoringOptions::slab_width, 5 mm), of which the acquisition picks one (its Eq. 6). So one
-// step senses one section: the band within `half_width` of the plane through the contacts,
-// perpendicular to the roller axis (default 2.5 mm, a 5 mm section), and of that band only
-// what the rollers can touch over the revolution (`touchable_only`, on by default): a straight
-// roller pressing from a direction across the axis touches the band's outermost point in that
-// direction, and its gel reaches the surface within `contact_depth` of that support line
-// (default the gel's thickness, 3 mm). End caps, hollows and the far side of a concavity stay
-// unseen, as they do for the real rollers.
+// How it reads the paper: there, an exploration step is one full rotation of the object along
+// a chosen cross section, and the cross sections are the horizontal slices of uniform width
+// that the scoring cuts the object into (its Fig. 3; here ScoringOptions::slab_width, 5 mm),
+// one of which the acquisition picks (its Eq. 6). So one step senses one section: the band
+// within `half_width` of the plane through the contacts, perpendicular to the roller axis
+// (default 2.5 mm, a 5 mm section), and of that band only what the rollers can touch over the
+// revolution (`touchable_only`, on by default): a straight roller pressing from a direction
+// across the axis touches the band's outermost point in that direction, and its gel reaches
+// the surface within `contact_depth` of that support line (default the gel's thickness,
+// 3 mm). End caps, hollows and the far side of a concavity stay unseen, as they do for the
+// real rollers.
 //
 // Why not the sensor's axial length (40 mm, the old default): on a curved object a roller
 // touches a patch about 2 sqrt(2 rho d) long along its axis, 5-9 mm for the curvature radii
 // rho = 4-12 mm of the generated objects' short half extents at the kinematic world's
-// d = 0.8 mm of indentation; the rest of the gel touches nothing. A 40 mm band let one step
-// sense most of the object (docs/results/ideal_band_and_success.md has the measured shares),
-// so missions ended at the first step, before any policy had acted.
+// d = 0.8 mm of indentation: one to two sections, not eight; the rest of the gel touches
+// nothing. A 40 mm band let one step sense most of the object (the measured shares are in
+// docs/results/ideal_band_and_success.md), so missions ended at the first step, before any
+// policy had acted.
 #pragma once
 
 #include <Eigen/Core>
