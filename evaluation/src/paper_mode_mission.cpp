@@ -9,10 +9,9 @@
 #include <utility>
 
 #include "tactex/estimation/belief/shape_belief.hpp"
-#include "tactex/robot/gripper_model.hpp"
+#include "tactex/sim/ideal_object_sensing.hpp"
 #include "tactex/sim/insertion_error.hpp"
 #include "tactex/sim/oracle.hpp"
-#include "tactex/sim/oracle_slab_sensing.hpp"
 
 namespace tactex::evaluation {
 namespace {
@@ -44,6 +43,10 @@ void requireUsable(const PaperModeSettings& settings) {
   if (settings.samples < 2) {
     fail("samples " + std::to_string(settings.samples) + ", expected >= 2");
   }
+  if (!(settings.band_half_width > 0.0) || !std::isfinite(settings.band_half_width)) {
+    fail("band_half_width " + std::to_string(settings.band_half_width) +
+         " m, expected finite and > 0");
+  }
   if (!(settings.success_error > 0.0) || !std::isfinite(settings.success_error)) {
     fail("success_error " + std::to_string(settings.success_error) + " m, expected finite and > 0");
   }
@@ -54,14 +57,14 @@ void requireUsable(const PaperModeSettings& settings) {
   }
 }
 
-// The band the rollers sense while turning the object about world z at `section`, in the
-// object frame; `centre` is the belief's centre (the object frame's origin before any belief).
-sim::OracleSlab slabOf(const ExploredSection& section, const Eigen::Vector3d& centre) {
-  sim::OracleSlab slab;
-  slab.normal = section.orientation.conjugate() * Eigen::Vector3d::UnitZ();
-  slab.centre = slab.normal.dot(centre) + section.height;
-  slab.half_width = 0.5 * robot::GripperModel{}.sensor.axial_length;
-  return slab;
+// The section the rollers explore while turning the object about world z at `section`, in
+// the object frame (the plane's normal and its offset along it); `centre` is the belief's
+// centre (the object frame's origin before any belief). What it senses there is the ideal
+// mode's band (sim::idealSectionPoints).
+std::pair<Eigen::Vector3d, double> planeOf(const ExploredSection& section,
+                                           const Eigen::Vector3d& centre) {
+  const Eigen::Vector3d normal = section.orientation.conjugate() * Eigen::Vector3d::UnitZ();
+  return {normal, normal.dot(centre) + section.height};
 }
 
 // The robot puts the belief's centre on the hole axis, so the truth is judged for the mesh
@@ -136,6 +139,10 @@ const std::shared_ptr<const estimation::FitScorerModel>& PaperModeTask::model() 
 PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperModeSettings& settings,
                                    std::mt19937_64& rng) {
   requireUsable(settings);
+  sim::IdealSensingOptions sensing;
+  sensing.points_per_section = settings.points_per_section;
+  sensing.half_width = settings.band_half_width;
+  sensing.touchable_only = settings.touchable_only;
   estimation::ShapeBeliefOptions belief_options;
   if (settings.known_object_centre) belief_options.centre = Eigen::Vector3d::Zero();
   estimation::ShapeBelief belief(belief_options);
@@ -146,10 +153,15 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
     PaperModeStep record;
     record.explored = section;
     const Eigen::Vector3d centre = belief.empty() ? Eigen::Vector3d::Zero() : belief.centre();
-    impl_->update(belief,
-                  sim::oracleSlabSurfacePoints(impl_->oracle, slabOf(section, centre),
-                                               settings.points_per_section, rng),
-                  settings, rng);
+    const auto [normal, offset] = planeOf(section, centre);
+    const Eigen::Matrix3Xd sensed =
+        sim::idealSectionPoints(impl_->oracle, normal, offset, sensing, rng);
+    // A section chosen beyond the true object's ends senses nothing; the step still counts.
+    if (sensed.cols() > 0) impl_->update(belief, sensed, settings, rng);
+    if (belief.empty()) {
+      throw std::invalid_argument("PaperModeTask::run: the first section (height " +
+                                  std::to_string(section.height) + " m) misses the object");
+    }
     if (!truth) {
       truth = std::make_unique<sim::InsertionErrorEvaluator>(
           meshAbout(impl_->task.mesh, belief.centre()), impl_->task.hole);

@@ -39,7 +39,8 @@ TEST(PaperModeMission, StopsExactlyWhenTheBestOrientationTrulyFits) {
 }
 
 // With the object frame known, as in the paper, UCB finds a truly fitting orientation of the
-// first evaluation task within the paper's budget from grasps spread over the sphere.
+// first evaluation task within the paper's budget from grasps spread over the sphere, each
+// step sensing one 5 mm section.
 TEST(PaperModeMission, UcbInsertsTheFirstEvaluationTaskWithinTheBudget) {
   PaperModeSettings settings;
   settings.points_per_section = 100;
@@ -104,6 +105,10 @@ TEST(PaperModeMission, RefusesUnusableSettings) {
                std::invalid_argument);
   settings = PaperModeSettings{};
   settings.points_per_section = 3;
+  EXPECT_THROW((void)canonicalTaskZero().run(initialGrasps().front(), settings, rng),
+               std::invalid_argument);
+  settings = PaperModeSettings{};
+  settings.band_half_width = 0.0;
   EXPECT_THROW((void)canonicalTaskZero().run(initialGrasps().front(), settings, rng),
                std::invalid_argument);
   settings = PaperModeSettings{};
