@@ -17,15 +17,28 @@
 // wall time (%, from MissionOutcome::stage_seconds); "setup" is what lies outside every stage:
 // the world, the scoring model, loading the tree, and the truth afterwards.
 //
+// The campaign's missions, as a campaign worker runs them (evaluation::runCampaignMission, one
+// task and scorer model per object, the deployable protocol): canonical objects 0-2, K of the
+// 72 grasps spread evenly (the second argument), the shipped `bo` and `random` trees, in the
+// ideal or the kinematic mode (the first argument: 0 ideal, 1 kinematic). Counters: the CPU
+// seconds of the process per mission (median and mean, preparing the objects excluded), the
+// missions per CPU second, per stage the share of the missions' wall time, and the full
+// campaign's estimate: 15 x 72 x 4 missions at the mean CPU cost on two workers (full_2w_min,
+// minutes; it assumes the two workers scale perfectly). Every mission's outcome goes to stderr
+// (steps, success, insertion error, CPU seconds), so runs before and after a change compare.
+//
 // BLAS runs on one thread per worker, as in the tactex program, so everything runs on the
 // main thread: Time and CPU agree on an idle machine, and CPU is the figure to read on a
 // shared one.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -34,6 +47,7 @@
 #include "tactex/estimation/linear_algebra_threads.hpp"
 #include "tactex/estimation/scoring/acquisition.hpp"
 #include "tactex/estimation/scoring/fit_scorer.hpp"
+#include "tactex/evaluation/campaign_runner.hpp"
 #include "tactex/evaluation/paper_mode_mission.hpp"
 #include "tactex/evaluation/simulated_mission.hpp"
 #include "tactex/sim/canonical_objects.hpp"
@@ -264,6 +278,90 @@ void BM_KinematicMission(benchmark::State& state) {
 BENCHMARK(BM_KinematicMission)
     ->Iterations(1)
     ->Repetitions(3)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+double processCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+void BM_CampaignMissions(benchmark::State& state) {
+  evaluation::CampaignConfig config;
+  config.policies = {{"bo", kTrees + "/insert_unknown_object.xml"},
+                     {"random", kTrees + "/baselines/random.xml"}};
+  config.objects = {0, 1, 2};
+  config.grasps = static_cast<int>(state.range(1));
+  config.mode =
+      state.range(0) == 0 ? evaluation::SensingMode::kIdeal : evaluation::SensingMode::kKinematic;
+  const std::vector<evaluation::CampaignMission> missions = evaluation::campaignMissions(config);
+  std::vector<double> cpu;
+  std::map<std::string, double> stage_wall;
+  double wall = 0.0;
+  int successes = 0;
+  int steps = 0;
+  for (auto _ : state) {
+    cpu.clear();
+    stage_wall.clear();
+    wall = 0.0;
+    successes = 0;
+    steps = 0;
+    std::uint64_t prepared_object = ~std::uint64_t{0};
+    sim::InsertionTask task;
+    std::shared_ptr<const estimation::FitScorerModel> model;
+    for (const evaluation::CampaignMission& mission : missions) {
+      if (mission.object != prepared_object) {
+        task = evaluation::campaignTask(config.tasks, mission.object);
+        model = evaluation::paperModeScorerModel(task);
+        prepared_object = mission.object;
+      }
+      const double before = processCpuSeconds();
+      const evaluation::MissionRecord record =
+          evaluation::runCampaignMission(config, mission, task, model);
+      cpu.push_back(processCpuSeconds() - before);
+      wall += record.wall_seconds;
+      for (const auto& [stage, seconds] : record.stage_wall_seconds)
+        stage_wall[stage] += seconds;
+      successes += record.success ? 1 : 0;
+      steps += record.steps;
+      std::fprintf(stderr, "object %d grasp %2d %-6s steps %2d %s error %.6f mm cpu %.2f s%s%s\n",
+                   static_cast<int>(mission.object), mission.grasp, record.policy.c_str(),
+                   record.steps, record.success ? "success" : "failure",
+                   record.insertion_error * 1e3, cpu.back(), record.detail.empty() ? "" : " | ",
+                   record.detail.c_str());
+    }
+  }
+  double total_cpu = 0.0;
+  for (double seconds : cpu)
+    total_cpu += seconds;
+  const double mean_cpu = total_cpu / static_cast<double>(cpu.size());
+  state.counters["missions"] = static_cast<double>(cpu.size());
+  state.counters["cpu_s_median"] = median(cpu);
+  state.counters["cpu_s_mean"] = mean_cpu;
+  state.counters["missions_per_cpu_s"] = 1.0 / mean_cpu;
+  state.counters["full_2w_min"] = 15.0 * 72.0 * 4.0 * mean_cpu / 2.0 / 60.0;
+  state.counters["successes"] = successes;
+  state.counters["steps"] = steps;
+  double staged = 0.0;
+  for (const auto& [stage, seconds] : stage_wall) {
+    state.counters[stage + "%"] = 100.0 * seconds / wall;
+    staged += seconds;
+  }
+  state.counters["setup%"] = 100.0 * (wall - staged) / wall;
+}
+// Minutes per run: one iteration. Ideal: 3 objects x 4 grasps x 2 trees; kinematic: x 2 grasps.
+BENCHMARK(BM_CampaignMissions)
+    ->Args({0, 4})
+    ->Args({1, 2})
+    ->ArgNames({"kinematic", "grasps"})
+    ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 

@@ -22,6 +22,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "fcl_mesh.hpp"
@@ -114,8 +115,12 @@ struct ApproachPlanner::Impl {
       // Bounding boxes far enough apart settle it: most samples are nowhere near a fixture,
       // and the exact mesh distance is the planner's dominant cost.
       if (moving.getAABB().distance(fixture->getAABB()) >= margin) continue;
+      // Only "closer than the margin" matters, not the distance itself: starting FCL's best
+      // distance at the margin makes its traversal skip every pair of bounding volumes at
+      // least a margin apart, where from infinity it would descend toward the true minimum.
+      // The answer is the same (FCL keeps the margin unless a triangle pair is closer).
       fcl::DistanceRequestd request;
-      fcl::DistanceResultd result;
+      fcl::DistanceResultd result(margin);
       fcl::distance(&moving, fixture.get(), request, result);
       if (result.min_distance < margin) return false;
     }
@@ -212,6 +217,15 @@ ApproachPlanner::~ApproachPlanner() {
 std::string ApproachPlanner::collidingFixture(const geometry::TriangleMesh& moving,
                                               const Eigen::Isometry3d& pose) const {
   return impl_->firstHit(detail::toFclMesh(moving, "hand and object"), pose);
+}
+
+bool ApproachPlanner::keepsMargin(const geometry::TriangleMesh& moving,
+                                  const Eigen::Isometry3d& pose, double margin) const {
+  if (!(margin > 0.0)) {
+    throw std::invalid_argument("ApproachPlanner::keepsMargin: margin = " + std::to_string(margin) +
+                                " m, expected > 0");
+  }
+  return impl_->keepsMargin(detail::toFclMesh(moving, "hand and object"), pose, margin);
 }
 
 ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,

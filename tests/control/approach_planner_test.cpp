@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -127,6 +128,54 @@ TEST(ApproachPlanner, TheSameSeedGivesTheSamePathWithinOneProcess) {
   for (std::size_t i = 0; i < first.waypoints.size(); ++i) {
     EXPECT_TRUE(first.waypoints[i].isApprox(again.waypoints[i], 1e-12)) << "waypoint " << i;
   }
+}
+
+// The validity check answers "at least the margin away" without computing the distance (see
+// keepsMargin in approach_planner.cpp); it must agree with FCL's exact distance, also for the
+// poses just inside and just outside the margin.
+TEST(ApproachPlanner, TheMarginCheckAgreesWithTheExactDistance) {
+  Eigen::Isometry3d ball_pose = Eigen::Isometry3d::Identity();
+  ball_pose.translation() << 0.0, 0.0, 0.1;
+  const Fixtures fixtures{
+      {"ball", geometry::sphereMesh(0.03, 3).transformed(ball_pose)},
+      {"block", geometry::boxMesh(Eigen::Vector3d(0.2, 0.2, 0.02), 8)
+                    .transformed(Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, -0.01)))}};
+  const ApproachPlanner planner(fixtures);
+  const geometry::TriangleMesh moving = handWithObject();
+  const auto moving_model = fclModel(moving);
+  std::vector<fcl::CollisionObjectd> obstacles;
+  for (const auto& fixture : fixtures)
+    obstacles.emplace_back(fclModel(fixture.second), fcl::Transform3d::Identity());
+  constexpr double kMargin = 0.002;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> lateral(-0.06, 0.06);
+  std::uniform_real_distribution<double> height(0.03, 0.2);
+  std::normal_distribution<double> normal;
+  int just_inside = 0;   // exact distance in [margin - 1 mm, margin)
+  int just_outside = 0;  // in [margin, margin + 1 mm)
+  for (int i = 0; i < 1500; ++i) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng))
+                        .normalized()
+                        .toRotationMatrix();
+    pose.translation() << lateral(rng), lateral(rng), height(rng);
+    double exact = std::numeric_limits<double>::infinity();
+    fcl::CollisionObjectd hand(moving_model, pose);
+    for (const fcl::CollisionObjectd& obstacle : obstacles) {
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      fcl::distance(&hand, &obstacle, request, result);
+      exact = std::min(exact, result.min_distance);
+    }
+    if (exact >= kMargin - 0.001 && exact < kMargin) ++just_inside;
+    if (exact >= kMargin && exact < kMargin + 0.001) ++just_outside;
+    ASSERT_EQ(planner.keepsMargin(moving, pose, kMargin), exact >= kMargin)
+        << "pose " << i << ": exact distance " << exact << " m";
+  }
+  EXPECT_GE(just_inside, 10);
+  EXPECT_GE(just_outside, 10);
+  EXPECT_THROW((void)planner.keepsMargin(moving, Eigen::Isometry3d::Identity(), 0.0),
+               std::invalid_argument);
 }
 
 TEST(ApproachPlanner, EnclosedGoalIsAFailureWithAReason) {

@@ -102,6 +102,11 @@ class ApproachPlanner {
   [[nodiscard]] std::string collidingFixture(const geometry::TriangleMesh& moving,
                                              const Eigen::Isometry3d& pose) const;
 
+  // The planner's validity check: true when the moving geometry at `pose` is at least
+  // `margin` (m, > 0) away from every fixture.
+  [[nodiscard]] bool keepsMargin(const geometry::TriangleMesh& moving,
+                                 const Eigen::Isometry3d& pose, double margin) const;
+
  private:
   struct Impl;
   Impl* impl_;
