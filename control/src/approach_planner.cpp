@@ -84,6 +84,10 @@ void seedOmplFrom(std::mt19937_64& rng) {
   ompl::msg::setLogLevel(level);
 }
 
+// m above the margin where a validity check's distance query starts (see keepsMargin): far
+// above the rounding of FCL's bounding-volume distances, far below any margin.
+constexpr double kDistanceSlack = 1e-9;
+
 // The largest distance of a vertex from the hand frame's origin.
 double maximumReach(const geometry::TriangleMesh& moving) {
   return moving.vertices.colwise().norm().maxCoeff();
@@ -116,11 +120,12 @@ struct ApproachPlanner::Impl {
       // and the exact mesh distance is the planner's dominant cost.
       if (moving.getAABB().distance(fixture->getAABB()) >= margin) continue;
       // Only "closer than the margin" matters, not the distance itself: starting FCL's best
-      // distance at the margin makes its traversal skip every pair of bounding volumes at
-      // least a margin apart, where from infinity it would descend toward the true minimum.
-      // The answer is the same (FCL keeps the margin unless a triangle pair is closer).
+      // distance just above the margin makes its traversal skip every pair of bounding volumes
+      // farther apart, where from infinity it would descend toward the true minimum. A triangle
+      // pair closer than the margin is found as before (its bounding volumes lie well inside
+      // the start), so the answer is the same.
       fcl::DistanceRequestd request;
-      fcl::DistanceResultd result(margin);
+      fcl::DistanceResultd result(margin + kDistanceSlack);
       fcl::distance(&moving, fixture.get(), request, result);
       if (result.min_distance < margin) return false;
     }

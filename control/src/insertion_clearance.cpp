@@ -14,6 +14,10 @@ namespace {
 
 const Eigen::IOFormat kVectorFormat(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ");
 
+// m above the smallest distance so far where a height's distance query starts (see sweep):
+// far above the rounding of FCL's bounding-volume distances, far below any clearance.
+constexpr double kDistanceSlack = 1e-9;
+
 struct SweepResult {
   bool collided = false;
   double min_distance = std::numeric_limits<double>::infinity();
@@ -22,13 +26,13 @@ struct SweepResult {
 
 // Distance at each height where the object overlaps the plate's slab -thickness..0.
 // `first_height`, when finite, is checked before the others: during bisection the height that
-// collided last time is the likeliest to collide again.
+// collided last time is the likeliest to collide again. `known_free`: a sweep over the same
+// heights, object and plate found no collision, so only the distances remain to measure.
 SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
                   const Eigen::Quaterniond& rotation, const Eigen::AlignedBox3d& rotated_bounds,
-                  const geometry::TriangleMesh& plate_mesh, double thickness,
-                  const ClearanceOptions& options, bool measure_distance,
+                  const std::shared_ptr<detail::FclMesh>& plate_model, double thickness,
+                  const ClearanceOptions& options, bool measure_distance, bool known_free = false,
                   double first_height = std::numeric_limits<double>::quiet_NaN()) {
-  const auto plate_model = detail::toFclMesh(plate_mesh, "hole plate");
   fcl::CollisionObjectd plate_object(plate_model, fcl::Transform3d::Identity());
   // Heights of the object origin that bring some of it into the slab, plus one step of margin.
   const double top = -rotated_bounds.min().z() + options.sweep_step;
@@ -42,19 +46,24 @@ SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
     pose.linear() = rotation.toRotationMatrix();
     pose.translation() << options.lateral_offset, z;
     fcl::CollisionObjectd moving(object_model, detail::toFcl(pose));
-    fcl::CollisionRequestd collision_request;
-    fcl::CollisionResultd collision_result;
-    fcl::collide(&moving, &plate_object, collision_request, collision_result);
-    if (collision_result.isCollision()) {
-      result.collided = true;
-      result.min_distance = 0.0;
-      result.height = z;
-      return result;
+    if (!known_free) {
+      fcl::CollisionRequestd collision_request;
+      fcl::CollisionResultd collision_result;
+      fcl::collide(&moving, &plate_object, collision_request, collision_result);
+      if (collision_result.isCollision()) {
+        result.collided = true;
+        result.min_distance = 0.0;
+        result.height = z;
+        return result;
+      }
     }
     if (!measure_distance) continue;
     fcl::DistanceRequestd distance_request;
     distance_request.enable_nearest_points = false;
-    fcl::DistanceResultd distance_result;
+    // Only a distance below the smallest so far changes the result: FCL starts from just above
+    // it and skips what lies farther. Nearer pairs are found as by the full distance (their
+    // bounding volumes lie well inside that start), so minimum and height stay the same.
+    fcl::DistanceResultd distance_result(result.min_distance + kDistanceSlack);
     fcl::distance(&moving, &plate_object, distance_request, distance_result);
     if (distance_result.min_distance < result.min_distance) {
       result.min_distance = distance_result.min_distance;
@@ -115,14 +124,14 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   const Eigen::AlignedBox3d bounds = object.transformed(rotate).bounds();
 
   ClearanceReport report;
-  const geometry::TriangleMesh plate_mesh = robot::holePlateMesh(plate);
+  const auto plate_model = detail::toFclMesh(robot::holePlateMesh(plate), "hole plate");
   // Collision checks are far cheaper than distances: find out first whether it passes at all.
   const SweepResult through =
-      sweep(object_model, rotation, bounds, plate_mesh, plate.thickness, options, false);
+      sweep(object_model, rotation, bounds, plate_model, plate.thickness, options, false);
   report.critical_height = through.height;
   if (!through.collided) {
     const SweepResult measured =
-        sweep(object_model, rotation, bounds, plate_mesh, plate.thickness, options, true);
+        sweep(object_model, rotation, bounds, plate_model, plate.thickness, options, true, true);
     report.passes = true;
     report.min_clearance = measured.min_distance;
     report.critical_height = measured.height;
@@ -134,8 +143,9 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   double last_collision = through.height;
   auto passes = [&](double dilation) {
     const SweepResult result =
-        sweep(object_model, rotation, bounds, robot::holePlateMesh(plate, {dilation, 0}),
-              plate.thickness, options, false, last_collision);
+        sweep(object_model, rotation, bounds,
+              detail::toFclMesh(robot::holePlateMesh(plate, {dilation, 0}), "dilated hole plate"),
+              plate.thickness, options, false, false, last_collision);
     if (result.collided) last_collision = result.height;
     return !result.collided;
   };

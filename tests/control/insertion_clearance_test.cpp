@@ -1,10 +1,16 @@
 #include "tactex/control/insertion_clearance.hpp"
 
+#include <fcl/fcl.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
+#include <vector>
 
 #include "tactex/geometry/mesh_primitives.hpp"
+#include "tactex/robot/hole_plate_mesh.hpp"
 
 namespace tactex::control {
 namespace {
@@ -12,6 +18,20 @@ namespace {
 // Chord error of a regular polygon inscribed in a circle: how far its edges fall inside.
 double chordError(double radius, int segments) {
   return radius * (1.0 - std::cos(M_PI / segments));
+}
+
+std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> fclModel(const geometry::TriangleMesh& mesh) {
+  std::vector<fcl::Vector3d> points;
+  for (int i = 0; i < mesh.vertexCount(); ++i)
+    points.emplace_back(mesh.vertices.col(i));
+  std::vector<fcl::Triangle> triangles;
+  for (int f = 0; f < mesh.faceCount(); ++f)
+    triangles.emplace_back(mesh.faces(0, f), mesh.faces(1, f), mesh.faces(2, f));
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  model->beginModel();
+  model->addSubModel(points, triangles);
+  model->endModel();
+  return model;
 }
 
 robot::HolePlate circularPlate(double radius, int samples) {
@@ -74,6 +94,54 @@ TEST(InsertionClearance, OrientationDecides) {
   EXPECT_FALSE(lying.passes);
   // The bar's 40 x 10 footprint has its corner at r = hypot(20, 5) mm.
   EXPECT_NEAR(lying.interference_depth, std::hypot(0.020, 0.005) - 0.012, 1e-4);
+}
+
+// The sweep measures each height's distance only against the smallest found so far (see
+// sweep in insertion_clearance.cpp): it must report exactly the minimum of FCL's full distances
+// over the swept heights, and the height where it lies.
+TEST(InsertionClearance, TheClearanceIsTheExactMinimumOverTheSweptHeights) {
+  const geometry::TriangleMesh ball = geometry::sphereMesh(0.009, 3);
+  const robot::HolePlate plate = circularPlate(0.012, 180);
+  const std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> ball_model = fclModel(ball);
+  const std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> plate_model =
+      fclModel(robot::holePlateMesh(plate));
+  const Eigen::Quaterniond rotation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 0).normalized()))
+          .normalized();
+  for (const Eigen::Vector2d& offset :
+       {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.0021, -0.001)}) {
+    ClearanceOptions options;
+    options.lateral_offset = offset;
+    const ClearanceReport report = checkInsertionClearance(ball, rotation, plate, options);
+    ASSERT_TRUE(report.passes);
+    // The heights of the sweep (see ClearanceOptions): the object's rotated extent through the
+    // slab, one step of margin on either side.
+    Eigen::Isometry3d rotate = Eigen::Isometry3d::Identity();
+    rotate.linear() = rotation.toRotationMatrix();
+    const Eigen::AlignedBox3d bounds = ball.transformed(rotate).bounds();
+    const double top = -bounds.min().z() + options.sweep_step;
+    const double bottom = -plate.thickness - bounds.max().z() - options.sweep_step;
+    const int steps = std::max(2, static_cast<int>(std::ceil((top - bottom) / options.sweep_step)));
+    double nearest = std::numeric_limits<double>::infinity();
+    double nearest_height = 0.0;
+    const fcl::CollisionObjectd plate_object(plate_model, fcl::Transform3d::Identity());
+    for (int i = 0; i <= steps; ++i) {
+      const double z = top - (top - bottom) * i / steps;
+      fcl::Transform3d pose = fcl::Transform3d::Identity();
+      pose.linear() = rotation.toRotationMatrix();
+      pose.translation() << offset, z;
+      const fcl::CollisionObjectd moving(ball_model, pose);
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      fcl::distance(&moving, &plate_object, request, result);
+      if (result.min_distance < nearest) {
+        nearest = result.min_distance;
+        nearest_height = z;
+      }
+    }
+    EXPECT_EQ(report.min_clearance, nearest);
+    EXPECT_EQ(report.critical_height, nearest_height);
+  }
 }
 
 TEST(InsertionClearance, RejectsAnEmptyMesh) {
