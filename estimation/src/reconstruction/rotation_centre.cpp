@@ -30,7 +30,7 @@ Eigen::Matrix3Xd objectCloud(const std::vector<Eigen::Isometry3d>& poses,
 
 Eigen::Index occupiedVoxels(const std::vector<Eigen::Isometry3d>& poses,
                             const std::vector<Eigen::Matrix3Xd>& hand_points, double leaf) {
-  return voxelDownsample(objectCloud(poses, hand_points), leaf).cols();
+  return occupiedVoxelCount(objectCloud(poses, hand_points), leaf);
 }
 
 }  // namespace

@@ -10,4 +10,9 @@ namespace tactex::estimation {
 // when the cloud's extent over leaf_size would overflow the grid's index range.
 [[nodiscard]] Eigen::Matrix3Xd voxelDownsample(const Eigen::Matrix3Xd& points, double leaf_size);
 
+// voxelDownsample(points, leaf_size).cols(), the number of occupied cells, without building
+// the cloud: the same cells (PCL's float arithmetic), counted in a bitmap or by sorting. Throws
+// like voxelDownsample.
+[[nodiscard]] Eigen::Index occupiedVoxelCount(const Eigen::Matrix3Xd& points, double leaf_size);
+
 }  // namespace tactex::estimation
