@@ -44,6 +44,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "tactex/control/insertion_clearance.hpp"
 #include "tactex/estimation/linear_algebra_threads.hpp"
 #include "tactex/estimation/scoring/acquisition.hpp"
 #include "tactex/estimation/scoring/fit_scorer.hpp"
@@ -280,6 +281,48 @@ BENCHMARK(BM_KinematicMission)
     ->Repetitions(3)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
+
+// CheckClearance's work: control::checkInsertionClearance on canonical tasks 0-3, their true
+// meshes turned 0, 3, 6 and 11 degrees about x from the target, so that some pass and some jam
+// (counters: checks, passes, and per check the mean CPU ms). Every report goes to stderr at full
+// precision, so implementations compare.
+void BM_InsertionClearance(benchmark::State& state) {
+  struct Case {
+    geometry::TriangleMesh mesh;
+    Eigen::Quaterniond orientation;
+    robot::HolePlate plate;
+  };
+  std::vector<Case> cases;
+  for (int object = 0; object < 4; ++object) {
+    const sim::InsertionTask task = sim::canonicalTask(object);
+    for (double tilt : {0.0, 0.05, 0.1, 0.2}) {
+      Case c{task.mesh,
+             Eigen::Quaterniond(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX())) * task.target,
+             robot::HolePlate{}};
+      c.plate.hole = task.hole;
+      cases.push_back(std::move(c));
+    }
+  }
+  int passes = 0;
+  bool printed = false;
+  for (auto _ : state) {
+    passes = 0;
+    for (const Case& c : cases) {
+      const control::ClearanceReport report =
+          control::checkInsertionClearance(c.mesh, c.orientation, c.plate);
+      passes += report.passes ? 1 : 0;
+      if (!printed) {
+        std::fprintf(stderr, "clearance: passes %d clearance %.17g depth %.17g height %.17g\n",
+                     report.passes ? 1 : 0, report.min_clearance, report.interference_depth,
+                     report.critical_height);
+      }
+    }
+    printed = true;
+  }
+  state.counters["checks"] = static_cast<double>(cases.size());
+  state.counters["passes"] = passes;
+}
+BENCHMARK(BM_InsertionClearance)->Unit(benchmark::kSecond)->MinTime(5.0);
 
 double processCpuSeconds() {
   timespec now{};

@@ -78,12 +78,16 @@ Eigen::Index occupiedVoxelCount(const Eigen::Matrix3Xd& points, double leaf_size
   Eigen::Matrix<std::int32_t, 3, Eigen::Dynamic> cells(3, n);
   Eigen::Vector3f low = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
   Eigen::Vector3f high = -low;
+  Eigen::Vector3i first = Eigen::Vector3i::Constant(std::numeric_limits<std::int32_t>::max());
+  Eigen::Vector3i last = Eigen::Vector3i::Constant(std::numeric_limits<std::int32_t>::min());
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Vector3f p = (points.col(i) - centre).cast<float>();
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
     for (int a = 0; a < 3; ++a)
       cells(a, i) = static_cast<std::int32_t>(std::floor(p[a] * inverse));
+    first = first.cwiseMin(cells.col(i));
+    last = last.cwiseMax(cells.col(i));
   }
   // PCL's own overflow test, on its float bounds: past it PCL returns the input unfiltered.
   std::int64_t product = 1;
@@ -91,8 +95,6 @@ Eigen::Index occupiedVoxelCount(const Eigen::Matrix3Xd& points, double leaf_size
     product *= static_cast<std::int64_t>((high[a] - low[a]) * inverse) + 1;
   if (product > static_cast<std::int64_t>(std::numeric_limits<std::int32_t>::max())) return n;
   // Cell indices relative to the lowest cell, as PCL numbers them.
-  const Eigen::Vector3i first = cells.rowwise().minCoeff();
-  const Eigen::Vector3i last = cells.rowwise().maxCoeff();
   const std::int64_t span_x = std::int64_t{last.x()} - first.x() + 1;
   const std::int64_t span_y = std::int64_t{last.y()} - first.y() + 1;
   const std::int64_t span_z = std::int64_t{last.z()} - first.z() + 1;
@@ -108,10 +110,8 @@ Eigen::Index occupiedVoxelCount(const Eigen::Matrix3Xd& points, double leaf_size
       const auto cell = static_cast<std::uint64_t>(index(i));
       std::uint64_t& word = bits[cell / 64];
       const std::uint64_t bit = std::uint64_t{1} << (cell % 64);
-      if ((word & bit) == 0) {
-        word |= bit;
-        ++occupied;
-      }
+      occupied += (word & bit) == 0 ? 1 : 0;
+      word |= bit;
     }
     return occupied;
   }
