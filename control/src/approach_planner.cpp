@@ -99,9 +99,8 @@ struct ApproachPlanner::Impl {
   std::vector<std::string> names;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> fixtures;
 
-  std::string firstHit(const std::shared_ptr<detail::FclMesh>& moving_model,
-                       const Eigen::Isometry3d& pose) const {
-    fcl::CollisionObjectd moving(moving_model, detail::toFcl(pose));
+  std::string firstHit(fcl::CollisionObjectd& moving, const Eigen::Isometry3d& pose) const {
+    place(moving, pose);
     for (std::size_t i = 0; i < fixtures.size(); ++i) {
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
@@ -112,9 +111,9 @@ struct ApproachPlanner::Impl {
   }
 
   // True when the moving geometry at `pose` is at least `margin` away from every fixture.
-  bool keepsMargin(const std::shared_ptr<detail::FclMesh>& moving_model,
-                   const Eigen::Isometry3d& pose, double margin) const {
-    fcl::CollisionObjectd moving(moving_model, detail::toFcl(pose));
+  bool keepsMargin(fcl::CollisionObjectd& moving, const Eigen::Isometry3d& pose,
+                   double margin) const {
+    place(moving, pose);
     for (const auto& fixture : fixtures) {
       // Bounding boxes far enough apart settle it: most samples are nowhere near a fixture,
       // and the exact mesh distance is the planner's dominant cost.
@@ -130,6 +129,14 @@ struct ApproachPlanner::Impl {
       if (result.min_distance < margin) return false;
     }
     return true;
+  }
+
+  // Moves the moving geometry's object to `pose`. One object serves every check of a plan:
+  // building one (FCL recomputes the mesh's local bounding box) would cost a pass over the
+  // vertices per check; its world box is recomputed here as the constructor would.
+  static void place(fcl::CollisionObjectd& moving, const Eigen::Isometry3d& pose) {
+    moving.setTransform(detail::toFcl(pose));
+    moving.computeAABB();
   }
 };
 
@@ -221,7 +228,8 @@ ApproachPlanner::~ApproachPlanner() {
 
 std::string ApproachPlanner::collidingFixture(const geometry::TriangleMesh& moving,
                                               const Eigen::Isometry3d& pose) const {
-  return impl_->firstHit(detail::toFclMesh(moving, "hand and object"), pose);
+  fcl::CollisionObjectd object(detail::toFclMesh(moving, "hand and object"));
+  return impl_->firstHit(object, pose);
 }
 
 bool ApproachPlanner::keepsMargin(const geometry::TriangleMesh& moving,
@@ -230,7 +238,8 @@ bool ApproachPlanner::keepsMargin(const geometry::TriangleMesh& moving,
     throw std::invalid_argument("ApproachPlanner::keepsMargin: margin = " + std::to_string(margin) +
                                 " m, expected > 0");
   }
-  return impl_->keepsMargin(detail::toFclMesh(moving, "hand and object"), pose, margin);
+  fcl::CollisionObjectd object(detail::toFclMesh(moving, "hand and object"));
+  return impl_->keepsMargin(object, pose, margin);
 }
 
 ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,
@@ -240,7 +249,9 @@ ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,
                                           std::mt19937_64& rng) const {
   seedOmplFrom(rng);
   options.validate();
-  const auto moving_model = detail::toFclMesh(moving, "hand and object");
+  // One FCL object for every check of this plan (see Impl::place); the planners named in
+  // approachPlannerNames() check states on the calling thread, one at a time.
+  fcl::CollisionObjectd moving_object(detail::toFclMesh(moving, "hand and object"));
   struct Endpoint {
     const Eigen::Isometry3d& pose;
     const char* name;
@@ -258,13 +269,13 @@ ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,
   }
   ApproachPlanOutcome outcome;
   for (const Endpoint& end : endpoints) {
-    const std::string hit = impl_->firstHit(moving_model, end.pose);
+    const std::string hit = impl_->firstHit(moving_object, end.pose);
     if (!hit.empty()) {
       outcome.result = end.blocked;
       outcome.reason = std::string("approach ") + end.name + " pose collides with " + hit;
       return outcome;
     }
-    if (!impl_->keepsMargin(moving_model, end.pose, options.clearance_margin)) {
+    if (!impl_->keepsMargin(moving_object, end.pose, options.clearance_margin)) {
       std::ostringstream reason;
       reason << "approach " << end.name << " pose is closer than the clearance margin ("
              << options.clearance_margin << " m) to a fixture";
@@ -282,8 +293,8 @@ ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,
   }
   space->setBounds(bounds);
   og::SimpleSetup setup(space);
-  setup.setStateValidityChecker([this, moving_model, &options](const ob::State* state) {
-    return impl_->keepsMargin(moving_model, toPose(state), options.clearance_margin);
+  setup.setStateValidityChecker([this, &moving_object, &options](const ob::State* state) {
+    return impl_->keepsMargin(moving_object, toPose(state), options.clearance_margin);
   });
   // OMPL's SO(3) distance is half the rotation angle, so weighting it by twice the reach of the
   // hand makes the SE(3) distance bound how far any point of the hand moves; one margin per

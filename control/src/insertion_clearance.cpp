@@ -40,12 +40,16 @@ SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
   const int steps = std::max(2, static_cast<int>(std::ceil((top - bottom) / options.sweep_step)));
   SweepResult result;
   const int first = std::isfinite(first_height) ? -1 : 0;
+  // One FCL object moved from height to height: building one per height would recompute the
+  // mesh's local bounding box each time; its world box is recomputed as the constructor does.
+  fcl::CollisionObjectd moving(object_model);
   for (int i = first; i <= steps; ++i) {
     const double z = i < 0 ? first_height : top - (top - bottom) * i / steps;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = rotation.toRotationMatrix();
     pose.translation() << options.lateral_offset, z;
-    fcl::CollisionObjectd moving(object_model, detail::toFcl(pose));
+    moving.setTransform(detail::toFcl(pose));
+    moving.computeAABB();
     if (!known_free) {
       fcl::CollisionRequestd collision_request;
       fcl::CollisionResultd collision_result;
