@@ -16,13 +16,13 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "flat_obb_tree.hpp"
+#include "object_tree.hpp"
 
 namespace tactex::sim::kinematic {
 namespace {
-
-using TriMesh = SimTK::ContactGeometry::TriangleMesh;
 
 struct Best {
   double value = std::numeric_limits<double>::infinity();
@@ -94,10 +94,16 @@ void triangleMinimum(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const E
 }  // namespace
 
 struct SupportFinder::Impl {
-  std::unique_ptr<TriMesh> tree;
-  detail::FlatObbTree flat_tree;
-  Eigen::Matrix3Xd vertices;
-  Eigen::Matrix3Xi faces;
+  std::shared_ptr<const detail::ObjectTree> object;  // shared with the renderer
+  const detail::FlatObbTree& flat_tree;
+  const Eigen::Matrix3Xd& vertices;
+  const Eigen::Matrix3Xi& faces;
+
+  explicit Impl(std::shared_ptr<const detail::ObjectTree> tree)
+      : object(std::move(tree)),
+        flat_tree(object->flat),
+        vertices(object->vertices),
+        faces(object->faces) {}
 
   struct Pending {
     int node;
@@ -120,30 +126,8 @@ struct SupportFinder::Impl {
   }
 };
 
-SupportFinder::SupportFinder(const geometry::TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
-  std::vector<SimTK::Vec3> vertices(mesh.vertexCount());
-  for (int i = 0; i < mesh.vertexCount(); ++i) {
-    vertices[i] = SimTK::Vec3(mesh.vertices(0, i), mesh.vertices(1, i), mesh.vertices(2, i));
-  }
-  const std::vector<int> faces(mesh.faces.data(), mesh.faces.data() + 3 * mesh.faceCount());
-  try {
-    impl_->tree = std::make_unique<TriMesh>(vertices, faces);
-  } catch (const std::exception& error) {
-    throw std::invalid_argument(std::string("SupportFinder: not a closed triangle mesh: ") +
-                                error.what());
-  }
-  const TriMesh& tree = *impl_->tree;
-  impl_->vertices.resize(3, tree.getNumVertices());
-  for (int i = 0; i < tree.getNumVertices(); ++i) {
-    const SimTK::Vec3& v = tree.getVertexPosition(i);
-    impl_->vertices.col(i) = Eigen::Vector3d(v[0], v[1], v[2]);
-  }
-  impl_->faces.resize(3, tree.getNumFaces());
-  for (int f = 0; f < tree.getNumFaces(); ++f) {
-    for (int k = 0; k < 3; ++k)
-      impl_->faces(k, f) = tree.getFaceVertex(f, k);
-  }
-  impl_->flat_tree = detail::flattenObbTree(tree);
+SupportFinder::SupportFinder(const geometry::TriangleMesh& mesh)
+    : impl_(std::make_unique<Impl>(detail::sharedObjectTree(mesh, "SupportFinder"))) {
   impl_->stack.reserve(impl_->flat_tree.nodes.size() + 2);
 }
 

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "flat_obb_tree.hpp"
+#include "object_tree.hpp"
 #include "tactile_regions.hpp"
 
 namespace tactex::sim {
@@ -71,27 +72,6 @@ UniformAxis uniformAxis(int count, Value value, const char* what) {
   return axis;
 }
 
-std::unique_ptr<TriMesh> buildSimbodyMesh(const geometry::TriangleMesh& mesh) {
-  std::vector<SimTK::Vec3> vertices(mesh.vertexCount());
-  for (int i = 0; i < mesh.vertexCount(); ++i) {
-    vertices[i] = SimTK::Vec3(mesh.vertices(0, i), mesh.vertices(1, i), mesh.vertices(2, i));
-  }
-  std::vector<int> faces(mesh.faces.data(), mesh.faces.data() + 3 * mesh.faceCount());
-  for (int index : faces) {
-    if (index < 0 || index >= mesh.vertexCount()) {
-      throw std::invalid_argument("TactileRenderer: face vertex index " + std::to_string(index) +
-                                  " outside [0, " + std::to_string(mesh.vertexCount()) + ")");
-    }
-  }
-  try {
-    return std::make_unique<TriMesh>(vertices, faces);
-  } catch (const std::exception& error) {
-    throw std::invalid_argument(
-        std::string("TactileRenderer: the object mesh is not a closed triangle mesh: ") +
-        error.what());
-  }
-}
-
 // Separating-axis test of an oriented box (centre, axes, half extents, all in the roller
 // frame) against an axis-aligned one, on the six face normals: conservative (the nine edge
 // cross products are skipped), which only lets a few extra nodes through.
@@ -109,13 +89,14 @@ bool mayOverlap(const Eigen::Vector3d& centre, const Eigen::Matrix3d& axes,
 
 struct TactileRenderer::Impl {
   robot::GripperModel model;
-  std::unique_ptr<TriMesh> tree;  // OBB tree and the exact ray cast
-  Eigen::Matrix3Xd vertices;      // object frame, in the tree's own face numbering
-  Eigen::Matrix3Xi faces;
+  std::shared_ptr<const detail::ObjectTree> object;  // shared with the support finder
+  const TriMesh& tree;                               // OBB tree and the exact ray cast
+  const Eigen::Matrix3Xd& vertices;  // object frame, in the tree's own face numbering
+  const Eigen::Matrix3Xi& faces;
+  const detail::FlatObbTree& flat_tree;
   UniformAxis axial;                  // col -> y
   UniformAxis angular;                // row -> phi
   std::vector<Eigen::Vector3d> rays;  // per row, roller frame
-  detail::FlatObbTree flat_tree;
   // The gel shell sector the pixel rays cross, bounded by one box per band of rows: a single
   // box would take in flat surfaces well outside the curved shell.
   static constexpr int kBands = 4;
@@ -150,7 +131,11 @@ struct TactileRenderer::Impl {
 
 TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const geometry::TriangleMesh& mesh)
     : model(gripper),
-      tree(buildSimbodyMesh(mesh)),
+      object(detail::sharedObjectTree(mesh, "TactileRenderer")),
+      tree(*object->mesh),
+      vertices(object->vertices),
+      faces(object->faces),
+      flat_tree(object->flat),
       regions(gripper.sensor.rows, gripper.sensor.cols) {
   const robot::TactileSensorGeometry& sensor = model.sensor;
   gel_radius = model.roller_radius;
@@ -167,17 +152,7 @@ TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const geometry::
   angular = uniformAxis(
       sensor.rows, [&](int row) { return sensor.arcAngle(row); }, "angular");
 
-  const int face_count = tree->getNumFaces();
-  vertices.resize(3, tree->getNumVertices());
-  for (int i = 0; i < tree->getNumVertices(); ++i) {
-    const SimTK::Vec3& v = tree->getVertexPosition(i);
-    vertices.col(i) = Eigen::Vector3d(v[0], v[1], v[2]);
-  }
-  faces.resize(3, face_count);
-  for (int f = 0; f < face_count; ++f) {
-    for (int k = 0; k < 3; ++k)
-      faces(k, f) = tree->getFaceVertex(f, k);
-  }
+  const int face_count = tree.getNumFaces();
 
   rays.resize(sensor.rows);
   for (auto& box : shell_boxes)
@@ -203,7 +178,6 @@ TactileRenderer::Impl::Impl(const robot::GripperModel& gripper, const geometry::
     box.max().array() += kBoxPadding;
     shell_union.extend(box);
   }
-  flat_tree = detail::flattenObbTree(*tree);
 
   candidates.reserve(face_count);
   stack.reserve(flat_tree.nodes.size());
@@ -326,9 +300,9 @@ bool TactileRenderer::Impl::coreInside(int row, int col,
   const Eigen::Vector3d direction = object_from_roller.linear() * rays[row];
   SimTK::Real distance = 0.0;
   SimTK::UnitVec3 normal;
-  const bool hit = tree->intersectsRay(SimTK::Vec3(start.x(), start.y(), start.z()),
-                                       SimTK::UnitVec3(direction.x(), direction.y(), direction.z()),
-                                       distance, normal);
+  const bool hit = tree.intersectsRay(SimTK::Vec3(start.x(), start.y(), start.z()),
+                                      SimTK::UnitVec3(direction.x(), direction.y(), direction.z()),
+                                      distance, normal);
   // Leaving through the first surface met means the start point was inside.
   return hit &&
          (normal[0] * direction.x() + normal[1] * direction.y() + normal[2] * direction.z()) > 0.0;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/kinematic_test_meshes.hpp"
 #include "sim/tactile_reference.hpp"
@@ -218,6 +219,37 @@ TEST(TactileRendererTest, DepthNoiseHasTheConfiguredSpreadAndIsClamped) {
   EXPECT_GE(noisy.depth.minCoeff(), 0.0f);
   EXPECT_LE(noisy.depth.maxCoeff(), static_cast<float>(kGel));
   EXPECT_EQ(noisy.valid, clean.valid);
+}
+
+// Renderers share the tree of a mesh they were built from (object_tree.hpp): a mesh that
+// differs in one vertex must render as itself, also after the same mesh was used before.
+TEST(TactileRendererTest, MeshesThatDifferInOneVertexRenderAsThemselves) {
+  const geometry::TriangleMesh sphere = geometry::sphereMesh(0.01, 3);
+  // The vertex facing the roller (-x from the centre) pushed 1 mm inward.
+  geometry::TriangleMesh dented = sphere;
+  Eigen::Index facing = 0;
+  (-dented.vertices.row(0)).maxCoeff(&facing);
+  dented.vertices.col(facing) *= 0.9;
+  const Eigen::Isometry3d pose = translation({kR - 0.002 + 0.01, 0.0, 0.0});
+  std::mt19937_64 rng(5);
+  std::vector<robot::TactileMap> maps;
+  const geometry::TriangleMesh* const order[] = {&sphere, &dented, &sphere, &dented};
+  for (const geometry::TriangleMesh* mesh : order) {
+    const TactileRenderer renderer(kModel, *mesh);
+    robot::TactileMap map;
+    renderer.render(pose, 0.0, rng, map);
+    const std::vector<double> reference = test::referenceDepths(kModel, *mesh, pose);
+    for (int row = 0; row < kModel.sensor.rows; ++row) {
+      for (int col = 0; col < kModel.sensor.cols; ++col) {
+        ASSERT_NEAR(pixelDepth(map, row, col), reference[row * kModel.sensor.cols + col], 1e-9)
+            << "mesh " << maps.size() << ", pixel " << row << "," << col;
+      }
+    }
+    maps.push_back(map);
+  }
+  EXPECT_NE(maps[0].depth, maps[1].depth) << "the dent must reach the sensor";
+  EXPECT_EQ(maps[0].depth, maps[2].depth);
+  EXPECT_EQ(maps[1].depth, maps[3].depth);
 }
 
 TEST(TactileRendererTest, RejectsOpenMeshesAndBadArguments) {
