@@ -17,18 +17,17 @@ namespace tactex::estimation {
 
 namespace {
 
-// The checks both functions make before PCL sees the cloud.
-void checkVoxelInput(const Eigen::Matrix3Xd& points, double leaf_size, const char* what) {
+void checkLeaf(double leaf_size, const char* what) {
   if (!(leaf_size > 0.0) || !std::isfinite(leaf_size)) {
     std::ostringstream message;
     message << what << ": leaf_size = " << leaf_size << " m, expected a finite value > 0";
     throw std::invalid_argument(message.str());
   }
-  if (points.cols() == 0) return;
-  if (!points.allFinite()) throw std::invalid_argument(std::string(what) + ": non-finite point");
-  // The grid indexes cells with 32-bit integers; PCL only warns and returns the input when
-  // they overflow, so refuse here instead.
-  const Eigen::Vector3d extent = points.rowwise().maxCoeff() - points.rowwise().minCoeff();
+}
+
+// The grid indexes cells with 32-bit integers; PCL only warns and returns the input when they
+// overflow, so refuse here instead.
+void checkExtent(const Eigen::Vector3d& extent, double leaf_size, const char* what) {
   const Eigen::Array3d cells = (extent.array() / leaf_size).floor() + 1.0;
   if (cells.prod() > static_cast<double>(std::numeric_limits<std::int32_t>::max())) {
     std::ostringstream message;
@@ -36,6 +35,14 @@ void checkVoxelInput(const Eigen::Matrix3Xd& points, double leaf_size, const cha
             << " m needs more cells than the grid can index";
     throw std::invalid_argument(message.str());
   }
+}
+
+// The checks both functions make before PCL sees the cloud.
+void checkVoxelInput(const Eigen::Matrix3Xd& points, double leaf_size, const char* what) {
+  checkLeaf(leaf_size, what);
+  if (points.cols() == 0) return;
+  if (!points.allFinite()) throw std::invalid_argument(std::string(what) + ": non-finite point");
+  checkExtent(points.rowwise().maxCoeff() - points.rowwise().minCoeff(), leaf_size, what);
 }
 
 // Grids up to this many cells are counted in a bitmap (2 MB); larger ones by sorting.
@@ -68,19 +75,27 @@ Eigen::Matrix3Xd voxelDownsample(const Eigen::Matrix3Xd& points, double leaf_siz
 }
 
 Eigen::Index occupiedVoxelCount(const Eigen::Matrix3Xd& points, double leaf_size) {
-  checkVoxelInput(points, leaf_size, "occupiedVoxelCount");
+  const char* const what = "occupiedVoxelCount";
+  checkLeaf(leaf_size, what);
   const Eigen::Index n = points.cols();
   if (n == 0) return 0;
   // The float points voxelDownsample hands PCL, and PCL's cell of each: floor(x / leaf) in
   // float, with the reciprocal taken in float as VoxelGrid::setLeafSize does.
   const Eigen::Vector3d centre = points.rowwise().mean();
+  // A non-finite point makes the mean non-finite; the full checks then say what is wrong.
+  if (!centre.allFinite()) checkVoxelInput(points, leaf_size, what);
   const float inverse = 1.0f / static_cast<float>(leaf_size);
   Eigen::Matrix<std::int32_t, 3, Eigen::Dynamic> cells(3, n);
+  // One pass: voxelDownsample's extent check (in double), PCL's float bounds and the cells'.
+  Eigen::Vector3d lowest = points.col(0);
+  Eigen::Vector3d highest = lowest;
   Eigen::Vector3f low = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
   Eigen::Vector3f high = -low;
   Eigen::Vector3i first = Eigen::Vector3i::Constant(std::numeric_limits<std::int32_t>::max());
   Eigen::Vector3i last = Eigen::Vector3i::Constant(std::numeric_limits<std::int32_t>::min());
   for (Eigen::Index i = 0; i < n; ++i) {
+    lowest = lowest.cwiseMin(points.col(i));
+    highest = highest.cwiseMax(points.col(i));
     const Eigen::Vector3f p = (points.col(i) - centre).cast<float>();
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
@@ -89,6 +104,7 @@ Eigen::Index occupiedVoxelCount(const Eigen::Matrix3Xd& points, double leaf_size
     first = first.cwiseMin(cells.col(i));
     last = last.cwiseMax(cells.col(i));
   }
+  checkExtent(highest - lowest, leaf_size, what);
   // PCL's own overflow test, on its float bounds: past it PCL returns the input unfiltered.
   std::int64_t product = 1;
   for (int a = 0; a < 3; ++a)
