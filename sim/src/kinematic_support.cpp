@@ -27,7 +27,12 @@ namespace {
 struct Best {
   double value = std::numeric_limits<double>::infinity();
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  bool found = false;
 };
+
+// m added to a hint's value before it bounds the search: far above the rounding of a point
+// taken from one frame to another, far below any difference the search resolves.
+constexpr double kHintSlack = 1e-9;
 
 double supportValue(const Eigen::Vector3d& p, double radius) {
   return p.x() - std::sqrt(std::max(0.0, radius * radius - p.z() * p.z()));
@@ -35,7 +40,7 @@ double supportValue(const Eigen::Vector3d& p, double radius) {
 
 void consider(const Eigen::Vector3d& p, double radius, Best& best) {
   const double value = supportValue(p, radius);
-  if (value < best.value) best = Best{value, p};
+  if (value < best.value) best = Best{value, p, true};
 }
 
 // Minimum of g along p0 -> p1, restricted to |z| <= radius.
@@ -111,6 +116,9 @@ struct SupportFinder::Impl {
   };
   mutable std::vector<Pending> stack;
 
+  bool search(const Eigen::Isometry3d& frame_from_object, double radius, double half_length,
+              double above, CylinderSupport& out) const;
+
   // Lower bound of g over a tree node's box, or +inf when the box misses the cylinder's reach.
   static double lowerBound(const detail::FlatObbNode& box,
                            const Eigen::Isometry3d& frame_from_object, double radius,
@@ -136,10 +144,29 @@ SupportFinder::SupportFinder(SupportFinder&&) noexcept = default;
 SupportFinder& SupportFinder::operator=(SupportFinder&&) noexcept = default;
 
 bool SupportFinder::find(const Eigen::Isometry3d& frame_from_object, double radius,
-                         double half_length, CylinderSupport& out) const {
-  Impl& impl = *impl_;
+                         double half_length, CylinderSupport& out,
+                         const Eigen::Vector3d* hint) const {
+  if (hint != nullptr) {
+    const Eigen::Vector3d p = frame_from_object * *hint;
+    if (std::abs(p.y()) <= half_length && std::abs(p.z()) <= radius &&
+        impl_->search(frame_from_object, radius, half_length, supportValue(p, radius) + kHintSlack,
+                      out)) {
+      return true;
+    }
+  }
+  return impl_->search(frame_from_object, radius, half_length,
+                       std::numeric_limits<double>::infinity(), out);
+}
+
+// Branch and bound from `above`: only points whose value lies below it are taken. Nodes are
+// visited in the same order whatever `above` is (by their own bounds), so while the minimum
+// lies below it the first point found with the minimum value is the same.
+bool SupportFinder::Impl::search(const Eigen::Isometry3d& frame_from_object, double radius,
+                                 double half_length, double above, CylinderSupport& out) const {
+  const Impl& impl = *this;
   const std::vector<detail::FlatObbNode>& nodes = impl.flat_tree.nodes;
   Best best;
+  best.value = above;
   impl.stack.clear();
   impl.stack.push_back({0, Impl::lowerBound(nodes[0], frame_from_object, radius, half_length)});
   while (!impl.stack.empty()) {
@@ -170,7 +197,7 @@ bool SupportFinder::find(const Eigen::Isometry3d& frame_from_object, double radi
       impl.stack.push_back({node.second, second_bound});
     }
   }
-  if (!std::isfinite(best.value)) return false;
+  if (!best.found) return false;
   out.offset = best.value;
   out.contact = best.point;
   return true;

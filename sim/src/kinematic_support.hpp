@@ -28,8 +28,13 @@ class SupportFinder {
   // frame_from_object maps object points into a frame oriented like the cylinder (x: the
   // direction it moves in, y: its axis). Minimises x - sqrt(radius^2 - z^2) over the surface
   // points with |z| <= radius and |y| <= half_length. Returns false when no point qualifies.
+  //
+  // `hint`, when given, is a surface point in the object frame, typically the last contact:
+  // its value bounds the minimum from above, so the search prunes from the start. The result
+  // is the same with or without it (the same point, bit for bit; a hint that is not a surface
+  // point or does not qualify only costs a second search).
   bool find(const Eigen::Isometry3d& frame_from_object, double radius, double half_length,
-            CylinderSupport& out) const;
+            CylinderSupport& out, const Eigen::Vector3d* hint = nullptr) const;
 
  private:
   struct Impl;

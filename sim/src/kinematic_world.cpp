@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -126,6 +127,8 @@ class Simulation {
   geometry::TriangleMesh mesh_;
   TactileRenderer renderer_;
   kinematic::SupportFinder support_;
+  // Per side, the object-frame point where the roller last touched: a search hint for grip().
+  mutable std::array<std::optional<Eigen::Vector3d>, 2> last_contact_;
   kinematic::AttitudeIntegrator attitude_;
   std::mt19937_64 rng_;
   kinematic::Mismatch mismatch_;
@@ -171,11 +174,16 @@ Grip Simulation::grip(const Eigen::Quaterniond& rotation, Eigen::Vector3d positi
     frame_from_object.linear() = hand_from_roller.transpose() * rotation.toRotationMatrix();
     frame_from_object.translation() = hand_from_roller.transpose() * position;
     kinematic::CylinderSupport support;
-    if (!support_.find(frame_from_object, radius, 0.5 * model.roller_length, support)) {
+    // The last contact on this side is a surface point near the new one: its value bounds the
+    // search, which finds the same support sooner.
+    std::optional<Eigen::Vector3d>& hint = last_contact_[robot::index(side)];
+    if (!support_.find(frame_from_object, radius, 0.5 * model.roller_length, support,
+                       hint ? &*hint : nullptr)) {
       throw std::invalid_argument("KinematicWorld: the object does not reach the " +
                                   std::string(side == Side::kLeft ? "left" : "right") +
                                   " roller within its length");
     }
+    hint = frame_from_object.inverse() * support.contact;
     axis_x[robot::index(side)] = (hand_from_roller * Eigen::Vector3d(support.offset, 0, 0)).x();
     result.contacts[robot::index(side)] = hand_from_roller * support.contact;
     result.across_share[robot::index(side)] = (support.contact.x() - support.offset) / radius;
