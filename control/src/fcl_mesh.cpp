@@ -6,7 +6,10 @@
 
 namespace tactex::control::detail {
 
-std::shared_ptr<FclMesh> toFclMesh(const geometry::TriangleMesh& mesh, const char* what) {
+namespace {
+
+template <typename Model>
+std::shared_ptr<Model> buildModel(const geometry::TriangleMesh& mesh, const char* what) {
   if (mesh.vertexCount() == 0 || mesh.faceCount() == 0) {
     std::ostringstream message;
     message << what << ": the mesh has no triangles";
@@ -25,11 +28,21 @@ std::shared_ptr<FclMesh> toFclMesh(const geometry::TriangleMesh& mesh, const cha
   for (int f = 0; f < mesh.faceCount(); ++f) {
     triangles[f] = fcl::Triangle(mesh.faces(0, f), mesh.faces(1, f), mesh.faces(2, f));
   }
-  auto model = std::make_shared<FclMesh>();
+  auto model = std::make_shared<Model>();
   model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
   model->addSubModel(points, triangles);
   model->endModel();
   return model;
+}
+
+}  // namespace
+
+std::shared_ptr<FclMesh> toFclMesh(const geometry::TriangleMesh& mesh, const char* what) {
+  return buildModel<FclMesh>(mesh, what);
+}
+
+std::shared_ptr<FclObbMesh> toFclObbMesh(const geometry::TriangleMesh& mesh, const char* what) {
+  return buildModel<FclObbMesh>(mesh, what);
 }
 
 }  // namespace tactex::control::detail

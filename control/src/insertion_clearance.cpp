@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "fcl_mesh.hpp"
 #include "tactex/robot/hole_plate_mesh.hpp"
@@ -28,9 +29,11 @@ struct SweepResult {
 // `first_height`, when finite, is checked before the others: during bisection the height that
 // collided last time is the likeliest to collide again. `known_free`: a sweep over the same
 // heights, object and plate found no collision, so only the distances remain to measure.
-SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
-                  const Eigen::Quaterniond& rotation, const Eigen::AlignedBox3d& rotated_bounds,
-                  const std::shared_ptr<detail::FclMesh>& plate_model, double thickness,
+// `Model` is detail::FclMesh, or detail::FclObbMesh for collision checks alone.
+template <typename Model>
+SweepResult sweep(const std::shared_ptr<Model>& object_model, const Eigen::Quaterniond& rotation,
+                  const Eigen::AlignedBox3d& rotated_bounds,
+                  const std::shared_ptr<Model>& plate_model, double thickness,
                   const ClearanceOptions& options, bool measure_distance, bool known_free = false,
                   double first_height = std::numeric_limits<double>::quiet_NaN()) {
   fcl::CollisionObjectd plate_object(plate_model, fcl::Transform3d::Identity());
@@ -61,17 +64,21 @@ SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
         return result;
       }
     }
-    if (!measure_distance) continue;
-    fcl::DistanceRequestd distance_request;
-    distance_request.enable_nearest_points = false;
-    // Only a distance below the smallest so far changes the result: FCL starts from just above
-    // it and skips what lies farther. Nearer pairs are found as by the full distance (their
-    // bounding volumes lie well inside that start), so minimum and height stay the same.
-    fcl::DistanceResultd distance_result(result.min_distance + kDistanceSlack);
-    fcl::distance(&moving, &plate_object, distance_request, distance_result);
-    if (distance_result.min_distance < result.min_distance) {
-      result.min_distance = distance_result.min_distance;
-      result.height = z;
+    if constexpr (std::is_same_v<Model, detail::FclMesh>) {
+      if (!measure_distance) continue;
+      fcl::DistanceRequestd distance_request;
+      distance_request.enable_nearest_points = false;
+      // Only a distance below the smallest so far changes the result: FCL starts from just above
+      // it and skips what lies farther. Nearer pairs are found as by the full distance (their
+      // bounding volumes lie well inside that start), so minimum and height stay the same.
+      fcl::DistanceResultd distance_result(result.min_distance + kDistanceSlack);
+      fcl::distance(&moving, &plate_object, distance_request, distance_result);
+      if (distance_result.min_distance < result.min_distance) {
+        result.min_distance = distance_result.min_distance;
+        result.height = z;
+      }
+    } else if (measure_distance) {
+      throw std::logic_error("insertion clearance: distances need the OBBRSS models");
     }
   }
   return result;
@@ -145,11 +152,13 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   double low = 0.0;
   double high = options.max_depth;
   double last_collision = through.height;
+  // Collision checks alone from here: box trees answer them the same and build faster.
+  const auto object_boxes = detail::toFclObbMesh(object, "predicted object");
   auto passes = [&](double dilation) {
-    const SweepResult result =
-        sweep(object_model, rotation, bounds,
-              detail::toFclMesh(robot::holePlateMesh(plate, {dilation, 0}), "dilated hole plate"),
-              plate.thickness, options, false, false, last_collision);
+    const SweepResult result = sweep(
+        object_boxes, rotation, bounds,
+        detail::toFclObbMesh(robot::holePlateMesh(plate, {dilation, 0}), "dilated hole plate"),
+        plate.thickness, options, false, false, last_collision);
     if (result.collided) last_collision = result.height;
     return !result.collided;
   };
