@@ -22,6 +22,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "fcl_mesh.hpp"
@@ -83,6 +84,10 @@ void seedOmplFrom(std::mt19937_64& rng) {
   ompl::msg::setLogLevel(level);
 }
 
+// m above the margin where a validity check's distance query starts (see keepsMargin): far
+// above the rounding of FCL's bounding-volume distances, far below any margin.
+constexpr double kDistanceSlack = 1e-9;
+
 // The largest distance of a vertex from the hand frame's origin.
 double maximumReach(const geometry::TriangleMesh& moving) {
   return moving.vertices.colwise().norm().maxCoeff();
@@ -94,9 +99,8 @@ struct ApproachPlanner::Impl {
   std::vector<std::string> names;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> fixtures;
 
-  std::string firstHit(const std::shared_ptr<detail::FclMesh>& moving_model,
-                       const Eigen::Isometry3d& pose) const {
-    fcl::CollisionObjectd moving(moving_model, detail::toFcl(pose));
+  std::string firstHit(fcl::CollisionObjectd& moving, const Eigen::Isometry3d& pose) const {
+    place(moving, pose);
     for (std::size_t i = 0; i < fixtures.size(); ++i) {
       fcl::CollisionRequestd request;
       fcl::CollisionResultd result;
@@ -107,19 +111,32 @@ struct ApproachPlanner::Impl {
   }
 
   // True when the moving geometry at `pose` is at least `margin` away from every fixture.
-  bool keepsMargin(const std::shared_ptr<detail::FclMesh>& moving_model,
-                   const Eigen::Isometry3d& pose, double margin) const {
-    fcl::CollisionObjectd moving(moving_model, detail::toFcl(pose));
+  bool keepsMargin(fcl::CollisionObjectd& moving, const Eigen::Isometry3d& pose,
+                   double margin) const {
+    place(moving, pose);
     for (const auto& fixture : fixtures) {
       // Bounding boxes far enough apart settle it: most samples are nowhere near a fixture,
       // and the exact mesh distance is the planner's dominant cost.
       if (moving.getAABB().distance(fixture->getAABB()) >= margin) continue;
+      // Only "closer than the margin" matters, not the distance itself: starting FCL's best
+      // distance just above the margin makes its traversal skip every pair of bounding volumes
+      // farther apart, where from infinity it would descend toward the true minimum. A triangle
+      // pair closer than the margin is found as before (its bounding volumes lie well inside
+      // the start), so the answer is the same.
       fcl::DistanceRequestd request;
-      fcl::DistanceResultd result;
+      fcl::DistanceResultd result(margin + kDistanceSlack);
       fcl::distance(&moving, fixture.get(), request, result);
       if (result.min_distance < margin) return false;
     }
     return true;
+  }
+
+  // Moves the moving geometry's object to `pose`. One object serves every check of a plan:
+  // building one (FCL recomputes the mesh's local bounding box) would cost a pass over the
+  // vertices per check; its world box is recomputed here as the constructor would.
+  static void place(fcl::CollisionObjectd& moving, const Eigen::Isometry3d& pose) {
+    moving.setTransform(detail::toFcl(pose));
+    moving.computeAABB();
   }
 };
 
@@ -211,7 +228,18 @@ ApproachPlanner::~ApproachPlanner() {
 
 std::string ApproachPlanner::collidingFixture(const geometry::TriangleMesh& moving,
                                               const Eigen::Isometry3d& pose) const {
-  return impl_->firstHit(detail::toFclMesh(moving, "hand and object"), pose);
+  fcl::CollisionObjectd object(detail::toFclMesh(moving, "hand and object"));
+  return impl_->firstHit(object, pose);
+}
+
+bool ApproachPlanner::keepsMargin(const geometry::TriangleMesh& moving,
+                                  const Eigen::Isometry3d& pose, double margin) const {
+  if (!(margin > 0.0)) {
+    throw std::invalid_argument("ApproachPlanner::keepsMargin: margin = " + std::to_string(margin) +
+                                " m, expected > 0");
+  }
+  fcl::CollisionObjectd object(detail::toFclMesh(moving, "hand and object"));
+  return impl_->keepsMargin(object, pose, margin);
 }
 
 ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,
@@ -221,7 +249,9 @@ ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,
                                           std::mt19937_64& rng) const {
   seedOmplFrom(rng);
   options.validate();
-  const auto moving_model = detail::toFclMesh(moving, "hand and object");
+  // One FCL object for every check of this plan (see Impl::place); the planners named in
+  // approachPlannerNames() check states on the calling thread, one at a time.
+  fcl::CollisionObjectd moving_object(detail::toFclMesh(moving, "hand and object"));
   struct Endpoint {
     const Eigen::Isometry3d& pose;
     const char* name;
@@ -239,13 +269,13 @@ ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,
   }
   ApproachPlanOutcome outcome;
   for (const Endpoint& end : endpoints) {
-    const std::string hit = impl_->firstHit(moving_model, end.pose);
+    const std::string hit = impl_->firstHit(moving_object, end.pose);
     if (!hit.empty()) {
       outcome.result = end.blocked;
       outcome.reason = std::string("approach ") + end.name + " pose collides with " + hit;
       return outcome;
     }
-    if (!impl_->keepsMargin(moving_model, end.pose, options.clearance_margin)) {
+    if (!impl_->keepsMargin(moving_object, end.pose, options.clearance_margin)) {
       std::ostringstream reason;
       reason << "approach " << end.name << " pose is closer than the clearance margin ("
              << options.clearance_margin << " m) to a fixture";
@@ -263,8 +293,8 @@ ApproachPlanOutcome ApproachPlanner::plan(const geometry::TriangleMesh& moving,
   }
   space->setBounds(bounds);
   og::SimpleSetup setup(space);
-  setup.setStateValidityChecker([this, moving_model, &options](const ob::State* state) {
-    return impl_->keepsMargin(moving_model, toPose(state), options.clearance_margin);
+  setup.setStateValidityChecker([this, &moving_object, &options](const ob::State* state) {
+    return impl_->keepsMargin(moving_object, toPose(state), options.clearance_margin);
   });
   // OMPL's SO(3) distance is half the rotation angle, so weighting it by twice the reach of the
   // hand makes the SE(3) distance bound how far any point of the hand moves; one margin per

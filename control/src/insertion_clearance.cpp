@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "fcl_mesh.hpp"
 #include "tactex/robot/hole_plate_mesh.hpp"
@@ -14,6 +15,10 @@ namespace {
 
 const Eigen::IOFormat kVectorFormat(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ");
 
+// m above the smallest distance so far where a height's distance query starts (see sweep):
+// far above the rounding of FCL's bounding-volume distances, far below any clearance.
+constexpr double kDistanceSlack = 1e-9;
+
 struct SweepResult {
   bool collided = false;
   double min_distance = std::numeric_limits<double>::infinity();
@@ -22,13 +27,15 @@ struct SweepResult {
 
 // Distance at each height where the object overlaps the plate's slab -thickness..0.
 // `first_height`, when finite, is checked before the others: during bisection the height that
-// collided last time is the likeliest to collide again.
-SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
-                  const Eigen::Quaterniond& rotation, const Eigen::AlignedBox3d& rotated_bounds,
-                  const geometry::TriangleMesh& plate_mesh, double thickness,
-                  const ClearanceOptions& options, bool measure_distance,
+// collided last time is the likeliest to collide again. `known_free`: a sweep over the same
+// heights, object and plate found no collision, so only the distances remain to measure.
+// `Model` is detail::FclMesh, or detail::FclObbMesh for collision checks alone.
+template <typename Model>
+SweepResult sweep(const std::shared_ptr<Model>& object_model, const Eigen::Quaterniond& rotation,
+                  const Eigen::AlignedBox3d& rotated_bounds,
+                  const std::shared_ptr<Model>& plate_model, double thickness,
+                  const ClearanceOptions& options, bool measure_distance, bool known_free = false,
                   double first_height = std::numeric_limits<double>::quiet_NaN()) {
-  const auto plate_model = detail::toFclMesh(plate_mesh, "hole plate");
   fcl::CollisionObjectd plate_object(plate_model, fcl::Transform3d::Identity());
   // Heights of the object origin that bring some of it into the slab, plus one step of margin.
   const double top = -rotated_bounds.min().z() + options.sweep_step;
@@ -36,29 +43,42 @@ SweepResult sweep(const std::shared_ptr<detail::FclMesh>& object_model,
   const int steps = std::max(2, static_cast<int>(std::ceil((top - bottom) / options.sweep_step)));
   SweepResult result;
   const int first = std::isfinite(first_height) ? -1 : 0;
+  // One FCL object moved from height to height: building one per height would recompute the
+  // mesh's local bounding box each time; its world box is recomputed as the constructor does.
+  fcl::CollisionObjectd moving(object_model);
   for (int i = first; i <= steps; ++i) {
     const double z = i < 0 ? first_height : top - (top - bottom) * i / steps;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = rotation.toRotationMatrix();
     pose.translation() << options.lateral_offset, z;
-    fcl::CollisionObjectd moving(object_model, detail::toFcl(pose));
-    fcl::CollisionRequestd collision_request;
-    fcl::CollisionResultd collision_result;
-    fcl::collide(&moving, &plate_object, collision_request, collision_result);
-    if (collision_result.isCollision()) {
-      result.collided = true;
-      result.min_distance = 0.0;
-      result.height = z;
-      return result;
+    moving.setTransform(detail::toFcl(pose));
+    moving.computeAABB();
+    if (!known_free) {
+      fcl::CollisionRequestd collision_request;
+      fcl::CollisionResultd collision_result;
+      fcl::collide(&moving, &plate_object, collision_request, collision_result);
+      if (collision_result.isCollision()) {
+        result.collided = true;
+        result.min_distance = 0.0;
+        result.height = z;
+        return result;
+      }
     }
-    if (!measure_distance) continue;
-    fcl::DistanceRequestd distance_request;
-    distance_request.enable_nearest_points = false;
-    fcl::DistanceResultd distance_result;
-    fcl::distance(&moving, &plate_object, distance_request, distance_result);
-    if (distance_result.min_distance < result.min_distance) {
-      result.min_distance = distance_result.min_distance;
-      result.height = z;
+    if constexpr (std::is_same_v<Model, detail::FclMesh>) {
+      if (!measure_distance) continue;
+      fcl::DistanceRequestd distance_request;
+      distance_request.enable_nearest_points = false;
+      // Only a distance below the smallest so far changes the result: FCL starts from just above
+      // it and skips what lies farther. Nearer pairs are found as by the full distance (their
+      // bounding volumes lie well inside that start), so minimum and height stay the same.
+      fcl::DistanceResultd distance_result(result.min_distance + kDistanceSlack);
+      fcl::distance(&moving, &plate_object, distance_request, distance_result);
+      if (distance_result.min_distance < result.min_distance) {
+        result.min_distance = distance_result.min_distance;
+        result.height = z;
+      }
+    } else if (measure_distance) {
+      throw std::logic_error("insertion clearance: distances need the OBBRSS models");
     }
   }
   return result;
@@ -115,14 +135,14 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   const Eigen::AlignedBox3d bounds = object.transformed(rotate).bounds();
 
   ClearanceReport report;
-  const geometry::TriangleMesh plate_mesh = robot::holePlateMesh(plate);
+  const auto plate_model = detail::toFclMesh(robot::holePlateMesh(plate), "hole plate");
   // Collision checks are far cheaper than distances: find out first whether it passes at all.
   const SweepResult through =
-      sweep(object_model, rotation, bounds, plate_mesh, plate.thickness, options, false);
+      sweep(object_model, rotation, bounds, plate_model, plate.thickness, options, false);
   report.critical_height = through.height;
   if (!through.collided) {
     const SweepResult measured =
-        sweep(object_model, rotation, bounds, plate_mesh, plate.thickness, options, true);
+        sweep(object_model, rotation, bounds, plate_model, plate.thickness, options, true, true);
     report.passes = true;
     report.min_clearance = measured.min_distance;
     report.critical_height = measured.height;
@@ -132,10 +152,13 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   double low = 0.0;
   double high = options.max_depth;
   double last_collision = through.height;
+  // Collision checks alone from here: box trees answer them the same and build faster.
+  const auto object_boxes = detail::toFclObbMesh(object, "predicted object");
   auto passes = [&](double dilation) {
-    const SweepResult result =
-        sweep(object_model, rotation, bounds, robot::holePlateMesh(plate, {dilation, 0}),
-              plate.thickness, options, false, last_collision);
+    const SweepResult result = sweep(
+        object_boxes, rotation, bounds,
+        detail::toFclObbMesh(robot::holePlateMesh(plate, {dilation, 0}), "dilated hole plate"),
+        plate.thickness, options, false, false, last_collision);
     if (result.collided) last_collision = result.height;
     return !result.collided;
   };

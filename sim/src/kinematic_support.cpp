@@ -16,18 +16,23 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "flat_obb_tree.hpp"
+#include "object_tree.hpp"
 
 namespace tactex::sim::kinematic {
 namespace {
 
-using TriMesh = SimTK::ContactGeometry::TriangleMesh;
-
 struct Best {
   double value = std::numeric_limits<double>::infinity();
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  bool found = false;
 };
+
+// m added to a hint's value before it bounds the search: far above the rounding of a point
+// taken from one frame to another, far below any difference the search resolves.
+constexpr double kHintSlack = 1e-9;
 
 double supportValue(const Eigen::Vector3d& p, double radius) {
   return p.x() - std::sqrt(std::max(0.0, radius * radius - p.z() * p.z()));
@@ -35,7 +40,7 @@ double supportValue(const Eigen::Vector3d& p, double radius) {
 
 void consider(const Eigen::Vector3d& p, double radius, Best& best) {
   const double value = supportValue(p, radius);
-  if (value < best.value) best = Best{value, p};
+  if (value < best.value) best = Best{value, p, true};
 }
 
 // Minimum of g along p0 -> p1, restricted to |z| <= radius.
@@ -94,16 +99,25 @@ void triangleMinimum(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const E
 }  // namespace
 
 struct SupportFinder::Impl {
-  std::unique_ptr<TriMesh> tree;
-  detail::FlatObbTree flat_tree;
-  Eigen::Matrix3Xd vertices;
-  Eigen::Matrix3Xi faces;
+  std::shared_ptr<const detail::ObjectTree> object;  // shared with the renderer
+  const detail::FlatObbTree& flat_tree;
+  const Eigen::Matrix3Xd& vertices;
+  const Eigen::Matrix3Xi& faces;
+
+  explicit Impl(std::shared_ptr<const detail::ObjectTree> tree)
+      : object(std::move(tree)),
+        flat_tree(object->flat),
+        vertices(object->vertices),
+        faces(object->faces) {}
 
   struct Pending {
     int node;
     double bound;
   };
   mutable std::vector<Pending> stack;
+
+  bool search(const Eigen::Isometry3d& frame_from_object, double radius, double half_length,
+              double above, CylinderSupport& out) const;
 
   // Lower bound of g over a tree node's box, or +inf when the box misses the cylinder's reach.
   static double lowerBound(const detail::FlatObbNode& box,
@@ -120,30 +134,8 @@ struct SupportFinder::Impl {
   }
 };
 
-SupportFinder::SupportFinder(const geometry::TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
-  std::vector<SimTK::Vec3> vertices(mesh.vertexCount());
-  for (int i = 0; i < mesh.vertexCount(); ++i) {
-    vertices[i] = SimTK::Vec3(mesh.vertices(0, i), mesh.vertices(1, i), mesh.vertices(2, i));
-  }
-  const std::vector<int> faces(mesh.faces.data(), mesh.faces.data() + 3 * mesh.faceCount());
-  try {
-    impl_->tree = std::make_unique<TriMesh>(vertices, faces);
-  } catch (const std::exception& error) {
-    throw std::invalid_argument(std::string("SupportFinder: not a closed triangle mesh: ") +
-                                error.what());
-  }
-  const TriMesh& tree = *impl_->tree;
-  impl_->vertices.resize(3, tree.getNumVertices());
-  for (int i = 0; i < tree.getNumVertices(); ++i) {
-    const SimTK::Vec3& v = tree.getVertexPosition(i);
-    impl_->vertices.col(i) = Eigen::Vector3d(v[0], v[1], v[2]);
-  }
-  impl_->faces.resize(3, tree.getNumFaces());
-  for (int f = 0; f < tree.getNumFaces(); ++f) {
-    for (int k = 0; k < 3; ++k)
-      impl_->faces(k, f) = tree.getFaceVertex(f, k);
-  }
-  impl_->flat_tree = detail::flattenObbTree(tree);
+SupportFinder::SupportFinder(const geometry::TriangleMesh& mesh)
+    : impl_(std::make_unique<Impl>(detail::sharedObjectTree(mesh, "SupportFinder"))) {
   impl_->stack.reserve(impl_->flat_tree.nodes.size() + 2);
 }
 
@@ -152,10 +144,29 @@ SupportFinder::SupportFinder(SupportFinder&&) noexcept = default;
 SupportFinder& SupportFinder::operator=(SupportFinder&&) noexcept = default;
 
 bool SupportFinder::find(const Eigen::Isometry3d& frame_from_object, double radius,
-                         double half_length, CylinderSupport& out) const {
-  Impl& impl = *impl_;
+                         double half_length, CylinderSupport& out,
+                         const Eigen::Vector3d* hint) const {
+  if (hint != nullptr) {
+    const Eigen::Vector3d p = frame_from_object * *hint;
+    if (std::abs(p.y()) <= half_length && std::abs(p.z()) <= radius &&
+        impl_->search(frame_from_object, radius, half_length, supportValue(p, radius) + kHintSlack,
+                      out)) {
+      return true;
+    }
+  }
+  return impl_->search(frame_from_object, radius, half_length,
+                       std::numeric_limits<double>::infinity(), out);
+}
+
+// Branch and bound from `above`: only points whose value lies below it are taken. Nodes are
+// visited in the same order whatever `above` is (by their own bounds), so while the minimum
+// lies below it the first point found with the minimum value is the same.
+bool SupportFinder::Impl::search(const Eigen::Isometry3d& frame_from_object, double radius,
+                                 double half_length, double above, CylinderSupport& out) const {
+  const Impl& impl = *this;
   const std::vector<detail::FlatObbNode>& nodes = impl.flat_tree.nodes;
   Best best;
+  best.value = above;
   impl.stack.clear();
   impl.stack.push_back({0, Impl::lowerBound(nodes[0], frame_from_object, radius, half_length)});
   while (!impl.stack.empty()) {
@@ -186,7 +197,7 @@ bool SupportFinder::find(const Eigen::Isometry3d& frame_from_object, double radi
       impl.stack.push_back({node.second, second_bound});
     }
   }
-  if (!std::isfinite(best.value)) return false;
+  if (!best.found) return false;
   out.offset = best.value;
   out.contact = best.point;
   return true;
