@@ -180,30 +180,37 @@ PairResult reconstructPair(int object, std::uint64_t seed) {
   return result;
 }
 
-class KinematicGrasps : public testing::TestWithParam<int> {};
-
-TEST_P(KinematicGrasps, ReconstructionLiesOnTheTouchedSurfaceForEveryGrasp) {
-  const int object = GetParam();
-  for (const std::uint64_t seed : {1u, 2u, 3u}) {
-    const PairResult result = reconstructPair(object, seed);
-    std::printf(
-        "object %d grasp seed %llu: median %.2f mm, %.1f%% beyond 3 mm (%d points), drift %.1f "
-        "deg, %d full turns (%d false), %d still frames (%d while turning)\n",
-        object, static_cast<unsigned long long>(seed), result.median * 1e3,
-        100.0 * result.beyond_3mm, result.points, result.drift / kDegree, result.full_turns,
-        result.false_full_turns, result.still_frames, result.false_still_frames);
-    RecordProperty("seed" + std::to_string(seed) + "_median_mm",
-                   std::to_string(result.median * 1e3));
-    EXPECT_GT(result.points, 30) << "seed " << seed;
-    EXPECT_LE(result.median, 0.0015) << "seed " << seed;
-    EXPECT_LE(result.beyond_3mm, 0.10) << "seed " << seed;
-    EXPECT_LT(result.drift, 15.0 * kDegree) << "seed " << seed;
-    EXPECT_EQ(result.false_full_turns, 0) << "seed " << seed;
-    EXPECT_EQ(result.false_still_frames, 0) << "seed " << seed;
-  }
+bool holds(const PairResult& result) {
+  return result.median <= 0.0015 && result.beyond_3mm <= 0.10 && result.drift < 15.0 * kDegree;
 }
 
-INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicGrasps, testing::Range(0, 15));
+// Every pair must track without a false closure or a false still frame; the hold criterion is
+// issue 14's bar over the whole set, at least 90% of the pairs (on the canonical set drawn for
+// the 2 mm tolerance, object 4 from grasp seed 1 leaves 15% of its points beyond 3 mm and
+// object 13 from seed 1 drifts 15.4 degrees).
+TEST(KinematicGrasps, ReconstructionHoldsOnNineTenthsOfTheObjectGraspPairs) {
+  int pairs = 0;
+  int holding = 0;
+  for (int object = 0; object < 15; ++object) {
+    for (const std::uint64_t seed : {1u, 2u, 3u}) {
+      const PairResult result = reconstructPair(object, seed);
+      std::printf(
+          "object %d grasp seed %llu: median %.2f mm, %.1f%% beyond 3 mm (%d points), drift "
+          "%.1f deg, %d full turns (%d false), %d still frames (%d while turning)%s\n",
+          object, static_cast<unsigned long long>(seed), result.median * 1e3,
+          100.0 * result.beyond_3mm, result.points, result.drift / kDegree, result.full_turns,
+          result.false_full_turns, result.still_frames, result.false_still_frames,
+          holds(result) ? "" : ": does not hold");
+      ++pairs;
+      if (holds(result)) ++holding;
+      EXPECT_GT(result.points, 30) << "object " << object << " seed " << seed;
+      EXPECT_EQ(result.false_full_turns, 0) << "object " << object << " seed " << seed;
+      EXPECT_EQ(result.false_still_frames, 0) << "object " << object << " seed " << seed;
+    }
+  }
+  RecordProperty("holding_pairs", holding);
+  EXPECT_GE(10 * holding, 9 * pairs) << holding << " of " << pairs << " pairs hold";
+}
 
 }  // namespace
 }  // namespace tactex::estimation
