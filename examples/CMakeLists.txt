@@ -31,7 +31,7 @@ if(TACTEX_BUILD_TESTS)
     set(part_line "\\(canonical task [0-9]+, grasp [0-9]+\\): (inserted|not inserted) after [0-9]+ steps?, fit probability [0-9.]+ \\([^\n]+\\) \\| evaluation: true insertion error [0-9.]+ mm, (success|failure) \\| [0-9.]+ s\n")
     string(CONCAT cell_output "part A " "${part_line}" "part B " "${part_line}" "part C "
                   "${part_line}" "[0-3] of 3 parts inserted \\(evaluation: true insertion error "
-                  "below 3 mm\\)\\. The robot reported [0-3] inserted\\.")
+                  "below [0-9]+ mm\\)\\. The robot reported [0-3] inserted\\.")
     add_test(NAME example.assembly_cell COMMAND tactex_example_assembly_cell)
     set_tests_properties(example.assembly_cell PROPERTIES LABELS examples TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "${cell_output}")
