@@ -304,7 +304,7 @@ void BM_InsertionClearance(benchmark::State& state) {
     }
   }
   int passes = 0;
-  bool printed = false;
+  static bool printed = false;  // once per process: Google Benchmark calls this more than once
   for (auto _ : state) {
     passes = 0;
     for (const Case& c : cases) {

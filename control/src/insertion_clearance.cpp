@@ -18,6 +18,9 @@ const Eigen::IOFormat kVectorFormat(Eigen::StreamPrecision, Eigen::DontAlignCols
 // m above the smallest distance so far where a height's distance query starts (see sweep):
 // far above the rounding of FCL's bounding-volume distances, far below any clearance.
 constexpr double kDistanceSlack = 1e-9;
+// m beyond the object's reach about the hole axis where plate faces are still checked: far
+// above rounding, so a face FCL could find touching the object is never dropped.
+constexpr double kReachSlack = 1e-6;
 
 struct SweepResult {
   bool collided = false;
@@ -82,6 +85,50 @@ SweepResult sweep(const std::shared_ptr<Model>& object_model, const Eigen::Quate
     }
   }
   return result;
+}
+
+// The largest distance of the object's points from the hole axis (plate z through the origin)
+// with its origin at `offset`: in plate x, y every point of the object, at any height, lies
+// within it (its triangles are the convex hulls of its vertices).
+double footprintRadius(const geometry::TriangleMesh& object, const Eigen::Quaterniond& rotation,
+                       const Eigen::Vector2d& offset) {
+  const Eigen::Matrix3Xd turned = rotation.toRotationMatrix() * object.vertices;
+  return ((turned.topRows<2>().colwise() + offset).colwise().norm()).maxCoeff();
+}
+
+// Distance in x, y from the axis to a triangle's projection: 0 when it covers the axis, else
+// the nearest of its edges.
+double axisDistance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  const auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+    return u.x() * v.y() - u.y() * v.x();
+  };
+  const double ab = cross(b - a, -a), bc = cross(c - b, -b), ca = cross(a - c, -c);
+  if ((ab >= 0.0 && bc >= 0.0 && ca >= 0.0) || (ab <= 0.0 && bc <= 0.0 && ca <= 0.0)) return 0.0;
+  const auto segment = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
+    const Eigen::Vector2d d = q - p;
+    const double length2 = d.squaredNorm();
+    const double t = length2 > 0.0 ? std::clamp(-p.dot(d) / length2, 0.0, 1.0) : 0.0;
+    return (p + t * d).norm();
+  };
+  return std::min({segment(a, b), segment(b, c), segment(c, a)});
+}
+
+// The faces of `mesh` whose x, y projection comes within `radius` of the axis. The others
+// cannot touch anything inside that radius, at any height: dropping them changes no collision
+// check against such an object.
+geometry::TriangleMesh facesWithin(const geometry::TriangleMesh& mesh, double radius) {
+  geometry::TriangleMesh near;
+  near.vertices = mesh.vertices;
+  near.faces.resize(3, mesh.faceCount());
+  int kept = 0;
+  for (int f = 0; f < mesh.faceCount(); ++f) {
+    const Eigen::Vector2d a = mesh.vertices.col(mesh.faces(0, f)).head<2>();
+    const Eigen::Vector2d b = mesh.vertices.col(mesh.faces(1, f)).head<2>();
+    const Eigen::Vector2d c = mesh.vertices.col(mesh.faces(2, f)).head<2>();
+    if (axisDistance(a, b, c) <= radius) near.faces.col(kept++) = mesh.faces.col(f);
+  }
+  near.faces.conservativeResize(3, kept);
+  return near;
 }
 
 }  // namespace
@@ -152,13 +199,17 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
   double low = 0.0;
   double high = options.max_depth;
   double last_collision = through.height;
-  // Collision checks alone from here: box trees answer them the same and build faster.
+  // Collision checks alone from here: box trees answer them the same and build faster, and
+  // only the plate's faces within the object's reach about the hole axis can be hit.
   const auto object_boxes = detail::toFclObbMesh(object, "predicted object");
+  const double reach = footprintRadius(object, rotation, options.lateral_offset);
   auto passes = [&](double dilation) {
-    const SweepResult result = sweep(
-        object_boxes, rotation, bounds,
-        detail::toFclObbMesh(robot::holePlateMesh(plate, {dilation, 0}), "dilated hole plate"),
-        plate.thickness, options, false, false, last_collision);
+    const geometry::TriangleMesh near =
+        facesWithin(robot::holePlateMesh(plate, {dilation, 0}), reach + kReachSlack);
+    if (near.faceCount() == 0) return true;  // the hole has grown past the object's outline
+    const SweepResult result =
+        sweep(object_boxes, rotation, bounds, detail::toFclObbMesh(near, "dilated hole plate"),
+              plate.thickness, options, false, false, last_collision);
     if (result.collided) last_collision = result.height;
     return !result.collided;
   };

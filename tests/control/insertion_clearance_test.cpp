@@ -144,6 +144,22 @@ TEST(InsertionClearance, TheClearanceIsTheExactMinimumOverTheSweptHeights) {
   }
 }
 
+// Off the hole axis the object reaches farther on one side: the bisection must measure the
+// interference there (it checks only the plate faces within the object's reach of the axis).
+TEST(InsertionClearance, AnOffAxisBarJamsByItsFarthestCorner) {
+  const auto bar = geometry::boxMesh(Eigen::Vector3d(0.010, 0.010, 0.040));
+  const robot::HolePlate plate = circularPlate(0.012, 360);
+  ClearanceOptions options;
+  options.lateral_offset = {0.003, 0.0};
+  const ClearanceReport lying = checkInsertionClearance(
+      bar, Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX())), plate,
+      options);
+  EXPECT_FALSE(lying.passes);
+  // Lying, the bar's footprint is 10 mm along x by 40 along y; shifted 3 mm along x, its far
+  // corners are at r = hypot(8, 20) mm.
+  EXPECT_NEAR(lying.interference_depth, std::hypot(0.008, 0.020) - 0.012, 1e-4);
+}
+
 TEST(InsertionClearance, RejectsAnEmptyMesh) {
   EXPECT_THROW(
       (void)checkInsertionClearance(geometry::TriangleMesh{}, Eigen::Quaterniond::Identity(),
