@@ -105,6 +105,11 @@ struct SimbodyModel::Impl {
   std::array<SimTK::Force::MobilityLinearSpring, 2> finger_spring;
   std::array<SimTK::Rotation, 2> pitch_from_sensor;
 
+  // Which roller sphere each contact surface is, by ContactSurfaceIndex (side, sphere; -1 for
+  // the object and the fixtures), filled once the topology is realized.
+  std::vector<std::pair<int, int>> roller_surface;
+  std::vector<double> sphere_y;  // roller frame y of each sphere's centre
+
   std::unique_ptr<SimTK::CPodesIntegrator> integrator;
   bool commands_changed = false;
 
@@ -165,8 +170,10 @@ void SimbodyModel::Impl::buildGripper(const SimbodyModelSpec& spec,
     // Spheres of the roller's radius centred on the axis, one per equal segment of its length:
     // their outermost points trace the cylinder's contact line.
     const int n = opt.spheres_per_roller;
+    sphere_y.clear();
     for (int k = 0; k < n; ++k) {
       const double y = gripper.roller_length * ((k + 0.5) / n - 0.5);
+      sphere_y.push_back(y);
       shell.addContactSurface(
           SimTK::Transform(SimTK::Vec3(0, y, 0)),
           SimTK::ContactSurface(SimTK::ContactGeometry::Sphere(gripper.roller_radius), gel)
@@ -224,6 +231,15 @@ void SimbodyModel::Impl::buildFixtures(const SimbodyModelSpec& spec,
 
 void SimbodyModel::Impl::initialState(const SimbodyModelSpec& spec) {
   SimTK::State s = system.realizeTopology();
+  roller_surface.assign(static_cast<std::size_t>(tracker.getNumSurfaces()), {-1, -1});
+  for (Side side : kBothSides) {
+    const int i = index(side);
+    for (int k = 0; k < static_cast<int>(sphere_y.size()); ++k) {
+      const SimTK::ContactSurfaceIndex surface =
+          tracker.getContactSurfaceIndex(roller[i].getMobilizedBodyIndex(), k);
+      roller_surface[static_cast<std::size_t>(surface)] = {i, k};
+    }
+  }
   flange.setQToFitTransform(s, toTransform(spec.world_from_flange));
   for (Side side : kBothSides)
     finger[index(side)].setQ(s, spec.finger_position[index(side)]);
@@ -352,6 +368,44 @@ Eigen::Isometry3d SimbodyModel::worldFromRoller(Side side) const {
 
 Eigen::Vector3d SimbodyModel::objectAngularVelocityInWorld() const {
   return toEigen(impl_->object.getBodyAngularVelocity(impl_->readState()));
+}
+
+std::vector<RollerContact> SimbodyModel::rollerContacts() const {
+  const SimTK::State& s = impl_->readState();
+  const SimTK::ContactSnapshot& active = impl_->tracker.getActiveContacts(s);
+  std::vector<RollerContact> out;
+  const int count = impl_->contact.getNumContactForces(s);
+  for (int n = 0; n < count; ++n) {
+    const SimTK::ContactForce& force = impl_->contact.getContactForce(s, n);
+    const SimTK::Contact& pair = active.getContactById(force.getContactId());
+    const auto roller1 = impl_->roller_surface.at(static_cast<std::size_t>(pair.getSurface1()));
+    const auto roller2 = impl_->roller_surface.at(static_cast<std::size_t>(pair.getSurface2()));
+    // Rollers only ever touch the object (one clique), so one side of a roller pair is it.
+    if (roller1.first < 0 && roller2.first < 0) continue;
+    const auto [i, k] = roller1.first >= 0 ? roller1 : roller2;
+    const SimTK::Vec3 on_surface2 = force.getForceOnSurface2()[1];
+    const SimTK::Vec3 on_object = roller1.first >= 0 ? on_surface2 : SimTK::Vec3(-on_surface2);
+    const SimTK::Vec3 p = force.getContactPoint();
+    const SimTK::MobilizedBody& shell = impl_->roller[static_cast<std::size_t>(i)];
+    const SimTK::Vec3 centre =
+        shell.findStationLocationInGround(s, SimTK::Vec3(0, impl_->sphere_y.at(k), 0));
+    const SimTK::UnitVec3 normal(p - centre);
+    const SimTK::Vec3 relative =
+        shell.findStationVelocityInGround(s, shell.findStationAtGroundPoint(s, p)) -
+        impl_->object.findStationVelocityInGround(s, impl_->object.findStationAtGroundPoint(s, p));
+    RollerContact c;
+    c.side = i == 0 ? Side::kLeft : Side::kRight;
+    c.sphere = k;
+    c.point = toEigen(p);
+    c.normal = toEigen(normal);
+    c.normal_force = SimTK::dot(on_object, normal);
+    const SimTK::Vec3 tangential = on_object - c.normal_force * normal;
+    c.tangential = toEigen(tangential);
+    c.tangential_force = tangential.norm();
+    c.slip = toEigen(relative - SimTK::dot(relative, normal) * normal);
+    out.push_back(c);
+  }
+  return out;
 }
 
 }  // namespace tactex::sim

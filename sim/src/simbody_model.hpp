@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/joints.hpp"
@@ -52,6 +53,8 @@ class SimbodyModel {
   // World <- roller sensor frame R of gripper_model.hpp, from the pitch body's pose.
   [[nodiscard]] Eigen::Isometry3d worldFromRoller(robot::Side side) const;
   [[nodiscard]] Eigen::Vector3d objectAngularVelocityInWorld() const;
+  // Every roller contact sphere's contact with the object now (see RollerContact).
+  [[nodiscard]] std::vector<RollerContact> rollerContacts() const;
 
  private:
   struct Impl;

@@ -372,6 +372,21 @@ const Oracle& SimbodyWorld::oracle() const {
   return impl_->truth;
 }
 
+std::vector<RollerContact> SimbodyWorld::rollerContacts() const {
+  // The model reports in the world frame; contacts are read in the hand frame.
+  const Eigen::Isometry3d hand =
+      robot::GripperModel::handFrame(impl_->model->worldFromFlange(), impl_->model->joints());
+  const Eigen::Isometry3d hand_from_world = hand.inverse();
+  std::vector<RollerContact> contacts = impl_->model->rollerContacts();
+  for (RollerContact& c : contacts) {
+    c.point = hand_from_world * c.point;
+    c.normal = hand_from_world.linear() * c.normal;
+    c.tangential = hand_from_world.linear() * c.tangential;
+    c.slip = hand_from_world.linear() * c.slip;
+  }
+  return contacts;
+}
+
 double SimbodyWorld::simulatedTime() const {
   return impl_->latest.time;
 }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <vector>
 
 #include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/parameter_list.hpp"
@@ -54,6 +55,21 @@ struct SimbodyWorldOptions {
   void validate() const;
 };
 
+// One roller contact sphere's contact with the object, from Simbody's compliant contact
+// resultant (the force at the patch's centre of pressure) and the relative velocity of the two
+// bodies there. Truth for evaluation and tests, like the oracle: nothing a robot measures.
+struct RollerContact {
+  robot::Side side = robot::Side::kLeft;
+  int sphere = 0;                                        // 0 .. spheres_per_roller - 1, along +y
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();       // hand frame, m
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();      // hand frame, from the roller outward
+  double normal_force = 0.0;                             // N, on the object, along -normal
+  double tangential_force = 0.0;                         // N, on the object
+  Eigen::Vector3d tangential = Eigen::Vector3d::Zero();  // hand frame, N, on the object
+  // Tangential velocity of the roller's surface minus the object's at the point, hand frame.
+  Eigen::Vector3d slip = Eigen::Vector3d::Zero();  // m/s
+};
+
 class SimbodyWorld {
  public:
   // Places the object in the grasp with the given hand <- object rotation. The table and the
@@ -70,6 +86,9 @@ class SimbodyWorld {
 
   [[nodiscard]] robot::RollerGrasper& grasper();
   [[nodiscard]] const Oracle& oracle() const;
+
+  // The roller contacts of the latest state (evaluation and tests only).
+  [[nodiscard]] std::vector<RollerContact> rollerContacts() const;
 
   // Seconds simulated since the grasp settled (the time stamp of the newest reading).
   [[nodiscard]] double simulatedTime() const;
