@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "simbody_mass_properties.hpp"
+#include "simbody_roller_contact.hpp"
 
 namespace tactex::sim {
 namespace {
@@ -108,7 +109,8 @@ struct SimbodyModel::Impl {
   // Which roller sphere each contact surface is, by ContactSurfaceIndex (side, sphere; -1 for
   // the object and the fixtures), filled once the topology is realized.
   std::vector<std::pair<int, int>> roller_surface;
-  std::vector<double> sphere_y;  // roller frame y of each sphere's centre
+  std::vector<double> sphere_y;  // roller frame y of each sphere's centre (sphere rollers)
+  bool cylinder_rollers = true;
 
   std::unique_ptr<SimTK::CPodesIntegrator> integrator;
   bool commands_changed = false;
@@ -167,17 +169,25 @@ void SimbodyModel::Impl::buildGripper(const SimbodyModelSpec& spec,
 
     const SimTK::Transform about_roller_axis = pinFrame(SimTK::Vec3(0, 1, 0));
     SimTK::Body::Rigid shell = linkBody();
-    // Spheres of the roller's radius centred on the axis, one per equal segment of its length:
-    // their outermost points trace the cylinder's contact line.
-    const int n = opt.spheres_per_roller;
     sphere_y.clear();
-    for (int k = 0; k < n; ++k) {
-      const double y = gripper.roller_length * ((k + 0.5) / n - 0.5);
-      sphere_y.push_back(y);
+    if (cylinder_rollers) {
+      // Simbody's cylinder runs along its z; the roller axis is the shell's y.
       shell.addContactSurface(
-          SimTK::Transform(SimTK::Vec3(0, y, 0)),
-          SimTK::ContactSurface(SimTK::ContactGeometry::Sphere(gripper.roller_radius), gel)
+          SimTK::Transform(SimTK::Rotation(-SimTK::Pi / 2, SimTK::XAxis), SimTK::Vec3(0)),
+          SimTK::ContactSurface(SimTK::ContactGeometry::Cylinder(gripper.roller_radius), gel)
               .joinClique(tool_clique));
+    } else {
+      // Spheres of the roller's radius centred on the axis, one per equal segment of its
+      // length: their outermost points trace the cylinder's contact line.
+      const int n = opt.spheres_per_roller;
+      for (int k = 0; k < n; ++k) {
+        const double y = gripper.roller_length * ((k + 0.5) / n - 0.5);
+        sphere_y.push_back(y);
+        shell.addContactSurface(
+            SimTK::Transform(SimTK::Vec3(0, y, 0)),
+            SimTK::ContactSurface(SimTK::ContactGeometry::Sphere(gripper.roller_radius), gel)
+                .joinClique(tool_clique));
+      }
     }
     roller[i] = SimTK::MobilizedBody::Pin(pitch[i], about_roller_axis, shell, about_roller_axis);
     roll_motion[i] = SimTK::Motion::Steady(roller[i], 0.0);
@@ -234,7 +244,8 @@ void SimbodyModel::Impl::initialState(const SimbodyModelSpec& spec) {
   roller_surface.assign(static_cast<std::size_t>(tracker.getNumSurfaces()), {-1, -1});
   for (Side side : kBothSides) {
     const int i = index(side);
-    for (int k = 0; k < static_cast<int>(sphere_y.size()); ++k) {
+    const int surfaces = cylinder_rollers ? 1 : static_cast<int>(sphere_y.size());
+    for (int k = 0; k < surfaces; ++k) {
       const SimTK::ContactSurfaceIndex surface =
           tracker.getContactSurfaceIndex(roller[i].getMobilizedBodyIndex(), k);
       roller_surface[static_cast<std::size_t>(surface)] = {i, k};
@@ -261,6 +272,9 @@ void SimbodyModel::Impl::build(const SimbodyModelSpec& spec) {
   // Rollers and fixtures never touch each other in this model (the arm keeps clear of the
   // table; see the world's notes), so one clique holds them all and only the object collides.
   const SimTK::ContactCliqueId tool_clique = SimTK::ContactSurface::createNewContactClique();
+  cylinder_rollers = spec.options.roller_shape == "cylinder";
+  if (cylinder_rollers)
+    tracker.adoptContactTracker(new RollerMeshTracker(spec.config.gripper.roller_length));
   const double object_mu = spec.options.roller_friction;  // gel pairs get exactly this
   buildGripper(spec, tool_clique);
   buildObject(spec, object_mu);
@@ -387,8 +401,11 @@ std::vector<RollerContact> SimbodyModel::rollerContacts() const {
     const SimTK::Vec3 on_object = roller1.first >= 0 ? on_surface2 : SimTK::Vec3(-on_surface2);
     const SimTK::Vec3 p = force.getContactPoint();
     const SimTK::MobilizedBody& shell = impl_->roller[static_cast<std::size_t>(i)];
-    const SimTK::Vec3 centre =
-        shell.findStationLocationInGround(s, SimTK::Vec3(0, impl_->sphere_y.at(k), 0));
+    // The surface normal points away from the sphere's centre, or from the cylinder's axis.
+    const double centre_y = impl_->cylinder_rollers
+                                ? shell.findStationAtGroundPoint(s, p)[1]
+                                : impl_->sphere_y.at(static_cast<std::size_t>(k));
+    const SimTK::Vec3 centre = shell.findStationLocationInGround(s, SimTK::Vec3(0, centre_y, 0));
     const SimTK::UnitVec3 normal(p - centre);
     const SimTK::Vec3 relative =
         shell.findStationVelocityInGround(s, shell.findStationAtGroundPoint(s, p)) -

@@ -49,8 +49,10 @@ const robot::ParameterList<SimbodyWorldOptions>& SimbodyWorldOptions::parameters
               "height of the grasp centre above the support surface at the start")
         .real("object_density", &O::object_density, "kg/m^3", ValueRange::positive(),
               "density of the object, uniform")
+        .choice("roller_shape", &O::roller_shape, {"cylinder", "spheres"},
+                "contact geometry of each roller's gel: its cylinder, or a row of spheres")
         .integer("spheres_per_roller", &O::spheres_per_roller, "", ValueRange::atLeast(1),
-                 "contact spheres standing in for each roller cylinder")
+                 "contact spheres standing in for each roller when roller_shape is spheres")
         .real("gel_stiffness", &O::gel_stiffness, "Pa", ValueRange::positive(),
               "roller gel stiffness per unit strain of the elastic layer")
         .real("gel_layer_thickness", &O::gel_layer_thickness, "m", ValueRange::positive(),
@@ -117,21 +119,30 @@ void requireFiniteWithin(double value, double limit, const std::string& what) {
   }
 }
 
-// The finger position at which one roller's sphere row first touches the object (vertices in
-// the hand frame): the largest axis distance at which some vertex is still inside a sphere.
-std::optional<double> firstContactFinger(const robot::GripperModel& g, int spheres,
+// The finger position at which one roller first touches the object (vertices in the hand
+// frame): the largest axis distance at which some vertex is still inside the roller's contact
+// geometry (its cylinder, or its row of spheres).
+std::optional<double> firstContactFinger(const robot::GripperModel& g,
+                                         const SimbodyWorldOptions& opt,
                                          const Eigen::Matrix3Xd& vertices, Side side) {
   const double r = g.roller_radius;
   const double s = robot::sign(side);
   std::optional<double> axis_distance;
-  for (int k = 0; k < spheres; ++k) {
-    const double y_k = g.roller_length * ((k + 0.5) / spheres - 0.5);
-    for (int v = 0; v < vertices.cols(); ++v) {
-      const double dy = vertices(1, v) - y_k;
-      const double rest = r * r - dy * dy - vertices(2, v) * vertices(2, v);
-      if (rest <= 0.0) continue;
-      const double needed = s * vertices(0, v) + std::sqrt(rest);
-      if (!axis_distance || needed > *axis_distance) axis_distance = needed;
+  const auto consider = [&](double rest, int v) {
+    if (rest <= 0.0) return;
+    const double needed = s * vertices(0, v) + std::sqrt(rest);
+    if (!axis_distance || needed > *axis_distance) axis_distance = needed;
+  };
+  for (int v = 0; v < vertices.cols(); ++v) {
+    const double z2 = vertices(2, v) * vertices(2, v);
+    if (opt.roller_shape == "cylinder") {
+      if (std::abs(vertices(1, v)) <= 0.5 * g.roller_length) consider(r * r - z2, v);
+      continue;
+    }
+    const int spheres = opt.spheres_per_roller;
+    for (int k = 0; k < spheres; ++k) {
+      const double dy = vertices(1, v) - g.roller_length * ((k + 0.5) / spheres - 0.5);
+      consider(r * r - dy * dy - z2, v);
     }
   }
   if (!axis_distance) return std::nullopt;
@@ -213,8 +224,7 @@ SimbodyModelSpec placeGrasp(const WorldConfig& cfg, const SimbodyWorldOptions& o
   spec.hand_from_object = Eigen::Translation3d(opt.object_offset_in_hand) * q.normalized();
   const Eigen::Matrix3Xd in_hand = spec.hand_from_object * mesh.vertices;
   for (Side side : kBothSides) {
-    const std::optional<double> contact =
-        firstContactFinger(g, opt.spheres_per_roller, in_hand, side);
+    const std::optional<double> contact = firstContactFinger(g, opt, in_hand, side);
     if (!contact || *contact < g.limits.finger_min) {
       throw std::invalid_argument(std::string("SimbodyWorld: the object does not reach the ") +
                                   sideName(side) + " roller even with the finger closed to " +

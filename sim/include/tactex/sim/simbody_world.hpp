@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "tactex/geometry/triangle_mesh.hpp"
@@ -27,8 +28,11 @@ struct SimbodyWorldOptions {
   // over the support surface's centre pointing down (hand z = world +z).
   double initial_hand_height = 0.1;
 
-  double object_density = 1000.0;      // kg/m^3
-  int spheres_per_roller = 5;          // contact spheres standing in for each cylinder
+  double object_density = 1000.0;  // kg/m^3
+  // "cylinder": each roller's gel is a finite cylinder of the roller's radius and length (the
+  // real roller); "spheres": a row of spheres_per_roller spheres on its axis (the older stand-in).
+  std::string roller_shape = "cylinder";
+  int spheres_per_roller = 5;          // contact spheres per roller when roller_shape is "spheres"
   double gel_stiffness = 3.0e6;        // Pa per unit strain of the roller gel layer
   double gel_layer_thickness = 0.003;  // m, elastic-foundation layer of the object surface
   double fixture_stiffness = 3.0e7;    // Pa per unit strain, table and plate
@@ -60,7 +64,7 @@ struct SimbodyWorldOptions {
 // bodies there. Truth for evaluation and tests, like the oracle: nothing a robot measures.
 struct RollerContact {
   robot::Side side = robot::Side::kLeft;
-  int sphere = 0;                                        // 0 .. spheres_per_roller - 1, along +y
+  int sphere = 0;  // 0 .. spheres_per_roller - 1 along +y; 0 for a cylinder roller
   Eigen::Vector3d point = Eigen::Vector3d::Zero();       // hand frame, m
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();      // hand frame, from the roller outward
   double normal_force = 0.0;                             // N, on the object, along -normal
