@@ -2,11 +2,13 @@
 // has its default, with the measurements behind it: README, "Simbody model choices".
 //
 // The model:
-//  - Rollers: Simbody has no cylinder contact, so each roller is a row of `spheres_per_roller`
-//    spheres of the roller's radius on its axis, spread over its length; the spheres' outer
-//    points trace the cylinder's contact line. Sphere - mesh contact runs the elastic-
-//    foundation model on the object's faces inside a sphere (it samples face centroids, so
-//    objects need faces small next to a contact patch).
+//  - Rollers: each roller's gel is a finite cylinder of the roller's radius and length
+//    (simbody_roller_contact.hpp: Simbody has a cylinder geometry but no tracker for it
+//    against a mesh, so ours hands the mesh faces inside the cylinder to Simbody's
+//    elastic-foundation contact). The model samples face centroids, so objects need faces
+//    small next to a contact patch. roller_shape "spheres" keeps the older stand-in, a row of
+//    `spheres_per_roller` spheres on the axis, whose bumps, tilted normals and caps past the
+//    roller ends the cylinder does not have.
 //  - Contact: gel and fixture stiffness per unit strain over an elastic-foundation layer of
 //    the object's surface, Hunt-Crossley dissipation, and regularized friction (no true
 //    stiction: a held object creeps at a rate proportional to the transition velocity).

@@ -37,7 +37,7 @@ struct SimbodyWorldOptions {
   double gel_layer_thickness = 0.003;  // m, elastic-foundation layer of the object surface
   double fixture_stiffness = 3.0e7;    // Pa per unit strain, table and plate
   double dissipation = 5.0;            // s/m, Hunt-Crossley
-  double roller_friction = 1.5;        // static = dynamic, gel on the object
+  double roller_friction = 3.0;        // static = dynamic, gel on the object
   double fixture_friction = 0.8;       // static = dynamic, table and plate on the object
   double transition_velocity = 1e-3;   // m/s, Stribeck transition of the friction model
 
