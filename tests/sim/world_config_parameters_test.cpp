@@ -130,11 +130,11 @@ TEST(KinematicOptionsParameters, DefaultsValidateAndBadValuesAreNamed) {
 TEST(SimbodyWorldOptionsParameters, DefaultsValidateAndBadValuesAreNamed) {
   EXPECT_NO_THROW(SimbodyWorldOptions{}.validate());
   EXPECT_EQ(SimbodyWorldOptions::parameters().names(),
-            (std::vector<std::string>{"initial_hand_height", "object_density", "spheres_per_roller",
-                                      "gel_stiffness", "gel_layer_thickness", "fixture_stiffness",
-                                      "dissipation", "roller_friction", "fixture_friction",
-                                      "transition_velocity", "finger_stiffness", "finger_damping",
-                                      "grip_squeeze", "accuracy", "max_bdf_order", "settle_time"}));
+            (std::vector<std::string>{
+                "initial_hand_height", "object_density", "roller_shape", "spheres_per_roller",
+                "gel_stiffness", "gel_layer_thickness", "fixture_stiffness", "dissipation",
+                "roller_friction", "fixture_friction", "transition_velocity", "finger_stiffness",
+                "finger_damping", "grip_squeeze", "accuracy", "max_bdf_order", "settle_time"}));
   EXPECT_EQ(SimbodyWorldOptions::parameters().info("max_bdf_order").default_text, "2");
 
   SimbodyWorldOptions options;
@@ -151,9 +151,9 @@ TEST(SimbodyWorldOptionsParameters, DefaultsValidateAndBadValuesAreNamed) {
       "SimbodyWorldOptions.max_bdf_order = 6, expected in [1, 5]");
   EXPECT_EQ(options.max_bdf_order, 2);
   // Checks beyond single fields: the fixtures' friction against the rollers', the offset.
-  options.fixture_friction = 3.0;
+  options.fixture_friction = 6.0;
   EXPECT_EQ(messageOf([&] { options.validate(); }),
-            "SimbodyWorldOptions.fixture_friction = 3, expected below twice roller_friction = 3");
+            "SimbodyWorldOptions.fixture_friction = 6, expected below twice roller_friction = 6");
   options = SimbodyWorldOptions{};
   options.object_offset_in_hand.z() = NAN;
   EXPECT_EQ(messageOf([&] { options.validate(); }),
