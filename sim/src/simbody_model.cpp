@@ -106,8 +106,9 @@ struct SimbodyModel::Impl {
   std::array<SimTK::Force::MobilityLinearSpring, 2> finger_spring;
   std::array<SimTK::Rotation, 2> pitch_from_sensor;
 
-  // Which roller sphere each contact surface is, by ContactSurfaceIndex (side, sphere; -1 for
-  // the object and the fixtures), filled once the topology is realized.
+  // Which roller surface each contact surface is, by ContactSurfaceIndex (side, and the sphere
+  // or 0 for a cylinder; -1 for the object and the fixtures), filled once the topology is
+  // realized.
   std::vector<std::pair<int, int>> roller_surface;
   std::vector<double> sphere_y;  // roller frame y of each sphere's centre (sphere rollers)
   bool cylinder_rollers = true;

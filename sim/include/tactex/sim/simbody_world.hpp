@@ -59,9 +59,11 @@ struct SimbodyWorldOptions {
   void validate() const;
 };
 
-// One roller contact sphere's contact with the object, from Simbody's compliant contact
-// resultant (the force at the patch's centre of pressure) and the relative velocity of the two
-// bodies there. Truth for evaluation and tests, like the oracle: nothing a robot measures.
+// One roller contact surface's contact with the object (a cylinder, or one sphere of a row),
+// from Simbody's compliant contact resultant (the force at the patch's centre of pressure) and
+// the relative velocity of the two bodies there. A patch of separate regions (a roller in a
+// notch of the object) is one resultant, its slip read at the centre of pressure. Truth for
+// evaluation and tests, like the oracle: nothing a robot measures.
 struct RollerContact {
   robot::Side side = robot::Side::kLeft;
   int sphere = 0;  // 0 .. spheres_per_roller - 1 along +y; 0 for a cylinder roller
