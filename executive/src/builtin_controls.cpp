@@ -131,7 +131,7 @@ class ParallelNode : public ControlNode {
     const int success_needed = resolveThreshold(success_port, n);
     const int failure_needed = resolveThreshold(failure_port, n);
     if (static_cast<int>(n) < success_needed || static_cast<int>(n) < failure_needed) {
-      throw RuntimeError("node " + describe() + ": " + std::to_string(n) +
+      throw NodeExecutionError("node " + describe() + ": " + std::to_string(n) +
                          " children can never reach success_count=" + std::to_string(success_port) +
                          " / failure_count=" + std::to_string(failure_port));
     }
@@ -204,7 +204,7 @@ class ParallelAllNode : public ControlNode {
     const std::size_t n = children_.size();
     const int failure_needed = resolveThreshold(requireInput<int>("max_failures"), n);
     if (static_cast<int>(n) < failure_needed) {
-      throw RuntimeError(
+      throw NodeExecutionError(
           "node " + describe() + ": " + std::to_string(n) +
           " children can never reach max_failures=" + std::to_string(failure_needed));
     }

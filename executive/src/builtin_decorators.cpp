@@ -254,7 +254,7 @@ class LoopNode : public DecoratorNode {
     }
     if (source.isString()) return TypeTraits<SharedQueue<T>>::parse(source.asStringUnchecked());
     if (source.empty()) return nullptr;
-    throw RuntimeError("node " + describe() + ": port 'queue' holds a " + source.typeName() +
+    throw NodeExecutionError("node " + describe() + ": port 'queue' holds a " + source.typeName() +
                        ", expected " + TypeTraits<SharedQueue<T>>::name());
   }
 

@@ -21,7 +21,7 @@ class SimpleNode : public Base {
   NodeStatus tick() override {
     const NodeStatus s = tick_(*this);
     if (s == NodeStatus::kRunning || s == NodeStatus::kIdle) {
-      throw RuntimeError("simple node " + this->describe() + " returned " +
+      throw NodeExecutionError("simple node " + this->describe() + " returned " +
                          std::string(toString(s)) + "; it must return SUCCESS or FAILURE" +
                          " (write a StatefulActionNode for work that takes several ticks)");
     }

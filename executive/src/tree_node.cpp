@@ -150,7 +150,7 @@ const PortBinding* TreeNode::findBinding(std::string_view port) const {
 const PortBinding& TreeNode::binding(std::string_view port) const {
   const PortBinding* b = findBinding(port);
   if (b == nullptr) {
-    throw RuntimeError("node " + describe() + " has no port named '" + std::string(port) +
+    throw NodeExecutionError("node " + describe() + " has no port named '" + std::string(port) +
                        "' (it is not among the ports its type declares)");
   }
   return *b;
@@ -177,13 +177,13 @@ Value TreeNode::getInputValue(std::string_view port) const {
 void TreeNode::setOutputValue(std::string_view port, Value value) {
   const PortBinding& b = binding(port);
   if (!b.is_reference) {
-    throw RuntimeError("node " + describe() + ": output port '" + std::string(port) +
+    throw NodeExecutionError("node " + describe() + ": output port '" + std::string(port) +
                        "' is not connected to a blackboard entry (write it as {key})");
   }
   try {
     Blackboard::writeTyped(*portEntry(port), std::move(value), b.info->type);
   } catch (const std::exception& e) {
-    throw RuntimeError("node " + describe() + ", port '" + std::string(port) + "': " + e.what());
+    throw NodeExecutionError("node " + describe() + ", port '" + std::string(port) + "': " + e.what());
   }
 }
 
@@ -294,7 +294,7 @@ NodeStatus ThreadedAction::tick() {
   joinWorker();
   if (error) std::rethrow_exception(error);
   if (result == NodeStatus::kRunning || result == NodeStatus::kIdle) {
-    throw RuntimeError("threaded action " + describe() + " returned " +
+    throw NodeExecutionError("threaded action " + describe() + " returned " +
                        std::string(toString(result)) + " from run(); it must finish");
   }
   return result;

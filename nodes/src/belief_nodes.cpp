@@ -49,7 +49,7 @@ bt::NodeStatus UpdateBelief::tick() {
   const auto points = requireInput<PointsHandle>("points");
   const int max_points = requireInput<int>("max_points");
   if (max_points < 16) {
-    throw bt::RuntimeError("node " + describe() + ": port 'max_points' = " +
+    throw bt::NodeExecutionError("node " + describe() + ": port 'max_points' = " +
                            std::to_string(max_points) + ", expected >= 16");
   }
   if (!points || points->cols() < 8) {
@@ -95,7 +95,7 @@ bt::NodeStatus ScoreOrientations::tick() {
   const auto belief = requireInput<BeliefHandle>("belief");
   const int samples = requireInput<int>("samples");
   if (samples < 2) {
-    throw bt::RuntimeError("node " + describe() + ": port 'samples' = " + std::to_string(samples) +
+    throw bt::NodeExecutionError("node " + describe() + ": port 'samples' = " + std::to_string(samples) +
                            ", expected >= 2");
   }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief to score");
@@ -107,7 +107,7 @@ bt::NodeStatus ScoreOrientations::tick() {
   scorer_->scoreOrientations(scored->samples, scored->scores);
   if (const auto fit_error = getInput<double>("fit_error")) {
     if (!(*fit_error > 0.0)) {
-      throw bt::RuntimeError("node " + describe() + ": port 'fit_error' = " +
+      throw bt::NodeExecutionError("node " + describe() + ": port 'fit_error' = " +
                              robot::formatParameterValue(*fit_error) + ", expected > 0");
     }
     // A fit is a sample whose orientation score keeps the error below the bound.
@@ -184,7 +184,7 @@ bt::NodeStatus FitLikely::tick() {
   const double probability = requireInput<double>("fit_probability");
   const double threshold = requireInput<double>("threshold");
   if (!(threshold >= 0.0 && threshold <= 1.0)) {
-    throw bt::RuntimeError("node " + describe() + ": port 'threshold' = " +
+    throw bt::NodeExecutionError("node " + describe() + ": port 'threshold' = " +
                            robot::formatParameterValue(threshold) + ", expected in [0, 1]");
   }
   const bool likely = probability >= threshold;

@@ -76,7 +76,7 @@ bt::NodeStatus PlanApproach::tick() {
   const double depth = requireInput<double>("depth");
   const double roller_margin = requireInput<double>("roller_margin");
   if (!(lift > 0.0) || !(depth > 0.0) || !(roller_margin >= 0.0)) {
-    throw bt::RuntimeError("node " + describe() +
+    throw bt::NodeExecutionError("node " + describe() +
                            ": ports 'lift' and 'depth' must be > 0 and 'roller_margin' >= 0");
   }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief");
@@ -150,7 +150,7 @@ bt::NodeStatus CheckClearance::tick() {
   requireTarget(*this, target);
   const double max_interference = requireInput<double>("max_interference");
   if (!(max_interference >= 0.0)) {
-    throw bt::RuntimeError("node " + describe() + ": port 'max_interference' = " +
+    throw bt::NodeExecutionError("node " + describe() + ": port 'max_interference' = " +
                            robot::formatParameterValue(max_interference) + ", expected >= 0");
   }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief");

@@ -39,7 +39,7 @@ bt::NodeStatus PlanReorientation::tick() {
   // A bad value in the tree is the author's mistake; fingers closed to nothing are the robot's
   // state (the object has left the hand) and fail the node like any lost grasp.
   if (given && !(*given > 0.0)) {
-    throw bt::RuntimeError("node " + describe() + ": port 'half_separation' = " +
+    throw bt::NodeExecutionError("node " + describe() + ": port 'half_separation' = " +
                            robot::formatParameterValue(*given) + ", expected > 0");
   }
   const double half_separation =

@@ -21,6 +21,13 @@
 namespace tactex::bt {
 namespace {
 
+std::size_t occurrences(const std::string& text, const std::string& part) {
+  std::size_t count = 0;
+  for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + part.size()))
+    ++count;
+  return count;
+}
+
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
@@ -230,7 +237,26 @@ TEST(FactorySimpleNodes, RunningFromASimpleActionIsAnError) {
     FAIL() << "a simple action returned RUNNING without error";
   } catch (const RuntimeError& e) {
     EXPECT_TRUE(contains(e.what(), "RUNNING")) << e.what();
-    EXPECT_TRUE(contains(e.what(), "liar")) << e.what();
+    EXPECT_EQ(occurrences(e.what(), "'liar'"), 1U) << e.what();
+  }
+}
+
+// The executive names the ticking node in front of what went wrong; an error that already
+// names it (an undeclared port here) must not get the name twice.
+TEST(FactorySimpleNodes, AnErrorInsideATickNamesTheNodeOnce) {
+  Factory factory;
+  factory.registerSimpleAction("Reader", [](TreeNode& self) {
+    (void)self.getInput<int>("undeclared");
+    return NodeStatus::kSuccess;
+  });
+  Tree tree = factory.createTreeFromText(
+      oneTree("Main", R"(<Sequence><Reader name="reader"/></Sequence>)"));
+  try {
+    tree.tickOnce();
+    FAIL() << "reading an undeclared port did not raise";
+  } catch (const NodeExecutionError& e) {
+    EXPECT_TRUE(contains(e.what(), "'undeclared'")) << e.what();
+    EXPECT_EQ(occurrences(e.what(), "'reader'"), 1U) << e.what();
   }
 }
 
