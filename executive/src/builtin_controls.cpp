@@ -131,9 +131,10 @@ class ParallelNode : public ControlNode {
     const int success_needed = resolveThreshold(success_port, n);
     const int failure_needed = resolveThreshold(failure_port, n);
     if (static_cast<int>(n) < success_needed || static_cast<int>(n) < failure_needed) {
-      throw NodeExecutionError("node " + describe() + ": " + std::to_string(n) +
-                         " children can never reach success_count=" + std::to_string(success_port) +
-                         " / failure_count=" + std::to_string(failure_port));
+      throw NodeExecutionError(
+          "node " + describe() + ": " + std::to_string(n) +
+          " children can never reach success_count=" + std::to_string(success_port) +
+          " / failure_count=" + std::to_string(failure_port));
     }
     setStatus(NodeStatus::kRunning);
     int skipped = 0;

@@ -255,7 +255,7 @@ class LoopNode : public DecoratorNode {
     if (source.isString()) return TypeTraits<SharedQueue<T>>::parse(source.asStringUnchecked());
     if (source.empty()) return nullptr;
     throw NodeExecutionError("node " + describe() + ": port 'queue' holds a " + source.typeName() +
-                       ", expected " + TypeTraits<SharedQueue<T>>::name());
+                             ", expected " + TypeTraits<SharedQueue<T>>::name());
   }
 
   NodeStatus tick() override {

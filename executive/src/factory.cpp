@@ -22,8 +22,8 @@ class SimpleNode : public Base {
     const NodeStatus s = tick_(*this);
     if (s == NodeStatus::kRunning || s == NodeStatus::kIdle) {
       throw NodeExecutionError("simple node " + this->describe() + " returned " +
-                         std::string(toString(s)) + "; it must return SUCCESS or FAILURE" +
-                         " (write a StatefulActionNode for work that takes several ticks)");
+                               std::string(toString(s)) + "; it must return SUCCESS or FAILURE" +
+                               " (write a StatefulActionNode for work that takes several ticks)");
     }
     return s;
   }

@@ -151,7 +151,7 @@ const PortBinding& TreeNode::binding(std::string_view port) const {
   const PortBinding* b = findBinding(port);
   if (b == nullptr) {
     throw NodeExecutionError("node " + describe() + " has no port named '" + std::string(port) +
-                       "' (it is not among the ports its type declares)");
+                             "' (it is not among the ports its type declares)");
   }
   return *b;
 }
@@ -178,12 +178,13 @@ void TreeNode::setOutputValue(std::string_view port, Value value) {
   const PortBinding& b = binding(port);
   if (!b.is_reference) {
     throw NodeExecutionError("node " + describe() + ": output port '" + std::string(port) +
-                       "' is not connected to a blackboard entry (write it as {key})");
+                             "' is not connected to a blackboard entry (write it as {key})");
   }
   try {
     Blackboard::writeTyped(*portEntry(port), std::move(value), b.info->type);
   } catch (const std::exception& e) {
-    throw NodeExecutionError("node " + describe() + ", port '" + std::string(port) + "': " + e.what());
+    throw NodeExecutionError("node " + describe() + ", port '" + std::string(port) +
+                             "': " + e.what());
   }
 }
 
@@ -295,7 +296,7 @@ NodeStatus ThreadedAction::tick() {
   if (error) std::rethrow_exception(error);
   if (result == NodeStatus::kRunning || result == NodeStatus::kIdle) {
     throw NodeExecutionError("threaded action " + describe() + " returned " +
-                       std::string(toString(result)) + " from run(); it must finish");
+                             std::string(toString(result)) + " from run(); it must finish");
   }
   return result;
 }

@@ -50,7 +50,7 @@ bt::NodeStatus UpdateBelief::tick() {
   const int max_points = requireInput<int>("max_points");
   if (max_points < 16) {
     throw bt::NodeExecutionError("node " + describe() + ": port 'max_points' = " +
-                           std::to_string(max_points) + ", expected >= 16");
+                                 std::to_string(max_points) + ", expected >= 16");
   }
   if (!points || points->cols() < 8) {
     return detail::failNode(*this, context_,
@@ -95,8 +95,8 @@ bt::NodeStatus ScoreOrientations::tick() {
   const auto belief = requireInput<BeliefHandle>("belief");
   const int samples = requireInput<int>("samples");
   if (samples < 2) {
-    throw bt::NodeExecutionError("node " + describe() + ": port 'samples' = " + std::to_string(samples) +
-                           ", expected >= 2");
+    throw bt::NodeExecutionError(
+        "node " + describe() + ": port 'samples' = " + std::to_string(samples) + ", expected >= 2");
   }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief to score");
   if (!scorer_) scorer_ = std::make_unique<estimation::FitScorer>(context_.scorer);
@@ -108,7 +108,7 @@ bt::NodeStatus ScoreOrientations::tick() {
   if (const auto fit_error = getInput<double>("fit_error")) {
     if (!(*fit_error > 0.0)) {
       throw bt::NodeExecutionError("node " + describe() + ": port 'fit_error' = " +
-                             robot::formatParameterValue(*fit_error) + ", expected > 0");
+                                   robot::formatParameterValue(*fit_error) + ", expected > 0");
     }
     // A fit is a sample whose orientation score keeps the error below the bound.
     const Eigen::MatrixXf& per_sample = scored->scores.per_sample;
@@ -185,7 +185,7 @@ bt::NodeStatus FitLikely::tick() {
   const double threshold = requireInput<double>("threshold");
   if (!(threshold >= 0.0 && threshold <= 1.0)) {
     throw bt::NodeExecutionError("node " + describe() + ": port 'threshold' = " +
-                           robot::formatParameterValue(threshold) + ", expected in [0, 1]");
+                                 robot::formatParameterValue(threshold) + ", expected in [0, 1]");
   }
   const bool likely = probability >= threshold;
   context_.log.note(name(), "fit probability " + robot::formatParameterValue(probability) +

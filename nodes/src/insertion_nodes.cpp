@@ -77,7 +77,7 @@ bt::NodeStatus PlanApproach::tick() {
   const double roller_margin = requireInput<double>("roller_margin");
   if (!(lift > 0.0) || !(depth > 0.0) || !(roller_margin >= 0.0)) {
     throw bt::NodeExecutionError("node " + describe() +
-                           ": ports 'lift' and 'depth' must be > 0 and 'roller_margin' >= 0");
+                                 ": ports 'lift' and 'depth' must be > 0 and 'roller_margin' >= 0");
   }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief");
   const auto options = detail::optionsFromPorts(*this, control::ApproachOptions::parameters());
@@ -151,7 +151,7 @@ bt::NodeStatus CheckClearance::tick() {
   const double max_interference = requireInput<double>("max_interference");
   if (!(max_interference >= 0.0)) {
     throw bt::NodeExecutionError("node " + describe() + ": port 'max_interference' = " +
-                           robot::formatParameterValue(max_interference) + ", expected >= 0");
+                                 robot::formatParameterValue(max_interference) + ", expected >= 0");
   }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief");
   const robot::HolePlate& plate = context_.cell.requirePlate("CheckClearance");

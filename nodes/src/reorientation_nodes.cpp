@@ -40,7 +40,7 @@ bt::NodeStatus PlanReorientation::tick() {
   // state (the object has left the hand) and fail the node like any lost grasp.
   if (given && !(*given > 0.0)) {
     throw bt::NodeExecutionError("node " + describe() + ": port 'half_separation' = " +
-                           robot::formatParameterValue(*given) + ", expected > 0");
+                                 robot::formatParameterValue(*given) + ", expected > 0");
   }
   const double half_separation =
       given.value_or(detail::leverFromFingers(grasper.model(), grasper.latest()));
