@@ -143,7 +143,8 @@ PaperModeResult PaperModeTask::run(const ExploredSection& first, const PaperMode
   sensing.points_per_section = settings.points_per_section;
   sensing.half_width = settings.band_half_width;
   sensing.touchable_only = settings.touchable_only;
-  estimation::ShapeBeliefOptions belief_options;
+  estimation::ShapeBeliefOptions belief_options = settings.belief;
+  belief_options.centre.reset();
   if (settings.known_object_centre) belief_options.centre = Eigen::Vector3d::Zero();
   estimation::ShapeBelief belief(belief_options);
   std::unique_ptr<sim::InsertionErrorEvaluator> truth;

@@ -29,13 +29,15 @@ TEST(ShapeBeliefOptions, DefaultsValidateAndEveryScalarFieldIsListed) {
   EXPECT_EQ(list.names(),
             (std::vector<std::string>{"profile_mean_and_scale_on_update", "exact_sample_limit",
                                       "fourier_features", "sample_jitter", "kernel", "noise",
-                                      "known_noise_sd", "noise_floor_sd"}));
+                                      "known_noise_sd", "noise_floor_sd", "min_signal_sd",
+                                      "max_length_scale"}));
   EXPECT_EQ(list.info("kernel").range_text, "one of: squared_exponential, matern52, matern32");
   EXPECT_EQ(list.info("kernel").default_text, "matern32");
   EXPECT_EQ(list.info("noise").default_text, "fitted");
   EXPECT_EQ(list.info("known_noise_sd").unit, "m");
   EXPECT_EQ(list.info("fourier_features").default_text, "1024");
   EXPECT_EQ(list.info("sample_jitter").range_text, ">= 0");
+  EXPECT_EQ(list.info("max_length_scale").range_text, "in [0.05, 4]");
 }
 
 TEST(ShapeBeliefOptions, ABadValueIsRefusedByTheOptionsAndTheBelief) {

@@ -139,7 +139,12 @@ const robot::ParameterList<ShapeBeliefOptions>& ShapeBeliefOptions::parameters()
         .real("known_noise_sd", &ShapeBeliefOptions::known_noise_sd, "m", ValueRange::nonNegative(),
               "the sensing's noise on a point, when noise is known")
         .real("noise_floor_sd", &ShapeBeliefOptions::noise_floor_sd, "m", ValueRange::nonNegative(),
-              "jitter added in quadrature to a known noise");
+              "jitter added in quadrature to a known noise")
+        .real("min_signal_sd", &ShapeBeliefOptions::min_signal_sd, "m", ValueRange::nonNegative(),
+              "smallest prior spread of the radius the fit may choose (0: no floor)")
+        .real("max_length_scale", &ShapeBeliefOptions::max_length_scale, "",
+              ValueRange::closed(0.05, 4.0),
+              "largest kernel length scale the fit may choose, chordal (4: no ceiling)");
     return built;
   }();
   return list;
@@ -209,6 +214,19 @@ void ShapeBelief::adopt(const Eigen::Vector3d& centre, Eigen::Matrix3Xd directio
   count_ = n;
 }
 
+GpHyperparameterBounds ShapeBelief::fitBounds(const Eigen::VectorXd& radii) const {
+  GpHyperparameterBounds bounds = GpHyperparameterBounds::forRadii(radii);
+  if (model_.known_noise_variance) {
+    bounds.min_noise_variance = bounds.max_noise_variance = *model_.known_noise_variance;
+  }
+  const double signal_floor = options_.min_signal_sd * options_.min_signal_sd;
+  bounds.min_signal_variance =
+      std::min(std::max(bounds.min_signal_variance, signal_floor), bounds.max_signal_variance);
+  bounds.max_length_scale = std::max(std::min(bounds.max_length_scale, options_.max_length_scale),
+                                     bounds.min_length_scale);
+  return bounds;
+}
+
 void ShapeBelief::fit(const Eigen::Matrix3Xd& points, std::mt19937_64& rng) {
   requireCloud(points, "ShapeBelief::fit");
   const Eigen::Vector3d centre =
@@ -216,12 +234,9 @@ void ShapeBelief::fit(const Eigen::Matrix3Xd& points, std::mt19937_64& rng) {
   Eigen::Matrix3Xd directions;
   Eigen::VectorXd radii;
   toRays(points, centre, "ShapeBelief::fit", directions, radii);
-  GpHyperparameterBounds bounds = GpHyperparameterBounds::forRadii(radii);
-  if (model_.known_noise_variance) {
-    bounds.min_noise_variance = bounds.max_noise_variance = *model_.known_noise_variance;
-  }
+  const GpHyperparameterBounds bounds = fitBounds(radii);
   std::optional<GpHyperparameters> warm;
-  if (!empty()) warm = hyper_;
+  if (!empty()) warm = bounds.clamp(hyper_);
   const GpFitResult fitted =
       fitGpHyperparameters(directions, radii, bounds, warm, options_.fit, rng, model_);
   adopt(centre, std::move(directions), std::move(radii), fitted.hyperparameters, bounds);

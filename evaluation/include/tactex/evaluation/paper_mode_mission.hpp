@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tactex/estimation/belief/direction_grid.hpp"
+#include "tactex/estimation/belief/shape_belief.hpp"
 #include "tactex/estimation/scoring/acquisition.hpp"
 #include "tactex/estimation/scoring/fit_scorer.hpp"
 #include "tactex/robot/insertion_tolerance.hpp"
@@ -43,6 +44,8 @@ struct PaperModeSettings {
   // receives the object off its axis by the estimate's error, which the 1 mm clearance rarely
   // absorbs (README "Tuning and comparing exploration policies" for what that costs).
   bool known_object_centre = true;
+  // The shape belief's model and fit (its centre is set by known_object_centre).
+  estimation::ShapeBeliefOptions belief;
 };
 
 // Where a step explores: an orientation (world <- object, insertion axis world z) and the

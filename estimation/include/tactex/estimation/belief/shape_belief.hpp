@@ -35,6 +35,13 @@ struct ShapeBeliefOptions {
   // m, added in quadrature to a known noise: the jitter that keeps the covariance of dense
   // noise-free points factorizable.
   double noise_floor_sd = 1e-5;
+  // The fit may not explain the data with a smoother or calmer surface than these allow. A
+  // band of points from one section is fitted best by a long length scale and a small signal
+  // variance, which then claims to know the unexplored rest of the object; a floor on the
+  // signal's spread (m) and a ceiling on the length scale (chordal, 2 = antipodal) keep the
+  // prior over the unexplored surface as wide as objects of this size vary. 0 and 4: no limit.
+  double min_signal_sd = 0.0;
+  double max_length_scale = 4.0;
   // The centre the radii are measured from (m). Unset: the centroid of the first fitted cloud,
   // which lies inside any object whose surface the cloud samples evenly enough.
   std::optional<Eigen::Vector3d> centre;
@@ -119,6 +126,9 @@ class ShapeBelief {
 
  private:
   void requireFitted(const char* what) const;
+  // The data's bounds (GpHyperparameterBounds::forRadii), the known noise and the options'
+  // signal floor and length-scale ceiling.
+  [[nodiscard]] GpHyperparameterBounds fitBounds(const Eigen::VectorXd& radii) const;
   void adopt(const Eigen::Vector3d& centre, Eigen::Matrix3Xd directions, Eigen::VectorXd radii,
              const GpHyperparameters& hyper, const GpHyperparameterBounds& bounds);
   [[nodiscard]] Eigen::MatrixXd crossCovariance(const Eigen::Matrix3Xd& queries) const;

@@ -1,0 +1,96 @@
+// The fit's floor on the signal spread and ceiling on the length scale: one band of a sphere
+// is explained best by a calm, smooth surface that claims to know the whole object; with the
+// limits the unexplored pole keeps about the prior's spread.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <random>
+
+#include "belief_test_support.hpp"
+#include "tactex/estimation/belief/shape_belief.hpp"
+
+namespace tactex::estimation {
+namespace {
+
+constexpr double kRadius = 0.02;
+constexpr double kHalfWidth = 0.0025;  // the ideal mode's band
+
+// One band of half-width kHalfWidth about the great circle normal to x.
+Eigen::Matrix3Xd equatorBand(std::mt19937_64& rng) {
+  const Eigen::Matrix3Xd bands =
+      testing::sphereBands(Eigen::Vector3d::Zero(), kRadius, 150, kHalfWidth, 5e-5, rng);
+  return bands.leftCols(150);
+}
+
+double poleStandardDeviation(const ShapeBelief& belief) {
+  Eigen::VectorXd mean, variance;
+  belief.predict(Eigen::Vector3d::UnitX(), mean, variance);
+  return std::sqrt(variance[0]);
+}
+
+ShapeBeliefOptions centredOptions() {
+  ShapeBeliefOptions options;
+  options.centre = Eigen::Vector3d::Zero();
+  return options;
+}
+
+TEST(ShapeBeliefPriorLimits, OneBandKeepsTheUnexploredPoleUncertain) {
+  std::mt19937_64 data_rng(5);
+  const Eigen::Matrix3Xd band = equatorBand(data_rng);
+
+  std::mt19937_64 rng(11);
+  ShapeBelief unlimited(centredOptions());
+  unlimited.fit(band, rng);
+  // A sphere's band varies by its 0.05 mm noise only: the fit calls the whole surface calm.
+  const double unlimited_sd = poleStandardDeviation(unlimited);
+  EXPECT_LT(unlimited_sd, 1e-3);
+
+  ShapeBeliefOptions options = centredOptions();
+  options.min_signal_sd = 0.005;
+  options.max_length_scale = 0.5;
+  ShapeBelief limited(options);
+  rng.seed(11);
+  limited.fit(band, rng);
+  const GpHyperparameters& hyper = limited.hyperparameters();
+  EXPECT_GE(std::sqrt(hyper.signal_variance), 0.005 * (1.0 - 1e-9));
+  EXPECT_LE(hyper.length_scale, 0.5 * (1.0 + 1e-9));
+  // The pole lies at least 2 sin((pi/2 - 0.125) / 2) = 1.32 (chordal) from every band point, 2.6
+  // length scales: the Matern 3/2 correlation there is 0.06, so the data can take little of
+  // the prior's 5 mm (a bound of 0.8 leaves room for the many correlated points).
+  EXPECT_GE(poleStandardDeviation(limited), 0.8 * 0.005);
+  // Where the band was sensed, the limited belief still knows the radius.
+  Eigen::VectorXd mean, variance;
+  limited.predict(Eigen::Vector3d::UnitY(), mean, variance);
+  EXPECT_NEAR(mean[0], kRadius, 3e-4);
+  EXPECT_LT(std::sqrt(variance[0]), 5e-4);
+}
+
+TEST(ShapeBeliefPriorLimits, AWarmStartOutsideTheLimitsIsMovedInside) {
+  std::mt19937_64 data_rng(6);
+  const Eigen::Matrix3Xd band = equatorBand(data_rng);
+  std::mt19937_64 rng(12);
+  ShapeBelief belief(centredOptions());
+  belief.fit(band, rng);
+  ShapeBeliefOptions options = centredOptions();
+  options.min_signal_sd = 0.004;
+  options.max_length_scale = 0.3;
+  ShapeBelief limited(options);
+  limited.fit(band, belief.hyperparameters());  // fixed hyperparameters outside the limits
+  rng.seed(12);
+  limited.fit(band, rng);  // the refit starts from them
+  EXPECT_GE(std::sqrt(limited.hyperparameters().signal_variance), 0.004 * (1.0 - 1e-9));
+  EXPECT_LE(limited.hyperparameters().length_scale, 0.3 * (1.0 + 1e-9));
+}
+
+TEST(ShapeBeliefPriorLimits, OutOfRangeLimitsAreRefused) {
+  ShapeBeliefOptions options;
+  options.max_length_scale = 0.01;
+  EXPECT_THROW(options.validate(), robot::InvalidParameter);
+  options = ShapeBeliefOptions{};
+  options.min_signal_sd = -0.001;
+  EXPECT_THROW(options.validate(), robot::InvalidParameter);
+}
+
+}  // namespace
+}  // namespace tactex::estimation
