@@ -2,6 +2,7 @@
 // outline, over generated tasks and point counts (evaluation/belief_calibration.hpp).
 // Evaluation tooling: it holds the truth, and reads it only after each fit.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -18,6 +19,7 @@
 #include "tactex/evaluation/belief_calibration.hpp"
 #include "tactex/evaluation/campaign.hpp"
 #include "tactex/executive/json.hpp"
+#include "tactex/robot/insertion_tolerance.hpp"
 #include "tool_commands.hpp"
 
 namespace tactex::cli {
@@ -43,6 +45,9 @@ std::string buildHelp() {
       "                    outline: only points that are the outermost crossing of their ray\n"
       "  --directions N    directions compared (default 10000)\n"
       "  --seed S          seed of the points and the fit's restarts (default 1)\n"
+      "  --score           also score every candidate orientation against the task's hole\n"
+      "                    (64 joint samples, as the missions do) and judge the best one by\n"
+      "                    the truth: does it fit within 2 mm? (the belief's ceiling)\n"
       "  --out DIR         results.csv (one row per task and count) and summary.json\n"
       "\n"
       "Belief (ShapeBeliefOptions):\n";
@@ -90,7 +95,16 @@ std::string progressLine(const evaluation::BeliefCalibrationRow& row, std::size_
        << " mm, confidently wrong " << fixed(c.confidently_wrong, 3) << "; length scale "
        << fixed(h.length_scale, 3) << ", noise sd " << fixed(std::sqrt(h.noise_variance) * 1e3, 3)
        << " mm, fit " << fixed(row.fit_seconds, 2) << " s";
+  if (std::isfinite(row.best_true_error)) {
+    line << "; best orientation misses by " << fixed(row.best_true_error * 1e3, 2)
+         << " mm, fit probability " << fixed(row.best_fit_probability, 2);
+  }
   return line.str();
+}
+
+// Empty for NaN (not measured).
+std::string optionalFixed(double value, int decimals) {
+  return std::isfinite(value) ? fixed(value, decimals) : std::string();
 }
 
 void writeResults(const std::filesystem::path& file,
@@ -98,7 +112,8 @@ void writeResults(const std::filesystem::path& file,
   std::ofstream out(file);
   out << "task_seed,points,directions,missed,coverage,coverage_noisy,median_error_mm,"
          "p90_error_mm,max_error_mm,p90_overshoot_mm,median_sd_mm,p90_sd_mm,confidently_wrong,"
-         "length_scale,signal_sd_mm,noise_sd_mm,mean_mm,fit_seconds,error\n";
+         "length_scale,signal_sd_mm,noise_sd_mm,mean_mm,fit_seconds,best_true_error_mm,"
+         "best_fit_probability,error\n";
   for (const auto& row : rows) {
     const evaluation::BeliefCalibration& c = row.calibration;
     const estimation::GpHyperparameters& h = row.hyperparameters;
@@ -110,7 +125,8 @@ void writeResults(const std::filesystem::path& file,
         << fixed(c.confidently_wrong, 4) << "," << fixed(h.length_scale, 4) << ","
         << fixed(std::sqrt(h.signal_variance) * 1e3, 3) << ","
         << fixed(std::sqrt(h.noise_variance) * 1e3, 4) << "," << fixed(h.mean * 1e3, 3) << ","
-        << fixed(row.fit_seconds, 3) << "," << bt::jsonQuote(row.error) << "\n";
+        << fixed(row.fit_seconds, 3) << "," << optionalFixed(row.best_true_error * 1e3, 3) << ","
+        << optionalFixed(row.best_fit_probability, 3) << "," << bt::jsonQuote(row.error) << "\n";
   }
   if (!out) throw std::runtime_error(file.string() + ": write failed");
 }
@@ -129,7 +145,7 @@ nlohmann::json summarize(const std::vector<evaluation::BeliefCalibrationRow>& ro
   nlohmann::json per_count = nlohmann::json::array();
   for (int count : counts) {
     std::vector<double> coverage, noisy, median_error, p90_error, median_sd, wrong, seconds;
-    int failed = 0;
+    int failed = 0, scored = 0, best_fits = 0;
     for (const auto& row : rows) {
       if (row.points != count) continue;
       if (!row.error.empty()) {
@@ -143,6 +159,10 @@ nlohmann::json summarize(const std::vector<evaluation::BeliefCalibrationRow>& ro
       median_sd.push_back(row.calibration.median_sd);
       wrong.push_back(row.calibration.confidently_wrong);
       seconds.push_back(row.fit_seconds);
+      if (std::isfinite(row.best_true_error)) {
+        ++scored;
+        if (row.best_true_error < robot::kInsertionTolerance) ++best_fits;
+      }
     }
     const auto mean = [](const std::vector<double>& v) {
       double sum = 0.0;
@@ -164,7 +184,9 @@ nlohmann::json summarize(const std::vector<evaluation::BeliefCalibrationRow>& ro
           p90_error.empty() ? 0.0 : *std::max_element(p90_error.begin(), p90_error.end()) * 1e3},
          {"median_sd_mm_median", median(median_sd) * 1e3},
          {"confidently_wrong_mean", mean(wrong)},
-         {"fit_seconds_median", median(seconds)}});
+         {"fit_seconds_median", median(seconds)},
+         {"scored_tasks", scored},
+         {"best_orientation_truly_fits", best_fits}});
   }
   return per_count;
 }
@@ -175,7 +197,7 @@ int runBeliefEvaluationCommand(const std::vector<std::string>& args) {
   addFlags(estimation::GpFitOptions::parameters(), generic, kFitPrefix);
   std::set<std::string> flags{"--seeds", "--points", "--from", "--directions", "--seed", "--out"};
   flags.insert(generic.begin(), generic.end());
-  const ParsedArgs parsed = parseArgs(args, flags, {});
+  const ParsedArgs parsed = parseArgs(args, flags, {"--score"});
   if (!parsed.positional.empty()) throw UsageError("unexpected argument " + parsed.positional[0]);
   const auto out_text = parsed.value("--out");
   if (!out_text) throw UsageError("--out is required");
@@ -199,6 +221,7 @@ int runBeliefEvaluationCommand(const std::vector<std::string>& args) {
   }
   settings.directions = static_cast<int>(directions);
   settings.seed = parsed.count("--seed", 1);
+  if (parsed.has("--score")) settings.score_samples = 64;
   setFromFlags(parsed, estimation::ShapeBeliefOptions::parameters(), settings.belief);
   setFromFlags(parsed, estimation::GpFitOptions::parameters(), settings.belief.fit, kFitPrefix);
   try {
@@ -228,6 +251,7 @@ int runBeliefEvaluationCommand(const std::vector<std::string>& args) {
                        {"from", evaluation::toString(settings.points)},
                        {"directions", settings.directions},
                        {"seed", settings.seed},
+                       {"score_samples", settings.score_samples},
                        {"belief", belief}};
   summary["calibration_note"] =
       "coverage: share of true outline radii within the belief's mean +- 2 latent sd (no noise); "

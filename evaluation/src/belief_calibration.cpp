@@ -4,10 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
+#include "tactex/evaluation/paper_mode_mission.hpp"
 #include "tactex/sim/canonical_objects.hpp"
+#include "tactex/sim/insertion_error.hpp"
 
 namespace tactex::evaluation {
 namespace {
@@ -226,6 +229,34 @@ BeliefCalibration compareWithOutline(const estimation::ShapeBelief& belief,
   return result;
 }
 
+namespace {
+
+// Scores a belief's samples against the task's hole, as the missions do, and asks the truth
+// about the best orientation. The belief and the mesh share the object frame's origin.
+class BestOrientationJudge {
+ public:
+  BestOrientationJudge(const sim::InsertionTask& task, int samples)
+      : scorer_(paperModeScorerModel(task)), truth_(task.mesh, task.hole), samples_(samples) {}
+
+  void judge(const estimation::ShapeBelief& belief, std::mt19937_64& rng,
+             BeliefCalibrationRow& row) {
+    estimation::SurfaceSamples samples = belief.sample(scorer_.model().sharedGrid(), samples_, rng);
+    samples.holdRadiiAtLeast();
+    scorer_.scoreOrientations(samples, scores_);
+    const int best = estimation::bestOrientation(scores_);
+    row.best_fit_probability = scores_.fit_probability[best];
+    row.best_true_error = truth_.insertionError(scorer_.orientations().rotation(best));
+  }
+
+ private:
+  estimation::FitScorer scorer_;
+  sim::InsertionErrorEvaluator truth_;
+  estimation::OrientationScores scores_;
+  int samples_;
+};
+
+}  // namespace
+
 std::vector<BeliefCalibrationRow> evaluateBeliefCalibration(
     const BeliefCalibrationSettings& settings,
     const std::function<void(const BeliefCalibrationRow&)>& progress) {
@@ -243,10 +274,17 @@ std::vector<BeliefCalibrationRow> evaluateBeliefCalibration(
   options.validate();
   const Eigen::Matrix3Xd directions = sphereDirections(settings.directions);
   std::vector<BeliefCalibrationRow> rows;
+  if (settings.score_samples == 1 || settings.score_samples < 0) {
+    throw std::invalid_argument("evaluateBeliefCalibration: score_samples " +
+                                std::to_string(settings.score_samples) +
+                                ", expected 0 (no scoring) or at least 2");
+  }
   for (std::uint64_t task_seed : settings.seeds) {
     const sim::InsertionTask task = sim::generateTask(task_seed);
     const Eigen::VectorXd truth =
         outermostCrossings(task.mesh, Eigen::Vector3d::Zero(), directions);
+    std::optional<BestOrientationJudge> judge;
+    if (settings.score_samples > 0) judge.emplace(task, settings.score_samples);
     for (int count : settings.point_counts) {
       BeliefCalibrationRow row;
       row.task_seed = task_seed;
@@ -262,6 +300,7 @@ std::vector<BeliefCalibrationRow> evaluateBeliefCalibration(
             std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         row.hyperparameters = belief.hyperparameters();
         row.calibration = compareWithOutline(belief, directions, truth);
+        if (judge) judge->judge(belief, rng, row);
       } catch (const std::exception& failure) {
         row.error = failure.what();
       }

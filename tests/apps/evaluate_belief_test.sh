@@ -42,9 +42,9 @@ for f in results.csv summary.json; do
   [[ -s $out/$f ]] || fail "the run did not write $f"
 done
 [[ $(wc -l < "$out/results.csv") == 2 ]] || fail "results.csv: $(cat "$out/results.csv")"
-head -1 "$out/results.csv" | grep -q '^task_seed,points,directions,missed,coverage,coverage_noisy,median_error_mm,p90_error_mm,max_error_mm,p90_overshoot_mm,median_sd_mm,p90_sd_mm,confidently_wrong,length_scale,signal_sd_mm,noise_sd_mm,mean_mm,fit_seconds,error$' ||
+head -1 "$out/results.csv" | grep -q '^task_seed,points,directions,missed,coverage,coverage_noisy,median_error_mm,p90_error_mm,max_error_mm,p90_overshoot_mm,median_sd_mm,p90_sd_mm,confidently_wrong,length_scale,signal_sd_mm,noise_sd_mm,mean_mm,fit_seconds,best_true_error_mm,best_fit_probability,error$' ||
   fail "results.csv header: $(head -1 "$out/results.csv")"
-sed -n 2p "$out/results.csv" | grep -Eq '^1000,60,500,0,(0|1)\.[0-9]{4},(0|1)\.[0-9]{4},[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,""$' ||
+sed -n 2p "$out/results.csv" | grep -Eq '^1000,60,500,0,(0|1)\.[0-9]{4},(0|1)\.[0-9]{4},[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,[0-9.]+,,,""$' ||
   fail "results.csv row: $(sed -n 2p "$out/results.csv")"
 [[ $(grep -c '^\[1/1\] task 1000, 60 points: calibration ' "$work/one.err") == 1 ]] ||
   fail "progress on stderr: $(cat "$work/one.err")"
@@ -53,3 +53,17 @@ grep -q '"kernel": "squared_exponential"' "$out/summary.json" ||
 grep -q '"from": "outline"' "$out/summary.json" || fail "summary.json lacks the point source"
 grep -q '"coverage_mean"' "$work/one.out" || fail "summary line: $(cat "$work/one.out")"
 echo "one task: $(sed -n 2p "$out/results.csv")"
+
+# Scored: the best orientation of a belief fitted to 300 surface points, judged by the truth.
+out=$work/scored
+"$tactex" evaluate belief --seeds 1001 --points 300 --directions 500 --score --out "$out" \
+  > "$work/scored.out" 2> "$work/scored.err"
+row=$(sed -n 2p "$out/results.csv")
+[[ $row =~ ,([0-9]+\.[0-9]{3}),([01]\.[0-9]{3}),\"\"$ ]] || fail "scored row: $row"
+error_mm=${BASH_REMATCH[1]}
+grep -q "best orientation misses by " "$work/scored.err" || fail "scored progress: $(cat "$work/scored.err")"
+# The summary counts the task as truly fitting exactly when its best misses by less than 2 mm.
+expected=$(awk -v e="$error_mm" 'BEGIN { print (e < 2.0) ? 1 : 0 }')
+grep -q "\"best_orientation_truly_fits\":$expected" "$work/scored.out" ||
+  fail "summary's count for a best missing by $error_mm mm: $(cat "$work/scored.out")"
+echo "scored: $row"

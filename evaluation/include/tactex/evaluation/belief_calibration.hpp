@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -85,6 +86,10 @@ struct BeliefCalibrationSettings {
   int directions = 10000;
   std::uint64_t seed = 1;  // the points and the fit's restarts derive from it per task and count
   estimation::ShapeBeliefOptions belief;  // its centre is set to the object frame's origin
+  // Also score every candidate orientation against the task's hole with this many joint
+  // samples and judge the best one by the truth: the belief's ceiling, what a mission fed
+  // these points could insert at best (0: not scored).
+  int score_samples = 0;
 };
 
 struct BeliefCalibrationRow {
@@ -93,6 +98,10 @@ struct BeliefCalibrationRow {
   BeliefCalibration calibration;
   estimation::GpHyperparameters hyperparameters;
   double fit_seconds = 0.0;
+  // With score_samples: the true insertion error of the belief's best orientation (m) and the
+  // fit probability the belief gives it; NaN otherwise.
+  double best_true_error = std::numeric_limits<double>::quiet_NaN();
+  double best_fit_probability = std::numeric_limits<double>::quiet_NaN();
   std::string error;  // non-empty when the fit threw; the numbers are then unset
 };
 
