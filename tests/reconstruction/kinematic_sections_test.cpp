@@ -270,5 +270,41 @@ TEST_P(KinematicSections, LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
 
 INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicSections, testing::Values(0, 1, 2));
 
+// Closing the second section moves only its own keyframes: the first section's poses stay bit
+// for bit where its own closing put them (ReconstructorOptions::freeze_closed_revolutions; with
+// it off they move), the second section's own full turn is found and closed (every closure it
+// records has a new later keyframe, and some full turn lies wholly in the new section), and the
+// tracked drift stays a fraction of the odometry's.
+TEST(KinematicSectionClosing, TheClosedSectionStaysAndTheNewTurnCloses) {
+  SectionScan scan(sim::canonicalTask(0), Eigen::Quaterniond::Identity());
+  ASSERT_TRUE(scan.rollUntilClosed(0.1 * 2.0 * M_PI, 1.6 * 2.0 * M_PI));
+  static_cast<void>(scan.close());
+  const std::vector<Eigen::Isometry3d> settled = scan.reconstructor().keyframePoses();
+  const std::size_t settled_loops = scan.reconstructor().loopClosures().size();
+  const int first_new = static_cast<int>(settled.size());
+  scan.pitch(kPitchStep);
+  ASSERT_TRUE(scan.rollUntilClosed(0.1 * 2.0 * M_PI, 1.6 * 2.0 * M_PI));
+  const SectionDrift second = scan.close();
+
+  const std::vector<Eigen::Isometry3d> poses = scan.reconstructor().keyframePoses();
+  ASSERT_GT(poses.size(), settled.size());
+  for (std::size_t k = 0; k < settled.size(); ++k)
+    EXPECT_TRUE(poses[k].matrix() == settled[k].matrix()) << "keyframe " << k << " moved";
+  const std::vector<LoopClosureRecord>& loops = scan.reconstructor().loopClosures();
+  ASSERT_GT(loops.size(), settled_loops);
+  int new_turns = 0;
+  for (std::size_t i = settled_loops; i < loops.size(); ++i) {
+    EXPECT_GE(loops[i].later, first_new) << "closure " << i << " joins settled keyframes only";
+    if (loops[i].full_turn && loops[i].earlier >= first_new) ++new_turns;
+  }
+  EXPECT_GT(new_turns, 0);
+  EXPECT_GT(second.loops, 0);
+  EXPECT_LT(second.tracked, 0.25 * second.odometry);
+  std::printf("two sections of object 0: %zu + %zu keyframes, %d new full turns, drift %.2f deg "
+              "(odometry %.2f)\n",
+              settled.size(), poses.size() - settled.size(), new_turns, second.tracked / kDegree,
+              second.odometry / kDegree);
+}
+
 }  // namespace
 }  // namespace tactex::estimation

@@ -105,12 +105,12 @@ std::vector<LoopCandidate> findRevolutionCandidates(const std::vector<ContactSig
 }
 
 std::vector<LoopCandidate> findLoopCandidates(const std::vector<KeyframeFootprint>& footprints,
-                                              const LoopClosureOptions& options) {
+                                              const LoopClosureOptions& options, int first_later) {
   std::vector<LoopCandidate> candidates;
   const int count = static_cast<int>(footprints.size());
   const int stride = std::max(1, options.stride);
   int eligible = 0;
-  for (int later = 0; later < count; ++later) {
+  for (int later = std::max(0, first_later); later < count; ++later) {
     const double turned = footprints[later].turned;
     if (footprints[0].turned > turned - options.min_turn) continue;  // nothing far enough back
     if (eligible++ % stride != 0) continue;

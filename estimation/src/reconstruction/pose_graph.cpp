@@ -36,10 +36,11 @@ int findRoot(std::vector<int>& parent, int node) {
 
 }  // namespace
 
-int PoseGraph::addNode(const Eigen::Isometry3d& pose) {
+int PoseGraph::addNode(const Eigen::Isometry3d& pose, bool fixed) {
   if (!pose.matrix().allFinite())
     throw std::invalid_argument("PoseGraph::addNode: pose not finite");
   poses_.push_back(pose);
+  fixed_.push_back(fixed || poses_.size() == 1);
   return nodeCount() - 1;
 }
 
@@ -80,20 +81,28 @@ double PoseGraph::cost() const {
 PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) {
   PoseGraphSummary summary;
   summary.initial_cost = summary.final_cost = cost();
-  const int free_nodes = nodeCount() - 1;
+  // Each free node's variables are a 6-block of the system, in node order; fixed nodes have
+  // none (-1).
+  std::vector<int> block(nodeCount(), -1);
+  int free_nodes = 0;
+  for (int node = 0; node < nodeCount(); ++node)
+    if (!fixed_[node]) block[node] = 6 * free_nodes++;
   if (free_nodes <= 0) {
     summary.converged = true;
     return summary;
   }
+  // Every fixed node joins one set (the fixed world); a free node outside it is singular.
   std::vector<int> parent(nodeCount());
   std::iota(parent.begin(), parent.end(), 0);
+  for (int node = 1; node < nodeCount(); ++node)
+    if (fixed_[node]) parent[findRoot(parent, node)] = findRoot(parent, 0);
   for (const PoseGraphEdge& edge : edges_) {
     parent[findRoot(parent, edge.from)] = findRoot(parent, edge.to);
   }
   for (int node = 1; node < nodeCount(); ++node) {
     if (findRoot(parent, node) != findRoot(parent, 0)) {
       throw std::runtime_error("PoseGraph::optimize: node " + std::to_string(node) +
-                               " is not connected to node 0");
+                               " is not connected to a fixed node");
     }
   }
 
@@ -119,12 +128,12 @@ PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) 
       const int nodes[2] = {edge.from, edge.to};
       const geometry::Matrix6d* jacobians[2] = {&j_from, &j_to};
       for (int a = 0; a < 2; ++a) {
-        if (nodes[a] == 0) continue;  // the fixed node has no variables
-        const int row = 6 * (nodes[a] - 1);
+        if (block[nodes[a]] < 0) continue;  // a fixed node has no variables
+        const int row = block[nodes[a]];
         gradient.segment<6>(row) += jacobians[a]->transpose() * edge.information * e;
         for (int b = 0; b < 2; ++b) {
-          if (nodes[b] == 0) continue;
-          const int col = 6 * (nodes[b] - 1);
+          if (block[nodes[b]] < 0) continue;
+          const int col = block[nodes[b]];
           const geometry::Matrix6d block =
               jacobians[a]->transpose() * edge.information * *jacobians[b];
           for (int i = 0; i < 6; ++i)
@@ -157,9 +166,10 @@ PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) 
       }
       const Eigen::VectorXd step = -solver.solve(gradient);
       for (int node = 1; node < nodeCount(); ++node) {
+        if (block[node] < 0) continue;
         // Kept on SO(3) over many updates.
-        poses_[node] = geometry::nearestRigid(previous[node] *
-                                              geometry::se3Exp(step.segment<6>(6 * (node - 1))));
+        poses_[node] =
+            geometry::nearestRigid(previous[node] * geometry::se3Exp(step.segment<6>(block[node])));
       }
       const double new_cost = cost();
       if (new_cost <= summary.final_cost * (1.0 + 1e-12) + 1e-300) {

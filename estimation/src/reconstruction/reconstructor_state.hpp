@@ -15,6 +15,7 @@
 #include "tactex/estimation/reconstruction/rolling_odometry.hpp"
 #include "tactex/estimation/reconstruction/tactile_patch.hpp"
 #include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
+#include "tactex/estimation/reconstruction/voxel_occupancy.hpp"
 #include "tactex/robot/joints.hpp"
 
 namespace tactex::estimation::detail {
@@ -35,7 +36,10 @@ void stackPatches(const std::array<TactilePatch, 2>& patches, const std::array<b
 
 struct ReconstructorState {
   explicit ReconstructorState(const ReconstructorOptions& options)
-      : sequential(options.sequential), loop(options.loop), revisit(options.revisit) {}
+      : sequential(options.sequential),
+        loop(options.loop),
+        revisit(options.revisit),
+        settled_cells(options.rotation_centre.voxel_leaf) {}
 
   bool started = false;
   int revolution_first = 0;  // first keyframe after the previous closeRevolution()
@@ -66,6 +70,11 @@ struct ReconstructorState {
   PatchRegistration sequential;         // target: the newest keyframe
   PatchRegistration loop;               // full-turn closures
   PatchRegistration revisit;            // footprint closures
+  // The keyframes before revolution_first at their closed poses (object frame), kept when
+  // freeze_closed_revolutions is on: their cells for the rotation-centre search, and the cloud
+  // voxelized per revolution for the centring between the contacts.
+  VoxelOccupancy settled_cells;
+  Eigen::Matrix3Xd settled_cloud = Eigen::Matrix3Xd(3, 0);
 };
 
 }  // namespace tactex::estimation::detail

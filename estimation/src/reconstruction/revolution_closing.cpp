@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "pose_graph_edges.hpp"
+#include "tactex/estimation/reconstruction/cloud_merge.hpp"
 #include "tactex/estimation/reconstruction/rotation_centre.hpp"
 #include "tactex/geometry/se3.hpp"
 
@@ -42,23 +43,55 @@ ClosureCandidates closureCandidates(int pass, const std::vector<Keyframe>& keyfr
                                     const RevolutionClosure& closure,
                                     const LoopClosureOptions& options) {
   ClosureCandidates found;
-  if (pass > 0)
-    found.candidates = findLoopCandidates(footprintsAt(keyframes, closure.poses), options);
+  if (pass > 0) {
+    found.candidates =
+        findLoopCandidates(footprintsAt(keyframes, closure.poses), options, closure.first);
+  }
   found.by_footprint = found.candidates.size();
-  found.candidates.insert(found.candidates.end(), closure.revolutions.begin(),
-                          closure.revolutions.end());
+  // A settled revolution's full turns join settled keyframes only: nothing to measure.
+  const std::vector<LoopCandidate>& turns =
+      closure.first > 0 ? closure.new_revolutions : closure.revolutions;
+  found.candidates.insert(found.candidates.end(), turns.begin(), turns.end());
   return found;
 }
 
-// The graph of the poses and the chain, before any closure.
-PoseGraph chainGraph(const RevolutionClosure& closure) {
-  PoseGraph graph;
-  for (const Eigen::Isometry3d& pose : closure.poses)
-    graph.addNode(pose);
-  for (const PoseGraphEdge& edge : closure.chain_edges)
-    graph.addEdge(edge);
-  return graph;
-}
+// The pose graph of one closing. Every moving keyframe is a free node; a settled keyframe is a
+// fixed node, added when an edge reaches it (the one before the first moving keyframe always
+// is: the chain joins them), and edges between two settled keyframes stay out. With nothing
+// settled, node k is keyframe k (node 0 fixed: it defines the object frame).
+class ClosureGraph {
+ public:
+  explicit ClosureGraph(const RevolutionClosure& closure)
+      : closure_(closure), node_of_(closure.poses.size(), -1) {
+    if (closure.first > 0) nodeOf(closure.first - 1);
+    for (std::size_t k = static_cast<std::size_t>(closure.first); k < closure.poses.size(); ++k)
+      node_of_[k] = graph_.addNode(closure.poses[k]);
+    for (const PoseGraphEdge& edge : closure.chain_edges)
+      addEdge(edge);
+  }
+
+  // `edge` between keyframes, unless both are settled.
+  void addEdge(PoseGraphEdge edge) {
+    if (edge.from < closure_.first && edge.to < closure_.first) return;
+    edge.from = nodeOf(edge.from);
+    edge.to = nodeOf(edge.to);
+    graph_.addEdge(edge);
+  }
+
+  PoseGraph& graph() { return graph_; }
+  [[nodiscard]] int node(int keyframe) const { return node_of_[keyframe]; }
+
+ private:
+  int nodeOf(int keyframe) {
+    int& node = node_of_[keyframe];
+    if (node < 0) node = graph_.addNode(closure_.poses[keyframe], true);
+    return node;
+  }
+
+  const RevolutionClosure& closure_;
+  std::vector<int> node_of_;  // per keyframe, -1: not in the graph
+  PoseGraph graph_;
+};
 
 // ICP of the later keyframe of `candidate` onto a submap of the keyframes around the earlier
 // one (in the earlier keyframe's hand frame), from `seed`.
@@ -89,7 +122,7 @@ RegistrationResult registerClosure(const LoopCandidate& candidate, const Eigen::
 // information). A footprint revisit stands only when ICP accepts it.
 LoopClosureRecord addClosure(const LoopCandidate& candidate, bool full_turn,
                              const ReconstructorOptions& options, ReconstructorState& state,
-                             const RevolutionClosure& closure, PoseGraph& graph) {
+                             const RevolutionClosure& closure, ClosureGraph& graph) {
   const int e = candidate.earlier;
   const int l = candidate.later;
   const std::vector<Eigen::Isometry3d>& poses = closure.poses;
@@ -115,23 +148,44 @@ LoopClosureRecord addClosure(const LoopCandidate& candidate, bool full_turn,
 }
 
 // Optimizes the graph and takes its poses; the summary keeps the first pass's initial cost.
-void optimizeGraph(int pass, PoseGraph& graph, RevolutionClosure& closure) {
-  const PoseGraphSummary optimized = graph.optimize();
+void optimizeGraph(int pass, ClosureGraph& graph, RevolutionClosure& closure) {
+  const PoseGraphSummary optimized = graph.graph().optimize();
   if (pass == 0) closure.summary.graph_initial_cost = optimized.initial_cost;
   closure.summary.graph_final_cost = optimized.final_cost;
   closure.summary.graph_iterations += optimized.iterations;
-  for (std::size_t k = 0; k < closure.poses.size(); ++k)
-    closure.poses[k] = graph.pose(static_cast<int>(k));
+  for (std::size_t k = static_cast<std::size_t>(closure.first); k < closure.poses.size(); ++k)
+    closure.poses[k] = graph.graph().pose(graph.node(static_cast<int>(k)));
+}
+
+// The moving keyframes' poses.
+std::vector<Eigen::Isometry3d> movingPoses(const RevolutionClosure& closure) {
+  return {closure.poses.begin() + closure.first, closure.poses.end()};
+}
+
+void setMovingPoses(const std::vector<Eigen::Isometry3d>& moving, RevolutionClosure& closure) {
+  std::copy(moving.begin(), moving.end(), closure.poses.begin() + closure.first);
 }
 
 // The fingers keep the object centred, so it turns about a point fixed in the hand: the poses
 // keep their rotations and take their translations from that point, whose height is the one
-// that makes the cloud most compact (rotation_centre.hpp).
-void turnAboutRotationCentre(const ReconstructorOptions& options, RevolutionClosure& closure) {
+// that makes the cloud most compact (rotation_centre.hpp). Against a settled past the moving
+// poses turn from the first keyframe's, and compactness counts the cells they add to the past's.
+void turnAboutRotationCentre(const ReconstructorOptions& options, const ReconstructorState& state,
+                             RevolutionClosure& closure) {
+  if (closure.first == 0) {
+    closure.summary.rotation_centre =
+        estimateRotationCentre(closure.poses, closure.hand_points, closure.centre_guess,
+                               Eigen::Vector3d::UnitZ(), options.rotation_centre);
+    closure.poses = aboutFixedCentre(closure.poses, closure.summary.rotation_centre);
+    return;
+  }
+  const Eigen::Isometry3d reference = closure.poses.front();
+  const std::vector<Eigen::Isometry3d> moving = movingPoses(closure);
   closure.summary.rotation_centre =
-      estimateRotationCentre(closure.poses, closure.hand_points, closure.centre_guess,
-                             Eigen::Vector3d::UnitZ(), options.rotation_centre);
-  closure.poses = aboutFixedCentre(closure.poses, closure.summary.rotation_centre);
+      estimateRotationCentre(reference, moving, closure.hand_points, state.settled_cells,
+                             closure.centre_guess, Eigen::Vector3d::UnitZ(),
+                             options.rotation_centre);
+  setMovingPoses(aboutFixedCentre(reference, moving, closure.summary.rotation_centre), closure);
 }
 
 // The fingers close on the object's two extremes along the grasp axis, which a lumpy object
@@ -143,15 +197,19 @@ void turnAboutRotationCentre(const ReconstructorOptions& options, RevolutionClos
 void centreBetweenContacts(const ReconstructorOptions& options, const ReconstructorState& state,
                            RevolutionClosure& closure) {
   const std::size_t count = state.keyframes.size();
-  std::vector<double> midpoints(count);
-  for (std::size_t k = 0; k < count; ++k)
-    midpoints[k] = state.keyframes[k].contacts.midpoint().x();
-  std::vector<Eigen::Isometry3d>& poses = closure.poses;
-  poses = centredBetweenContacts(poses, closure.hand_points, midpoints,
-                                 options.contact_centring_iterations, options.voxel_leaf);
+  const std::size_t first = static_cast<std::size_t>(closure.first);
+  std::vector<double> midpoints(count - first);
+  for (std::size_t k = first; k < count; ++k)
+    midpoints[k - first] = state.keyframes[k].contacts.midpoint().x();
+  setMovingPoses(centredBetweenContacts(movingPoses(closure), closure.hand_points, midpoints,
+                                        options.contact_centring_iterations, options.voxel_leaf,
+                                        state.settled_cloud),
+                 closure);
+  const std::vector<Eigen::Isometry3d>& poses = closure.poses;
   for (std::size_t e = 0; e < closure.chain_edges.size(); ++e) {
     if (!state.chain_from_odometry[e]) continue;
     PoseGraphEdge& edge = closure.chain_edges[e];
+    if (edge.to < closure.first) continue;  // settled: derived when its revolution closed
     edge.measured.translation() = (poses[edge.from].inverse() * poses[edge.to]).translation();
   }
 }
@@ -171,12 +229,35 @@ double medianTransmission(const std::vector<LoopCandidate>& closures,
   return *middle;
 }
 
+// The keyframes this closing moved are settled from now on: their points at the closed poses
+// join the settled cells and cloud.
+void settle(const RevolutionClosure& closure, const ReconstructorOptions& options,
+            ReconstructorState& state) {
+  const int count = static_cast<int>(state.keyframes.size());
+  Eigen::Index total = 0;
+  for (const Eigen::Matrix3Xd& points : closure.hand_points)
+    total += points.cols();
+  Eigen::Matrix3Xd object(3, total);
+  Eigen::Index column = 0;
+  for (int k = closure.first; k < count; ++k) {
+    const Eigen::Matrix3Xd& points = closure.hand_points[k - closure.first];
+    object.middleCols(column, points.cols()) = closure.poses[k].inverse() * points;
+    column += points.cols();
+  }
+  state.settled_cells.insert(object);
+  const Eigen::Matrix3Xd voxels = voxelDownsample(object, options.voxel_leaf);
+  Eigen::Matrix3Xd cloud(3, state.settled_cloud.cols() + voxels.cols());
+  cloud << state.settled_cloud, voxels;
+  state.settled_cloud.swap(cloud);
+}
+
 }  // namespace
 
 RevolutionClosure startRevolutionClosure(const ReconstructorState& state,
                                          const ReconstructorOptions& options) {
   const int count = static_cast<int>(state.keyframes.size());
   RevolutionClosure closure;
+  closure.first = options.freeze_closed_revolutions ? state.revolution_first : 0;
   closure.poses.resize(count);
   for (int k = 0; k < count; ++k)
     closure.poses[k] = state.keyframes[k].pose;
@@ -187,13 +268,15 @@ RevolutionClosure startRevolutionClosure(const ReconstructorState& state,
                              closure.new_revolutions.end());
   // The rotation-centre search starts at the mean contact midpoint and moves along the hand's
   // z (the fingers centre the object along x; its height below the roller axes is unknown).
-  closure.hand_points.resize(count);
+  closure.hand_points.resize(count - closure.first);
   for (int k = 0; k < count; ++k) {
-    Eigen::Matrix3Xd normals(3, 0);
-    closure.hand_points[k].resize(3, 0);
-    stackPatches(state.keyframes[k].patches, state.keyframes[k].touching,
-                 Eigen::Isometry3d::Identity(), closure.hand_points[k], normals);
     closure.centre_guess += state.keyframes[k].contacts.midpoint() / count;
+    if (k < closure.first) continue;
+    Eigen::Matrix3Xd normals(3, 0);
+    Eigen::Matrix3Xd& points = closure.hand_points[k - closure.first];
+    points.resize(3, 0);
+    stackPatches(state.keyframes[k].patches, state.keyframes[k].touching,
+                 Eigen::Isometry3d::Identity(), points, normals);
   }
   closure.centre_known = state.centre_known;
   closure.chain_edges = state.chain_edges;
@@ -206,7 +289,7 @@ void runClosurePass(int pass, bool last_pass, const ReconstructorOptions& option
   const ClosureCandidates found =
       closureCandidates(pass, state.keyframes, closure, options.loop_search);
   closure.summary.loop_candidates = static_cast<int>(found.candidates.size());
-  PoseGraph graph = chainGraph(closure);
+  ClosureGraph graph(closure);
   closure.loops.clear();
   for (std::size_t c = 0; c < found.candidates.size(); ++c) {
     const bool full_turn = c >= found.by_footprint;
@@ -215,7 +298,7 @@ void runClosurePass(int pass, bool last_pass, const ReconstructorOptions& option
   }
   optimizeGraph(pass, graph, closure);
   if (!options.fixed_rotation_centre) return;
-  turnAboutRotationCentre(options, closure);
+  turnAboutRotationCentre(options, state, closure);
   if (last_pass && options.contact_centring_iterations > 0) {
     centreBetweenContacts(options, state, closure);
   }
@@ -223,7 +306,9 @@ void runClosurePass(int pass, bool last_pass, const ReconstructorOptions& option
   closure.centre_known = true;
 }
 
-RevolutionSummary commitRevolutionClosure(RevolutionClosure closure, ReconstructorState& state) {
+RevolutionSummary commitRevolutionClosure(RevolutionClosure closure,
+                                          const ReconstructorOptions& options,
+                                          ReconstructorState& state) {
   RevolutionSummary summary = closure.summary;
   summary.loop_closures = 0;
   for (const LoopClosureRecord& loop : closure.loops)
@@ -235,6 +320,7 @@ RevolutionSummary commitRevolutionClosure(RevolutionClosure closure, Reconstruct
     state.keyframes[k].pose = closure.poses[k];
   state.chain_edges = std::move(closure.chain_edges);
   state.tracked = geometry::nearestRigid(since_last * closure.poses.back());
+  if (options.freeze_closed_revolutions) settle(closure, options, state);
   state.revolution_first = count;
   if (!closure.new_revolutions.empty()) {
     state.transmission = medianTransmission(closure.new_revolutions, state.signatures);

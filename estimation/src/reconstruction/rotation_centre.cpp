@@ -2,7 +2,9 @@
 // along the grasp axis (see rotation_centre.hpp).
 #include "tactex/estimation/reconstruction/rotation_centre.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
@@ -38,6 +40,14 @@ Eigen::Index occupiedVoxels(const std::vector<Eigen::Isometry3d>& poses,
 std::vector<Eigen::Isometry3d> centredBetweenContacts(
     const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
     const std::vector<double>& contact_midpoint_x, int iterations, double voxel_leaf) {
+  return centredBetweenContacts(poses, hand_points, contact_midpoint_x, iterations, voxel_leaf,
+                                Eigen::Matrix3Xd(3, 0));
+}
+
+std::vector<Eigen::Isometry3d> centredBetweenContacts(
+    const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
+    const std::vector<double>& contact_midpoint_x, int iterations, double voxel_leaf,
+    const Eigen::Matrix3Xd& settled_cloud) {
   if (poses.size() != hand_points.size() || poses.size() != contact_midpoint_x.size() ||
       !(voxel_leaf > 0.0)) {
     std::ostringstream message;
@@ -50,11 +60,17 @@ std::vector<Eigen::Isometry3d> centredBetweenContacts(
   std::vector<Eigen::Isometry3d> centred = poses;
   for (int iteration = 0; iteration < iterations; ++iteration) {
     const Eigen::Matrix3Xd cloud = voxelDownsample(objectCloud(centred, hand_points), voxel_leaf);
-    if (cloud.cols() == 0) break;
+    if (cloud.cols() == 0 && settled_cloud.cols() == 0) break;
     for (std::size_t k = 0; k < centred.size(); ++k) {
-      const Eigen::RowVectorXd along = centred[k].linear().row(0) * cloud;
-      centred[k].translation().x() =
-          contact_midpoint_x[k] - 0.5 * (along.maxCoeff() + along.minCoeff());
+      const Eigen::RowVector3d axis = centred[k].linear().row(0);
+      double high = -INFINITY, low = INFINITY;
+      for (const Eigen::Matrix3Xd* part : {&cloud, &settled_cloud}) {
+        if (part->cols() == 0) continue;
+        const Eigen::RowVectorXd along = axis * *part;
+        high = std::max(high, along.maxCoeff());
+        low = std::min(low, along.minCoeff());
+      }
+      centred[k].translation().x() = contact_midpoint_x[k] - 0.5 * (high + low);
     }
   }
   return centred;
@@ -71,6 +87,20 @@ std::vector<Eigen::Isometry3d> aboutFixedCentre(const std::vector<Eigen::Isometr
     motion.linear() = poses[k].linear() * first.transpose();
     motion.translation() = centre - motion.linear() * centre;
     moved[k] = geometry::nearestRigid(motion * poses[0]);
+  }
+  return moved;
+}
+
+std::vector<Eigen::Isometry3d> aboutFixedCentre(const Eigen::Isometry3d& reference,
+                                                const std::vector<Eigen::Isometry3d>& poses,
+                                                const Eigen::Vector3d& centre) {
+  std::vector<Eigen::Isometry3d> moved(poses.size());
+  const Eigen::Matrix3d first = reference.linear();
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    motion.linear() = poses[k].linear() * first.transpose();
+    motion.translation() = centre - motion.linear() * centre;
+    moved[k] = geometry::nearestRigid(motion * reference);
   }
   return moved;
 }
@@ -98,6 +128,40 @@ Eigen::Vector3d estimateRotationCentre(const std::vector<Eigen::Isometry3d>& pos
         occupiedVoxels(aboutFixedCentre(poses, centre), hand_points, options.voxel_leaf);
     if (fewest < 0 || voxels < fewest) {
       fewest = voxels;
+      best = centre;
+    }
+  }
+  return best;
+}
+
+Eigen::Vector3d estimateRotationCentre(const Eigen::Isometry3d& reference,
+                                       const std::vector<Eigen::Isometry3d>& poses,
+                                       const std::vector<Eigen::Matrix3Xd>& hand_points,
+                                       const VoxelOccupancy& settled, const Eigen::Vector3d& guess,
+                                       const Eigen::Vector3d& direction,
+                                       const RotationCentreOptions& options) {
+  if (poses.size() != hand_points.size() || !(options.half_range > 0.0) || !(options.step > 0.0) ||
+      !(options.voxel_leaf > 0.0) || !(direction.norm() > 0.0) ||
+      options.voxel_leaf != settled.leaf()) {
+    std::ostringstream message;
+    message << "estimateRotationCentre: " << poses.size() << " poses and " << hand_points.size()
+            << " point sets (expected equal), half_range, step, voxel_leaf and the direction "
+               "must be positive, voxel_leaf "
+            << options.voxel_leaf << " m must be the settled cells' " << settled.leaf() << " m";
+    throw std::invalid_argument(message.str());
+  }
+  const Eigen::Vector3d unit = direction.normalized();
+  const int steps = static_cast<int>(std::floor(options.half_range / options.step));
+  std::vector<std::uint64_t> scratch;
+  Eigen::Vector3d best = guess;
+  Eigen::Index fewest = -1;
+  for (int i = -steps; i <= steps; ++i) {
+    const Eigen::Vector3d centre = guess + i * options.step * unit;
+    const Eigen::Index added =
+        settled.countAdded(objectCloud(aboutFixedCentre(reference, poses, centre), hand_points),
+                           scratch);
+    if (fewest < 0 || added < fewest) {
+      fewest = added;
       best = centre;
     }
   }

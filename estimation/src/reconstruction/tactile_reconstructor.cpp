@@ -5,7 +5,7 @@
 // graph (odometry, and sequential ICP when on and accepted). Per revolution
 // (revolution_closing.hpp): full-turn closures from the contact signatures and footprint
 // revisits, ICP against a submap of earlier keyframes, then the pose graph
-// (Levenberg-Marquardt) over all keyframes.
+// (Levenberg-Marquardt) over the revolution's keyframes, those of earlier revolutions fixed.
 // Everything that can throw runs before the state is touched.
 #include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
 
@@ -78,12 +78,17 @@ void TactileReconstructor::addFrame(const robot::SensorFrame& frame) {
 RevolutionSummary TactileReconstructor::closeRevolution() {
   detail::ReconstructorState& state = *state_;
   if (state.keyframes.size() < 2) return {};
+  // Nothing new since the last closing, and the closed keyframes stay: nothing to do.
+  if (options_.freeze_closed_revolutions &&
+      state.revolution_first >= static_cast<int>(state.keyframes.size())) {
+    return {};
+  }
   detail::RevolutionClosure closure = detail::startRevolutionClosure(state, options_);
   const int passes = std::max(1, options_.loop_passes);
   for (int pass = 0; pass < passes; ++pass) {
     detail::runClosurePass(pass, pass == passes - 1, options_, state, closure);
   }
-  return detail::commitRevolutionClosure(std::move(closure), state);
+  return detail::commitRevolutionClosure(std::move(closure), options_, state);
 }
 
 Eigen::Matrix3Xd TactileReconstructor::cloud() const {

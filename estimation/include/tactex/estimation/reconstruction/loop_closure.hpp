@@ -30,10 +30,12 @@ struct LoopCandidate {
   double distance = 0.0;  // m, closest matching pair of patch centres
 };
 
-// For every `stride`-th keyframe that has turned at least min_turn past some earlier one, the
-// earlier keyframe whose patches (either roller) come closest to its own, if within range.
+// For every `stride`-th keyframe from `first_later` on that has turned at least min_turn past
+// some earlier one (any keyframe before it, also before `first_later`), the earlier keyframe
+// whose patches (either roller) come closest to its own, if within range.
 [[nodiscard]] std::vector<LoopCandidate> findLoopCandidates(
-    const std::vector<KeyframeFootprint>& footprints, const LoopClosureOptions& options);
+    const std::vector<KeyframeFootprint>& footprints, const LoopClosureOptions& options,
+    int first_later = 0);
 
 // Where a keyframe's contacts lie in the hand frame. The object's centroid stays centred in the
 // grasp, so after one full turn about the roll axis the object is back in the same pose in the

@@ -33,7 +33,8 @@ struct PoseGraphSummary {
 
 class PoseGraph {
  public:
-  int addNode(const Eigen::Isometry3d& pose);
+  // Node 0 is fixed whatever `fixed` says.
+  int addNode(const Eigen::Isometry3d& pose, bool fixed = false);
   // Throws std::invalid_argument on an unknown node, a self edge, or an information matrix
   // that is not finite, symmetric and positive semi-definite.
   void addEdge(const PoseGraphEdge& edge);
@@ -41,6 +42,7 @@ class PoseGraph {
   [[nodiscard]] int nodeCount() const { return static_cast<int>(poses_.size()); }
   [[nodiscard]] int edgeCount() const { return static_cast<int>(edges_.size()); }
   [[nodiscard]] const Eigen::Isometry3d& pose(int node) const { return poses_.at(node); }
+  [[nodiscard]] bool fixed(int node) const { return node == 0 || fixed_.at(node); }
   [[nodiscard]] const std::vector<PoseGraphEdge>& edges() const { return edges_; }
 
   // Residual twist of an edge at the current poses: log(Z^-1 X_from^-1 X_to).
@@ -50,11 +52,13 @@ class PoseGraph {
   // Levenberg-Marquardt with right perturbations X <- X exp(delta): the Gauss-Newton step,
   // damped toward the gradient while it would raise the cost; stops when the step is below
   // `step_tolerance` (largest twist component) or no damped step lowers the cost. Throws
-  // std::runtime_error when a node is not connected to node 0 (the system is singular there).
+  // std::runtime_error when a free node is not connected to a fixed one (the system is
+  // singular there). Fixed nodes never move.
   PoseGraphSummary optimize(int max_iterations = 20, double step_tolerance = 1e-9);
 
  private:
   std::vector<Eigen::Isometry3d> poses_;
+  std::vector<bool> fixed_;
   std::vector<PoseGraphEdge> edges_;
 };
 

@@ -11,6 +11,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "tactex/estimation/reconstruction/voxel_occupancy.hpp"
+
 namespace tactex::estimation {
 
 struct RotationCentreOptions {
@@ -24,12 +26,31 @@ struct RotationCentreOptions {
 [[nodiscard]] std::vector<Eigen::Isometry3d> aboutFixedCentre(
     const std::vector<Eigen::Isometry3d>& poses, const Eigen::Vector3d& centre);
 
+// The same model from a settled `reference` pose (the first keyframe of a mission whose earlier
+// revolutions are closed): each returned pose is poses[k]'s rotation turned about `centre` from
+// the reference, i.e. the reference moved by the hand-frame rotation poses[k] R_ref^T about it.
+[[nodiscard]] std::vector<Eigen::Isometry3d> aboutFixedCentre(
+    const Eigen::Isometry3d& reference, const std::vector<Eigen::Isometry3d>& poses,
+    const Eigen::Vector3d& centre);
+
 // The centre on the line guess + s * direction (|s| <= half_range) whose aboutFixedCentre poses
 // put the keyframes' hand-frame points (hand_points[k] at poses[k]) into the fewest occupied
 // voxels of the object frame. Throws std::invalid_argument when the counts differ or the
 // options are not positive.
 [[nodiscard]] Eigen::Vector3d estimateRotationCentre(
     const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
+    const Eigen::Vector3d& guess, const Eigen::Vector3d& direction,
+    const RotationCentreOptions& options = {});
+
+// The search above for a revolution closed against a settled past: the candidate centre places
+// the new keyframes by aboutFixedCentre(reference, poses, centre), and the count is of the cells
+// their points add to `settled` (the earlier revolutions' cells), so the new points are drawn
+// both together and onto the surface scanned before; the cost is that of the new points alone.
+// Throws std::invalid_argument like the search above, and when options.voxel_leaf differs from
+// settled.leaf().
+[[nodiscard]] Eigen::Vector3d estimateRotationCentre(
+    const Eigen::Isometry3d& reference, const std::vector<Eigen::Isometry3d>& poses,
+    const std::vector<Eigen::Matrix3Xd>& hand_points, const VoxelOccupancy& settled,
     const Eigen::Vector3d& guess, const Eigen::Vector3d& direction,
     const RotationCentreOptions& options = {});
 
@@ -43,5 +64,12 @@ struct RotationCentreOptions {
 [[nodiscard]] std::vector<Eigen::Isometry3d> centredBetweenContacts(
     const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
     const std::vector<double>& contact_midpoint_x, int iterations, double voxel_leaf);
+
+// The same when part of the cloud is settled: `settled_cloud` (object frame, already voxelized,
+// the earlier revolutions) counts in every extent and does not move; only `poses` do.
+[[nodiscard]] std::vector<Eigen::Isometry3d> centredBetweenContacts(
+    const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
+    const std::vector<double>& contact_midpoint_x, int iterations, double voxel_leaf,
+    const Eigen::Matrix3Xd& settled_cloud);
 
 }  // namespace tactex::estimation
