@@ -83,10 +83,11 @@ struct ObjectResult {
 
 class SectionScan {
  public:
-  SectionScan(const sim::InsertionTask& task, const Eigen::Quaterniond& initial)
+  SectionScan(const sim::InsertionTask& task, const Eigen::Quaterniond& initial,
+              const ReconstructorOptions& options = {})
       : world_(config(), task.mesh, initial),
         model_(world_.grasper().model()),
-        reconstructor_(model_) {
+        reconstructor_(model_, options) {
     reconstructor_.addFrame(world_.grasper().latest());
     true_start_ = world_.oracle().objectInHand();
   }
