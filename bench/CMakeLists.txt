@@ -7,7 +7,7 @@ target_link_libraries(tactex_executive_bench PRIVATE tactex::executive benchmark
 set(bench_libraries_belief tactex::estimation)
 set(bench_libraries_geometry tactex::sim)
 set(bench_libraries_mission tactex::evaluation tactex::control)
-set(bench_libraries_reconstruction tactex::estimation)
+set(bench_libraries_reconstruction tactex::estimation tactex::sim)
 set(bench_libraries_sampling tactex::estimation)
 set(bench_libraries_scoring tactex::estimation)
 set(bench_libraries_simbody tactex::sim)

@@ -1,15 +1,23 @@
 // Reconstruction speed: ICP between two neighbouring keyframes (both rollers' patches of the
 // closed-form ellipsoid scene, 3 degrees apart, seeded 10% off) and a pose-graph optimization
-// of one revolution (120 keyframes, chain of odometry + ICP edges, loop edges every 3rd).
+// of one revolution (120 keyframes, chain of odometry + ICP edges, loop edges every 3rd); and
+// the closing of each section of a five-section kinematic scan, with the closed sections frozen
+// (ReconstructorOptions::freeze_closed_revolutions) and without.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "../tests/reconstruction/synthetic_scene.hpp"
 #include "tactex/estimation/reconstruction/patch_registration.hpp"
 #include "tactex/estimation/reconstruction/pose_graph.hpp"
 #include "tactex/estimation/reconstruction/tactile_patch.hpp"
+#include "tactex/estimation/reconstruction/tactile_reconstructor.hpp"
 #include "tactex/geometry/se3.hpp"
+#include "tactex/sim/canonical_objects.hpp"
+#include "tactex/sim/kinematic_world.hpp"
 
 namespace {
 
@@ -83,6 +91,110 @@ void BM_PoseGraphOneRevolution(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PoseGraphOneRevolution)->Unit(benchmark::kMillisecond);
+
+// Frames of canonical object 0 in the kinematic world (10% slip), scanned as the mission's
+// exploration does: each section rolls until the reconstructor recognises the full turn and a
+// tenth of a turn on (at most 1.6 turns), then the rollers pitch on to the next section. The
+// closings happen after `closes_after[s]` frames.
+struct SectionFrames {
+  robot::GripperModel model;
+  std::vector<robot::SensorFrame> frames;
+  std::vector<std::size_t> closes_after;
+};
+
+const SectionFrames& fiveSections() {
+  static const SectionFrames recorded = [] {
+    constexpr double kPeriod = 0.01, kSqueeze = 0.005;
+    sim::WorldConfig config;
+    config.slip.fraction = 0.1;
+    config.depth_noise_sigma = 2e-5;
+    config.seed = 11;
+    sim::KinematicWorld world(config, sim::canonicalTask(0).mesh, Eigen::Quaterniond::Identity());
+    robot::RollerGrasper& grasper = world.grasper();
+    estimation::TactileReconstructor reconstructor(grasper.model());
+    SectionFrames out;
+    out.model = grasper.model();
+    const auto step = [&] {
+      for (robot::Side side : robot::kBothSides) {
+        grasper.commandFingerSetpoint(side,
+                                      grasper.latest().joints[robot::fingerJoint(side)] - kSqueeze);
+      }
+      out.frames.push_back(grasper.step(kPeriod));
+      reconstructor.addFrame(out.frames.back());
+    };
+    out.frames.push_back(grasper.latest());
+    reconstructor.addFrame(out.frames.back());
+    for (int section = 0; section < 5; ++section) {
+      if (section > 0) {
+        robot::JointRates pitch;
+        pitch.pitch = {0.5, 0.5};
+        grasper.commandJointRates(pitch);
+        for (int frame = 0; frame < 90; ++frame)  // 0.45 rad
+          step();
+      }
+      robot::JointRates roll;
+      roll.roll = {M_PI, M_PI};
+      grasper.commandJointRates(roll);
+      const double start = reconstructor.turnedAngle();
+      double until = start + 1.6 * 2.0 * M_PI;
+      while (reconstructor.turnedAngle() < until) {
+        step();
+        if (reconstructor.fullTurnDetected()) {
+          until = std::min(until, reconstructor.turnedAngle() + 0.1 * 2.0 * M_PI);
+        }
+      }
+      grasper.commandJointRates(robot::JointRates{});
+      static_cast<void>(reconstructor.closeRevolution());
+      out.closes_after.push_back(out.frames.size());
+    }
+    return out;
+  }();
+  return recorded;
+}
+
+double processSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// Replays the frames; the time is the closings' CPU time alone, and counters close_s give each
+// section's closing in CPU ms (s from 1), keyframes its keyframe count.
+void BM_SectionClosings(benchmark::State& state) {
+  const SectionFrames& recorded = fiveSections();
+  estimation::ReconstructorOptions options;
+  options.freeze_closed_revolutions = state.range(0) != 0;
+  std::vector<double> per_section(recorded.closes_after.size(), 0.0);
+  std::size_t keyframes = 0;
+  for (auto _ : state) {
+    estimation::TactileReconstructor reconstructor(recorded.model, options);
+    double closing = 0.0;
+    std::size_t next = 0;
+    for (std::size_t s = 0; s < recorded.closes_after.size(); ++s) {
+      for (; next < recorded.closes_after[s]; ++next)
+        reconstructor.addFrame(recorded.frames[next]);
+      const double start = processSeconds();
+      benchmark::DoNotOptimize(reconstructor.closeRevolution());
+      const double seconds = processSeconds() - start;
+      per_section[s] += seconds;
+      closing += seconds;
+    }
+    keyframes = reconstructor.keyframePoses().size();
+    state.SetIterationTime(closing);
+  }
+  for (std::size_t s = 0; s < per_section.size(); ++s) {
+    state.counters["close_" + std::to_string(s + 1)] =
+        1e3 * per_section[s] / static_cast<double>(state.iterations());
+  }
+  state.counters["keyframes"] = static_cast<double>(keyframes);
+}
+BENCHMARK(BM_SectionClosings)
+    ->ArgName("freeze")
+    ->Arg(0)
+    ->Arg(1)
+    ->Iterations(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
