@@ -301,10 +301,11 @@ TEST(KinematicSectionClosing, TheClosedSectionStaysAndTheNewTurnCloses) {
   EXPECT_GT(new_turns, 0);
   EXPECT_GT(second.loops, 0);
   EXPECT_LT(second.tracked, 0.25 * second.odometry);
-  std::printf("two sections of object 0: %zu + %zu keyframes, %d new full turns, drift %.2f deg "
-              "(odometry %.2f)\n",
-              settled.size(), poses.size() - settled.size(), new_turns, second.tracked / kDegree,
-              second.odometry / kDegree);
+  std::printf(
+      "two sections of object 0: %zu + %zu keyframes, %d new full turns, drift %.2f deg "
+      "(odometry %.2f)\n",
+      settled.size(), poses.size() - settled.size(), new_turns, second.tracked / kDegree,
+      second.odometry / kDegree);
 }
 
 }  // namespace

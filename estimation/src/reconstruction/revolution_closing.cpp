@@ -181,10 +181,9 @@ void turnAboutRotationCentre(const ReconstructorOptions& options, const Reconstr
   }
   const Eigen::Isometry3d reference = closure.poses.front();
   const std::vector<Eigen::Isometry3d> moving = movingPoses(closure);
-  closure.summary.rotation_centre =
-      estimateRotationCentre(reference, moving, closure.hand_points, state.settled_cells,
-                             closure.centre_guess, Eigen::Vector3d::UnitZ(),
-                             options.rotation_centre);
+  closure.summary.rotation_centre = estimateRotationCentre(
+      reference, moving, closure.hand_points, state.settled_cells, closure.centre_guess,
+      Eigen::Vector3d::UnitZ(), options.rotation_centre);
   setMovingPoses(aboutFixedCentre(reference, moving, closure.summary.rotation_centre), closure);
 }
 

@@ -4,8 +4,9 @@
 // optimized, and the poses moved about the rotation centre (and, in the last pass, centred
 // between their contacts). By default only the new revolution's keyframes move: the earlier
 // revolutions were closed when they ended and stay as they are, so a closing costs what its own
-// revolution costs, not what the whole mission so far does. Everything is computed into a RevolutionClosure and committed at
-// the end. Poses are hand <- object; the hand frame is GripperModel's.
+// revolution costs, not what the whole mission so far does. Everything is computed into a
+// RevolutionClosure and committed at the end. Poses are hand <- object; the hand frame is
+// GripperModel's.
 #pragma once
 
 #include <Eigen/Core>

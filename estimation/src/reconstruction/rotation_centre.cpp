@@ -157,9 +157,8 @@ Eigen::Vector3d estimateRotationCentre(const Eigen::Isometry3d& reference,
   Eigen::Index fewest = -1;
   for (int i = -steps; i <= steps; ++i) {
     const Eigen::Vector3d centre = guess + i * options.step * unit;
-    const Eigen::Index added =
-        settled.countAdded(objectCloud(aboutFixedCentre(reference, poses, centre), hand_points),
-                           scratch);
+    const Eigen::Index added = settled.countAdded(
+        objectCloud(aboutFixedCentre(reference, poses, centre), hand_points), scratch);
     if (fewest < 0 || added < fewest) {
       fewest = added;
       best = centre;

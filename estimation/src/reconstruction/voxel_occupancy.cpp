@@ -33,11 +33,11 @@ void VoxelOccupancy::cellsOf(const Eigen::Matrix3Xd& points,
       if (!(std::abs(index) < kHalfRange)) {
         std::ostringstream message;
         message << "VoxelOccupancy: point " << i << " (" << points.col(i).transpose()
-                << ") is not finite or lies beyond 2^20 cells of " << leaf_
-                << " m from the origin";
+                << ") is not finite or lies beyond 2^20 cells of " << leaf_ << " m from the origin";
         throw std::invalid_argument(message.str());
       }
-      key = (key << kBits) | static_cast<std::uint64_t>(static_cast<std::int64_t>(index + kHalfRange));
+      key = (key << kBits) |
+            static_cast<std::uint64_t>(static_cast<std::int64_t>(index + kHalfRange));
     }
     cells[static_cast<std::size_t>(i)] = key;
   }
