@@ -86,7 +86,8 @@ TEST(PoseGraphAnchors, AFreeNodeNeedsAPathToSomeFixedNode) {
 }
 
 // The cells a cloud adds are its distinct cells minus those already occupied, on a grid fixed
-// at the origin (negative coordinates included), compared with a set of floored triples.
+// at the origin (negative coordinates included), compared with a set of floored triples, on
+// clouds that fit a bitmap and on one that sprawls past it.
 TEST(VoxelOccupancyCount, CountsTheCellsANewCloudAdds) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> coordinate(-0.02, 0.02);
@@ -109,9 +110,12 @@ TEST(VoxelOccupancyCount, CountsTheCellsANewCloudAdds) {
   };
   VoxelOccupancy occupancy(leaf);
   std::set<Cell> reference;
-  std::vector<std::uint64_t> scratch;
-  for (int round = 0; round < 4; ++round) {
-    const Eigen::Matrix3Xd points = cloud(3000);
+  VoxelOccupancy::Scratch scratch;
+  // Rounds 0-3 fit the bitmaps; round 4 sprawls over tens of metres (the sorted fallbacks, for
+  // its own cells and, once inserted, for the occupied ones), and round 5 is compact again.
+  for (int round = 0; round < 6; ++round) {
+    Eigen::Matrix3Xd points = cloud(3000);
+    if (round == 4) points *= 1500.0;
     std::set<Cell> added = cellsOf(points);
     for (const Cell& cell : reference)
       added.erase(cell);

@@ -152,7 +152,7 @@ Eigen::Vector3d estimateRotationCentre(const Eigen::Isometry3d& reference,
   }
   const Eigen::Vector3d unit = direction.normalized();
   const int steps = static_cast<int>(std::floor(options.half_range / options.step));
-  std::vector<std::uint64_t> scratch;
+  VoxelOccupancy::Scratch scratch;
   Eigen::Vector3d best = guess;
   Eigen::Index fewest = -1;
   for (int i = -steps; i <= steps; ++i) {

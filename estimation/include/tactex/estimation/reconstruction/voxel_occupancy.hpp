@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -12,26 +13,35 @@ namespace tactex::estimation {
 
 class VoxelOccupancy {
  public:
+  // Buffers countAdded() reuses between calls.
+  struct Scratch {
+    std::vector<std::array<int, 3>> cells;
+    std::vector<std::uint64_t> words;
+  };
+
   // Throws std::invalid_argument when leaf is not > 0.
   explicit VoxelOccupancy(double leaf);
 
   // Marks the cells of `points` occupied. Throws std::invalid_argument naming the point when a
-  // coordinate is not finite or lies more than 2^20 leaves from the origin (the cell index
-  // range).
+  // coordinate is not finite or lies 2^20 leaves or more from the origin (the cell index range).
   void insert(const Eigen::Matrix3Xd& points);
 
   [[nodiscard]] double leaf() const { return leaf_; }
-  [[nodiscard]] Eigen::Index occupied() const { return static_cast<Eigen::Index>(cells_.size()); }
+  [[nodiscard]] Eigen::Index occupied() const { return static_cast<Eigen::Index>(keys_.size()); }
   // How many distinct cells of `points` are not occupied yet (insert(points) would add this
-  // many). Throws like insert(). `scratch` holds the points' cells between calls.
-  [[nodiscard]] Eigen::Index countAdded(const Eigen::Matrix3Xd& points,
-                                        std::vector<std::uint64_t>& scratch) const;
+  // many). Throws like insert().
+  [[nodiscard]] Eigen::Index countAdded(const Eigen::Matrix3Xd& points, Scratch& scratch) const;
 
  private:
-  void cellsOf(const Eigen::Matrix3Xd& points, std::vector<std::uint64_t>& cells) const;
+  [[nodiscard]] bool occupiedCell(const std::array<int, 3>& cell) const;
 
   double leaf_;
-  std::vector<std::uint64_t> cells_;  // sorted, unique
+  std::vector<std::uint64_t> keys_;  // sorted, unique: the three indices packed, 21 bits each
+  // The same cells as a bitmap over their bounding box (empty when that box is too large):
+  // membership in one lookup instead of a search of keys_.
+  std::array<int, 3> low_{0, 0, 0};
+  std::array<std::int64_t, 3> size_{0, 0, 0};
+  std::vector<std::uint64_t> bits_;
 };
 
 }  // namespace tactex::estimation
