@@ -1,8 +1,8 @@
 // Reconstruction speed: ICP between two neighbouring keyframes (both rollers' patches of the
 // closed-form ellipsoid scene, 3 degrees apart, seeded 10% off) and a pose-graph optimization
 // of one revolution (120 keyframes, chain of odometry + ICP edges, loop edges every 3rd); and
-// the closing of each section of a five-section kinematic scan, with the closed sections frozen
-// (ReconstructorOptions::freeze_closed_revolutions) and without.
+// the closing of each section of a five-section kinematic scan, with every revolution moving
+// at each closing and with only the newest one or two (ReconstructorOptions::moving_revolutions).
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -163,7 +163,7 @@ double processSeconds() {
 void BM_SectionClosings(benchmark::State& state) {
   const SectionFrames& recorded = fiveSections();
   estimation::ReconstructorOptions options;
-  options.freeze_closed_revolutions = state.range(0) != 0;
+  options.moving_revolutions = static_cast<int>(state.range(0));
   std::vector<double> per_section(recorded.closes_after.size(), 0.0);
   std::size_t keyframes = 0;
   for (auto _ : state) {
@@ -189,9 +189,10 @@ void BM_SectionClosings(benchmark::State& state) {
   state.counters["keyframes"] = static_cast<double>(keyframes);
 }
 BENCHMARK(BM_SectionClosings)
-    ->ArgName("freeze")
+    ->ArgName("moving")
     ->Arg(0)
     ->Arg(1)
+    ->Arg(2)
     ->Iterations(3)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

@@ -271,13 +271,15 @@ TEST_P(KinematicSections, LoopClosureBeatsOdometryAndTheMeanLiesOnTheMesh) {
 
 INSTANTIATE_TEST_SUITE_P(CanonicalObjects, KinematicSections, testing::Values(0, 1, 2));
 
-// Closing the second section moves only its own keyframes: the first section's poses stay bit
-// for bit where its own closing put them (ReconstructorOptions::freeze_closed_revolutions; with
-// it off they move), the second section's own full turn is found and closed (every closure it
-// records has a new later keyframe, and some full turn lies wholly in the new section), and the
-// tracked drift stays a fraction of the odometry's.
+// Closing the second section with one moving revolution moves only its own keyframes: the first
+// section's poses stay bit for bit where its own closing put them
+// (ReconstructorOptions::moving_revolutions; with 0 they move), the second section's own full turn
+// is found and closed (every closure it records has a new later keyframe, and some full turn lies
+// wholly in the new section), and the tracked drift stays a fraction of the odometry's.
 TEST(KinematicSectionClosing, TheClosedSectionStaysAndTheNewTurnCloses) {
-  SectionScan scan(sim::canonicalTask(0), Eigen::Quaterniond::Identity());
+  ReconstructorOptions options;
+  options.moving_revolutions = 1;
+  SectionScan scan(sim::canonicalTask(0), Eigen::Quaterniond::Identity(), options);
   ASSERT_TRUE(scan.rollUntilClosed(0.1 * 2.0 * M_PI, 1.6 * 2.0 * M_PI));
   static_cast<void>(scan.close());
   const std::vector<Eigen::Isometry3d> settled = scan.reconstructor().keyframePoses();

@@ -137,8 +137,8 @@ List buildParameters() {
                "keyframes on each side of the earlier one merged into a closure's target")
       .integer("loop_passes", &O::loop_passes, "", ValueRange::atLeast(1),
                "closure passes per revolution (the first closes the full turns)")
-      .boolean("freeze_closed_revolutions", &O::freeze_closed_revolutions,
-               "closing a revolution moves only its own keyframes, the earlier ones stay")
+      .integer("moving_revolutions", &O::moving_revolutions, "", ValueRange::nonNegative(),
+               "revolutions that move when one closes, the newest (0: all)")
       .boolean("fixed_rotation_centre", &O::fixed_rotation_centre,
                "the object turns about a point fixed in the hand");
   addRotationCentre(list);

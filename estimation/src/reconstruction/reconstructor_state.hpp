@@ -43,6 +43,9 @@ struct ReconstructorState {
 
   bool started = false;
   int revolution_first = 0;  // first keyframe after the previous closeRevolution()
+  // The first keyframe of each revolution, closed or not (revolution_first is the last).
+  std::vector<int> revolution_starts{0};
+  int settled_until = 0;  // keyframes before it are in settled_cells and settled_cloud
   bool full_turn_detected = false;
   int full_turn_keyframe = -1;  // the keyframe whose match set full_turn_detected
   // The keyframe whose contacts the newest frames repeat (still_object.hpp), -1: none; and
@@ -70,9 +73,9 @@ struct ReconstructorState {
   PatchRegistration sequential;         // target: the newest keyframe
   PatchRegistration loop;               // full-turn closures
   PatchRegistration revisit;            // footprint closures
-  // The keyframes before revolution_first at their closed poses (object frame), kept when
-  // freeze_closed_revolutions is on: their cells for the rotation-centre search, and the cloud
-  // voxelized per revolution for the centring between the contacts.
+  // The keyframes that no longer move (ReconstructorOptions::moving_revolutions) at their final
+  // poses (object frame): their cells for the rotation-centre search, and the cloud voxelized
+  // per revolution for the centring between the contacts.
   VoxelOccupancy settled_cells;
   Eigen::Matrix3Xd settled_cloud = Eigen::Matrix3Xd(3, 0);
 };

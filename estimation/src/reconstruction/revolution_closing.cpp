@@ -48,10 +48,9 @@ ClosureCandidates closureCandidates(int pass, const std::vector<Keyframe>& keyfr
         findLoopCandidates(footprintsAt(keyframes, closure.poses), options, closure.first);
   }
   found.by_footprint = found.candidates.size();
-  // A settled revolution's full turns join settled keyframes only: nothing to measure.
-  const std::vector<LoopCandidate>& turns =
-      closure.first > 0 ? closure.new_revolutions : closure.revolutions;
-  found.candidates.insert(found.candidates.end(), turns.begin(), turns.end());
+  // A full turn lies within one revolution: a settled one's joins settled keyframes only.
+  for (const LoopCandidate& turn : closure.revolutions)
+    if (turn.later >= closure.first) found.candidates.push_back(turn);
   return found;
 }
 
@@ -228,17 +227,22 @@ double medianTransmission(const std::vector<LoopCandidate>& closures,
   return *middle;
 }
 
-// The keyframes this closing moved are settled from now on: their points at the closed poses
-// join the settled cells and cloud.
+// The keyframes of revolutions that the next closing does not move (all but the newest
+// moving_revolutions - 1 closed ones, the next one being new) are settled from now on: their
+// points at the poses this closing gave them join the settled cells and cloud. They all moved
+// in this closing, so their hand points are the closure's.
 void settle(const RevolutionClosure& closure, const ReconstructorOptions& options,
             ReconstructorState& state) {
-  const int count = static_cast<int>(state.keyframes.size());
+  const int revolutions = static_cast<int>(state.revolution_starts.size());  // with the next
+  const int oldest_moving = std::max(0, revolutions - options.moving_revolutions);
+  const int until = state.revolution_starts[static_cast<std::size_t>(oldest_moving)];
+  if (until <= state.settled_until) return;
   Eigen::Index total = 0;
-  for (const Eigen::Matrix3Xd& points : closure.hand_points)
-    total += points.cols();
+  for (int k = state.settled_until; k < until; ++k)
+    total += closure.hand_points[k - closure.first].cols();
   Eigen::Matrix3Xd object(3, total);
   Eigen::Index column = 0;
-  for (int k = closure.first; k < count; ++k) {
+  for (int k = state.settled_until; k < until; ++k) {
     const Eigen::Matrix3Xd& points = closure.hand_points[k - closure.first];
     object.middleCols(column, points.cols()) = closure.poses[k].inverse() * points;
     column += points.cols();
@@ -248,6 +252,7 @@ void settle(const RevolutionClosure& closure, const ReconstructorOptions& option
   Eigen::Matrix3Xd cloud(3, state.settled_cloud.cols() + voxels.cols());
   cloud << state.settled_cloud, voxels;
   state.settled_cloud.swap(cloud);
+  state.settled_until = until;
 }
 
 }  // namespace
@@ -256,7 +261,7 @@ RevolutionClosure startRevolutionClosure(const ReconstructorState& state,
                                          const ReconstructorOptions& options) {
   const int count = static_cast<int>(state.keyframes.size());
   RevolutionClosure closure;
-  closure.first = options.freeze_closed_revolutions ? state.revolution_first : 0;
+  closure.first = state.settled_until;
   closure.poses.resize(count);
   for (int k = 0; k < count; ++k)
     closure.poses[k] = state.keyframes[k].pose;
@@ -319,8 +324,9 @@ RevolutionSummary commitRevolutionClosure(RevolutionClosure closure,
     state.keyframes[k].pose = closure.poses[k];
   state.chain_edges = std::move(closure.chain_edges);
   state.tracked = geometry::nearestRigid(since_last * closure.poses.back());
-  if (options.freeze_closed_revolutions) settle(closure, options, state);
   state.revolution_first = count;
+  state.revolution_starts.push_back(count);
+  if (options.moving_revolutions > 0) settle(closure, options, state);
   if (!closure.new_revolutions.empty()) {
     state.transmission = medianTransmission(closure.new_revolutions, state.signatures);
     summary.transmission = state.transmission;

@@ -2,11 +2,11 @@
 // contact signatures, then passes of loop-closure candidates, their registration against a
 // submap of earlier keyframes, the pose graph built from the chain and the closures and
 // optimized, and the poses moved about the rotation centre (and, in the last pass, centred
-// between their contacts). By default only the new revolution's keyframes move: the earlier
-// revolutions were closed when they ended and stay as they are, so a closing costs what its own
-// revolution costs, not what the whole mission so far does. Everything is computed into a
-// RevolutionClosure and committed at the end. Poses are hand <- object; the hand frame is
-// GripperModel's.
+// between their contacts). With ReconstructorOptions::moving_revolutions only the newest
+// revolutions' keyframes move: the older ones stay as their last closing left them, so a
+// closing costs what those revolutions cost, not what the whole mission so far does. Everything is
+// computed into a RevolutionClosure and committed at the end. Poses are hand <- object; the hand
+// frame is GripperModel's.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,8 +21,8 @@ namespace tactex::estimation::detail {
 // What closing a revolution computes before it is committed to the state.
 struct RevolutionClosure {
   // The keyframes from `first` on move; the earlier ones belong to revolutions closed before and
-  // are settled (ReconstructorOptions::freeze_closed_revolutions): fixed anchors of the pose
-  // graph and a fixed part of the cloud. 0: every keyframe moves.
+  // are settled (ReconstructorOptions::moving_revolutions): fixed anchors of the pose graph and
+  // a fixed part of the cloud. 0: every keyframe moves.
   int first = 0;
   std::vector<Eigen::Isometry3d> poses;    // per keyframe, hand <- object
   std::vector<PoseGraphEdge> chain_edges;  // the state's; the centring re-derives the odometry

@@ -79,7 +79,7 @@ RevolutionSummary TactileReconstructor::closeRevolution() {
   detail::ReconstructorState& state = *state_;
   if (state.keyframes.size() < 2) return {};
   // Nothing new since the last closing, and the closed keyframes stay: nothing to do.
-  if (options_.freeze_closed_revolutions &&
+  if (options_.moving_revolutions > 0 &&
       state.revolution_first >= static_cast<int>(state.keyframes.size())) {
     return {};
   }

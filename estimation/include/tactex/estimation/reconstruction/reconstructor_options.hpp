@@ -93,12 +93,13 @@ struct ReconstructorOptions {
   // Pass 0 closes the full turns; later passes add footprint revisits and re-register all loops
   // from the optimized poses (better seeds).
   int loop_passes = 3;
-  // Closing a revolution moves only its own keyframes: those of the revolutions closed before
-  // stay where their own closing put them (fixed anchors of the pose graph, a fixed part of the
-  // cloud the rotation centre and the centring are judged against), and only closures with a
-  // new keyframe are registered. Off: every closing re-registers and re-optimizes every keyframe
-  // since tracking started, at a cost that grows with the sections scanned.
-  bool freeze_closed_revolutions = true;
+  // How many revolutions move when one closes: the new one and the moving_revolutions - 1 closed
+  // before it. The older ones stay where their last closing put them (fixed anchors of the pose
+  // graph, a fixed part of the cloud the rotation centre and the centring are judged against),
+  // and only closures with a moving later keyframe are registered, so a closing costs what these
+  // revolutions cost. 0: every closing re-registers and re-optimizes every keyframe since
+  // tracking started, at a cost that grows with the sections scanned.
+  int moving_revolutions = 0;
   // The fingers keep the object centred, so it turns about a point fixed in the hand; after each
   // optimization the poses keep their rotations and take their translations from that point,
   // whose height is found by cloud compactness (rotation_centre.hpp). The odometry's own
