@@ -62,11 +62,15 @@ std::vector<Eigen::Isometry3d> centredBetweenContacts(
     const Eigen::Matrix3Xd cloud = voxelDownsample(objectCloud(centred, hand_points), voxel_leaf);
     if (cloud.cols() == 0 && settled_cloud.cols() == 0) break;
     for (std::size_t k = 0; k < centred.size(); ++k) {
-      const Eigen::RowVector3d axis = centred[k].linear().row(0);
+      // The moving part first, in the same arithmetic as without a settled part.
       double high = -INFINITY, low = INFINITY;
-      for (const Eigen::Matrix3Xd* part : {&cloud, &settled_cloud}) {
-        if (part->cols() == 0) continue;
-        const Eigen::RowVectorXd along = axis * *part;
+      if (cloud.cols() > 0) {
+        const Eigen::RowVectorXd along = centred[k].linear().row(0) * cloud;
+        high = along.maxCoeff();
+        low = along.minCoeff();
+      }
+      if (settled_cloud.cols() > 0) {
+        const Eigen::RowVectorXd along = centred[k].linear().row(0) * settled_cloud;
         high = std::max(high, along.maxCoeff());
         low = std::min(low, along.minCoeff());
       }
