@@ -83,10 +83,10 @@ PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) 
   summary.initial_cost = summary.final_cost = cost();
   // Each free node's variables are a 6-block of the system, in node order; fixed nodes have
   // none (-1).
-  std::vector<int> block(nodeCount(), -1);
+  std::vector<int> first_variable(nodeCount(), -1);
   int free_nodes = 0;
   for (int node = 0; node < nodeCount(); ++node)
-    if (!fixed_[node]) block[node] = 6 * free_nodes++;
+    if (!fixed_[node]) first_variable[node] = 6 * free_nodes++;
   if (free_nodes <= 0) {
     summary.converged = true;
     return summary;
@@ -128,12 +128,12 @@ PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) 
       const int nodes[2] = {edge.from, edge.to};
       const geometry::Matrix6d* jacobians[2] = {&j_from, &j_to};
       for (int a = 0; a < 2; ++a) {
-        if (block[nodes[a]] < 0) continue;  // a fixed node has no variables
-        const int row = block[nodes[a]];
+        if (first_variable[nodes[a]] < 0) continue;  // a fixed node has no variables
+        const int row = first_variable[nodes[a]];
         gradient.segment<6>(row) += jacobians[a]->transpose() * edge.information * e;
         for (int b = 0; b < 2; ++b) {
-          if (block[nodes[b]] < 0) continue;
-          const int col = block[nodes[b]];
+          if (first_variable[nodes[b]] < 0) continue;
+          const int col = first_variable[nodes[b]];
           const geometry::Matrix6d block =
               jacobians[a]->transpose() * edge.information * *jacobians[b];
           for (int i = 0; i < 6; ++i)
