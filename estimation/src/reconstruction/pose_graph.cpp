@@ -166,10 +166,10 @@ PoseGraphSummary PoseGraph::optimize(int max_iterations, double step_tolerance) 
       }
       const Eigen::VectorXd step = -solver.solve(gradient);
       for (int node = 1; node < nodeCount(); ++node) {
-        if (block[node] < 0) continue;
+        if (first_variable[node] < 0) continue;
         // Kept on SO(3) over many updates.
-        poses_[node] =
-            geometry::nearestRigid(previous[node] * geometry::se3Exp(step.segment<6>(block[node])));
+        poses_[node] = geometry::nearestRigid(
+            previous[node] * geometry::se3Exp(step.segment<6>(first_variable[node])));
       }
       const double new_cost = cost();
       if (new_cost <= summary.final_cost * (1.0 + 1e-12) + 1e-300) {
