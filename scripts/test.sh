@@ -1,22 +1,33 @@
 #!/usr/bin/env bash
 # Sets up if needed, builds, and runs the tests.
-#   scripts/test.sh               the whole ctest suite of the Release build, after the
-#                                 BehaviorTree.CPP reference scenarios when ../shared/bt-scenarios
-#                                 is present (a developer checkout; a user's clone skips them)
+#   scripts/test.sh               the Release ctest suite without its long tier (below), after
+#                                 the BehaviorTree.CPP reference scenarios when
+#                                 ../shared/bt-scenarios is present (a developer checkout; a
+#                                 user's clone skips them): the loop to run after every change
+#   scripts/test.sh --all         the whole Release ctest suite, the long tier included
 #   scripts/test.sh --sanitizers  first the executive, geometry, robot, sim, estimation and control
 #                                 suites once more under AddressSanitizer + UndefinedBehaviorSanitizer
 #                                 (build-asan/: RelWithDebInfo, no benchmarks, no precompiled
-#                                 headers), leaving out the few tests listed below; CI runs this
+#                                 headers), leaving out the few tests listed below, then the
+#                                 whole Release suite as --all; CI runs this
 # The ctest summary is the last thing printed either way.
 set -euo pipefail
 
 root_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 sanitizers=false
+long_tier=false
 case ${1:-} in
   "") ;;
-  --sanitizers) sanitizers=true ;;
-  *) echo "test.sh: unknown argument '$1' (usage: test.sh [--sanitizers])" >&2; exit 2 ;;
+  --all) long_tier=true ;;
+  --sanitizers) sanitizers=true; long_tier=true ;;
+  *) echo "test.sh: unknown argument '$1' (usage: test.sh [--all | --sanitizers])" >&2; exit 2 ;;
 esac
+# The long tier: whole missions and campaigns over the simulated grasper and the 45-pair
+# reconstruction sweep, each 20-40 s, about half of the suite's CPU time; every other test
+# checks the parts they join. CI runs them (--sanitizers); the README lists them.
+long_tests='^(MissionEndToEnd|CanonicalObjects/KinematicMission|KinematicGrasps)\.|'\
+'^CampaignRun\.ResumedAndMergedRunsGiveTheDatabaseOfOneRun$|^apps\.(campaign_command|slurm_campaign)$'
+
 "$root_dir/scripts/setup.sh"
 
 run_sanitized_suites() {
@@ -73,5 +84,10 @@ if [[ -x $scenarios/compare.sh ]]; then
   "$scenarios/compare.sh" "$root_dir/build/bin/tactex" "$scenarios"
 fi
 
-echo "== ctest (Release)"
-ctest --test-dir "$root_dir/build" --output-on-failure -j"$(nproc)"
+if $long_tier; then
+  echo "== ctest (Release), the long tier included"
+  ctest --test-dir "$root_dir/build" --output-on-failure -j"$(nproc)"
+else
+  echo "== ctest (Release) without the long tier (scripts/test.sh --all runs it too)"
+  ctest --test-dir "$root_dir/build" --output-on-failure -j"$(nproc)" -E "$long_tests"
+fi
