@@ -29,10 +29,19 @@ double poleStandardDeviation(const ShapeBelief& belief) {
   return std::sqrt(variance[0]);
 }
 
-ShapeBeliefOptions centredOptions() {
+// Centred on the sphere's centre; limits of 0 and 4 are none.
+ShapeBeliefOptions centredOptions(double min_signal_sd = 0.0, double max_length_scale = 4.0) {
   ShapeBeliefOptions options;
   options.centre = Eigen::Vector3d::Zero();
+  options.min_signal_sd = min_signal_sd;
+  options.max_length_scale = max_length_scale;
   return options;
+}
+
+void expectWithinLimits(const ShapeBelief& belief) {
+  const GpHyperparameters& hyper = belief.hyperparameters();
+  EXPECT_GE(std::sqrt(hyper.signal_variance), belief.options().min_signal_sd * (1.0 - 1e-9));
+  EXPECT_LE(hyper.length_scale, belief.options().max_length_scale * (1.0 + 1e-9));
 }
 
 TEST(ShapeBeliefPriorLimits, OneBandKeepsTheUnexploredPoleUncertain) {
@@ -46,15 +55,10 @@ TEST(ShapeBeliefPriorLimits, OneBandKeepsTheUnexploredPoleUncertain) {
   const double unlimited_sd = poleStandardDeviation(unlimited);
   EXPECT_LT(unlimited_sd, 1e-3);
 
-  ShapeBeliefOptions options = centredOptions();
-  options.min_signal_sd = 0.005;
-  options.max_length_scale = 0.5;
-  ShapeBelief limited(options);
+  ShapeBelief limited(centredOptions(0.005, 0.5));
   rng.seed(11);
   limited.fit(band, rng);
-  const GpHyperparameters& hyper = limited.hyperparameters();
-  EXPECT_GE(std::sqrt(hyper.signal_variance), 0.005 * (1.0 - 1e-9));
-  EXPECT_LE(hyper.length_scale, 0.5 * (1.0 + 1e-9));
+  expectWithinLimits(limited);
   // The pole lies at least 2 sin((pi/2 - 0.125) / 2) = 1.32 (chordal) from every band point, 2.6
   // length scales: the Matern 3/2 correlation there is 0.06, so the data can take little of
   // the prior's 5 mm (a bound of 0.8 leaves room for the many correlated points).
@@ -72,15 +76,11 @@ TEST(ShapeBeliefPriorLimits, AWarmStartOutsideTheLimitsIsMovedInside) {
   std::mt19937_64 rng(12);
   ShapeBelief belief(centredOptions());
   belief.fit(band, rng);
-  ShapeBeliefOptions options = centredOptions();
-  options.min_signal_sd = 0.004;
-  options.max_length_scale = 0.3;
-  ShapeBelief limited(options);
+  ShapeBelief limited(centredOptions(0.004, 0.3));
   limited.fit(band, belief.hyperparameters());  // fixed hyperparameters outside the limits
   rng.seed(12);
   limited.fit(band, rng);  // the refit starts from them
-  EXPECT_GE(std::sqrt(limited.hyperparameters().signal_variance), 0.004 * (1.0 - 1e-9));
-  EXPECT_LE(limited.hyperparameters().length_scale, 0.3 * (1.0 + 1e-9));
+  expectWithinLimits(limited);
 }
 
 TEST(ShapeBeliefPriorLimits, OutOfRangeLimitsAreRefused) {
