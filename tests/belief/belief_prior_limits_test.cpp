@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <random>
 
 #include "belief_test_support.hpp"
@@ -38,6 +39,14 @@ ShapeBeliefOptions centredOptions(double min_signal_sd = 0.0, double max_length_
   return options;
 }
 
+ShapeBelief fitted(const Eigen::Matrix3Xd& points, const ShapeBeliefOptions& options,
+                   std::uint64_t seed) {
+  ShapeBelief belief(options);
+  std::mt19937_64 rng(seed);
+  belief.fit(points, rng);
+  return belief;
+}
+
 void expectWithinLimits(const ShapeBelief& belief) {
   const GpHyperparameters& hyper = belief.hyperparameters();
   EXPECT_GE(std::sqrt(hyper.signal_variance), belief.options().min_signal_sd * (1.0 - 1e-9));
@@ -47,17 +56,12 @@ void expectWithinLimits(const ShapeBelief& belief) {
 TEST(ShapeBeliefPriorLimits, OneBandKeepsTheUnexploredPoleUncertain) {
   std::mt19937_64 data_rng(5);
   const Eigen::Matrix3Xd band = equatorBand(data_rng);
-
-  std::mt19937_64 rng(11);
-  ShapeBelief unlimited(centredOptions());
-  unlimited.fit(band, rng);
+  const ShapeBelief unlimited = fitted(band, centredOptions(), 11);
   // A sphere's band varies by its 0.05 mm noise only: the fit calls the whole surface calm.
   const double unlimited_sd = poleStandardDeviation(unlimited);
   EXPECT_LT(unlimited_sd, 1e-3);
 
-  ShapeBelief limited(centredOptions(0.005, 0.5));
-  rng.seed(11);
-  limited.fit(band, rng);
+  const ShapeBelief limited = fitted(band, centredOptions(0.005, 0.5), 11);
   expectWithinLimits(limited);
   // The pole lies at least 2 sin((pi/2 - 0.125) / 2) = 1.32 (chordal) from every band point, 2.6
   // length scales: the Matern 3/2 correlation there is 0.06, so the data can take little of
@@ -73,12 +77,10 @@ TEST(ShapeBeliefPriorLimits, OneBandKeepsTheUnexploredPoleUncertain) {
 TEST(ShapeBeliefPriorLimits, AWarmStartOutsideTheLimitsIsMovedInside) {
   std::mt19937_64 data_rng(6);
   const Eigen::Matrix3Xd band = equatorBand(data_rng);
-  std::mt19937_64 rng(12);
-  ShapeBelief belief(centredOptions());
-  belief.fit(band, rng);
+  const ShapeBelief unlimited = fitted(band, centredOptions(), 12);
   ShapeBelief limited(centredOptions(0.004, 0.3));
-  limited.fit(band, belief.hyperparameters());  // fixed hyperparameters outside the limits
-  rng.seed(12);
+  limited.fit(band, unlimited.hyperparameters());  // fixed hyperparameters outside the limits
+  std::mt19937_64 rng(12);
   limited.fit(band, rng);  // the refit starts from them
   expectWithinLimits(limited);
 }
