@@ -12,6 +12,8 @@ if(NOT TACTEX_EXECUTIVE_ONLY)
                         tactex::estimation tactex::robot tactex::executive)
   target_compile_definitions(tactex_example_assembly_cell
                              PRIVATE TACTEX_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_executable(tactex_example_paper_mode_policies paper_mode_policies.cpp)
+  target_link_libraries(tactex_example_paper_mode_policies PRIVATE tactex::evaluation)
 endif()
 
 if(TACTEX_BUILD_TESTS)
@@ -35,5 +37,12 @@ if(TACTEX_BUILD_TESTS)
     add_test(NAME example.assembly_cell COMMAND tactex_example_assembly_cell)
     set_tests_properties(example.assembly_cell PROPERTIES LABELS examples TIMEOUT 300
                          PASS_REGULAR_EXPRESSION "${cell_output}")
+    # One held-out task, one grasp, one policy: a mission line, then the tally that counts it.
+    add_test(NAME example.paper_mode_policies
+             COMMAND tactex_example_paper_mode_policies 1001 1 ucb)
+    set_tests_properties(example.paper_mode_policies PROPERTIES LABELS examples
+                         PASS_REGULAR_EXPRESSION
+                         "task 1001 grasp 0 ucb: (success|failure) after ([1-9]|10) steps, best misses by [0-9.]+ mm
+ucb: [01] of 1 succeed, mean steps")
   endif()
 endif()
