@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "number_text.hpp"
 #include "tactex/evaluation/campaign.hpp"
 #include "tactex/evaluation/campaign_statistics.hpp"
 #include "tactex/evaluation/campaign_store.hpp"
@@ -19,11 +20,8 @@ namespace {
 namespace ev = evaluation;
 
 std::string fixed(double value, int digits) {
-  if (std::isnan(value)) return "-";
   if (std::isinf(value)) return value > 0 ? "+inf" : "-inf";
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(digits) << value;
-  return text.str();
+  return fixedText(value, digits, "-");
 }
 
 std::string percent(double fraction) {

@@ -15,9 +15,11 @@
 #include <vector>
 
 #include "cli_args.hpp"
+#include "number_text.hpp"
 #include "parameter_flags.hpp"
 #include "tactex/evaluation/belief_calibration.hpp"
 #include "tactex/evaluation/campaign.hpp"
+#include "tactex/evaluation/campaign_statistics.hpp"
 #include "tactex/executive/json.hpp"
 #include "tactex/robot/insertion_tolerance.hpp"
 #include "tool_commands.hpp"
@@ -76,9 +78,7 @@ std::vector<int> parseCounts(const std::string& text) {
 }
 
 std::string fixed(double value, int decimals) {
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(decimals) << value;
-  return text.str();
+  return fixedText(value, decimals, "nan");
 }
 
 std::string progressLine(const evaluation::BeliefCalibrationRow& row, std::size_t done,
@@ -102,9 +102,9 @@ std::string progressLine(const evaluation::BeliefCalibrationRow& row, std::size_
   return line.str();
 }
 
-// Empty for NaN (not measured).
+// A scored figure of a run without --score is an empty CSV cell.
 std::string optionalFixed(double value, int decimals) {
-  return std::isfinite(value) ? fixed(value, decimals) : std::string();
+  return fixedText(value, decimals, "");
 }
 
 void writeResults(const std::filesystem::path& file,
@@ -131,11 +131,8 @@ void writeResults(const std::filesystem::path& file,
   if (!out) throw std::runtime_error(file.string() + ": write failed");
 }
 
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+double median(const std::vector<double>& values) {
+  return values.empty() ? 0.0 : evaluation::quantile(values, 0.5);
 }
 
 // Per point count: the mean and the smallest calibration over the tasks, and the medians over

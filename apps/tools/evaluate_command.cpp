@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli_args.hpp"
+#include "number_text.hpp"
 #include "parameter_flags.hpp"
 #include "tactex/evaluation/grasp_grid.hpp"
 #include "tactex/evaluation/reconstruction_evaluation.hpp"
@@ -149,10 +150,7 @@ struct PairResult {
 
 // A number for the CSV and the progress line: fixed decimals, "nan" when missing.
 std::string fixed(double value, int decimals) {
-  if (!std::isfinite(value)) return "nan";
-  std::ostringstream text;
-  text << std::fixed << std::setprecision(decimals) << value;
-  return text.str();
+  return fixedText(value, decimals, "nan");
 }
 
 nlohmann::json jsonNumber(double value) {

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tactex/evaluation/campaign_statistics.hpp"
 #include "tactex/evaluation/grasp_grid.hpp"
 #include "tactex/geometry/so3.hpp"
 
@@ -66,16 +67,6 @@ Eigen::VectorXd nearestDistances(const pcl::KdTreeFLANN<pcl::PointXYZ>& tree,
     distances[i] = (points.col(i) - Eigen::Vector3d(match.x, match.y, match.z)).norm();
   }
   return distances;
-}
-
-// The p-quantile (0..1) of `values`, linear between order statistics.
-double quantile(std::vector<double> values, double p) {
-  std::sort(values.begin(), values.end());
-  const double position = p * static_cast<double>(values.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  const double weight = position - static_cast<double>(below);
-  return values[below] * (1.0 - weight) + values[above] * weight;
 }
 
 double median(const Eigen::VectorXd& values) {

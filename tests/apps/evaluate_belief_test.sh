@@ -12,22 +12,14 @@ command_prefix=("$tactex" evaluate belief)
 # shellcheck source=tests/apps/refusal_lib.sh
 source "$(dirname "$0")/refusal_lib.sh"
 
-refused() {
-  local name=$1
-  run_refusing "$@"
-  [[ $refusal_code == 64 ]] || fail "$name: exit $refusal_code, expected 64: $refusal_message"
-  [[ ! -e $refusal_out/results.csv ]] || fail "$name: an evaluation ran (results.csv written)"
-  echo "$name: $refusal_message"
-}
-
-refused too_few_points "--points: 5, expected >= 8" -- --points 5
-refused points_not_a_list "--points '150,,600'" "is not a count" -- --points 150,,600
-refused unknown_source "calibration points 'inside'" "expected surface or outline" -- --from inside
-refused unknown_kernel "--kernel" "ShapeBeliefOptions.kernel = 'rbf'" "matern32" -- --kernel rbf
-refused known_without_noise "expected a positive noise or floor" -- --noise known \
+refused_as_usage too_few_points "--points: 5, expected >= 8" -- --points 5
+refused_as_usage points_not_a_list "--points '150,,600'" "is not a count" -- --points 150,,600
+refused_as_usage unknown_source "calibration points 'inside'" "expected surface or outline" -- --from inside
+refused_as_usage unknown_kernel "--kernel" "ShapeBeliefOptions.kernel = 'rbf'" "matern32" -- --kernel rbf
+refused_as_usage known_without_noise "expected a positive noise or floor" -- --noise known \
   --noise-floor-sd 0
-refused few_directions "--directions 10" "expected 100..1000000" -- --directions 10
-refused bad_fit_option "--fit-restarts" "GpFitOptions.restarts = -1" -- --fit-restarts -1
+refused_as_usage few_directions "--directions 10" "expected 100..1000000" -- --directions 10
+refused_as_usage bad_fit_option "--fit-restarts" "GpFitOptions.restarts = -1" -- --fit-restarts -1
 set +e
 "$tactex" evaluate belief --seeds 1000 > /dev/null 2> "$work/no_out.err"
 code=$?

@@ -13,31 +13,21 @@ command_prefix=("$tactex" evaluate reconstruction)
 # shellcheck source=tests/apps/refusal_lib.sh
 source "$(dirname "$0")/refusal_lib.sh"
 
-# refused NAME EXPECTED... -- ARGS: `tactex evaluate reconstruction ARGS` must exit 64 without
-# writing results and print every EXPECTED text (fixed strings) on stderr.
-refused() {
-  local name=$1
-  run_refusing "$@"
-  [[ $refusal_code == 64 ]] || fail "$name: exit $refusal_code, expected 64: $refusal_message"
-  [[ ! -e $refusal_out/results.csv ]] || fail "$name: an evaluation ran (results.csv written)"
-  echo "$name: $refusal_message"
-}
-
-refused object_out_of_range "--objects '0-20'" "object 20 out of range" "0..14" -- --objects 0-20
-refused object_not_a_number "--objects 'two'" "'two' is not a number" -- --objects two
-refused objects_backwards "range 5-3 runs backwards" -- --objects 5-3
-refused no_grasps "--grasps 0" "expected 1..72" -- --grasps 0
-refused too_many_grasps "--grasps 73" "expected 1..72" -- --grasps 73
-refused grasps_not_a_count "--grasps expects a non-negative integer, got 'some'" -- --grasps some
-refused unknown_world "world 'mujoco'" "expected kinematic or simbody" -- --world mujoco
-refused negative_seconds "--seconds -1" "expected a positive number" -- --seconds -1
-refused slip_out_of_range "--slip-fraction" "WorldConfig.slip.fraction = 1.5" "expected in [0, 1]" -- \
+refused_as_usage object_out_of_range "--objects '0-20'" "object 20 out of range" "0..14" -- --objects 0-20
+refused_as_usage object_not_a_number "--objects 'two'" "'two' is not a number" -- --objects two
+refused_as_usage objects_backwards "range 5-3 runs backwards" -- --objects 5-3
+refused_as_usage no_grasps "--grasps 0" "expected 1..72" -- --grasps 0
+refused_as_usage too_many_grasps "--grasps 73" "expected 1..72" -- --grasps 73
+refused_as_usage grasps_not_a_count "--grasps expects a non-negative integer, got 'some'" -- --grasps some
+refused_as_usage unknown_world "world 'mujoco'" "expected kinematic or simbody" -- --world mujoco
+refused_as_usage negative_seconds "--seconds -1" "expected a positive number" -- --seconds -1
+refused_as_usage slip_out_of_range "--slip-fraction" "WorldConfig.slip.fraction = 1.5" "expected in [0, 1]" -- \
   --slip-fraction 1.5
-refused noise_not_a_number "--encoder-noise-sigma" "expected a number" -- --encoder-noise-sigma lots
-refused unknown_flag "unknown option --slip" -- --slip 0.1
-refused unknown_mismatch "--mismatch" "known: none, realistic" -- --mismatch strong
-refused simbody_mismatch "the Simbody world" -- --world simbody --mismatch realistic
-refused no_sub_command_argument "unexpected argument extra" -- extra
+refused_as_usage noise_not_a_number "--encoder-noise-sigma" "expected a number" -- --encoder-noise-sigma lots
+refused_as_usage unknown_flag "unknown option --slip" -- --slip 0.1
+refused_as_usage unknown_mismatch "--mismatch" "known: none, realistic" -- --mismatch strong
+refused_as_usage simbody_mismatch "the Simbody world" -- --world simbody --mismatch realistic
+refused_as_usage no_sub_command_argument "unexpected argument extra" -- extra
 set +e
 "$tactex" evaluate reconstruction --objects 0 > /dev/null 2> "$work/no_out.err"
 code=$?

@@ -31,3 +31,13 @@ run_refusing() {
       fail "$name: the message lacks '$text': $refusal_message"
   done
 }
+
+# refused_as_usage NAME EXPECTED... -- ARGS: run_refusing, then the command must have exited 64
+# (a usage error) without writing results.csv into its --out folder.
+refused_as_usage() {
+  local name=$1
+  run_refusing "$@"
+  [[ $refusal_code == 64 ]] || fail "$name: exit $refusal_code, expected 64: $refusal_message"
+  [[ ! -e $refusal_out/results.csv ]] || fail "$name: an evaluation ran (results.csv written)"
+  echo "$name: $refusal_message"
+}
