@@ -149,25 +149,34 @@ bool GpLikelihoodWorkspace::evaluateKnownNoise(double length_scale, double signa
 bool GpLikelihoodWorkspace::profileMean(double length_scale, double signal_variance,
                                         double noise_variance,
                                         const GpHyperparameterBounds& bounds) {
-  const Eigen::Index n = radii_.size();
   state_ = FactorState::kNone;
   profiled_.reset();
   if (!factorize({length_scale, signal_variance, noise_variance, 0.0})) return false;
+  const double mean = whitenedMean(bounds);
+  if (!finishProfile(mean)) return false;
+  factored_at_ = {length_scale, signal_variance, noise_variance, mean};
+  profiled_ = ProfiledPoint{length_scale, signal_variance, noise_variance, bounds, false};
+  return true;
+}
+
+double GpLikelihoodWorkspace::whitenedMean(const GpHyperparameterBounds& bounds) {
   const auto lower = factor_.triangularView<Eigen::Lower>();
   alpha_ = lower.solve(radii_);
-  residual_ = lower.solve(Eigen::VectorXd::Ones(n));
+  residual_ = lower.solve(Eigen::VectorXd::Ones(radii_.size()));
   const double mean =
       std::clamp(residual_.dot(alpha_) / residual_.squaredNorm(), bounds.min_mean, bounds.max_mean);
   alpha_ -= mean * residual_;
+  return mean;
+}
+
+bool GpLikelihoodWorkspace::finishProfile(double mean) {
   const double log_determinant = 2.0 * factor_.diagonal().array().log().sum();
   value_ = -0.5 * alpha_.squaredNorm() - 0.5 * log_determinant -
-           0.5 * static_cast<double>(n) * kLogTwoPi;
+           0.5 * static_cast<double>(radii_.size()) * kLogTwoPi;
   factor_.transpose().triangularView<Eigen::Upper>().solveInPlace(alpha_);
   residual_ = radii_.array() - mean;
   if (!std::isfinite(value_)) return false;
   state_ = FactorState::kFactor;
-  factored_at_ = {length_scale, signal_variance, noise_variance, mean};
-  profiled_ = ProfiledPoint{length_scale, signal_variance, noise_variance, bounds, false};
   return true;
 }
 
@@ -177,13 +186,8 @@ bool GpLikelihoodWorkspace::profile(double length_scale, double noise_ratio,
   state_ = FactorState::kNone;
   profiled_.reset();
   if (!factorize({length_scale, 1.0, noise_ratio, 0.0})) return false;
-  const auto lower = factor_.triangularView<Eigen::Lower>();
-  // Whitened radii and ones: the mean and the scale follow from their inner products.
-  alpha_ = lower.solve(radii_);
-  residual_ = lower.solve(Eigen::VectorXd::Ones(n));
-  const double mean =
-      std::clamp(residual_.dot(alpha_) / residual_.squaredNorm(), bounds.min_mean, bounds.max_mean);
-  alpha_ -= mean * residual_;
+  // The mean and the scale follow from inner products of the whitened radii and ones.
+  const double mean = whitenedMean(bounds);
   const double low = std::max(bounds.min_signal_variance, bounds.min_noise_variance / noise_ratio);
   const double high = std::min(bounds.max_signal_variance, bounds.max_noise_variance / noise_ratio);
   const double unclamped = alpha_.squaredNorm() / static_cast<double>(n);
@@ -193,13 +197,7 @@ bool GpLikelihoodWorkspace::profile(double length_scale, double noise_ratio,
   const double root = std::sqrt(scale);
   factor_.triangularView<Eigen::Lower>() *= root;
   alpha_ /= root;
-  const double log_determinant = 2.0 * factor_.diagonal().array().log().sum();
-  value_ = -0.5 * alpha_.squaredNorm() - 0.5 * log_determinant -
-           0.5 * static_cast<double>(n) * kLogTwoPi;
-  factor_.transpose().triangularView<Eigen::Upper>().solveInPlace(alpha_);
-  residual_ = radii_.array() - mean;
-  if (!std::isfinite(value_)) return false;
-  state_ = FactorState::kFactor;
+  if (!finishProfile(mean)) return false;
   factored_at_ = {length_scale, scale, scale * noise_ratio, mean};
   profiled_ = ProfiledPoint{length_scale, noise_ratio, std::nullopt, bounds, on_noise_bound};
   return true;

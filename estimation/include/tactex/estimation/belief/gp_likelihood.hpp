@@ -76,6 +76,12 @@ class GpLikelihoodWorkspace {
   bool profile(double length_scale, double noise_ratio, const GpHyperparameterBounds& bounds);
   bool profileMean(double length_scale, double signal_variance, double noise_variance,
                    const GpHyperparameterBounds& bounds);
+  // On a fresh factor: whitens the radii and the ones into alpha_ and residual_, and returns
+  // the generalized-least-squares mean within the bounds, already taken off alpha_.
+  double whitenedMean(const GpHyperparameterBounds& bounds);
+  // With alpha_ whitened and the mean taken off: the log likelihood, alpha_ = K^-1 (r - mean)
+  // and the residual; false when the value is not finite.
+  bool finishProfile(double mean);
   [[nodiscard]] bool profiledAt(double length_scale, double second,
                                 const std::optional<double>& noise,
                                 const GpHyperparameterBounds& bounds) const;
