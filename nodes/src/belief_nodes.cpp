@@ -49,8 +49,8 @@ bt::NodeStatus UpdateBelief::tick() {
   const auto points = requireInput<PointsHandle>("points");
   const int max_points = requireInput<int>("max_points");
   if (max_points < 16) {
-    throw bt::RuntimeError("node " + describe() + ": port 'max_points' = " +
-                           std::to_string(max_points) + ", expected >= 16");
+    throw bt::NodeExecutionError("node " + describe() + ": port 'max_points' = " +
+                                 std::to_string(max_points) + ", expected >= 16");
   }
   if (!points || points->cols() < 8) {
     return detail::failNode(*this, context_,
@@ -95,8 +95,8 @@ bt::NodeStatus ScoreOrientations::tick() {
   const auto belief = requireInput<BeliefHandle>("belief");
   const int samples = requireInput<int>("samples");
   if (samples < 2) {
-    throw bt::RuntimeError("node " + describe() + ": port 'samples' = " + std::to_string(samples) +
-                           ", expected >= 2");
+    throw bt::NodeExecutionError(
+        "node " + describe() + ": port 'samples' = " + std::to_string(samples) + ", expected >= 2");
   }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief to score");
   if (!scorer_) scorer_ = std::make_unique<estimation::FitScorer>(context_.scorer);
@@ -107,8 +107,8 @@ bt::NodeStatus ScoreOrientations::tick() {
   scorer_->scoreOrientations(scored->samples, scored->scores);
   if (const auto fit_error = getInput<double>("fit_error")) {
     if (!(*fit_error > 0.0)) {
-      throw bt::RuntimeError("node " + describe() + ": port 'fit_error' = " +
-                             robot::formatParameterValue(*fit_error) + ", expected > 0");
+      throw bt::NodeExecutionError("node " + describe() + ": port 'fit_error' = " +
+                                   robot::formatParameterValue(*fit_error) + ", expected > 0");
     }
     // A fit is a sample whose orientation score keeps the error below the bound.
     const Eigen::MatrixXf& per_sample = scored->scores.per_sample;
@@ -184,8 +184,8 @@ bt::NodeStatus FitLikely::tick() {
   const double probability = requireInput<double>("fit_probability");
   const double threshold = requireInput<double>("threshold");
   if (!(threshold >= 0.0 && threshold <= 1.0)) {
-    throw bt::RuntimeError("node " + describe() + ": port 'threshold' = " +
-                           robot::formatParameterValue(threshold) + ", expected in [0, 1]");
+    throw bt::NodeExecutionError("node " + describe() + ": port 'threshold' = " +
+                                 robot::formatParameterValue(threshold) + ", expected in [0, 1]");
   }
   const bool likely = probability >= threshold;
   context_.log.note(name(), "fit probability " + robot::formatParameterValue(probability) +
