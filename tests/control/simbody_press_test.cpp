@@ -4,8 +4,16 @@
 // changePitchWithSurfacePress (lower until the finger compliance shows contact, pitch while
 // pressed, lift) leaves the object's orientation nearly unchanged. The test reads the true
 // orientation through the oracle; the procedure sees only the grasper's readings.
+//
+// The press is a firm one: the flange is position-controlled, so a hand held still after
+// contact leaves the object resting on the surface with little force, and the cylinder
+// rollers' line contacts twist it about the grasp axis, tipping it about a bottom edge (with
+// the default hold-still press: 11.8 degrees of the free 28.7, whatever the table's friction).
+// Descending on while it pitches slides the object up between the rollers, so it presses on
+// the surface with their sliding friction (1.0 degree).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -42,8 +50,15 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+SurfacePressOptions firmPress() {
+  SurfacePressOptions options;
+  options.press_speed = 0.01;
+  options.max_press_widening = 0.006;
+  return options;
+}
+
 TEST(SimbodySurfacePress, PressedPitchChangeTurnsTheObjectFarLessThanAFreeOne) {
-  const SurfacePressOptions press_options;
+  const SurfacePressOptions press_options = firmPress();
   const auto clock_start = std::chrono::steady_clock::now();
 
   // Free: the same pitch change at the press's pitch rate, the hand held still.
@@ -64,16 +79,20 @@ TEST(SimbodySurfacePress, PressedPitchChangeTurnsTheObjectFarLessThanAFreeOne) {
   const Eigen::Isometry3d pressed_before = pressed_world->oracle().objectInHand();
   const SurfacePressReport report =
       changePitchWithSurfacePress(pressed_world->grasper(), kTargetPitch, press_options);
-  const double pressed_angle = geometry::angularDistance(
-      pressed_before.linear(), pressed_world->oracle().objectInHand().linear());
+  const Eigen::Isometry3d pressed_after = pressed_world->oracle().objectInHand();
+  const double pressed_angle =
+      geometry::angularDistance(pressed_before.linear(), pressed_after.linear());
+  // Hand z points from the grasp centre toward the wrist: up, while the hand points down.
+  const double slid_up = pressed_after.translation().z() - pressed_before.translation().z();
 
   std::printf(
       "pitch %.1f deg: free object turned %.2f deg (no-slip model %.2f deg), pressed %.2f deg; "
       "press lowered %.2f mm, fingers opened %.3f mm at contact, %.3f mm at most, %.1f s "
-      "simulated; wall time free %.1f s, total %.1f s\n",
+      "simulated, slid %.1f mm up in the hand; wall time free %.1f s, total %.1f s\n",
       kTargetPitch * kDegPerRad, free_angle * kDegPerRad, free_turn.predicted.x() * kDegPerRad,
       pressed_angle * kDegPerRad, report.lowered * 1e3, report.widening_at_contact * 1e3,
-      report.max_widening * 1e3, report.seconds, free_seconds, secondsSince(clock_start));
+      report.max_widening * 1e3, report.seconds, slid_up * 1e3, free_seconds,
+      secondsSince(clock_start));
 
   // Both reached the pitch.
   EXPECT_NEAR(free_pitch, kTargetPitch, 0.01);
@@ -95,6 +114,14 @@ TEST(SimbodySurfacePress, PressedPitchChangeTurnsTheObjectFarLessThanAFreeOne) {
   // "Far less": under a fifth of the free turn (the margin the Simbody world's own press test
   // uses).
   EXPECT_LT(pressed_angle, free_angle / 5.0);
+  // The firm press slides the object up in the hand by at most the hand's descent while it
+  // pitched (press_speed for the press's seconds), and the grasp keeps it.
+  EXPECT_GT(slid_up, 0.0);
+  EXPECT_LT(slid_up, press_options.press_speed * report.seconds);
+  std::array<bool, 2> touching{false, false};
+  for (const sim::RollerContact& contact : pressed_world->rollerContacts())
+    if (contact.normal_force > 0.0) touching[robot::index(contact.side)] = true;
+  EXPECT_TRUE(touching[0] && touching[1]);
 }
 
 }  // namespace
