@@ -51,8 +51,10 @@ std::string buildHelp() {
       "true contacts, per point the distance to the nearest true contact (median, 90th\n"
       "percentile, share beyond 3 mm), the orientation drift of the estimated pose against\n"
       "the true pose from the first keyframe to the last, and every loop closure the pose\n"
-      "graph took checked against the true poses (a full turn is false when the true rotation\n"
-      "between its keyframes is more than 0.12 rad from a full turn; a revisit when its\n"
+      "graph took checked against the true poses (a full turn is false when the object truly\n"
+      "turned more than 0.12 rad more or less than one turn between its keyframes, or when\n"
+      "the rotation it measured is more than 0.12 rad from the true one, a twist about the\n"
+      "grasp axis apart (closures.csv lists it); a revisit when its\n"
       "measurement puts the later patch's true contacts, by their median, more than 1.5 mm\n"
       "off the true surface). A pair holds when its median is <= 1.5 mm and <= 10% of its\n"
       "points lie beyond 3 mm. Progress goes to stderr, one line per pair.\n"
@@ -197,14 +199,16 @@ void writeResults(const std::filesystem::path& file, const std::vector<PairResul
 
 void writeClosures(const std::filesystem::path& file, const std::vector<PairResult>& pairs) {
   std::ofstream out(file);
-  out << "object,grasp,earlier,later,full_turn,in_graph,true_turn_deg,full_turn_error_deg,"
-         "revisit_distance_mm,false\n";
+  out << "object,grasp,earlier,later,full_turn,in_graph,registered,true_turn_deg,"
+         "full_turn_error_deg,grasp_axis_twist_deg,pose_change_deg,revisit_distance_mm,false\n";
   for (const PairResult& pair : pairs) {
     for (const evaluation::ClosureCheck& c : pair.evaluation.closures) {
       out << pair.object << "," << pair.evaluation.grasp << "," << c.earlier << "," << c.later
           << "," << (c.full_turn ? 1 : 0) << "," << (c.in_graph ? 1 : 0) << ","
-          << fixed(c.true_turn / kDegree, 2) << "," << fixed(c.full_turn_error / kDegree, 2) << ","
-          << fixed(c.revisit_distance * 1e3, 3) << "," << (c.is_false ? 1 : 0) << "\n";
+          << (c.registered ? 1 : 0) << "," << fixed(c.true_turn / kDegree, 2) << ","
+          << fixed(c.full_turn_error / kDegree, 2) << "," << fixed(c.grasp_axis_twist / kDegree, 2)
+          << "," << fixed(c.pose_change / kDegree, 2) << "," << fixed(c.revisit_distance * 1e3, 3)
+          << "," << (c.is_false ? 1 : 0) << "\n";
     }
   }
   if (!out) throw std::runtime_error(file.string() + ": write failed");

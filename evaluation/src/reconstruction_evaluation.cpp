@@ -81,6 +81,27 @@ Eigen::Isometry3d nearestRigid(const Eigen::Matrix4d& matrix) {
 
 // The true object rotation about the roll axis (hand y) from frame `from` to frame `to`: the
 // sum of the per-frame increments, so that a full turn reads 2 pi and not 0.
+struct SwingTwist {
+  double swing = 0.0;  // rad, the rotation left once the twist is taken out
+  double twist = 0.0;  // rad, the size of the turn about the axis
+};
+
+// Swing-twist decomposition of `rotation` about the unit `axis`.
+SwingTwist splitAbout(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& axis) {
+  const Eigen::Quaterniond q(rotation);
+  const double along = q.vec().dot(axis);
+  SwingTwist split;
+  if (std::hypot(q.w(), along) < 1e-12) {  // a half turn about an axis across: no twist
+    split.swing = M_PI;
+    return split;
+  }
+  const Eigen::Quaterniond twist =
+      Eigen::Quaterniond(q.w(), along * axis.x(), along * axis.y(), along * axis.z()).normalized();
+  split.twist = Eigen::AngleAxisd(twist).angle();
+  split.swing = Eigen::AngleAxisd(q * twist.conjugate()).angle();
+  return split;
+}
+
 double trueTurn(const SectionRollTruth& truth, std::size_t from, std::size_t to) {
   double turned = 0.0;
   for (std::size_t f = from + 1; f <= to; ++f) {
@@ -268,19 +289,27 @@ std::vector<ClosureCheck> checkClosures(const std::vector<estimation::LoopClosur
     check.earlier = loop.earlier;
     check.later = loop.later;
     check.full_turn = loop.full_turn;
-    check.in_graph = loop.full_turn || loop.status != estimation::RegistrationStatus::kRejected;
+    check.registered = loop.status != estimation::RegistrationStatus::kRejected;
+    check.in_graph = loop.full_turn || check.registered;
     const std::size_t e = frameOf(of_keyframe, loop.earlier, frames.size());
     const std::size_t l = frameOf(of_keyframe, loop.later, frames.size());
     check.true_turn = trueTurn(truth, std::min(e, l), std::max(e, l));
     const Eigen::Isometry3d& true_earlier = truth.object_in_hand[e];
     const Eigen::Isometry3d& true_later = truth.object_in_hand[l];
     if (loop.full_turn) {
-      // After one full turn about the roll axis the object is back in the same pose in the
-      // hand, and it got there by turning 2 pi: both must hold. The pose alone cannot tell a
-      // full turn from a stall.
-      check.full_turn_error =
-          std::max(std::abs(check.true_turn - 2.0 * M_PI),
-                   geometry::angularDistance(true_earlier.linear(), true_later.linear()));
+      // The closure tells the graph two things: the object turned 2 pi between the keyframes,
+      // and its pose in the hand moved by what the closure measured (ICP's refinement of "back
+      // where it was", or exactly that when ICP rejected it). It is false when either is wrong:
+      // the pose alone cannot tell a full turn from a stall, and an object that tilted is not
+      // back where it was unless the registration saw the tilt. A twist about the grasp axis
+      // is kept apart: it leaves the contacts where they were, so the hypothesis leaves it to
+      // the odometry (ReconstructorOptions::revolution_grasp_axis_sigma).
+      check.pose_change = geometry::angularDistance(true_earlier.linear(), true_later.linear());
+      const Eigen::Matrix3d miss = true_earlier.linear() * true_later.linear().transpose() *
+                                   loop.earlier_from_later.linear().transpose();
+      const SwingTwist split = splitAbout(miss, Eigen::Vector3d::UnitX());
+      check.grasp_axis_twist = split.twist;
+      check.full_turn_error = std::max(std::abs(check.true_turn - 2.0 * M_PI), split.swing);
       check.is_false = check.in_graph && check.full_turn_error > options.full_turn_tolerance;
     } else {
       const Eigen::Matrix3Xd later_contacts = truth.frameContacts(l);

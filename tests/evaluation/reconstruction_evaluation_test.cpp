@@ -294,6 +294,53 @@ TEST(ReconstructionEvaluation, AFullTurnIsFalseWhenTheTrueTurnIsNotOne) {
   EXPECT_TRUE(checks[1].is_false);
 }
 
+// One full turn (keyframe 0 to 36) over which the object also turned 8 degrees about `axis`
+// (hand frame): checked for a closure that measured it and one that kept "back where it was".
+std::vector<ClosureCheck> checkTurnedFullTurn(const Eigen::Vector3d& axis) {
+  SyntheticRoll roll = syntheticRoll(200, 2.0 * kDegree);
+  const std::size_t later_frame = 36 * static_cast<std::size_t>(roll.stride);
+  const Eigen::AngleAxisd tilt(8.0 * kDegree, axis);
+  for (std::size_t f = later_frame; f < roll.truth.object_in_hand.size(); ++f)
+    roll.truth.object_in_hand[f].prerotate(tilt);
+  const estimation::LoopClosureRecord measured =
+      closure(roll, 0, 36, true, Eigen::Isometry3d::Identity());
+  estimation::LoopClosureRecord assumed = measured;
+  assumed.status = estimation::RegistrationStatus::kRejected;
+  assumed.earlier_from_later = Eigen::Isometry3d::Identity();
+  const std::vector<ClosureCheck> checks =
+      checkClosures({measured, assumed}, roll.records, roll.truth);
+  EXPECT_EQ(checks.size(), 2U);
+  for (const ClosureCheck& check : checks) {
+    EXPECT_NEAR(check.true_turn / kDegree, 360.0, 0.5);
+    EXPECT_NEAR(check.pose_change / kDegree, 8.0, 1e-6);
+    EXPECT_TRUE(check.in_graph);
+  }
+  EXPECT_TRUE(checks[0].registered);
+  EXPECT_FALSE(checks[1].registered);
+  return checks;
+}
+
+TEST(ReconstructionEvaluation, AFullTurnOfATiltedObjectIsFalseOnlyIfTheClosureMissedTheTilt) {
+  // About the hand's z: the contacts move along the rollers, the closure should have seen it.
+  const std::vector<ClosureCheck> checks = checkTurnedFullTurn(Eigen::Vector3d::UnitZ());
+  ASSERT_EQ(checks.size(), 2U);
+  EXPECT_LT(checks[0].full_turn_error / kDegree, 0.5);
+  EXPECT_FALSE(checks[0].is_false);
+  EXPECT_NEAR(checks[1].full_turn_error / kDegree, 8.0, 0.5);
+  EXPECT_NEAR(checks[1].grasp_axis_twist / kDegree, 0.0, 0.5);
+  EXPECT_TRUE(checks[1].is_false);
+}
+
+TEST(ReconstructionEvaluation, ATwistAboutTheGraspAxisIsReportedApartFromTheFullTurnError) {
+  // About the hand's x, through both contacts: they stay where they were.
+  const std::vector<ClosureCheck> checks = checkTurnedFullTurn(Eigen::Vector3d::UnitX());
+  ASSERT_EQ(checks.size(), 2U);
+  EXPECT_NEAR(checks[1].grasp_axis_twist / kDegree, 8.0, 1e-6);
+  EXPECT_LT(checks[1].full_turn_error / kDegree, 0.5);
+  EXPECT_FALSE(checks[1].is_false);
+  EXPECT_NEAR(checks[0].grasp_axis_twist / kDegree, 0.0, 1e-6);
+}
+
 TEST(ReconstructionEvaluation, AFullTurnOfAStalledObjectIsFalse) {
   // The object turns 40 degrees in the first 20 frames, then stalls while the rollers turn on:
   // its contacts repeat, and its pose in the hand is what it was, after no turn at all.

@@ -108,10 +108,16 @@ struct ClosureCheck {
   bool full_turn = false;
   bool in_graph = false;   // what the pose graph took: ICP accepted it, or a full turn
   double true_turn = 0.0;  // rad the object truly turned about the roll axis between the two
-  // Full turns: how far the true rotation between the two keyframes is from one full turn
-  // (rad): the larger of |true_turn - 2 pi| and the angle between the two true poses in the
-  // hand; 0 for an exact full turn. NaN for revisits.
+  // Full turns: how wrong the closure's claim is (rad): the larger of |true_turn - 2 pi| and
+  // the angle between the rotation it measured (earlier_from_later) and the true one, less
+  // its twist about the grasp axis (hand x), which leaves the contacts in place; 0 for an
+  // exact full turn measured exactly. NaN for revisits.
   double full_turn_error = CloudComparison::kNone;
+  double grasp_axis_twist = CloudComparison::kNone;  // rad, that twist; NaN for revisits
+  // Full turns: the angle between the two true poses in the hand (rad), what a closure that
+  // measured "back where it was" gets wrong. NaN for revisits.
+  double pose_change = CloudComparison::kNone;
+  bool registered = false;  // ICP accepted the closure (a full turn may stand without it)
   // Revisits: the median distance (m) from the true surface at which the closure's
   // measurement puts the later keyframe's true contacts. NaN for full turns.
   double revisit_distance = CloudComparison::kNone;
