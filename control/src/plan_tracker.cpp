@@ -79,7 +79,7 @@ double PlanTracker::nextStop(int interval) const {
 
 TrackingCommand PlanTracker::update(const Eigen::Quaterniond& estimate,
                                     const robot::JointVector& joints, double half_separation,
-                                    double period) const {
+                                    double period, double max_rolling_turn) const {
   if (plan_.intervalCount() == 0) throw std::logic_error("PlanTracker::update before start");
   if (!std::isfinite(half_separation) || half_separation <= 0.0) {
     std::ostringstream message;
@@ -89,6 +89,11 @@ TrackingCommand PlanTracker::update(const Eigen::Quaterniond& estimate,
   if (!std::isfinite(period) || period < 0.0) {
     std::ostringstream message;
     message << "PlanTracker::update: period must be finite and >= 0, got " << period;
+    throw std::invalid_argument(message.str());
+  }
+  if (!(max_rolling_turn > 0.0)) {
+    std::ostringstream message;
+    message << "PlanTracker::update: max_rolling_turn must be positive, got " << max_rolling_turn;
     throw std::invalid_argument(message.str());
   }
   TrackingCommand command;
@@ -138,6 +143,13 @@ TrackingCommand PlanTracker::update(const Eigen::Quaterniond& estimate,
   if (period > 0.0) {
     command.time_scale =
         std::min(command.time_scale, std::max(0.0, nextStop(k) - elapsed_) / period);
+    const double rolling_turn = rollingVelocity(plan_.pitch[k], plan_.roll_sum_rate[k],
+                                                plan_.roller_radius, plan_.half_separation)
+                                    .norm() *
+                                period;
+    if (rolling_turn > max_rolling_turn) {
+      command.time_scale = std::min(command.time_scale, max_rolling_turn / rolling_turn);
+    }
   }
   command.rates = feedback;
   command.rates.wrist += command.time_scale * feedforward.wrist;

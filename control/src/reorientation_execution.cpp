@@ -1,13 +1,14 @@
 #include "tactex/control/reorientation_execution.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "lever_from_motion.hpp"
-#include "tactex/control/grasp_width.hpp"
+#include "reorientation_lever.hpp"
 #include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
@@ -37,8 +38,11 @@ ReorientationExecutionOptions::parameters() {
   using O = ReorientationExecutionOptions;
   static const robot::ParameterList<O> list = [] {
     robot::ParameterList<O> built("ReorientationExecutionOptions");
-    built.real("period", &O::period, "s", robot::ValueRange::positive(),
-               "control period while rolling");
+    built
+        .real("period", &O::period, "s", robot::ValueRange::positive(),
+              "control period while rolling")
+        .real("guessed_lever_turn", &O::guessed_lever_turn, "rad", robot::ValueRange::positive(),
+              "plan's rolling followed per period while the lever is not measured");
     return built;
   }();
   return list;
@@ -137,8 +141,10 @@ MotionStatus ReorientationExecution::tick(const Eigen::Quaterniond& estimate) {
     return status_;
   }
   const robot::SensorFrame& frame = grasper_->latest();
-  const double lever = currentLever(estimate, frame);
-  const TrackingCommand command = tracker_.update(estimate, frame.joints, lever, options_.period);
+  const Lever lever = currentLever(estimate, frame);
+  const TrackingCommand command = tracker_.update(
+      estimate, frame.joints, lever.value, options_.period,
+      lever.known ? std::numeric_limits<double>::infinity() : options_.guessed_lever_turn);
   report_.tracking_error = command.tracking_error;
   report_.final_error =
       estimate.normalized().angularDistance(tracker_.plan().object_in_flange.back());
@@ -181,6 +187,7 @@ MotionStatus ReorientationExecution::tick(const Eigen::Quaterniond& estimate) {
     }
     hold_seconds_ = 0.0;
     lever_->rolled_last_tick = false;
+    lever_->from_motion.reset();
     press_target_ = *command.press_to_pitch;
     press_interval_ = command.interval;
     seconds_before_press_ = report_.seconds;
@@ -194,8 +201,8 @@ MotionStatus ReorientationExecution::tick(const Eigen::Quaterniond& estimate) {
   return status_;
 }
 
-double ReorientationExecution::currentLever(const Eigen::Quaterniond& estimate,
-                                            const robot::SensorFrame& frame) {
+ReorientationExecution::Lever ReorientationExecution::currentLever(
+    const Eigen::Quaterniond& estimate, const robot::SensorFrame& frame) {
   LeverState& state = *lever_;
   const Eigen::Matrix3d in_hand = geometry::rotationAboutZ(-frame.joints[robot::kWrist]) *
                                   estimate.normalized().toRotationMatrix();
@@ -209,14 +216,17 @@ double ReorientationExecution::currentLever(const Eigen::Quaterniond& estimate,
   }
   state.last_in_hand = in_hand;
   state.last_joints = frame.joints;
-  const std::optional<double> measured = measuredHalfSeparation(grasper_->model(), frame);
-  if (measured) {
+  const detail::MapLever maps = detail::leverFromMaps(grasper_->model(), frame);
+  if (const std::optional<double> measured = maps.trusted()) {
     state.last_measured = measured;
-    return *measured;
+    return {*measured, true};
   }
   ++report_.unmeasured_lever_ticks;
-  if (const std::optional<double> seen = state.from_motion.lever()) return *seen;
-  return state.last_measured.value_or(tracker_.plan().half_separation);
+  if (const std::optional<double> seen = state.from_motion.lever()) return {*seen, true};
+  // A contact on a map's rim gives a lower bound of the lever, nearer to it than one measured
+  // before the object turned on.
+  if (maps.lever) return {*maps.lever, false};
+  return {state.last_measured.value_or(tracker_.plan().half_separation), false};
 }
 
 void ReorientationExecution::keepGrip(const robot::SensorFrame& frame) {

@@ -155,7 +155,7 @@ TEST(ReorientationExecutionOptionsParameters, DefaultsValidateAndThePressMustSet
   const ReorientationExecutionOptions defaults;
   EXPECT_NO_THROW(defaults.validate());
   EXPECT_EQ(ReorientationExecutionOptions::parameters().names(),
-            (std::vector<std::string>{"period"}));
+            (std::vector<std::string>{"period", "guessed_lever_turn"}));
   ReorientationExecutionOptions options;
   options.period = 0.0;
   EXPECT_EQ(messageOf([&] { options.validate(); }),

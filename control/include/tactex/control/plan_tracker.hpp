@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <optional>
 
 #include "tactex/control/gripper_kinematics.hpp"
@@ -61,12 +62,16 @@ class PlanTracker {
 
   // The command for now. `estimate` is flange <- object; `half_separation` the rolling lever
   // measured now (m), which the feedforward and the feedback divide by; `period` (s) the time
-  // the command will be held, or 0 when not known. Once the plan's time has run out the
-  // command is feedback toward the plan's final orientation (finished set). Throws
-  // std::invalid_argument for a lever that is not positive or a negative period.
-  [[nodiscard]] TrackingCommand update(const Eigen::Quaterniond& estimate,
-                                       const robot::JointVector& joints, double half_separation,
-                                       double period = 0.0) const;
+  // the command will be held, or 0 when not known. Given the period, `max_rolling_turn` (rad)
+  // caps the plan's rolling the command follows in it (time_scale is cut to match): a caller
+  // whose lever is a guess rolls little until the object's motion has shown the lever, since
+  // a wrong lever leaves the object behind (or ahead of) the plan by the share it is off. Once
+  // the plan's time has run out the command is feedback toward the plan's final orientation
+  // (finished set). Throws std::invalid_argument for a lever that is not positive, a negative
+  // period or a max_rolling_turn that is not positive.
+  [[nodiscard]] TrackingCommand update(
+      const Eigen::Quaterniond& estimate, const robot::JointVector& joints, double half_separation,
+      double period = 0.0, double max_rolling_turn = std::numeric_limits<double>::infinity()) const;
   // The same with the lever the plan assumed.
   [[nodiscard]] TrackingCommand update(const Eigen::Quaterniond& estimate,
                                        const robot::JointVector& joints) const;

@@ -1,13 +1,19 @@
 // Executing a ReorientationPlan on the grasper as one stepwise motion: PlanTracker turns the
 // plan and the caller's orientation estimate into roller and wrist rates each control period,
-// with the rolling lever measured from the tactile maps of each reading (when a roller shows
-// no contact, the lever the estimate's recent motion shows, else the last measured one, else
-// the plan's), and the pitch changes it hands back are done by a SurfacePressMotion. While
-// rolling, the finger setpoints are kept grip.squeeze inside the fingers' readings: a
-// non-round object's width at the contacts changes as it turns, and a setpoint left where the
-// grasp began would let go of an object that has become narrower. When the plan's time is over the
-// feedback holds its final orientation until the error rolling and the wrist can remove has
-// settled. The caller ticks it once per control period with its newest estimate; halt() stops the
+// with the rolling lever measured from the tactile maps of each reading, and the pitch changes
+// it hands back are done by a SurfacePressMotion. When a roller shows no contact, or a contact
+// lies on its map's rim, the contact may be outside the sensor's window, far round the roller,
+// where the lever is well above what the maps or the finger readings suggest (the plan's
+// lever, when it was made then): the lever is then the one the estimate's recent motion shows,
+// else a guess (a rim contact's lower bound, else the last measured one, else the plan's).
+// While it is a guess the execution follows at most guessed_lever_turn of the plan's rolling
+// per period, so the object cannot fall far behind the plan before its motion shows the lever
+// (a few periods); a press starts that afresh, since it seats the object anew against rollers
+// at another pitch. While rolling, the finger setpoints are kept grip.squeeze inside the
+// fingers' readings: a non-round object's width at the contacts changes as it turns, and a
+// setpoint left where the grasp began would let go of an object that has become narrower.
+// When the plan's time is over the feedback holds its final orientation until the error
+// rolling and the wrist can remove has settled. The caller ticks it once per control period with its newest estimate; halt() stops the
 // rollers and the hand at once. Every execution ends: presses end by their own bounds, settling by
 // its time limit, and the whole execution by ending.max_seconds.
 //
@@ -51,12 +57,14 @@ struct GripOptions {
 
 struct ReorientationExecutionOptions {
   double period = 0.01;  // s per grasper step while rolling (presses step at press.period)
+  // rad of the plan's rolling followed per period while the lever is a guess (see above)
+  double guessed_lever_turn = 0.25 * M_PI / 180.0;
   PlanTrackerOptions tracking;
   SurfacePressOptions press;
   ReorientationEndOptions ending;
   GripOptions grip;
 
-  // period (tracking, press, ending and grip describe themselves).
+  // period and guessed_lever_turn (tracking, press, ending and grip describe themselves).
   static const robot::ParameterList<ReorientationExecutionOptions>& parameters();
   // Throws robot::InvalidParameter naming the field, here or in a nested struct;
   // press.pitch_tolerance must be below ReorientationPlan::kPressTolerance, or a settled
@@ -122,12 +130,16 @@ class ReorientationExecution {
 
  private:
   struct LeverState;
+  struct Lever {
+    double value = 0.0;  // m
+    bool known = false;  // measured from the maps or from the motion, not a guess
+  };
 
   void tickPress();
   void stepRates(const robot::JointRates& rates);
   // The lever for this tick (see the header comment), updating the motion fit with the last
   // rolling period.
-  double currentLever(const Eigen::Quaterniond& estimate, const robot::SensorFrame& frame);
+  Lever currentLever(const Eigen::Quaterniond& estimate, const robot::SensorFrame& frame);
   void keepGrip(const robot::SensorFrame& frame);
   void stopHand();
   void finish(ReorientationExecutionResult result, const std::string& reason);
