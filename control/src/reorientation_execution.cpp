@@ -31,6 +31,7 @@ struct ReorientationExecution::LeverState {
   Eigen::Matrix3d last_in_hand = Eigen::Matrix3d::Identity();
   robot::JointVector last_joints = robot::JointVector::Zero();
   std::optional<double> last_measured;
+  bool maps_measured_last_tick = false;
 };
 
 const robot::ParameterList<ReorientationExecutionOptions>&
@@ -217,11 +218,16 @@ ReorientationExecution::Lever ReorientationExecution::currentLever(
   state.last_in_hand = in_hand;
   state.last_joints = frame.joints;
   const detail::MapLever maps = detail::leverFromMaps(grasper_->model(), frame);
+  const bool maps_measured_last_tick = std::exchange(state.maps_measured_last_tick, false);
   if (const std::optional<double> measured = maps.trusted()) {
     state.last_measured = measured;
+    state.maps_measured_last_tick = true;
     return {*measured, true};
   }
   ++report_.unmeasured_lever_ticks;
+  // A contact that has just left its window has moved far round the roller: the lever of the
+  // periods before no longer holds.
+  if (maps_measured_last_tick) state.from_motion.reset();
   if (const std::optional<double> seen = state.from_motion.lever()) return {*seen, true};
   // A contact on a map's rim gives a lower bound of the lever, nearer to it than one measured
   // before the object turned on.

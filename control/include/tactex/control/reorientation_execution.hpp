@@ -8,14 +8,16 @@
 // else a guess (a rim contact's lower bound, else the last measured one, else the plan's).
 // While it is a guess the execution follows at most guessed_lever_turn of the plan's rolling
 // per period, so the object cannot fall far behind the plan before its motion shows the lever
-// (a few periods); a press starts that afresh, since it seats the object anew against rollers
-// at another pitch. While rolling, the finger setpoints are kept grip.squeeze inside the
+// (a few periods). A contact leaving its window, and a press (which seats the object anew
+// against rollers at another pitch), start that afresh: the lever of the periods before no
+// longer holds. While rolling, the finger setpoints are kept grip.squeeze inside the
 // fingers' readings: a non-round object's width at the contacts changes as it turns, and a
 // setpoint left where the grasp began would let go of an object that has become narrower.
 // When the plan's time is over the feedback holds its final orientation until the error
-// rolling and the wrist can remove has settled. The caller ticks it once per control period with its newest estimate; halt() stops the
-// rollers and the hand at once. Every execution ends: presses end by their own bounds, settling by
-// its time limit, and the whole execution by ending.max_seconds.
+// rolling and the wrist can remove has settled. The caller ticks it once per control period with
+// its newest estimate; halt() stops the rollers and the hand at once. Every execution ends: presses
+// end by their own bounds, settling by its time limit, and the whole execution by
+// ending.max_seconds.
 //
 // Orientations are flange <- object, as in the plan.
 #pragma once
