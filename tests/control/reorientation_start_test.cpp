@@ -5,9 +5,11 @@
 // the execution rolls little until the object's motion shows the lever.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "tactex/control/grasp_width.hpp"
 #include "tactex/control/plan_tracker.hpp"
