@@ -29,10 +29,11 @@ evaluation::MissionSpec spec(int object, int grasp, evaluation::SensingMode mode
   return spec;
 }
 
-// Not met yet (issue 13's bar): measured 2 of 6 (12 of 30 over all 15 objects). The failures
-// insert where the truth misses by 3.2-7.6 mm, mostly on beliefs that said fit with
-// probability 0.8 or more: the belief is over-confident (README, "Insertion missions"). Run it
-// with --gtest_also_run_disabled_tests.
+// Not met yet (issue 13's bar): measured 1 of 6. With the reorientation's lever fix no mission
+// fails in the reorientation any more; where they insert, the achieved error is the chosen
+// orientation's own (2.8-10.3 mm, within 0.23 mm), one chosen with fit probability 0.91, and
+// one stops at the clearance check: the belief chooses wrong orientations (README, "Insertion
+// missions"). Run it with --gtest_also_run_disabled_tests.
 TEST(MissionEndToEnd, DISABLED_IdealSensingInsertsAtLeastFiveOfSixWithinTheBudget) {
   int successes = 0;
   std::ostringstream record;
