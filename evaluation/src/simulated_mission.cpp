@@ -20,8 +20,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The object hangs this far below the roller axes, so that it can enter a hole before the
-// rollers reach the plate.
+// The kinematic world holds the object this far below the roller axes whatever it does, so
+// that it can enter a hole before the rollers reach the plate.
 constexpr double kHangBelowAxes = 0.015;
 
 // One world of either kind behind the same two accessors.
@@ -42,8 +42,12 @@ SimulatedWorld makeWorld(const MissionSpec& spec, const robot::WorkCell& cell) {
   const Eigen::Quaterniond in_hand = initialGraspInHand(spec.grasp);
   SimulatedWorld world;
   if (spec.mode == SensingMode::kDynamic) {
+    // Simbody's object starts with its centroid on the grasp line (the options' default). Rolling
+    // turns it about that line, so a centroid held below it puts an off-centre chord between the
+    // rollers, which narrows and tilts as the object turns until the squeeze presses it out:
+    // object 0 fell out 1.3 s into its first roll with 15 mm, object 3 out of its first grasp
+    // (docs/results/simbody_mission.md).
     sim::SimbodyWorldOptions options;
-    options.object_offset_in_hand = Eigen::Vector3d(0.0, 0.0, -kHangBelowAxes);
     world.dynamic = std::make_unique<sim::SimbodyWorld>(config, spec.task.mesh, in_hand, options);
   } else {
     sim::KinematicOptions options;
