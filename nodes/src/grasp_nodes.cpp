@@ -13,6 +13,12 @@
 namespace tactex::nodes {
 namespace {
 
+// Finger lever below which nothing graspable lies between the rollers (m): the canonical
+// objects offer 4-25 mm, and holdGrip's innermost setpoint is a 1 mm lever.
+constexpr double kLostLever = 0.002;
+// Consecutive empty readings that count as a lost grasp, so one noisy reading does not.
+constexpr int kLostFrames = 5;
+
 double requirePositive(const bt::TreeNode& node, const std::string& port, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw bt::RuntimeError("node " + node.describe() + ": port '" + port +
@@ -111,6 +117,7 @@ bt::NodeStatus ExploreSection::onStart() {
   roll_rate_ = std::min(roll_rate_, context_.grasper->model().limits.roll_rate_max);
   duration_ = 0.0;
   elapsed_ = 0.0;
+  empty_frames_ = 0;
   return onRunning();
 }
 
@@ -145,8 +152,25 @@ bt::NodeStatus ExploreSection::onRunning() {
   robot::JointRates rates;
   rates.roll = {roll_rate_, roll_rate_};
   context_.grasper->commandJointRates(rates);
-  context_.grasper->step(context_.control_period);
+  const robot::SensorFrame frame = context_.grasper->step(context_.control_period);
   elapsed_ += context_.control_period;
+  // Fingers closed to within kLostLever of each other with both maps empty: the object has
+  // left the hand (pressed out mid-roll). Rolling on would turn empty rollers and the odometry
+  // would integrate the collapsed lever into turns the object never made.
+  const double lever = detail::leverFromFingers(context_.grasper->model(), frame);
+  const bool empty = lever < kLostLever && frame.tactile[0].contactPixelCount() == 0 &&
+                     frame.tactile[1].contactPixelCount() == 0;
+  empty_frames_ = empty ? empty_frames_ + 1 : 0;
+  if (empty_frames_ >= kLostFrames) {
+    robot::stopAllMotion(*context_.grasper);
+    (void)context_.sensing->endSection();
+    std::ostringstream reason;
+    reason << "lost grasp after " << elapsed_ << " s of " << duration_
+           << " s of rolling: the fingers have closed to a lever of " << lever * 1e3
+           << " mm and neither roller shows contact";
+    duration_ = 0.0;
+    return detail::failNode(*this, context_, reason.str());
+  }
   return bt::NodeStatus::kRunning;
 }
 

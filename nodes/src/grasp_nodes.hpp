@@ -48,6 +48,7 @@ class ExploreSection final : public bt::StatefulActionNode {
   double squeeze_ = 0.005;
   double duration_ = 0.0;  // s of rolling for the wanted turns, from the measured lever
   double elapsed_ = 0.0;
+  int empty_frames_ = 0;  // consecutive readings with nothing between the rollers
 };
 
 }  // namespace tactex::nodes

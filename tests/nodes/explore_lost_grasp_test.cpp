@@ -1,0 +1,75 @@
+// An object pressed out of the hand mid-roll (what Simbody did to object 0 held 15 mm below
+// the grasp line: both maps empty, the grip servo closed to its innermost setpoint) fails
+// ExploreSection with "lost grasp" at once, instead of rolling empty rollers to the end and
+// reporting a section whose odometry integrated the collapsed lever.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "mission_fixture.hpp"
+#include "tactex/executive/factory.hpp"
+#include "tactex/nodes/register_insertion_nodes.hpp"
+
+namespace tactex {
+namespace {
+
+// Passes commands through; from `drop_after` steps on, reports what a hand that has lost its
+// object reads: the fingers where the grip servo's innermost setpoint takes them and no
+// contact on either roller.
+class ObjectLeavesAfter final : public robot::RollerGrasper {
+ public:
+  ObjectLeavesAfter(robot::RollerGrasper& inner, int drop_after)
+      : inner_(inner), drop_after_(drop_after), frame_(inner.latest()) {}
+  [[nodiscard]] const robot::GripperModel& model() const override { return inner_.model(); }
+  void commandJointRates(const robot::JointRates& rates) override {
+    inner_.commandJointRates(rates);
+  }
+  void commandFingerSetpoint(robot::Side side, double position) override {
+    inner_.commandFingerSetpoint(side, position);
+  }
+  void commandFlangeTwist(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) override {
+    inner_.commandFlangeTwist(linear, angular);
+  }
+  robot::SensorFrame step(double dt) override {
+    frame_ = inner_.step(dt);
+    if (++steps_ > drop_after_) {
+      const robot::GripperModel& m = inner_.model();
+      const double innermost = m.roller_radius + 1e-3 - m.finger_offset;  // a 1 mm lever
+      frame_.joints[robot::kLeftFinger] = innermost;
+      frame_.joints[robot::kRightFinger] = innermost;
+      for (robot::TactileMap& map : frame_.tactile)
+        map.resize(map.depth.rows(), map.depth.cols());
+    }
+    return frame_;
+  }
+  [[nodiscard]] const robot::SensorFrame& latest() const override { return frame_; }
+  [[nodiscard]] int steps() const { return steps_; }
+
+ private:
+  robot::RollerGrasper& inner_;
+  int drop_after_;
+  int steps_ = 0;
+  robot::SensorFrame frame_;
+};
+
+TEST(ExploreLostGrasp, AnObjectLeavingMidRollFailsExploreSectionAtOnce) {
+  test::KinematicMission mission;
+  constexpr int kDropAfter = 50;  // 0.5 s into a roll of about 3 s
+  ObjectLeavesAfter leaving(mission.world.grasper(), kDropAfter);
+  robot::ObservedGrasper grasper(leaving, mission.sensing);
+  mission.context.grasper = &grasper;
+  bt::Factory factory;
+  nodes::registerInsertionNodes(factory, mission.context);
+  bt::Tree tree = factory.createTreeFromText(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><ExploreSection points=\"{points}\" "
+      "reason=\"{reason}\"/></BehaviorTree></root>");
+  EXPECT_EQ(tree.tickWhileRunning(std::chrono::milliseconds(0)), bt::NodeStatus::kFailure);
+  const std::string reason =
+      tree.rootBlackboard()->get<std::string>("reason").value_or("(no reason written)");
+  EXPECT_NE(reason.find("lost grasp"), std::string::npos) << reason;
+  // Within a few readings of the drop, not at the end of the roll.
+  EXPECT_LE(leaving.steps(), kDropAfter + 10) << reason;
+}
+
+}  // namespace
+}  // namespace tactex
