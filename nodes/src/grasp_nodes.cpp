@@ -13,9 +13,6 @@
 namespace tactex::nodes {
 namespace {
 
-// Finger lever below which nothing graspable lies between the rollers (m): the canonical
-// objects offer 4-25 mm, and holdGrip's innermost setpoint is a 1 mm lever.
-constexpr double kLostLever = 0.002;
 // Consecutive empty readings that count as a lost grasp, so one noisy reading does not.
 constexpr int kLostFrames = 5;
 
@@ -60,7 +57,7 @@ bt::NodeStatus Grasp::onRunning() {
   // A finger squeezed toward a setpoint inside its reading and not moving is held by the
   // object, even when the contact lies off its sensor's arc and the map shows nothing.
   const double innermost = detail::leverFromFingers(context_.grasper->model(), frame);
-  bool held = innermost > 1e-3;
+  bool held = innermost > detail::kLostLever;
   for (robot::Side side : robot::kBothSides) {
     const int s = robot::index(side);
     const double finger = frame.joints[robot::fingerJoint(side)];
@@ -154,11 +151,11 @@ bt::NodeStatus ExploreSection::onRunning() {
   context_.grasper->commandJointRates(rates);
   const robot::SensorFrame frame = context_.grasper->step(context_.control_period);
   elapsed_ += context_.control_period;
-  // Fingers closed to within kLostLever of each other with both maps empty: the object has
+  // Fingers closed to a lever below kLostLever with both maps empty: the object has
   // left the hand (pressed out mid-roll). Rolling on would turn empty rollers and the odometry
   // would integrate the collapsed lever into turns the object never made.
   const double lever = detail::leverFromFingers(context_.grasper->model(), frame);
-  const bool empty = lever < kLostLever && frame.tactile[0].contactPixelCount() == 0 &&
+  const bool empty = lever < detail::kLostLever && frame.tactile[0].contactPixelCount() == 0 &&
                      frame.tactile[1].contactPixelCount() == 0;
   empty_frames_ = empty ? empty_frames_ + 1 : 0;
   if (empty_frames_ >= kLostFrames) {

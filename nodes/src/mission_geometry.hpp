@@ -16,6 +16,10 @@ namespace tactex::nodes::detail {
 // when the fingers have closed past the grasp centre.
 double leverFromFingers(const robot::GripperModel& model, const robot::SensorFrame& frame);
 
+// A finger lever below this (m) holds nothing: the canonical objects offer 4-25 mm, and
+// control::holdGrip's innermost setpoint is a 1 mm lever, where an empty hand closes to.
+constexpr double kLostLever = 0.002;
+
 // World <- hand from the newest reading.
 Eigen::Isometry3d worldFromHand(const robot::RollerGrasper& grasper);
 

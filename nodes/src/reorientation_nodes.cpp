@@ -44,7 +44,7 @@ bt::NodeStatus PlanReorientation::tick() {
   }
   const double half_separation =
       given.value_or(detail::leverFromFingers(grasper.model(), grasper.latest()));
-  if (!(half_separation > 0.0)) {
+  if (!given && !(half_separation > detail::kLostLever)) {
     return detail::failNode(*this, context_,
                             "lost grasp: the fingers are closed to a lever of " +
                                 robot::formatParameterValue(half_separation) +
