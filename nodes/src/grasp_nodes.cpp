@@ -13,6 +13,9 @@
 namespace tactex::nodes {
 namespace {
 
+// Consecutive empty readings that count as a lost grasp, so one noisy reading does not.
+constexpr int kLostFrames = 5;
+
 double requirePositive(const bt::TreeNode& node, const std::string& port, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw bt::RuntimeError("node " + node.describe() + ": port '" + port +
@@ -54,7 +57,7 @@ bt::NodeStatus Grasp::onRunning() {
   // A finger squeezed toward a setpoint inside its reading and not moving is held by the
   // object, even when the contact lies off its sensor's arc and the map shows nothing.
   const double innermost = detail::leverFromFingers(context_.grasper->model(), frame);
-  bool held = innermost > 1e-3;
+  bool held = innermost > detail::kLostLever;
   for (robot::Side side : robot::kBothSides) {
     const int s = robot::index(side);
     const double finger = frame.joints[robot::fingerJoint(side)];
@@ -111,6 +114,7 @@ bt::NodeStatus ExploreSection::onStart() {
   roll_rate_ = std::min(roll_rate_, context_.grasper->model().limits.roll_rate_max);
   duration_ = 0.0;
   elapsed_ = 0.0;
+  empty_frames_ = 0;
   return onRunning();
 }
 
@@ -145,8 +149,25 @@ bt::NodeStatus ExploreSection::onRunning() {
   robot::JointRates rates;
   rates.roll = {roll_rate_, roll_rate_};
   context_.grasper->commandJointRates(rates);
-  context_.grasper->step(context_.control_period);
+  const robot::SensorFrame frame = context_.grasper->step(context_.control_period);
   elapsed_ += context_.control_period;
+  // Fingers closed to a lever below kLostLever with both maps empty: the object has
+  // left the hand (pressed out mid-roll). Rolling on would turn empty rollers and the odometry
+  // would integrate the collapsed lever into turns the object never made.
+  const double lever = detail::leverFromFingers(context_.grasper->model(), frame);
+  const bool empty = lever < detail::kLostLever && frame.tactile[0].contactPixelCount() == 0 &&
+                     frame.tactile[1].contactPixelCount() == 0;
+  empty_frames_ = empty ? empty_frames_ + 1 : 0;
+  if (empty_frames_ >= kLostFrames) {
+    robot::stopAllMotion(*context_.grasper);
+    (void)context_.sensing->endSection();
+    std::ostringstream reason;
+    reason << "lost grasp after " << elapsed_ << " s of " << duration_
+           << " s of rolling: the fingers have closed to a lever of " << lever * 1e3
+           << " mm and neither roller shows contact";
+    duration_ = 0.0;
+    return detail::failNode(*this, context_, reason.str());
+  }
   return bt::NodeStatus::kRunning;
 }
 
