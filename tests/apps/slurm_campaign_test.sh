@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The shipped Slurm scripts on a real single-node Slurm: starts munged, slurmctld and slurmd
-# for this host with a minimal slurm.conf (keys, state, spool and logs in a temporary folder),
-# submits a small campaign (2 objects x 2 grasps x 2 policies, ideal sensing, test trees) as a
-# 4-task job array with its merge job through scripts/slurm/submit_campaign.sh, waits, checks
-# that the merged database equals an unsharded run and that the report was written, and stops
-# the daemons it started (by their process IDs). Without root, or without Debian's slurm-wlm
-# and munge, it says so and exits 77 (ctest: skipped).
+# for this host with scripts/slurm/single_node.sh (keys, state, spool and logs in a temporary
+# folder; the jobs at autogroup nice 19, like the nice command this is run under), submits a
+# small campaign (2 objects x 2 grasps x 2 policies, ideal sensing, test trees) as a 4-task job
+# array with its merge job through scripts/slurm/submit_campaign.sh, waits, checks that the
+# merged database equals an unsharded run and that the report was written, and stops the
+# daemons it started (single_node.sh stop). Without root, or without Debian's slurm-wlm and
+# munge, single_node.sh says so and this exits 77 (ctest: skipped).
 # Usage: slurm_campaign_test.sh TACTEX_BINARY
 set -euo pipefail
 tactex=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
@@ -16,101 +17,29 @@ trees=$here/../evaluation/campaign_trees
 skip() { echo "SKIPPED: $*"; exit 77; }
 fail() {
   echo "FAIL: $*" >&2
-  for log in "$work"/*.log "$work"/out/logs/*; do
+  for log in "$work"/slurm/*.log "$work"/out/logs/*; do
     [[ -f $log ]] && { echo "--- $log" >&2; tail -20 "$log" >&2; }
   done
   exit 1
 }
 
-(( $(id -u) == 0 )) || skip "starting munged, slurmctld and slurmd needs root (uid $(id -u))"
-for program in munged slurmctld slurmd sbatch squeue scontrol sinfo; do
-  command -v "$program" > /dev/null ||
-    skip "no $program: install Debian's slurm-wlm and munge (scripts/setup.sh does)"
-done
-
 work=$(mktemp -d /tmp/tactex_slurm.XXXXXX)
 chmod 755 "$work"
-daemons=()
+single_node=$source_dir/scripts/slurm/single_node.sh
 cleanup() {
-  local pid
-  for pid in "${daemons[@]}"; do
-    kill "$pid" 2> /dev/null || true
-  done
-  for pid in "${daemons[@]}"; do
-    for _ in $(seq 50); do
-      kill -0 "$pid" 2> /dev/null || break
-      sleep 0.1
-    done
-    kill -KILL "$pid" 2> /dev/null || true
-  done
+  [[ -d $work/slurm ]] && "$single_node" stop "$work/slurm"
   rm -rf "$work"
 }
 trap cleanup EXIT
 
-# A daemon's PID from its PID file, once it has written it.
-pid_of() {
-  for _ in $(seq 100); do
-    [[ -s $1 ]] && { cat "$1"; return; }
-    sleep 0.1
-  done
-  fail "no PID file $1"
-}
-
-# ---- munge: a fresh key and a daemon on a private socket ----
-mkdir -p "$work/munge"
-chmod 700 "$work/munge"
-dd if=/dev/urandom of="$work/munge/munge.key" bs=1024 count=1 status=none
-chmod 400 "$work/munge/munge.key"
-munged --force --key-file="$work/munge/munge.key" --socket="$work/munge/munge.socket" \
-  --pid-file="$work/munge/munged.pid" --log-file="$work/munged.log" \
-  --seed-file="$work/munge/munged.seed" ||
-  fail "munged did not start"
-daemons+=("$(pid_of "$work/munge/munged.pid")")
-
-# ---- slurm: one controller and one node, this host ----
-host=$(hostname -s)
-port=$((20000 + RANDOM % 20000))
-mkdir -p "$work/state" "$work/spool"
-cat > "$work/slurm.conf" << EOF
-ClusterName=tactextest
-SlurmctldHost=$host
-SlurmctldPort=$port
-SlurmdPort=$((port + 1))
-SlurmUser=root
-SlurmdUser=root
-AuthType=auth/munge
-AuthInfo=socket=$work/munge/munge.socket
-CredType=cred/munge
-StateSaveLocation=$work/state
-SlurmdSpoolDir=$work/spool
-SlurmctldPidFile=$work/slurmctld.pid
-SlurmdPidFile=$work/slurmd.pid
-SlurmctldLogFile=$work/slurmctld.log
-SlurmdLogFile=$work/slurmd.log
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-SchedulerType=sched/backfill
-MpiDefault=none
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
-ReturnToService=2
-NodeName=$host CPUs=$(nproc) State=UNKNOWN
-PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
-EOF
-export SLURM_CONF=$work/slurm.conf
-slurmctld -c || fail "slurmctld did not start"
-daemons+=("$(pid_of "$work/slurmctld.pid")")
-slurmd || fail "slurmd did not start"
-daemons+=("$(pid_of "$work/slurmd.pid")")
-for _ in $(seq 150); do
-  state=$(sinfo -h -N -o '%t' 2> /dev/null || true)
-  [[ $state == idle* ]] && break
-  sleep 0.2
-done
-[[ ${state:-} == idle* ]] || fail "the node did not come up (state '${state:-none}')"
-echo "single-node Slurm up on $host (port $port)"
+# ---- munged, slurmctld and slurmd for this host (it says why when it cannot) ----
+if slurm_env=$("$single_node" start "$work/slurm" --nice 19); then
+  eval "$slurm_env"
+else
+  status=$?
+  ((status == 77)) && skip "no single-node Slurm here (the reason is above)"
+  fail "single_node.sh start exited with $status"
+fi
 
 # ---- the campaign through the shipped scripts ----
 campaign=(--trees "bo=$trees/short_ucb.xml,random=$trees/short_random.xml" --objects 0-1
