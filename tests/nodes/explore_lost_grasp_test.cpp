@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "forwarding_grasper.hpp"
 #include "mission_fixture.hpp"
 #include "tactex/executive/factory.hpp"
 #include "tactex/nodes/register_insertion_nodes.hpp"
@@ -16,40 +17,24 @@ namespace {
 // Passes commands through; from `drop_after` steps on, reports what a hand that has lost its
 // object reads: the fingers where the grip servo's innermost setpoint takes them and no
 // contact on either roller.
-class ObjectLeavesAfter final : public robot::RollerGrasper {
+class ObjectLeavesAfter final : public test::ForwardingGrasper {
  public:
   ObjectLeavesAfter(robot::RollerGrasper& inner, int drop_after)
-      : inner_(inner), drop_after_(drop_after), frame_(inner.latest()) {}
-  [[nodiscard]] const robot::GripperModel& model() const override { return inner_.model(); }
-  void commandJointRates(const robot::JointRates& rates) override {
-    inner_.commandJointRates(rates);
-  }
-  void commandFingerSetpoint(robot::Side side, double position) override {
-    inner_.commandFingerSetpoint(side, position);
-  }
-  void commandFlangeTwist(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) override {
-    inner_.commandFlangeTwist(linear, angular);
-  }
-  robot::SensorFrame step(double dt) override {
-    frame_ = inner_.step(dt);
-    if (++steps_ > drop_after_) {
-      const robot::GripperModel& m = inner_.model();
-      const double innermost = m.roller_radius + 1e-3 - m.finger_offset;  // a 1 mm lever
-      frame_.joints[robot::kLeftFinger] = innermost;
-      frame_.joints[robot::kRightFinger] = innermost;
-      for (robot::TactileMap& map : frame_.tactile)
-        map.resize(map.depth.rows(), map.depth.cols());
-    }
-    return frame_;
-  }
-  [[nodiscard]] const robot::SensorFrame& latest() const override { return frame_; }
+      : ForwardingGrasper(inner), drop_after_(drop_after) {}
   [[nodiscard]] int steps() const { return steps_; }
 
  private:
-  robot::RollerGrasper& inner_;
+  void rewrite(robot::SensorFrame& reading) override {
+    if (++steps_ <= drop_after_) return;
+    const robot::GripperModel& m = inner().model();
+    const double innermost = m.roller_radius + 1e-3 - m.finger_offset;  // a 1 mm lever
+    reading.joints[robot::kLeftFinger] = innermost;
+    reading.joints[robot::kRightFinger] = innermost;
+    for (robot::TactileMap& map : reading.tactile)
+      map.resize(map.depth.rows(), map.depth.cols());
+  }
   int drop_after_;
   int steps_ = 0;
-  robot::SensorFrame frame_;
 };
 
 TEST(ExploreLostGrasp, AnObjectLeavingMidRollFailsExploreSectionAtOnce) {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "forwarding_grasper.hpp"
 #include "mission_fixture.hpp"
 #include "tactex/executive/errors.hpp"
 #include "tactex/executive/factory.hpp"
@@ -16,35 +17,17 @@ namespace tactex {
 namespace {
 
 // Passes commands through and reports both fingers fully closed, whatever the world does.
-class ClosedFingerReadings final : public robot::RollerGrasper {
+class ClosedFingerReadings final : public test::ForwardingGrasper {
  public:
-  explicit ClosedFingerReadings(robot::RollerGrasper& inner) : inner_(inner) {
-    close(inner_.latest());
+  explicit ClosedFingerReadings(robot::RollerGrasper& inner) : ForwardingGrasper(inner) {
+    rewriteLatest();
   }
-  [[nodiscard]] const robot::GripperModel& model() const override { return inner_.model(); }
-  void commandJointRates(const robot::JointRates& rates) override {
-    inner_.commandJointRates(rates);
-  }
-  void commandFingerSetpoint(robot::Side side, double position) override {
-    inner_.commandFingerSetpoint(side, position);
-  }
-  void commandFlangeTwist(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) override {
-    inner_.commandFlangeTwist(linear, angular);
-  }
-  robot::SensorFrame step(double dt) override {
-    close(inner_.step(dt));
-    return frame_;
-  }
-  [[nodiscard]] const robot::SensorFrame& latest() const override { return frame_; }
 
  private:
-  void close(const robot::SensorFrame& reading) {
-    frame_ = reading;
-    frame_.joints[robot::kLeftFinger] = inner_.model().limits.finger_min;
-    frame_.joints[robot::kRightFinger] = inner_.model().limits.finger_min;
+  void rewrite(robot::SensorFrame& reading) override {
+    reading.joints[robot::kLeftFinger] = inner().model().limits.finger_min;
+    reading.joints[robot::kRightFinger] = inner().model().limits.finger_min;
   }
-  robot::RollerGrasper& inner_;
-  robot::SensorFrame frame_;
 };
 
 // The fixture's mission with the nodes driving the closed-finger readings instead.
