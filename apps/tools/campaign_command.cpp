@@ -210,6 +210,7 @@ int runCampaign(const std::vector<std::string>& args) {
   config.budget = static_cast<int>(parsed.count("--budget", 10));
   config.mission_timeout = parsed.real("--timeout", 600.0);
   config.seed = parsed.count("--seed", 1);
+  config.program = "tactex " + ev::fileDigest("/proc/self/exe");
 
   ev::CampaignRunOptions options;
   options.jobs = static_cast<int>(parsed.count("--jobs", 1));

@@ -41,9 +41,10 @@ std::string hex16(std::uint64_t value) {
   return text;
 }
 
-std::string readWhole(const std::filesystem::path& path) {
+std::string readWhole(const std::filesystem::path& path, const char* what = "tree file") {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read tree file '" + path.string() + "'");
+  if (!in)
+    throw std::runtime_error(std::string("cannot read ") + what + " '" + path.string() + "'");
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -165,6 +166,7 @@ std::vector<std::pair<std::string, std::string>> CampaignConfig::fields() const 
   out.emplace_back("budget", std::to_string(budget));
   out.emplace_back("mission_timeout", formatNumber(mission_timeout));
   out.emplace_back("success_error", formatNumber(success_error));
+  if (!program.empty()) out.emplace_back("program", program);
   return out;
 }
 
@@ -241,6 +243,10 @@ std::string treeDigest(const std::string& path) {
   std::uint64_t hash = 0xcbf29ce484222325ULL;
   digestInto(path, seen, hash);
   return hex16(hash);
+}
+
+std::string fileDigest(const std::string& path) {
+  return hex16(fnv1a(readWhole(path, "file")));
 }
 
 std::string formatIndexList(const std::vector<std::uint64_t>& values) {

@@ -237,6 +237,28 @@ TEST(CampaignMissions, ATreeEntersTheConfigurationByItsContentAndIncludes) {
   EXPECT_THROW((void)treeDigest((dir / "none.xml").string()), std::runtime_error);
 }
 
+TEST(CampaignMissions, AFileDigestChangesWithOneByteAndNamesAFileItCannotRead) {
+  TempDir dir;
+  std::ofstream(dir / "program", std::ios::binary) << std::string(
+      "\x7f"
+      "ELF\0\1",
+      6);
+  const std::string before = fileDigest((dir / "program").string());
+  EXPECT_EQ(before.size(), 16U);
+  EXPECT_EQ(fileDigest((dir / "program").string()), before);
+  std::ofstream(dir / "program", std::ios::binary) << std::string(
+      "\x7f"
+      "ELF\0\2",
+      6);
+  EXPECT_NE(fileDigest((dir / "program").string()), before);
+  try {
+    (void)fileDigest((dir / "none").string());
+    FAIL() << "read a file that does not exist";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("none"), std::string::npos) << error.what();
+  }
+}
+
 // ---- the database --------------------------------------------------------------------------
 
 TEST(CampaignStore, ADifferentConfigurationIsRefusedNamingTheField) {
@@ -254,6 +276,14 @@ TEST(CampaignStore, ADifferentConfigurationIsRefusedNamingTheField) {
     EXPECT_NE(what.find("'sim'"), std::string::npos) << what;
     EXPECT_NE(what.find("'ideal'"), std::string::npos) << what;
     EXPECT_NE(what.find("'kinematic'"), std::string::npos) << what;
+  }
+  CampaignConfig other_program = config;
+  other_program.program = "tactex 0123456789abcdef";
+  try {
+    CampaignStore store = CampaignStore::create(dir.path(), other_program.fields());
+    FAIL() << "accepted the missions of another program";
+  } catch (const CampaignMismatch& error) {
+    EXPECT_NE(std::string(error.what()).find("'program'"), std::string::npos) << error.what();
   }
   CampaignConfig other_tree = config;
   other_tree.policies[1].tree_path = (kTestTrees / "short_ucb.xml").string();

@@ -47,6 +47,10 @@ struct CampaignConfig {
   int budget = 10;
   double mission_timeout = 600.0;  // s of wall time per mission before it is halted (0: none)
   double success_error = robot::kInsertionTolerance;  // m: a true error below this is a success
+  // What runs the missions (`tactex campaign`: its version and the digest of its executable),
+  // so that a resumed campaign, a shard or a merge made with another build is refused: the trees
+  // can be the same while the code below them changed. Empty: not recorded.
+  std::string program;
 
   // Throws std::invalid_argument naming the field and the value: no policy, a repeated or
   // malformed policy name, a missing tree file, no object, a canonical index above 14, a
@@ -103,6 +107,10 @@ struct Shard {
 // elements name (relative to the including file). Throws std::runtime_error naming a file
 // that cannot be read.
 [[nodiscard]] std::string treeDigest(const std::string& path);
+
+// A 16-hex-digit digest of a file's bytes (an executable, for CampaignConfig::program). Throws
+// std::runtime_error naming a file that cannot be read.
+[[nodiscard]] std::string fileDigest(const std::string& path);
 
 // "0-3,7,9-10" for {0,1,2,3,7,9,10}; parseIndexList reads it back (any order, no repeats).
 // parseIndexList throws std::invalid_argument naming the text.
