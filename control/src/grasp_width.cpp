@@ -27,24 +27,31 @@ double predictedHalfSeparation(const geometry::TriangleMesh& object_mesh,
   return 0.5 * (highest - lowest);
 }
 
-std::optional<double> measuredHalfSeparation(const robot::GripperModel& model,
-                                             const robot::SensorFrame& frame) {
+MeasuredLever measureLever(const robot::GripperModel& model, const robot::SensorFrame& frame) {
+  MeasuredLever measured;
   double lever_sum = 0.0;
   double cosine_sum = 0.0;
   for (robot::Side side : robot::kBothSides) {
     const robot::TactileMap& map = frame.tactile[robot::index(side)];
-    if (map.depth.size() == 0 || map.contactPixelCount() == 0) return std::nullopt;
+    if (map.depth.size() == 0 || map.contactPixelCount() == 0) return {};
     Eigen::Index row = 0;
     Eigen::Index column = 0;
     const double depth = static_cast<double>(map.depth.maxCoeff(&row, &column));
+    if (row == 0 || row == map.depth.rows() - 1) measured.on_rim = true;
     const double arc = model.sensor.arcAngle(static_cast<int>(row));
     lever_sum += model.finger_offset + frame.joints[robot::fingerJoint(side)] -
                  (model.roller_radius - depth) * std::cos(arc);
     cosine_sum += std::cos(arc);
   }
   const double lever = lever_sum / cosine_sum;
-  if (!std::isfinite(lever) || lever <= 0.0) return std::nullopt;
-  return lever;
+  if (!std::isfinite(lever) || lever <= 0.0) return {};
+  measured.lever = lever;
+  return measured;
+}
+
+std::optional<double> measuredHalfSeparation(const robot::GripperModel& model,
+                                             const robot::SensorFrame& frame) {
+  return measureLever(model, frame).lever;
 }
 
 }  // namespace tactex::control

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "lever_from_motion.hpp"
-#include "reorientation_lever.hpp"
+#include "tactex/control/grasp_width.hpp"
 #include "tactex/geometry/so3.hpp"
 
 namespace tactex::control {
@@ -217,7 +217,7 @@ ReorientationExecution::Lever ReorientationExecution::currentLever(
   }
   state.last_in_hand = in_hand;
   state.last_joints = frame.joints;
-  const detail::MapLever maps = detail::leverFromMaps(grasper_->model(), frame);
+  const MeasuredLever maps = measureLever(grasper_->model(), frame);
   const bool maps_measured_last_tick = std::exchange(state.maps_measured_last_tick, false);
   if (const std::optional<double> measured = maps.trusted()) {
     state.last_measured = measured;

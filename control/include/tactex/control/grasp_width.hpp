@@ -30,4 +30,17 @@ namespace tactex::control {
 [[nodiscard]] std::optional<double> measuredHalfSeparation(const robot::GripperModel& model,
                                                            const robot::SensorFrame& frame);
 
+// measuredHalfSeparation's lever, and whether it is only a lower bound: when a deepest pixel
+// lies on its map's first or last row around the roller, the contact may sit beyond the
+// window, farther round the roller, where the lever is larger (sum(d) / sum(cos phi) grows as
+// phi does).
+struct MeasuredLever {
+  std::optional<double> lever;  // m, as measuredHalfSeparation
+  bool on_rim = false;          // a deepest pixel lies on its map's first or last row
+  // The lever, when the maps measure it with both contacts inside their windows.
+  [[nodiscard]] std::optional<double> trusted() const { return on_rim ? std::nullopt : lever; }
+};
+[[nodiscard]] MeasuredLever measureLever(const robot::GripperModel& model,
+                                         const robot::SensorFrame& frame);
+
 }  // namespace tactex::control
