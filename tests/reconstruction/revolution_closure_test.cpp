@@ -2,6 +2,7 @@
 // data written out here (independent of the simulator).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -68,6 +69,35 @@ TEST(FullTurnClosure, NoMatchAcrossAPitchChangeOrOnARoundObject) {
   for (ContactSignature& signature : signatures)
     signature.contact = signatureAt(0.0).contact;
   EXPECT_TRUE(findRevolutionCandidates(signatures, 0, RevolutionClosureOptions{}).empty());
+}
+
+// A later keyframe whose contacts happen to repeat those of a keyframe 4% more than one turn
+// back (a shape whose outline nearly repeats a few degrees away): its match pairs keyframes that
+// are not one turn apart, which only the span the other matches agree on gives away.
+TEST(FullTurnClosure, DropsAMatchWhoseSpanDisagreesWithTheRevolution) {
+  std::vector<ContactSignature> signatures = scan(1.3 * 2.0 * M_PI);
+  const int later = static_cast<int>(signatures.size()) - 3;
+  const double false_span = 1.04 * 2.0 * M_PI / kTransmission;
+  signatures[later].contact = signatureAt(signatures[later].turned - false_span).contact;
+  const auto span_of = [&](const LoopCandidate& candidate) {
+    return signatures[candidate.later].turned - signatures[candidate.earlier].turned;
+  };
+
+  RevolutionClosureOptions options;
+  const std::vector<LoopCandidate> all = findRevolutionCandidates(signatures, 0, options);
+  const auto fooled = std::find_if(all.begin(), all.end(), [&](const LoopCandidate& candidate) {
+    return candidate.later == later;
+  });
+  ASSERT_NE(fooled, all.end());
+  EXPECT_NEAR(span_of(*fooled), false_span, kStep);
+
+  options.max_span_deviation = 0.02;  // half the false match's 4%, twice a keyframe step's 0.7%
+  const std::vector<LoopCandidate> consistent = findRevolutionCandidates(signatures, 0, options);
+  EXPECT_EQ(consistent.size(), all.size() - 1);
+  for (const LoopCandidate& candidate : consistent) {
+    EXPECT_NE(candidate.later, later);
+    EXPECT_NEAR(span_of(candidate), 2.0 * M_PI / kTransmission, 0.1 / kTransmission);
+  }
 }
 
 // Hand-frame patches of an ellipsoid turned about the hand's y axis through `centre`, at its

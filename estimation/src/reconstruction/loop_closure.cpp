@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace tactex::estimation {
 namespace {
@@ -33,6 +34,30 @@ double fullTurnDistance(const ContactSignature& later, const ContactSignature& e
     ++sides;
   }
   return sides > 0 ? std::sqrt(sum / sides) : std::numeric_limits<double>::infinity();
+}
+
+double span(const std::vector<ContactSignature>& signatures, const LoopCandidate& candidate) {
+  return signatures[candidate.later].turned - signatures[candidate.earlier].turned;
+}
+
+// The matches whose odometric span lies within `max_deviation` (a share) of their median span.
+std::vector<LoopCandidate> withConsistentSpans(const std::vector<ContactSignature>& signatures,
+                                               std::vector<LoopCandidate> candidates,
+                                               double max_deviation) {
+  if (max_deviation <= 0.0 || candidates.size() < 3) return candidates;
+  std::vector<double> spans;
+  spans.reserve(candidates.size());
+  for (const LoopCandidate& candidate : candidates)
+    spans.push_back(span(signatures, candidate));
+  const auto middle = spans.begin() + static_cast<std::ptrdiff_t>(spans.size() / 2);
+  std::nth_element(spans.begin(), middle, spans.end());
+  const double median = *middle;
+  const auto inconsistent = [&](const LoopCandidate& candidate) {
+    return std::abs(span(signatures, candidate) - median) > max_deviation * median;
+  };
+  candidates.erase(std::remove_if(candidates.begin(), candidates.end(), inconsistent),
+                   candidates.end());
+  return candidates;
 }
 
 }  // namespace
@@ -101,7 +126,7 @@ std::vector<LoopCandidate> findRevolutionCandidates(const std::vector<ContactSig
     LoopCandidate match;
     if (matchFullTurn(signatures, first, later, options, match)) candidates.push_back(match);
   }
-  return candidates;
+  return withConsistentSpans(signatures, std::move(candidates), options.max_span_deviation);
 }
 
 std::vector<LoopCandidate> findLoopCandidates(const std::vector<KeyframeFootprint>& footprints,

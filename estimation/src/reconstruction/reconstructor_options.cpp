@@ -77,6 +77,10 @@ void addRevolutionSearch(List& list) {
             "full turns: every other match must be this many times farther than the best")
       .real("revolution_search_max_pitch_change", nested(group, &V::max_pitch_change), "rad",
             ValueRange::nonNegative(), "full turns: largest change of a pitch joint")
+      .real("revolution_search_max_span_deviation", nested(group, &V::max_span_deviation), "",
+            ValueRange::nonNegative(),
+            "full turns: largest share by which a match's odometric span may differ from the "
+            "median of its revolution's (0: any)")
       .integer("revolution_search_stride", nested(group, &V::stride), "", ValueRange::atLeast(1),
                "full turns: every n-th eligible later keyframe is considered");
 }

@@ -62,7 +62,12 @@ struct RevolutionClosureOptions {
   double exclusion = 0.15;
   double min_contrast = 2.0;
   double max_pitch_change = 0.005;  // rad per pitch joint between the two keyframes
-  int stride = 1;                   // consider every n-th eligible later keyframe
+  // Every full turn of one revolution spans the same odometric angle, up to how the slip varies
+  // along the turn: a match whose span differs from the revolution's median span by more than
+  // this share paired keyframes that are not one turn apart (a contact pattern that nearly
+  // repeats a few degrees away). 0 keeps every match.
+  double max_span_deviation = 0.0;
+  int stride = 1;  // consider every n-th eligible later keyframe
 };
 
 // The earlier keyframe (at or after `first`) one full turn before `later` whose contact signature
@@ -73,7 +78,8 @@ struct RevolutionClosureOptions {
 
 // For every `stride`-th keyframe from `first` on that has turned a full revolution past
 // some keyframe at or after `first` (one revolution of one section: same roll axis in the object),
-// the earlier keyframe whose contact signature matches it, when the match is close and unique.
+// the earlier keyframe whose contact signature matches it, when the match is close and unique
+// and its odometric span agrees with the other matches' (max_span_deviation; needs three).
 [[nodiscard]] std::vector<LoopCandidate> findRevolutionCandidates(
     const std::vector<ContactSignature>& signatures, int first,
     const RevolutionClosureOptions& options);
