@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "tactex/estimation/reconstruction/loop_closure.hpp"
@@ -71,6 +72,27 @@ TEST(FullTurnClosure, NoMatchAcrossAPitchChangeOrOnARoundObject) {
   EXPECT_TRUE(findRevolutionCandidates(signatures, 0, RevolutionClosureOptions{}).empty());
 }
 
+// Pitch encoders read with 0.5 degree noise (the kinematic world's realistic mismatch): two
+// readings of an unchanged pitch differ by 0.7 degree RMS, so a pitch window narrower than that
+// would leave out most keyframes, the one truly a turn before among them, and match a neighbour.
+TEST(FullTurnClosure, PitchEncoderNoiseDoesNotHideTheKeyframeOneTurnBefore) {
+  std::vector<ContactSignature> signatures = scan(1.3 * 2.0 * M_PI);
+  const std::size_t noise_free = findRevolutionCandidates(signatures, 0, {}).size();
+  std::mt19937 generator(5);
+  std::normal_distribution<double> half_degree(0.0, 0.5 * M_PI / 180.0);
+  for (ContactSignature& signature : signatures)
+    signature.pitch = {half_degree(generator), half_degree(generator)};
+
+  const std::vector<LoopCandidate> candidates = findRevolutionCandidates(signatures, 0, {});
+  EXPECT_GE(candidates.size(), noise_free - 1);
+  for (const LoopCandidate& candidate : candidates) {
+    if (candidate.earlier == 0) continue;  // the scan's first keyframe, as above
+    const double apart =
+        kTransmission * (signatures[candidate.later].turned - signatures[candidate.earlier].turned);
+    EXPECT_NEAR(apart, 2.0 * M_PI, 0.5 * kTransmission * kStep + 1e-9);
+  }
+}
+
 // A later keyframe whose contacts happen to repeat those of a keyframe 4% more than one turn
 // back (a shape whose outline nearly repeats a few degrees away): its match pairs keyframes that
 // are not one turn apart, which only the span the other matches agree on gives away.
@@ -84,6 +106,7 @@ TEST(FullTurnClosure, DropsAMatchWhoseSpanDisagreesWithTheRevolution) {
   };
 
   RevolutionClosureOptions options;
+  options.max_span_deviation = 0.0;
   const std::vector<LoopCandidate> all = findRevolutionCandidates(signatures, 0, options);
   const auto fooled = std::find_if(all.begin(), all.end(), [&](const LoopCandidate& candidate) {
     return candidate.later == later;
@@ -91,8 +114,9 @@ TEST(FullTurnClosure, DropsAMatchWhoseSpanDisagreesWithTheRevolution) {
   ASSERT_NE(fooled, all.end());
   EXPECT_NEAR(span_of(*fooled), false_span, kStep);
 
-  options.max_span_deviation = 0.02;  // half the false match's 4%, twice a keyframe step's 0.7%
-  const std::vector<LoopCandidate> consistent = findRevolutionCandidates(signatures, 0, options);
+  // The default (1.5%) lies between a keyframe step's 0.7% and the false match's 4%.
+  const std::vector<LoopCandidate> consistent =
+      findRevolutionCandidates(signatures, 0, RevolutionClosureOptions{});
   EXPECT_EQ(consistent.size(), all.size() - 1);
   for (const LoopCandidate& candidate : consistent) {
     EXPECT_NE(candidate.later, later);

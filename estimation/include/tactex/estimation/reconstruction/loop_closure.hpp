@@ -61,12 +61,16 @@ struct RevolutionClosureOptions {
   // nearly round about the roll axis).
   double exclusion = 0.15;
   double min_contrast = 2.0;
-  double max_pitch_change = 0.005;  // rad per pitch joint between the two keyframes
-  // Every full turn of one revolution spans the same odometric angle, up to how the slip varies
-  // along the turn: a match whose span differs from the revolution's median span by more than
-  // this share paired keyframes that are not one turn apart (a contact pattern that nearly
-  // repeats a few degrees away). 0 keeps every match.
-  double max_span_deviation = 0.0;
+  // rad per pitch joint between the two keyframes: a section change pitches by tenths of a
+  // radian, while two readings of an unchanged pitch through encoders with 0.5 degree noise
+  // differ by up to 0.037 rad (3 sigma). A narrower window drops most keyframes at random, the
+  // one truly a turn before among them, and the best remaining match lies degrees off.
+  double max_pitch_change = 0.04;
+  // Every full turn of one revolution spans about the same odometric angle (the slip varies
+  // along a turn, but a whole turn averages it): a match whose span differs from the median of
+  // its revolution's by more than this share paired keyframes that are not one turn apart (a
+  // contact pattern that nearly repeats a few degrees away). 0 keeps every match.
+  double max_span_deviation = 0.015;
   int stride = 1;  // consider every n-th eligible later keyframe
 };
 
