@@ -386,7 +386,7 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
     closures += pair.evaluation.closures_in_graph;
     false_closures += pair.evaluation.false_closures;
     for (const evaluation::ClosureCheck& c : pair.evaluation.closures) {
-      if (!c.full_turn) continue;
+      if (!c.full_turn || !c.in_graph) continue;
       ++full_turns;
       false_full_turns += c.is_false ? 1 : 0;
     }

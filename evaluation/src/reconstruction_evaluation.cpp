@@ -290,7 +290,7 @@ std::vector<ClosureCheck> checkClosures(const std::vector<estimation::LoopClosur
     check.later = loop.later;
     check.full_turn = loop.full_turn;
     check.registered = loop.status != estimation::RegistrationStatus::kRejected;
-    check.in_graph = loop.full_turn || check.registered;
+    check.in_graph = loop.in_graph;
     const std::size_t e = frameOf(of_keyframe, loop.earlier, frames.size());
     const std::size_t l = frameOf(of_keyframe, loop.later, frames.size());
     check.true_turn = trueTurn(truth, std::min(e, l), std::max(e, l));

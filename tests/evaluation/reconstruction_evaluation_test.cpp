@@ -268,6 +268,7 @@ estimation::LoopClosureRecord closure(const SyntheticRoll& roll, int earlier, in
   record.earlier = earlier;
   record.later = later;
   record.full_turn = full_turn;
+  record.in_graph = true;
   record.status = estimation::RegistrationStatus::kConstrained;
   const auto frame = [&](int keyframe) { return static_cast<std::size_t>(keyframe * roll.stride); };
   // The true relation of the two hand frames for the same object points, then the error.

@@ -161,7 +161,7 @@ PairResult reconstructPair(int object, std::uint64_t seed) {
   result.drift = Eigen::AngleAxisd(estimated.transpose() * truth).angle();
 
   for (const LoopClosureRecord& loop : reconstructor.loopClosures()) {
-    if (!loop.full_turn) continue;
+    if (!loop.full_turn || !loop.in_graph) continue;
     ++result.full_turns;
     const double turned = recording.true_turned[keyframe_frame[loop.later]] -
                           recording.true_turned[keyframe_frame[loop.earlier]];

@@ -72,6 +72,23 @@ TEST(FullTurnClosure, NoMatchAcrossAPitchChangeOrOnARoundObject) {
   EXPECT_TRUE(findRevolutionCandidates(signatures, 0, RevolutionClosureOptions{}).empty());
 }
 
+// A roll of one true turn yields a match or two: too few to check their spans against
+// each other, so they are marked for ICP to confirm; a longer roll's are cross-checked.
+TEST(FullTurnClosure, MarksTheMatchesOfARevolutionTooShortToCrossCheck) {
+  const std::vector<ContactSignature> short_roll = scan(2.0 * M_PI / kTransmission);
+  const std::vector<LoopCandidate> few = findRevolutionCandidates(short_roll, 0, {});
+  ASSERT_FALSE(few.empty());
+  ASSERT_LT(few.size(), 3U);
+  for (const LoopCandidate& candidate : few)
+    EXPECT_FALSE(candidate.cross_checked);
+
+  const std::vector<LoopCandidate> many =
+      findRevolutionCandidates(scan(1.3 * 2.0 * M_PI), 0, RevolutionClosureOptions{});
+  ASSERT_GE(many.size(), 3U);
+  for (const LoopCandidate& candidate : many)
+    EXPECT_TRUE(candidate.cross_checked);
+}
+
 // Pitch encoders read with 0.5 degree noise (the kinematic world's realistic mismatch): two
 // readings of an unchanged pitch differ by 0.7 degree RMS, so a pitch window narrower than that
 // would leave out most keyframes, the one truly a turn before among them, and match a neighbour.

@@ -126,6 +126,10 @@ std::vector<LoopCandidate> findRevolutionCandidates(const std::vector<ContactSig
     LoopCandidate match;
     if (matchFullTurn(signatures, first, later, options, match)) candidates.push_back(match);
   }
+  const bool cross_checked =
+      static_cast<int>(candidates.size()) >= std::max(options.min_matches_unconfirmed, 1);
+  for (LoopCandidate& candidate : candidates)
+    candidate.cross_checked = cross_checked;
   return withConsistentSpans(signatures, std::move(candidates), options.max_span_deviation);
 }
 

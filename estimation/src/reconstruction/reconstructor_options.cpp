@@ -81,6 +81,9 @@ void addRevolutionSearch(List& list) {
             ValueRange::nonNegative(),
             "full turns: largest share by which a match's odometric span may differ from the "
             "median of its revolution's (0: any)")
+      .integer("revolution_search_min_matches_unconfirmed",
+               nested(group, &V::min_matches_unconfirmed), "", ValueRange::nonNegative(),
+               "full turns: a revolution with fewer matches keeps only those ICP confirms")
       .integer("revolution_search_stride", nested(group, &V::stride), "", ValueRange::atLeast(1),
                "full turns: every n-th eligible later keyframe is considered");
 }

@@ -118,7 +118,8 @@ RegistrationResult registerClosure(const LoopCandidate& candidate, const Eigen::
 // Registers one candidate and adds it to `graph` when it stands. A full turn is detected by its
 // contacts and ICP only refines it: small patches often fail ICP's checks, and the hypothesis
 // (the same pose in the hand as one turn before) then stands alone (result holds the seed, no
-// information). A footprint revisit stands only when ICP accepts it.
+// information), unless its revolution had too few matches to cross-check it. A footprint
+// revisit stands only when ICP accepts it.
 LoopClosureRecord addClosure(const LoopCandidate& candidate, bool full_turn,
                              const ReconstructorOptions& options, ReconstructorState& state,
                              const RevolutionClosure& closure, ClosureGraph& graph) {
@@ -130,15 +131,18 @@ LoopClosureRecord addClosure(const LoopCandidate& candidate, bool full_turn,
   RegistrationResult result =
       registerClosure(candidate, seed, state.keyframes, poses, options.loop_submap_half_width,
                       full_turn ? state.loop : state.revisit);
-  const LoopClosureRecord record{
+  LoopClosureRecord record{
       e,
       l,
       result.status,
       geometry::rotationAngle((result.target_from_source * seed.inverse()).linear()),
       result.rms_residual,
       full_turn,
+      false,
       result.target_from_source};
-  if (result.status == RegistrationStatus::kRejected && !full_turn) return record;
+  const bool needs_icp = !full_turn || !candidate.cross_checked;
+  if (result.status == RegistrationStatus::kRejected && needs_icp) return record;
+  record.in_graph = true;
   if (full_turn) {
     result.information += revolutionInformation(state.keyframes[e].contacts.midpoint(), options);
   }
@@ -316,7 +320,7 @@ RevolutionSummary commitRevolutionClosure(RevolutionClosure closure,
   RevolutionSummary summary = closure.summary;
   summary.loop_closures = 0;
   for (const LoopClosureRecord& loop : closure.loops)
-    if (loop.status != RegistrationStatus::kRejected || loop.full_turn) ++summary.loop_closures;
+    if (loop.in_graph) ++summary.loop_closures;
 
   const int count = static_cast<int>(state.keyframes.size());
   const Eigen::Isometry3d since_last = state.tracked * state.keyframes.back().pose.inverse();

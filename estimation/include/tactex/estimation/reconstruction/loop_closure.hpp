@@ -28,6 +28,9 @@ struct LoopCandidate {
   int earlier = 0;
   int later = 0;
   double distance = 0.0;  // m, closest matching pair of patch centres
+  // Full turns: whether the match could be checked against the others of its revolution (there
+  // were min_matches_unconfirmed of them); one that could not stands only when ICP confirms it.
+  bool cross_checked = true;
 };
 
 // For every `stride`-th keyframe from `first_later` on that has turned at least min_turn past
@@ -71,6 +74,10 @@ struct RevolutionClosureOptions {
   // its revolution's by more than this share paired keyframes that are not one turn apart (a
   // contact pattern that nearly repeats a few degrees away). 0 keeps every match.
   double max_span_deviation = 0.015;
+  // A revolution with fewer matches than this cannot check their spans against each other (and
+  // in the Simbody world the object can shift in the grasp over a turn, so "back where it was"
+  // may be wrong): its matches are marked unchecked (LoopCandidate::cross_checked).
+  int min_matches_unconfirmed = 3;
   int stride = 1;  // consider every n-th eligible later keyframe
 };
 

@@ -55,8 +55,10 @@ struct LoopClosureRecord {
   RegistrationStatus status = RegistrationStatus::kRejected;
   double correction_angle = 0.0;  // rad the ICP moved the later keyframe from the estimate
   double rms = 0.0;
-  // Found by the contact signature (ContactSignature): in the graph even when ICP rejected it.
+  // Found by the contact signature (ContactSignature): in the graph even when ICP rejected it,
+  // if its revolution could cross-check it (LoopCandidate::cross_checked).
   bool full_turn = false;
+  bool in_graph = false;  // the closure joined the pose graph
   // What the closure measured: the later keyframe's hand frame to the earlier one's, for the
   // same object points (the registration's result; its seed when ICP rejected it).
   Eigen::Isometry3d earlier_from_later = Eigen::Isometry3d::Identity();
