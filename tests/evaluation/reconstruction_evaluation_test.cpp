@@ -362,6 +362,7 @@ TEST(ReconstructionEvaluation, ARevisitIsFalseWhenItsMeasurementLeavesTheSurface
   off.translation() = Eigen::Vector3d(0.003, 0.0, 0.0);  // along the contact normals
   estimation::LoopClosureRecord rejected = closure(roll, 0, 18, false, off);
   rejected.status = estimation::RegistrationStatus::kRejected;
+  rejected.in_graph = false;  // a revisit ICP rejects stays out of the graph
   const std::vector<ClosureCheck> checks =
       checkClosures({closure(roll, 0, 18, false, Eigen::Isometry3d::Identity()),
                      closure(roll, 0, 18, false, off), rejected},
