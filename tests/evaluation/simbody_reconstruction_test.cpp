@@ -7,9 +7,10 @@
 // seed, not the command's, so these are other noise draws than the table's.
 //
 // Not met yet, so disabled (run it with --gtest_also_run_disabled_tests, about 80 s of CPU):
-// measured 7 of 10 holding, with 3 false closures (object 1 grasp 30: 1; object 3 grasp 0: 2).
-// Object 2 from grasp 0 and object 4 from grasp 30 drop out of the grasp, as with the table's
-// seed; object 1 from grasp 30 leaves 18% of its points beyond 3 mm.
+// measured 7 of 10 holding and no false closure (3 before lone full turns needed ICP's
+// confirmation). Object 2 from grasp 0 and object 4 from grasp 30 stop turning (88 and 4
+// degrees in 4 s) while the rollers spin on, as with the table's seed, and the odometry counts
+// the turns they did not make; object 1 from grasp 30 leaves 18% of its points beyond 3 mm.
 #include <gtest/gtest.h>
 
 #include <cstdio>
