@@ -169,6 +169,7 @@ std::string stageOf(const std::string& id) {
   static const std::map<std::string, std::string> stages{
       {"Grasp", "grasp"},
       {"ExploreSection", "exploration"},
+      {"GraspHeld", "grasp"},
       {"UpdateBelief", "belief"},
       {"ScoreOrientations", "scoring"},
       {"SelectSection", "scoring"},

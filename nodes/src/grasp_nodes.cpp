@@ -171,6 +171,23 @@ bt::NodeStatus ExploreSection::onRunning() {
   return bt::NodeStatus::kRunning;
 }
 
+GraspHeld::GraspHeld(const std::string& name, bt::NodeConfig config, MissionContext& context)
+    : bt::ConditionNode(name, std::move(config)), context_(context) {}
+
+bt::PortList GraspHeld::providedPorts() { return {detail::reasonPort()}; }
+
+bt::NodeStatus GraspHeld::tick() {
+  const robot::SensorFrame& frame = context_.grasper->latest();
+  const double lever = detail::leverFromFingers(context_.grasper->model(), frame);
+  const bool felt =
+      frame.tactile[0].contactPixelCount() > 0 || frame.tactile[1].contactPixelCount() > 0;
+  if (felt || lever >= detail::kLostLever) return bt::NodeStatus::kSuccess;
+  std::ostringstream reason;
+  reason << "lost grasp: the fingers are closed to a lever of " << lever * 1e3
+         << " mm and neither roller shows contact";
+  return detail::failNode(*this, context_, reason.str());
+}
+
 bt::NodeStatus ExploreSection::finish() {
   robot::stopAllMotion(*context_.grasper);
   robot::SensedSection section = context_.sensing->endSection();

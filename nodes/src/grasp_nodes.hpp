@@ -1,6 +1,6 @@
 // Taking and holding the object: Grasp closes both fingers on it and waits until both rollers
 // feel it; ExploreSection rolls it one full turn about the roller axis while the sensing
-// gathers the section.
+// gathers the section; GraspHeld says whether the object is still between the rollers.
 #pragma once
 
 #include <array>
@@ -49,6 +49,21 @@ class ExploreSection final : public bt::StatefulActionNode {
   double duration_ = 0.0;  // s of rolling for the wanted turns, from the measured lever
   double elapsed_ = 0.0;
   int empty_frames_ = 0;  // consecutive readings with nothing between the rollers
+};
+
+// SUCCESS while the object is between the rollers (a roller feels it, or the fingers stand
+// wider apart than the lost-grasp lever); FAILURE, with the reason, once the hand has lost
+// it. Trees put it before whatever needs the object, so that a lost object ends the mission
+// under its own name instead of as a refused insertion or a failed plan.
+class GraspHeld final : public bt::ConditionNode {
+ public:
+  GraspHeld(const std::string& name, bt::NodeConfig config, MissionContext& context);
+  static bt::PortList providedPorts();
+
+ private:
+  bt::NodeStatus tick() override;
+
+  MissionContext& context_;
 };
 
 }  // namespace tactex::nodes

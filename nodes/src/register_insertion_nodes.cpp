@@ -15,6 +15,8 @@ void registerInsertionNodes(bt::Factory& factory, MissionContext& context) {
   registerMissionNode<ExploreSection>(
       factory, "ExploreSection", context,
       "roll the object one full turn about the roller axis, sensing that section");
+  registerMissionNode<GraspHeld>(factory, "GraspHeld", context,
+                                 "the object is still between the rollers");
   registerMissionNode<UpdateBelief>(factory, "UpdateBelief", context,
                                     "fit the Gaussian-process shape belief to the points");
   registerMissionNode<ScoreOrientations>(
@@ -40,6 +42,7 @@ void registerInsertionNodes(bt::Factory& factory, MissionContext& context) {
 const std::vector<std::string>& insertionNodeIds() {
   static const std::vector<std::string> ids{"Grasp",
                                             "ExploreSection",
+                                            "GraspHeld",
                                             "UpdateBelief",
                                             "ScoreOrientations",
                                             "SelectSection",

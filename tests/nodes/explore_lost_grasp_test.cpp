@@ -56,5 +56,35 @@ TEST(ExploreLostGrasp, AnObjectLeavingMidRollFailsExploreSectionAtOnce) {
   EXPECT_LE(leaving.steps(), kDropAfter + 10) << reason;
 }
 
+// GraspHeld holds while the object is in the hand; once it has left, the shipped trees' retry
+// loop (each attempt starting with GraspHeld) fails every attempt at once, without moving.
+TEST(ExploreLostGrasp, GraspHeldFailsEveryFurtherStepWithoutMotionOnceTheObjectIsGone) {
+  test::KinematicMission mission;
+  ObjectLeavesAfter leaving(mission.world.grasper(), 1);
+  robot::ObservedGrasper grasper(leaving, mission.sensing);
+  mission.context.grasper = &grasper;
+  bt::Factory factory;
+  nodes::registerInsertionNodes(factory, mission.context);
+  const std::string loop =
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><RetryUntilSuccessful num_attempts=\"10\">"
+      "<Sequence><GraspHeld reason=\"{reason}\"/><ExploreSection points=\"{points}\" "
+      "reason=\"{reason}\"/></Sequence></RetryUntilSuccessful></BehaviorTree></root>";
+
+  bt::Tree held = factory.createTreeFromText(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\"><GraspHeld reason=\"{reason}\"/>"
+      "</BehaviorTree></root>");
+  EXPECT_EQ(held.tickWhileRunning(std::chrono::milliseconds(0)), bt::NodeStatus::kSuccess);
+
+  (void)grasper.step(mission.context.control_period);  // the first reading is the object's
+  (void)grasper.step(mission.context.control_period);  // from the second, the hand is empty
+  const int steps_before = leaving.steps();
+  bt::Tree tree = factory.createTreeFromText(loop);
+  EXPECT_EQ(tree.tickWhileRunning(std::chrono::milliseconds(0)), bt::NodeStatus::kFailure);
+  EXPECT_EQ(leaving.steps(), steps_before) << "the empty hand was moved";
+  const std::string reason =
+      tree.rootBlackboard()->get<std::string>("reason").value_or("(no reason written)");
+  EXPECT_NE(reason.find("lost grasp"), std::string::npos) << reason;
+}
+
 }  // namespace
 }  // namespace tactex
