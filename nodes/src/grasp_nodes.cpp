@@ -174,7 +174,9 @@ bt::NodeStatus ExploreSection::onRunning() {
 GraspHeld::GraspHeld(const std::string& name, bt::NodeConfig config, MissionContext& context)
     : bt::ConditionNode(name, std::move(config)), context_(context) {}
 
-bt::PortList GraspHeld::providedPorts() { return {detail::reasonPort()}; }
+bt::PortList GraspHeld::providedPorts() {
+  return {detail::reasonPort()};
+}
 
 bt::NodeStatus GraspHeld::tick() {
   const robot::SensorFrame& frame = context_.grasper->latest();

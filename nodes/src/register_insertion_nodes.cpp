@@ -40,18 +40,12 @@ void registerInsertionNodes(bt::Factory& factory, MissionContext& context) {
 }
 
 const std::vector<std::string>& insertionNodeIds() {
-  static const std::vector<std::string> ids{"Grasp",
-                                            "ExploreSection",
-                                            "GraspHeld",
-                                            "UpdateBelief",
-                                            "ScoreOrientations",
-                                            "SelectSection",
-                                            "FitLikely",
-                                            "PlanReorientation",
-                                            "ReorientWithSurfacePress",
-                                            "PlanApproach",
-                                            "CheckClearance",
-                                            "Insert"};
+  static const std::vector<std::string> ids{
+      "Grasp",        "ExploreSection",    "GraspHeld",
+      "UpdateBelief", "ScoreOrientations", "SelectSection",
+      "FitLikely",    "PlanReorientation", "ReorientWithSurfacePress",
+      "PlanApproach", "CheckClearance",    "Insert",
+  };
   return ids;
 }
 

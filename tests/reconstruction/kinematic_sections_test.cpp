@@ -298,7 +298,7 @@ TEST(KinematicSectionClosing, TheClosedSectionStaysAndTheNewTurnCloses) {
   int new_turns = 0;
   for (std::size_t i = settled_loops; i < loops.size(); ++i) {
     EXPECT_GE(loops[i].later, first_new) << "closure " << i << " joins settled keyframes only";
-    if (loops[i].full_turn && loops[i].earlier >= first_new) ++new_turns;
+    if (loops[i].full_turn && loops[i].in_graph && loops[i].earlier >= first_new) ++new_turns;
   }
   EXPECT_GT(new_turns, 0);
   EXPECT_GT(second.loops, 0);
