@@ -114,6 +114,27 @@ void noiseTable(std::ostream& md, const std::vector<ev::NoiseCurve>& curves,
   }
 }
 
+// What the deployable stop trusts: per bin of the belief's fit probability for its best
+// orientation, how often that orientation truly fitted.
+void calibrationTable(std::ostream& md, const std::vector<ev::FitCalibrationBin>& bins) {
+  md << "## The fit probability against the truth\n\n"
+     << "Every exploration step of every mission, by the fit probability the belief gave its "
+        "best orientation, and how often that orientation truly fitted (true error below the "
+        "success threshold). A calibrated belief's share truly fitting lies within its bin; "
+        "the deployable stop trusts the bins at and above the tree's threshold.\n\n"
+     << "| fit probability | steps | mean fit probability | truly fitted |\n"
+     << "| --- | --- | --- | --- |\n";
+  for (const ev::FitCalibrationBin& bin : bins) {
+    md << "| " << fixed(bin.low, 1) << "-" << fixed(bin.high, 1) << " | " << bin.steps << " | "
+       << (bin.steps > 0 ? fixed(bin.mean_fit_probability, 3) : std::string("-")) << " | "
+       << (bin.steps > 0 ? percent(static_cast<double>(bin.truly_fit) / bin.steps) + " (" +
+                               std::to_string(bin.truly_fit) + ")"
+                         : std::string("-"))
+       << " |\n";
+  }
+  md << "\n";
+}
+
 }  // namespace
 
 CampaignReportFiles writeCampaignReport(const std::filesystem::path& dir,
@@ -224,6 +245,8 @@ CampaignReportFiles writeCampaignReport(const std::filesystem::path& dir,
        << s.stops << " |\n";
   }
   md << "\n![Exploration steps per policy](steps_per_policy.png)\n\n";
+  calibrationTable(
+      md, ev::fitProbabilityCalibration(records, std::stod(field(fields, "success_error")), 10));
 
   md << "## Paired t-tests against `" << reference << "`\n\n";
   if (tests.empty()) {

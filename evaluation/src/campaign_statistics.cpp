@@ -171,4 +171,33 @@ std::vector<NoiseCurve> successAgainstNoise(const std::vector<MissionRecord>& re
   return curves;
 }
 
+std::vector<FitCalibrationBin> fitProbabilityCalibration(const std::vector<MissionRecord>& records,
+                                                         double tolerance, int bins) {
+  if (bins < 1) throw std::invalid_argument("fitProbabilityCalibration: bins must be >= 1");
+  if (!(tolerance > 0.0)) {
+    throw std::invalid_argument("fitProbabilityCalibration: tolerance must be > 0");
+  }
+  std::vector<FitCalibrationBin> calibration(static_cast<std::size_t>(bins));
+  std::vector<double> probability_sums(calibration.size(), 0.0);
+  for (std::size_t b = 0; b < calibration.size(); ++b) {
+    calibration[b].low = static_cast<double>(b) / bins;
+    calibration[b].high = static_cast<double>(b + 1) / bins;
+  }
+  for (const MissionRecord& r : records) {
+    for (const StepRecord& step : r.step_records) {
+      const double p = step.best_fit_probability;
+      if (step.best_true_error < 0.0 || !(p >= 0.0 && p <= 1.0)) continue;  // truth unknown
+      const auto b = std::min(static_cast<std::size_t>(p * bins), calibration.size() - 1);
+      ++calibration[b].steps;
+      calibration[b].truly_fit += step.best_true_error < tolerance ? 1 : 0;
+      probability_sums[b] += p;
+    }
+  }
+  for (std::size_t b = 0; b < calibration.size(); ++b) {
+    calibration[b].mean_fit_probability =
+        calibration[b].steps > 0 ? probability_sums[b] / calibration[b].steps : kNaN;
+  }
+  return calibration;
+}
+
 }  // namespace tactex::evaluation

@@ -40,6 +40,36 @@ double studentTail(double t, double dof) {
   return 2.0 * sum * h / 3.0;
 }
 
+StepRecord stepWith(double fit_probability, double true_error) {
+  StepRecord step;
+  step.best_fit_probability = fit_probability;
+  step.best_true_error = true_error;
+  return step;
+}
+
+TEST(CampaignStatistics, FitCalibrationCountsTheStepsThatTrulyFitPerProbabilityBin) {
+  MissionRecord a = record("bo", 0, 0, 3, false);
+  a.step_records = {stepWith(0.05, 0.004), stepWith(0.85, 0.001), stepWith(0.95, 0.003)};
+  MissionRecord b = record("random", 1, 0, 3, true);
+  // 1.0 falls into the last bin; a step with an unknown truth (-1) is left out.
+  b.step_records = {stepWith(1.0, 0.0015), stepWith(0.81, 0.0025), stepWith(0.5, -1.0)};
+  const std::vector<FitCalibrationBin> bins = fitProbabilityCalibration({a, b}, 0.002, 10);
+  ASSERT_EQ(bins.size(), 10U);
+  EXPECT_DOUBLE_EQ(bins[8].low, 0.8);
+  EXPECT_DOUBLE_EQ(bins[8].high, 0.9);
+  EXPECT_EQ(bins[0].steps, 1);
+  EXPECT_EQ(bins[0].truly_fit, 0);
+  EXPECT_EQ(bins[8].steps, 2);  // 0.85 fits (1 mm), 0.81 does not (2.5 mm)
+  EXPECT_EQ(bins[8].truly_fit, 1);
+  EXPECT_DOUBLE_EQ(bins[8].mean_fit_probability, 0.83);
+  EXPECT_EQ(bins[9].steps, 2);  // 0.95 misses (3 mm), 1.0 fits (1.5 mm)
+  EXPECT_EQ(bins[9].truly_fit, 1);
+  EXPECT_EQ(bins[5].steps, 0);
+  EXPECT_TRUE(std::isnan(bins[5].mean_fit_probability));
+  EXPECT_THROW((void)fitProbabilityCalibration({a}, 0.0, 10), std::invalid_argument);
+  EXPECT_THROW((void)fitProbabilityCalibration({a}, 0.002, 0), std::invalid_argument);
+}
+
 TEST(CampaignStatistics, QuantilesInterpolateBetweenOrderStatistics) {
   EXPECT_DOUBLE_EQ(quantile({10, 1, 3, 2, 4}, 0.25), 2.0);
   EXPECT_DOUBLE_EQ(quantile({10, 1, 3, 2, 4}, 0.5), 3.0);

@@ -81,4 +81,20 @@ enum class NoiseKind { kDepth, kCloud };
                                                           const std::vector<std::string>& policies,
                                                           NoiseKind kind);
 
+// How often the belief's best orientation truly fits, by the fit probability the belief gave
+// it, over every recorded exploration step whose truth is known: the calibration the deployable
+// stop relies on. A calibrated belief's steps in [0.8, 0.9) truly fit 80-90% of the time.
+struct FitCalibrationBin {
+  double low = 0.0;  // fit probabilities in [low, high); the last bin includes 1
+  double high = 0.0;
+  int steps = 0;
+  int truly_fit = 0;  // steps whose best orientation's true error is below the tolerance
+  double mean_fit_probability = 0.0;  // NaN without a step
+};
+
+// `bins` equal bins over [0, 1]; a step truly fits when its best_true_error (m) is below
+// `tolerance`. Throws std::invalid_argument for bins < 1 or a tolerance that is not positive.
+[[nodiscard]] std::vector<FitCalibrationBin> fitProbabilityCalibration(
+    const std::vector<MissionRecord>& records, double tolerance, int bins);
+
 }  // namespace tactex::evaluation
