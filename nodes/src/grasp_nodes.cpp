@@ -183,11 +183,19 @@ bt::NodeStatus GraspHeld::tick() {
   const double lever = detail::leverFromFingers(context_.grasper->model(), frame);
   const bool felt =
       frame.tactile[0].contactPixelCount() > 0 || frame.tactile[1].contactPixelCount() > 0;
-  if (felt || lever >= detail::kLostLever) return bt::NodeStatus::kSuccess;
+  if (felt || lever >= detail::kLostLever) {
+    loss_logged_ = false;
+    return bt::NodeStatus::kSuccess;
+  }
   std::ostringstream reason;
   reason << "lost grasp: the fingers are closed to a lever of " << lever * 1e3
          << " mm and neither roller shows contact";
-  return detail::failNode(*this, context_, reason.str());
+  if (!loss_logged_) {
+    loss_logged_ = true;
+    return detail::failNode(*this, context_, reason.str());
+  }
+  detail::setOutputIfConnected(*this, "reason", bt::Value(reason.str()));
+  return bt::NodeStatus::kFailure;
 }
 
 bt::NodeStatus ExploreSection::finish() {

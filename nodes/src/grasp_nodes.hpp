@@ -64,6 +64,8 @@ class GraspHeld final : public bt::ConditionNode {
   bt::NodeStatus tick() override;
 
   MissionContext& context_;
+  // A retry loop ticks the node once per attempt after the loss: the log says it once.
+  bool loss_logged_ = false;
 };
 
 }  // namespace tactex::nodes

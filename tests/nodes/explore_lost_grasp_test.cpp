@@ -4,6 +4,7 @@
 // reporting a section whose odometry integrated the collapsed lever.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 
 #include "forwarding_grasper.hpp"
@@ -56,10 +57,21 @@ TEST(ExploreLostGrasp, AnObjectLeavingMidRollFailsExploreSectionAtOnce) {
   EXPECT_LE(leaving.steps(), kDropAfter + 10) << reason;
 }
 
+// Counts the failures the nodes report to the mission log, per node.
+struct FailureCount final : nodes::MissionListener {
+  void failed(const std::string& node, const std::string& /*reason*/) override {
+    if (node == "GraspHeld") ++grasp_held;
+  }
+  int grasp_held = 0;
+};
+
 // GraspHeld holds while the object is in the hand; once it has left, the shipped trees' retry
-// loop (each attempt starting with GraspHeld) fails every attempt at once, without moving.
+// loop (each attempt starting with GraspHeld) fails every attempt at once, without moving, and
+// the log says so once.
 TEST(ExploreLostGrasp, GraspHeldFailsEveryFurtherStepWithoutMotionOnceTheObjectIsGone) {
   test::KinematicMission mission;
+  auto failures = std::make_shared<FailureCount>();
+  mission.context.log.add(failures);
   ObjectLeavesAfter leaving(mission.world.grasper(), 1);
   robot::ObservedGrasper grasper(leaving, mission.sensing);
   mission.context.grasper = &grasper;
@@ -84,6 +96,7 @@ TEST(ExploreLostGrasp, GraspHeldFailsEveryFurtherStepWithoutMotionOnceTheObjectI
   const std::string reason =
       tree.rootBlackboard()->get<std::string>("reason").value_or("(no reason written)");
   EXPECT_NE(reason.find("lost grasp"), std::string::npos) << reason;
+  EXPECT_EQ(failures->grasp_held, 1) << "ten failed attempts, one log line";
 }
 
 }  // namespace
