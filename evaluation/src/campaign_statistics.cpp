@@ -178,7 +178,6 @@ std::vector<FitCalibrationBin> fitProbabilityCalibration(const std::vector<Missi
     throw std::invalid_argument("fitProbabilityCalibration: tolerance must be > 0");
   }
   std::vector<FitCalibrationBin> calibration(static_cast<std::size_t>(bins));
-  std::vector<double> probability_sums(calibration.size(), 0.0);
   for (std::size_t b = 0; b < calibration.size(); ++b) {
     calibration[b].low = static_cast<double>(b) / bins;
     calibration[b].high = static_cast<double>(b + 1) / bins;
@@ -190,13 +189,11 @@ std::vector<FitCalibrationBin> fitProbabilityCalibration(const std::vector<Missi
       const auto b = std::min(static_cast<std::size_t>(p * bins), calibration.size() - 1);
       ++calibration[b].steps;
       calibration[b].truly_fit += step.best_true_error < tolerance ? 1 : 0;
-      probability_sums[b] += p;
+      calibration[b].mean_fit_probability += p;  // a sum until the division below
     }
   }
-  for (std::size_t b = 0; b < calibration.size(); ++b) {
-    calibration[b].mean_fit_probability =
-        calibration[b].steps > 0 ? probability_sums[b] / calibration[b].steps : kNaN;
-  }
+  for (FitCalibrationBin& bin : calibration)
+    bin.mean_fit_probability = bin.steps > 0 ? bin.mean_fit_probability / bin.steps : kNaN;
   return calibration;
 }
 

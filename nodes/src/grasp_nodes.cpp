@@ -154,17 +154,14 @@ bt::NodeStatus ExploreSection::onRunning() {
   // Fingers closed to a lever below kLostLever with both maps empty: the object has
   // left the hand (pressed out mid-roll). Rolling on would turn empty rollers and the odometry
   // would integrate the collapsed lever into turns the object never made.
-  const double lever = detail::leverFromFingers(context_.grasper->model(), frame);
-  const bool empty = lever < detail::kLostLever && frame.tactile[0].contactPixelCount() == 0 &&
-                     frame.tactile[1].contactPixelCount() == 0;
-  empty_frames_ = empty ? empty_frames_ + 1 : 0;
+  const robot::GripperModel& model = context_.grasper->model();
+  empty_frames_ = detail::holdsNothing(model, frame) ? empty_frames_ + 1 : 0;
   if (empty_frames_ >= kLostFrames) {
     robot::stopAllMotion(*context_.grasper);
     (void)context_.sensing->endSection();
     std::ostringstream reason;
     reason << "lost grasp after " << elapsed_ << " s of " << duration_
-           << " s of rolling: the fingers have closed to a lever of " << lever * 1e3
-           << " mm and neither roller shows contact";
+           << " s of rolling: " << detail::emptyHandText(model, frame);
     duration_ = 0.0;
     return detail::failNode(*this, context_, reason.str());
   }
@@ -180,21 +177,17 @@ bt::PortList GraspHeld::providedPorts() {
 
 bt::NodeStatus GraspHeld::tick() {
   const robot::SensorFrame& frame = context_.grasper->latest();
-  const double lever = detail::leverFromFingers(context_.grasper->model(), frame);
-  const bool felt =
-      frame.tactile[0].contactPixelCount() > 0 || frame.tactile[1].contactPixelCount() > 0;
-  if (felt || lever >= detail::kLostLever) {
+  const robot::GripperModel& model = context_.grasper->model();
+  if (!detail::holdsNothing(model, frame)) {
     loss_logged_ = false;
     return bt::NodeStatus::kSuccess;
   }
-  std::ostringstream reason;
-  reason << "lost grasp: the fingers are closed to a lever of " << lever * 1e3
-         << " mm and neither roller shows contact";
+  const std::string reason = "lost grasp: " + detail::emptyHandText(model, frame);
   if (!loss_logged_) {
     loss_logged_ = true;
-    return detail::failNode(*this, context_, reason.str());
+    return detail::failNode(*this, context_, reason);
   }
-  detail::setOutputIfConnected(*this, "reason", bt::Value(reason.str()));
+  detail::setOutputIfConnected(*this, "reason", bt::Value(reason));
   return bt::NodeStatus::kFailure;
 }
 

@@ -1,5 +1,7 @@
 #include "mission_geometry.hpp"
 
+#include <sstream>
+
 #include "tactex/robot/gripper_model.hpp"
 
 namespace tactex::nodes::detail {
@@ -7,6 +9,18 @@ namespace tactex::nodes::detail {
 double leverFromFingers(const robot::GripperModel& model, const robot::SensorFrame& frame) {
   return model.finger_offset - model.roller_radius +
          0.5 * (frame.joints[robot::kLeftFinger] + frame.joints[robot::kRightFinger]);
+}
+
+bool holdsNothing(const robot::GripperModel& model, const robot::SensorFrame& frame) {
+  return leverFromFingers(model, frame) < kLostLever && frame.tactile[0].contactPixelCount() == 0 &&
+         frame.tactile[1].contactPixelCount() == 0;
+}
+
+std::string emptyHandText(const robot::GripperModel& model, const robot::SensorFrame& frame) {
+  std::ostringstream text;
+  text << "the fingers are closed to a lever of " << leverFromFingers(model, frame) * 1e3
+       << " mm and neither roller shows contact";
+  return text.str();
 }
 
 Eigen::Isometry3d worldFromHand(const robot::RollerGrasper& grasper) {

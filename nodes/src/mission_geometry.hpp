@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <string>
 
 #include "tactex/robot/object_sensing.hpp"
 #include "tactex/robot/roller_grasper.hpp"
@@ -19,6 +20,15 @@ double leverFromFingers(const robot::GripperModel& model, const robot::SensorFra
 // A finger lever below this (m) holds nothing: the canonical objects offer 4-25 mm, and
 // control::holdGrip's innermost setpoint is a 1 mm lever, where an empty hand closes to.
 constexpr double kLostLever = 0.002;
+
+// Whether `frame` shows an empty hand: the fingers closed to a lever below kLostLever and no
+// contact pixel on either roller (a contact off a sensor's arc shows no pixels, so empty maps
+// alone do not say the object is gone).
+bool holdsNothing(const robot::GripperModel& model, const robot::SensorFrame& frame);
+
+// "the fingers are closed to a lever of L mm and neither roller shows contact", for the reason
+// a node gives when holdsNothing says so.
+std::string emptyHandText(const robot::GripperModel& model, const robot::SensorFrame& frame);
 
 // World <- hand from the newest reading.
 Eigen::Isometry3d worldFromHand(const robot::RollerGrasper& grasper);
