@@ -82,9 +82,6 @@ ScoreOrientations::ScoreOrientations(const std::string& name, bt::NodeConfig con
 bt::PortList ScoreOrientations::providedPorts() {
   return {bt::Required(bt::InputPort<BeliefHandle>("belief", "the shape belief to sample")),
           bt::InputPort<int>("samples", "64", "joint surface samples per scoring pass, >= 2"),
-          bt::InputPort<double>("fit_error",
-                                "insertion error a sample must stay below to count as a fit "
-                                "[m], > 0; default: the scorer's success error"),
           bt::OutputPort<ScoresHandle>("scores", "the belief, its samples and every score"),
           bt::OutputPort<TargetHandle>("best", "the orientation most likely to fit"),
           bt::OutputPort<double>("best_fit_probability", "its fit probability, in [0, 1]"),
@@ -105,17 +102,6 @@ bt::NodeStatus ScoreOrientations::tick() {
   scored->samples = belief->sample(context_.scorer->sharedGrid(), samples, context_.rng);
   scored->samples.holdRadiiAtLeast();
   scorer_->scoreOrientations(scored->samples, scored->scores);
-  if (const auto fit_error = getInput<double>("fit_error")) {
-    if (!(*fit_error > 0.0)) {
-      throw bt::NodeExecutionError("node " + describe() + ": port 'fit_error' = " +
-                                   robot::formatParameterValue(*fit_error) + ", expected > 0");
-    }
-    // A fit is a sample whose orientation score keeps the error below the bound.
-    const Eigen::MatrixXf& per_sample = scored->scores.per_sample;
-    const auto bound = static_cast<float>(-*fit_error);
-    scored->scores.fit_probability =
-        (per_sample.array() > bound).cast<double>().rowwise().mean().matrix();
-  }
   scored->best = estimation::bestOrientation(scored->scores);
   const int step = context_.log.step();
   context_.log.scored(step, scored->scores, scored->best);

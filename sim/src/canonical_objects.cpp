@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -48,35 +49,46 @@ std::mt19937_64 taskGenerator(std::uint64_t seed, int attempt) {
   return std::mt19937_64(sequence);
 }
 
+std::optional<InsertionTask> drawTask(std::uint64_t seed, int attempt, const TaskOptions& options) {
+  std::mt19937_64 rng = taskGenerator(seed, attempt);
+  GeneratedObject object = drawObject(rng, options.object);
+  // Most views of a lumpy object are ambiguous within the tolerance (nearly mirror-symmetric,
+  // or flat along the axis so that tilting barely changes the outline); try several targets
+  // per object. A rejection is cheap: the check stops at the first far orientation that fits.
+  const Eigen::Matrix3d axes = principalAxes(object.mesh);
+  for (int candidate = 0; candidate < options.target_candidates; ++candidate) {
+    const Eigen::Quaterniond target = candidateTarget(rng, axes, candidate);
+    const Eigen::Matrix3d target_matrix = target.toRotationMatrix();
+    robot::HoleContour hole = makeHole(object.mesh, target_matrix, options.hole);
+    FitFamilyReport fit = checkFitFamily(object.mesh, hole, target_matrix, options.fit);
+    if (fit.uniqueFamily()) {
+      return InsertionTask{seed, attempt, std::move(object.mesh), target, std::move(hole), fit};
+    }
+  }
+  return std::nullopt;
+}
+
 InsertionTask generateTask(std::uint64_t seed, const TaskOptions& options) {
   for (int attempt = 0; attempt < options.max_attempts; ++attempt) {
-    std::mt19937_64 rng = taskGenerator(seed, attempt);
-    GeneratedObject object = drawObject(rng, options.object);
-    // Most views of a lumpy object are ambiguous within 3 mm (nearly mirror-symmetric, or
-    // flat along the axis so that tilting barely changes the outline); try several targets
-    // per object. A rejection is cheap: the check stops at the first far orientation that fits.
-    const Eigen::Matrix3d axes = principalAxes(object.mesh);
-    for (int candidate = 0; candidate < options.target_candidates; ++candidate) {
-      const Eigen::Quaterniond target = candidateTarget(rng, axes, candidate);
-      const Eigen::Matrix3d target_matrix = target.toRotationMatrix();
-      robot::HoleContour hole = makeHole(object.mesh, target_matrix, options.hole);
-      FitFamilyReport fit = checkFitFamily(object.mesh, hole, target_matrix, options.fit);
-      if (fit.uniqueFamily()) {
-        return InsertionTask{seed, attempt, std::move(object.mesh), target, std::move(hole), fit};
-      }
-    }
+    if (auto task = drawTask(seed, attempt, options)) return std::move(*task);
   }
   throw std::runtime_error("generateTask: seed " + std::to_string(seed) + ": no object in " +
                            std::to_string(options.max_attempts) +
                            " draws has a hole that admits one orientation family");
 }
 
-// The first 15 seeds from 11 on whose first draw (attempt 0) is accepted with the default
-// options; found by running generateTask with max_attempts = 1 over seeds 11-322.
+// The tasks generateTask gives for seeds 11-25 with the default options, and the draw each was
+// accepted at (found by running it), so that a canonical task is drawn once, not searched for.
 const std::vector<std::uint64_t>& canonicalSeeds() {
-  static const std::vector<std::uint64_t> seeds = {52,  54,  55,  127, 130, 145, 168, 169,
-                                                   216, 286, 299, 305, 316, 319, 322};
+  static const std::vector<std::uint64_t> seeds = {11, 12, 13, 14, 15, 16, 17, 18,
+                                                   19, 20, 21, 22, 23, 24, 25};
   return seeds;
+}
+
+const std::vector<int>& canonicalAttempts() {
+  static const std::vector<int> attempts = {458, 50,  537, 10,  5, 178, 313, 241,
+                                            120, 226, 124, 184, 9, 381, 119};
+  return attempts;
 }
 
 InsertionTask canonicalTask(int index) {
@@ -85,7 +97,14 @@ InsertionTask canonicalTask(int index) {
     throw std::invalid_argument("canonicalTask: index " + std::to_string(index) + ", expected 0.." +
                                 std::to_string(seeds.size() - 1));
   }
-  return generateTask(seeds[static_cast<std::size_t>(index)]);
+  const auto i = static_cast<std::size_t>(index);
+  auto task = drawTask(seeds[i], canonicalAttempts()[i], TaskOptions{});
+  if (!task) {
+    throw std::logic_error("canonicalTask: seed " + std::to_string(seeds[i]) + " draw " +
+                           std::to_string(canonicalAttempts()[i]) +
+                           " is no longer accepted: the generator changed, find the draws again");
+  }
+  return std::move(*task);
 }
 
 std::vector<InsertionTask> canonicalTasks() {

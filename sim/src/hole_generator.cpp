@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tactex/geometry/so3.hpp"
+#include "tactex/robot/polar_region.hpp"
 
 namespace tactex::sim {
 
@@ -147,21 +148,15 @@ robot::HoleContour makeHole(const geometry::TriangleMesh& mesh,
   PolarProjector projector(mesh, options.angle_bins);
   Eigen::VectorXd outline;
   projector.outline(target_world_from_object, outline);
+  // A bin's outermost point lies anywhere in its interval; the polygon through the bin centres
+  // encloses every bin's arc once each centre takes the largest radius of its neighbours too.
   const int bins = options.angle_bins;
-  const double bin_width = projector.binWidth();
-  const double sample_step = 2.0 * kPi / options.samples;
-  Eigen::VectorXd radius(options.samples);
-  for (int j = 0; j < options.samples; ++j) {
-    // Every bin whose interval meets [theta_{j-1}, theta_{j+1}].
-    const double centre = j * sample_step;
-    const int first = static_cast<int>(std::ceil((centre - sample_step) / bin_width - 0.5));
-    const int last = static_cast<int>(std::floor((centre + sample_step) / bin_width + 0.5));
-    double widest = 0.0;
-    for (int k = first; k <= last; ++k)
-      widest = std::max(widest, outline[((k % bins) + bins) % bins]);
-    radius[j] = widest + options.clearance;
+  Eigen::VectorXd enclosing(bins);
+  for (int k = 0; k < bins; ++k) {
+    enclosing[k] = std::max({outline[(k + bins - 1) % bins], outline[k], outline[(k + 1) % bins]});
   }
-  return robot::HoleContour::fromUniformRadii(radius, options.clearance);
+  return robot::HoleContour::fromUniformRadii(
+      robot::dilatePolarRegion(enclosing, options.clearance, options.samples), options.clearance);
 }
 
 FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::HoleContour& hole,
@@ -169,11 +164,19 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
                                const FitFamilyOptions& options) {
   InsertionErrorOptions measure;
   measure.angle_bins = options.angle_bins;
-  InsertionErrorEvaluator evaluator(mesh, hole, measure);
+  InsertionErrorEvaluator exact(mesh, hole, measure);
   FitFamilyReport report;
   report.required_far_error = options.min_far_error + options.margin;
-  report.target_score = evaluator.orientationScore(target_world_from_object);
-  report.target_error = std::max(0.0, -report.target_score);
+  report.target_score = exact.orientationScore(target_world_from_object);
+  report.target_error = exact.insertionError(target_world_from_object);
+  // An orientation errs by less than the required error exactly when its outline lies inside
+  // the hole grown by it, so the far orientations are scored against the grown hole: a score
+  // >= 0 is a far fit, and the search maximizes the score.
+  const robot::HoleContour grown = robot::HoleContour::fromUniformRadii(
+      robot::dilatePolarRegion(hole.resampleUniform(options.angle_bins), report.required_far_error,
+                               options.angle_bins),
+      hole.clearance());
+  InsertionErrorEvaluator evaluator(mesh, grown, measure);
 
   const double bin_width = 2.0 * kPi / options.angle_bins;
   const int spin_bins = std::max(1, static_cast<int>(std::lround(options.spin_step / bin_width)));
@@ -209,8 +212,9 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
         best_far_score = score;
         report.closest_far_orientation = orientation;
         report.closest_far_angle = angle;
-        if (options.stop_at_first_fit && -score < report.required_far_error) {
-          report.closest_far_error = std::max(0.0, -score);
+        if (options.stop_at_first_fit && score >= 0.0) {
+          report.closest_far_margin = -score;
+          report.closest_far_error = exact.insertionError(orientation);
           return report;
         }
       }
@@ -228,7 +232,8 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
           geometry::angularDistance(target_world_from_object, refined.orientation);
     }
   }
-  report.closest_far_error = std::max(0.0, -best_far_score);
+  report.closest_far_margin = -best_far_score;
+  report.closest_far_error = exact.insertionError(report.closest_far_orientation);
   return report;
 }
 

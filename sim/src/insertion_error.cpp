@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "tactex/robot/polar_region.hpp"
+
 namespace tactex::sim {
 
 namespace {
@@ -288,6 +290,31 @@ double shiftedContourScore(const Eigen::VectorXd& hole, const Eigen::VectorXd& c
   return score;
 }
 
+double outlinePenetration(const Eigen::VectorXd& hole, const Eigen::VectorXd& outline) {
+  const Eigen::Index n = hole.size();
+  if (outline.size() != n) {
+    throw std::invalid_argument("outline penetration: " + std::to_string(outline.size()) +
+                                " outline bins against " + std::to_string(n) + " hole bins");
+  }
+  const double half_bin = M_PI / static_cast<double>(n);
+  // No chord between neighbouring samples comes closer to the centre than this share of them.
+  const double chord_floor = std::cos(2.0 * half_bin);
+  double deepest = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double radius = outline[k];
+    const double inside =
+        chord_floor * std::min({hole[(k + n - 1) % n], hole[k], hole[(k + 1) % n]});
+    if (radius <= inside) continue;
+    // The bin's outermost point lies somewhere in its interval: both ends bound it.
+    const double centre = 2.0 * half_bin * static_cast<double>(k);
+    for (const double angle : {centre - half_bin, centre + half_bin}) {
+      const Eigen::Vector2d point(radius * std::cos(angle), radius * std::sin(angle));
+      deepest = std::max(deepest, robot::distanceToPolarRegion(hole, point));
+    }
+  }
+  return deepest;
+}
+
 InsertionErrorEvaluator::InsertionErrorEvaluator(const geometry::TriangleMesh& mesh,
                                                  const robot::HoleContour& hole,
                                                  InsertionErrorOptions options)
@@ -300,7 +327,8 @@ InsertionResult InsertionErrorEvaluator::evaluate(const Eigen::Matrix3d& world_f
   result.z_min = projector_.sectionContours(world_from_object, options_.slab_width, contours_);
   result.section_scores = -(contours_.colwise() - hole_radii_).colwise().maxCoeff().transpose();
   result.orientation_score = result.section_scores.minCoeff();
-  result.insertion_error = std::max(0.0, -result.orientation_score);
+  outline_ = contours_.rowwise().maxCoeff();
+  result.insertion_error = outlinePenetration(hole_radii_, outline_);
   return result;
 }
 
@@ -310,7 +338,8 @@ double InsertionErrorEvaluator::orientationScore(const Eigen::Matrix3d& world_fr
 }
 
 double InsertionErrorEvaluator::insertionError(const Eigen::Matrix3d& world_from_object) {
-  return std::max(0.0, -orientationScore(world_from_object));
+  projector_.outline(world_from_object, outline_);
+  return outlinePenetration(hole_radii_, outline_);
 }
 
 }  // namespace tactex::sim

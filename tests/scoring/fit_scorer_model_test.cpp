@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 
 #include "scoring/test_shapes.hpp"
 #include "tactex/estimation/scoring/fit_scorer.hpp"
+#include "tactex/robot/polar_region.hpp"
 
 namespace tactex::estimation {
 namespace {
@@ -102,6 +104,38 @@ TEST(FitScorerModel, ScorersShareTheModelTheyWereGiven) {
   EXPECT_EQ(model->sharedGrid(), grid);
   EXPECT_EQ(first.holeRadii().size(), model->options().theta_bins);
   EXPECT_THROW(FitScorer(std::shared_ptr<const FitScorerModel>()), std::invalid_argument);
+}
+
+// The scores are taken against the hole grown by the success error, so a fit is an outline
+// that sticks out of the hole by less than that error (sim/insertion_error.hpp). Every grown
+// radius lies at the success error from the hole, and a circle simply grows by it.
+TEST(FitScorerModel, ScoresAgainstTheHoleGrownByTheSuccessError) {
+  const auto grid = std::make_shared<const DirectionGrid>(DirectionGrid::latLong(16, 8));
+  ScoringOptions options;
+  options.success_error = 0.002;
+  const FitScorerModel circle(robot::HoleContour::circle(0.017), grid,
+                              OrientationGrid::tiltGrid(18.0, 10.0), options);
+  const double sagitta = 0.017 * (1.0 - std::cos(M_PI / 360.0));
+  for (Eigen::Index k = 0; k < circle.acceptanceRadii().size(); ++k) {
+    EXPECT_NEAR(circle.acceptanceRadii()[k], 0.019, sagitta + 1e-12) << k;
+  }
+  EXPECT_NEAR(circle.holeRadii()[0], 0.017, 1e-12);
+
+  // A hole with a slot: 10 mm round, a 30 mm slot 3 degrees wide along +x.
+  Eigen::VectorXd slot(360);
+  for (int k = 0; k < 360; ++k)
+    slot[k] = (k <= 1 || k >= 359) ? 0.03 : 0.01;
+  const robot::HoleContour hole = robot::HoleContour::fromUniformRadii(slot);
+  const FitScorerModel slotted(hole, grid, OrientationGrid::tiltGrid(18.0, 10.0), options);
+  const Eigen::VectorXd hole_polygon = hole.resampleUniform(720);
+  const Eigen::VectorXd& grown = slotted.acceptanceRadii();
+  for (int k = 0; k < grown.size(); ++k) {
+    const double angle = 2.0 * M_PI * k / static_cast<double>(grown.size());
+    const Eigen::Vector2d edge = grown[k] * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    EXPECT_NEAR(robot::distanceToPolarRegion(hole_polygon, edge), 0.002, 1e-9) << k;
+  }
+  // Beside the slot the grown hole reaches out along it, not 2 mm beyond the round part.
+  EXPECT_GT(grown[3], 0.025);
 }
 
 }  // namespace

@@ -94,8 +94,8 @@ TEST_P(ReferenceAgreement, FastScorerMatchesDenseReference) {
     Eigen::MatrixXd ref_sections(slabs, kSamples);
     for (int s = 0; s < kSamples; ++s) {
       const testing::ReferenceSampleScores ref =
-          testing::referenceScores(*grid, samples.radius.col(s), rotation, scorer.holeRadii(),
-                                   z_low, 0.005, slabs, kSpacing);
+          testing::referenceScores(*grid, samples.radius.col(s), rotation,
+                                   scorer.model().acceptanceRadii(), z_low, 0.005, slabs, kSpacing);
       reference_ori(o, s) = ref.orientation;
       disagreement = std::max(disagreement, std::abs(fast.per_sample(o, s) - ref.orientation));
       EXPECT_LE(fast.per_sample(o, s), ref.orientation + 1e-6) << "optimistic, o " << o;

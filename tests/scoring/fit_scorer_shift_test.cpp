@@ -67,7 +67,7 @@ TEST(FitScorerShift, ShiftedOutlinesMatchRotationByRotationOutlines) {
     for (const int s : checked_samples) {
       contourer.surfacePoints(rotation, samples.radius.col(s), points);
       contourer.outline(points, outline);
-      const double exact = (scorer.holeRadii() - outline).minCoeff();
+      const double exact = (scorer.model().acceptanceRadii() - outline).minCoeff();
       EXPECT_NEAR(fast.per_sample(o, s), exact, kFloatAgreement)
           << "orientation " << o << " (tilt " << orientations.tiltOf(o) << ", axial "
           << orientations.axialOf(o) << ") sample " << s;
@@ -96,7 +96,7 @@ TEST(FitScorerShift, StatisticsFollowThePerSampleScores) {
     double mean = 0.0, fits = 0.0;
     for (Eigen::Index s = 0; s < n; ++s) {
       mean += scores.per_sample(k, s);
-      fits += scores.per_sample(k, s) > -o.success_error ? 1.0 : 0.0;
+      fits += scores.per_sample(k, s) > 0.0 ? 1.0 : 0.0;  // against the grown hole
     }
     mean /= static_cast<double>(n);
     fits /= static_cast<double>(n);
@@ -138,7 +138,7 @@ TEST(FitScorerShift, ScoresDoNotDependOnTheOtherSamplesInThePass) {
       ADD_FAILURE() << count << " samples: orientation " << worst_o << " sample " << worst_s
                     << ": alone " << scores.per_sample(worst_o, worst_s) << ", in the full pass "
                     << expected(worst_o, worst_s) << ", exact "
-                    << (scorer.holeRadii() - outline).minCoeff();
+                    << (scorer.model().acceptanceRadii() - outline).minCoeff();
     }
   }
 }
@@ -161,7 +161,8 @@ TEST(FitScorerShift, PrunedSectionScoresEqualThoseOfTheFullContours) {
       z1 = std::max(z1, (turned.row(2).transpose().cwiseProduct(samples.radius.col(s))).maxCoeff());
     }
     const int slabs = static_cast<int>(std::ceil((z1 - z0) / 0.004));
-    contourer.sectionScores(turned, samples.radius, z0, 0.004, slabs, scorer.holeRadii(), pruned);
+    contourer.sectionScores(turned, samples.radius, z0, 0.004, slabs,
+                            scorer.model().acceptanceRadii(), pruned);
     ASSERT_EQ(pruned.rows(), slabs);
     ASSERT_EQ(pruned.cols(), samples.sampleCount());
     for (int s = 0; s < samples.sampleCount(); ++s) {
@@ -169,7 +170,8 @@ TEST(FitScorerShift, PrunedSectionScoresEqualThoseOfTheFullContours) {
       contourer.sections(points, z0, 0.004, slabs, contours);
       for (int k = 0; k < slabs; ++k) {
         // Bins from the directions instead of the scaled points may differ within rounding.
-        EXPECT_NEAR(pruned(k, s), (scorer.holeRadii() - contours.col(k)).minCoeff(), 1e-12)
+        EXPECT_NEAR(pruned(k, s), (scorer.model().acceptanceRadii() - contours.col(k)).minCoeff(),
+                    1e-12)
             << "orientation " << o << " sample " << s << " slab " << k;
         ++slabs_compared;
       }

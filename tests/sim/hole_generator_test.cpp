@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/object_generator.hpp"
@@ -32,17 +33,49 @@ TEST(HoleGenerator, TargetOrientationScoresExactlyTheClearance) {
   }
 }
 
-TEST(HoleGenerator, BoxHoleIsTheDilatedRectangle) {
+// Points on the boundary of the 2a x 2b rectangle grown by d: its sides moved out by d and
+// quarter circles of radius d about its corners.
+std::vector<Eigen::Vector2d> roundedRectangle(double a, double b, double d) {
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i <= 100; ++i) {
+    const double t = -1.0 + 2.0 * i / 100.0;
+    points.emplace_back(a + d, t * b);
+    points.emplace_back(t * a, b + d);
+    points.emplace_back(-a - d, t * b);
+    points.emplace_back(t * a, -b - d);
+    const double angle = 0.5 * M_PI * i / 100.0;
+    const Eigen::Vector2d arm(d * std::cos(angle), d * std::sin(angle));
+    points.emplace_back(a + arm.x(), b + arm.y());
+    points.emplace_back(-a - arm.x(), b + arm.y());
+    points.emplace_back(-a - arm.x(), -b - arm.y());
+    points.emplace_back(a + arm.x(), -b - arm.y());
+  }
+  return points;
+}
+
+TEST(HoleGenerator, BoxHoleIsTheRectangleGrownByTheClearance) {
   const double a = 15 * kMm, b = 6 * kMm, c = 1 * kMm;
   const geometry::TriangleMesh box = geometry::boxMesh(2.0 * Eigen::Vector3d(a, b, 10 * kMm));
   HoleOptions options;
   options.clearance = c;
   const robot::HoleContour hole = makeHole(box, Eigen::Matrix3d::Identity(), options);
-  // Along the axes the sample takes the widest bin within one sample step: a / cos(1.25 deg).
-  EXPECT_NEAR(hole.radiusAt(0.0), a / std::cos(1.25 * M_PI / 180) + c, 1e-9);
-  EXPECT_NEAR(hole.radiusAt(M_PI / 2), b / std::cos(1.25 * M_PI / 180) + c, 1e-9);
-  // At the corner's ray the hole reaches the corner plus the clearance.
-  EXPECT_GE(hole.radiusAt(std::atan2(b, a)), std::hypot(a, b) + c - 1e-9);
+  // The hole holds the rectangle grown by the clearance, rounded corners included. It is not
+  // much more: each outline bin takes the widest of its neighbours (one 0.5 degree bin either
+  // side, at most 16.2 mm x 1.25 deg = 0.36 mm sideways at the corners).
+  // The hole's 1 degree samples, linear between, cut a rounded corner by at most the sagitta
+  // of a 1 degree step 17 mm out against the corner's 1 mm radius: (0.3 mm)^2 / 8 mm = 11 um.
+  const auto radiusOf = [](const Eigen::Vector2d& p) { return p.norm(); };
+  const double sagitta = std::pow(17 * kMm * M_PI / 180, 2) / (8.0 * c);
+  for (const Eigen::Vector2d& p : roundedRectangle(a, b, c)) {
+    EXPECT_LE(radiusOf(p), hole.radiusAt(std::atan2(p.y(), p.x())) + sagitta) << p.transpose();
+  }
+  for (const Eigen::Vector2d& p : roundedRectangle(a, b, c + 0.36 * kMm)) {
+    EXPECT_GE(radiusOf(p), hole.radiusAt(std::atan2(p.y(), p.x()))) << p.transpose();
+  }
+  // Above the corner, where adding the clearance to the rectangle's radius would stop short.
+  const double above = std::atan2(b + c, a);
+  EXPECT_GE(hole.radiusAt(above), std::hypot(a, b + c));
+  EXPECT_GT(hole.radiusAt(above), b / std::sin(above) + c + 1.2 * kMm);
 }
 
 TEST(HoleGenerator, SymmetricShapesDoNotGetAUniqueFamily) {

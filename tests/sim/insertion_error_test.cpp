@@ -82,23 +82,40 @@ TEST_F(BoxInRectangularHole, UprightFitsWithTheClearance) {
 }
 
 TEST_F(BoxInRectangularHole, QuarterTurnAboutTheLongAxisJamsAtTheCorner) {
-  // Rotated 90 degrees about x the outline is a x h; its corner (a, h) sticks out of the hole's
-  // side y = b + c by |corner| (1 - (b + c) / h) along the corner's ray.
-  const double expected = std::hypot(a, h) * (1.0 - (b + c) / h);
-  const double error = evaluator.insertionError(about(Eigen::Vector3d::UnitX(), M_PI / 2));
-  // The corner's bin centre is within 0.25 degrees of the corner ray; the hole side's radius
-  // changes by (b + c) cos / sin^2 * 0.25 deg = 0.13 mm over that.
-  EXPECT_NEAR(error, expected, 0.15 * kMm);
-  EXPECT_GT(error, 5.5 * kMm);
+  // Rotated 90 degrees about x the outline is a x h; it sticks out of the hole's side
+  // y = b + c by h - (b + c), all along its top side, while along the corner's ray the radial
+  // shortfall is larger: |corner| (1 - (b + c) / h).
+  const Eigen::Matrix3d turned = about(Eigen::Vector3d::UnitX(), M_PI / 2);
+  const double error = evaluator.insertionError(turned);
+  // The corner's bin places its radius at both ends of the bin, up to 0.5 degrees from the
+  // corner's ray: a (0.5 deg) = 0.17 mm higher at most.
+  EXPECT_NEAR(error, h - (b + c), 0.2 * kMm);
+  EXPECT_GE(error, h - (b + c) - 1e-9);
+  EXPECT_LE(error, -evaluator.orientationScore(turned));
+  EXPECT_GT(-evaluator.orientationScore(turned),
+            std::hypot(a, h) * (1.0 - (b + c) / h) - 0.15 * kMm);
 }
 
 TEST_F(BoxInRectangularHole, QuarterTurnAboutTheAxisJamsByTheLengthDifference) {
-  const double expected = std::hypot(a, b) * (1.0 - (b + c) / a);
+  // The outline 2b x 2a in the 2(a + c) x 2(b + c) hole: its long sides stick out by
+  // a - (b + c).
   const double error = evaluator.insertionError(about(Eigen::Vector3d::UnitZ(), M_PI / 2));
-  EXPECT_NEAR(error, expected, 0.15 * kMm);
+  EXPECT_NEAR(error, a - (b + c), 0.2 * kMm);
   // A half turn is a symmetry of the box: it fits again, as upright.
+  EXPECT_EQ(evaluator.insertionError(about(Eigen::Vector3d::UnitZ(), M_PI)), 0.0);
   EXPECT_NEAR(evaluator.orientationScore(about(Eigen::Vector3d::UnitZ(), M_PI)),
               evaluator.orientationScore(Eigen::Matrix3d::Identity()), 1e-9);
+}
+
+TEST_F(BoxInRectangularHole, ASmallTurnAboutTheAxisErrsByItsSidewaysTravel) {
+  // Turned by 6 degrees the corner (a, b) rises to a sin + b cos = 10.05 mm, 1.05 mm above the
+  // hole's long side; along the corner's ray the hole's edge is 2.2 mm short of it.
+  const double turn = 6.0 * M_PI / 180;
+  const Eigen::Matrix3d turned = about(Eigen::Vector3d::UnitZ(), turn);
+  const double sideways = a * std::sin(turn) + b * std::cos(turn) - (b + c);
+  const double error = evaluator.insertionError(turned);
+  EXPECT_NEAR(error, sideways, 0.2 * kMm);
+  EXPECT_LT(error, -evaluator.orientationScore(turned) - 1.0 * kMm);
 }
 
 // Dense surface samples per slab: the outermost sampled point per bin, counting a sample in

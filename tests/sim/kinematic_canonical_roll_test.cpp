@@ -102,8 +102,8 @@ TEST(KinematicCanonicalRollTest, HeldGraspTurnsEachObjectAtItsNoSlipRate) {
     // where another lobe takes over a contact within a frame (up to half a frame's turn,
     // ~0.02 rad of ~6 rad, per take-over). Measured on the earlier canonical set: within
     // 0.05 %; 2 % leaves room for a few take-overs. A grasp that lost the object falls short by the
-    // whole remaining turn (objects 0, 1, 2 and 4 stop after 0.4-2.0 rad with the placement
-    // setpoints).
+    // whole remaining turn (objects 0, 2, 5, 6, 8, 9 and 13 stop after 0.4-1.3 rad with the
+    // placement setpoints).
     EXPECT_GT(roll.predicted, 4.0) << "object " << index;  // r w T / (half width ~ 20 mm) ~ 6
     EXPECT_NEAR(roll.turned / roll.predicted, 1.0, 0.02)
         << "object " << index << ": turned " << roll.turned << " rad, no-slip " << roll.predicted;
@@ -112,7 +112,10 @@ TEST(KinematicCanonicalRollTest, HeldGraspTurnsEachObjectAtItsNoSlipRate) {
 }
 
 TEST(KinematicCanonicalRollTest, ObjectNarrowerThanTheFingerSetpointLeavesTheGrasp) {
-  const InsertionTask task = canonicalTask(1);
+  // Object 0 from the identity: left at the placement setpoints, the rollers turn it by about
+  // 1.1 rad before its width across the grasp shrinks by more than the squeeze (objects 2, 5,
+  // 6, 8, 9 and 13 leave too; the others stay held through the revolution).
+  const InsertionTask task = canonicalTask(0);
   KinematicWorld world(quietConfig(), task.mesh, Eigen::Quaterniond::Identity());
   const double setpoint =
       world.grasper().latest().joints[robot::kLeftFinger] - kOptions.initial_squeeze;

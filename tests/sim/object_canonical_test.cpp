@@ -27,7 +27,7 @@ TEST_P(CanonicalTask, HoleAdmitsExactlyOneOrientationFamily) {
   const TaskOptions options;
   const InsertionTask task = canonicalTask(GetParam());
   EXPECT_EQ(task.seed, canonicalSeeds()[static_cast<std::size_t>(GetParam())]);
-  EXPECT_EQ(task.attempt, 0);
+  EXPECT_EQ(task.attempt, canonicalAttempts()[static_cast<std::size_t>(GetParam())]);
 
   const geometry::MeshTopology topology = geometry::analyzeTopology(task.mesh);
   EXPECT_TRUE(topology.closedOrientedManifold());
@@ -57,10 +57,8 @@ TEST_P(CanonicalTask, HoleAdmitsExactlyOneOrientationFamily) {
   EXPECT_GT(far, 2800);
   EXPECT_GE(closest_far_error, options.fit.min_far_error);
   // Within the family, small turns of the target still pass or nearly so: the fit is a
-  // family, not a single pose. The clearance is radial, so a thin arm's slot has only the
-  // lateral play of the hole's sampling (each sample widened by one 1 degree step either
-  // side): a half-degree turn, tilt or spin, stays within it, while 1-2 degrees jam some of
-  // these objects by 8-18 mm.
+  // family, not a single pose. A half-degree turn moves a point 25 mm out by 0.22 mm, a
+  // quarter of the clearance.
   const Eigen::Vector3d axes[] = {Eigen::Vector3d(1, 1, 0).normalized(), Eigen::Vector3d::UnitX(),
                                   Eigen::Vector3d::UnitZ()};
   for (const Eigen::Vector3d& axis : axes) {

@@ -21,7 +21,7 @@ using detail::kLanes;
 // first value (so identical values give exactly zero spread, which the acquisition's
 // tie-breaks rely on), sample by sample down contiguous columns (the per-sample matrix is
 // column-major).
-void orientationStatistics(OrientationScores& out, double success_error) {
+void orientationStatistics(OrientationScores& out) {
   const Eigen::MatrixXf& values = out.per_sample;
   const Eigen::Index rows = values.rows();
   const Eigen::Index n = values.cols();
@@ -29,7 +29,7 @@ void orientationStatistics(OrientationScores& out, double success_error) {
   out.stddev.setZero(rows);                 // the sum of squares until the end
   out.fit_probability.setZero(rows);        // the count of fits until the end
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(rows);
-  const float fit_above = static_cast<float>(-success_error);
+  constexpr float fit_above = 0.0F;  // the scores are taken against the grown hole
   double* __restrict sums = sum.data();
   double* __restrict squares = out.stddev.data();
   double* __restrict fits = out.fit_probability.data();
@@ -181,7 +181,7 @@ void FitScorer::scoreOrientations(const SurfaceSamples& samples, OrientationScor
       w.storeShifts(m.orientations, twin, first, lanes, row, out.per_sample);
     }
   }
-  orientationStatistics(out, m.options.success_error);
+  orientationStatistics(out);
 }
 
 SectionScores FitScorer::scoreSections(const SurfaceSamples& samples, int orientation) const {

@@ -9,6 +9,7 @@
 
 #include "../options_check.hpp"
 #include "fit_scorer_tables.hpp"
+#include "tactex/robot/polar_region.hpp"
 
 namespace tactex::estimation {
 namespace {
@@ -52,10 +53,14 @@ std::unique_ptr<const detail::FitScorerTables> buildTables(
                                 std::to_string(grid_of_orientations.axialCount()) + " rotations)");
   }
   tables->hole_radii = hole.resampleUniform(options.theta_bins);
+  // The grown region is computed from the hole at twice the bins' resolution, so that its
+  // corners are not those of the coarser polygon through the bin centres.
+  tables->acceptance_radii = robot::dilatePolarRegion(hole.resampleUniform(2 * options.theta_bins),
+                                                      options.success_error, options.theta_bins);
   tables->geometry =
       detail::makeOutlineGeometry(uniqueEdges(grid->triangles()), options.theta_bins);
   tables->hole_table =
-      detail::makeHoleShiftTable(tables->hole_radii, grid_of_orientations.axialCount());
+      detail::makeHoleShiftTable(tables->acceptance_radii, grid_of_orientations.axialCount());
   // One outline per pair of upside-down twins: the twin's is its mirror image.
   for (int t = 0; t < grid_of_orientations.tiltCount(); ++t) {
     const int twin = grid_of_orientations.mirrorTilt(t);
@@ -118,6 +123,9 @@ const std::shared_ptr<const DirectionGrid>& FitScorerModel::sharedGrid() const {
 const Eigen::VectorXd& FitScorerModel::holeRadii() const {
   return tables_->hole_radii;
 }
+const Eigen::VectorXd& FitScorerModel::acceptanceRadii() const {
+  return tables_->acceptance_radii;
+}
 
 SectionScores FitScorerModel::scoreSections(const SurfaceSamples& samples, int orientation) const {
   const detail::FitScorerTables& m = *tables_;
@@ -144,7 +152,7 @@ SectionScores FitScorerModel::scoreSections(const SurfaceSamples& samples, int o
   out.height =
       Eigen::VectorXd::LinSpaced(slabs, z_low + 0.5 * width, z_low + (slabs - 0.5) * width);
   out.per_sample.resize(slabs, sample_count);
-  m.contourer.sectionScores(turned, samples.radius, z_low, width, slabs, m.hole_radii,
+  m.contourer.sectionScores(turned, samples.radius, z_low, width, slabs, m.acceptance_radii,
                             out.per_sample);
   out.mean.resize(slabs);
   out.stddev.resize(slabs);

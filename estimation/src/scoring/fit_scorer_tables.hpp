@@ -28,6 +28,7 @@ struct FitScorerTables {
   ScoringOptions options;
   SectionContourer contourer;
   Eigen::VectorXd hole_radii;
+  Eigen::VectorXd acceptance_radii;  // the hole grown by the success error: what is scored
   OutlineGeometry geometry;
   HoleShiftTable hole_table;
   // The tilts whose outlines are built; the others are the mirror images of their twins.

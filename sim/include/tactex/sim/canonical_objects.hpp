@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "tactex/geometry/triangle_mesh.hpp"
@@ -28,9 +29,9 @@ struct TaskOptions {
   HoleOptions hole;
   FitFamilyOptions fit;
   int target_candidates = 32;  // target orientations tried per object
-  // About 1 object draw in 27 has a target whose hole admits one family at the default
-  // tolerance (held-out seeds 1000-1023 took 0-102 attempts), so 500 fail once in 10^8.
-  int max_attempts = 500;
+  // About 1 object draw in 150 has a target whose hole admits one family at the default
+  // tolerance (seeds 11-25 took 6-538 draws), so 4,000 fail about once in 10^11.
+  int max_attempts = 4000;
 };
 
 // Draws (object, target orientation) from the sub-seed (seed, attempt) for attempt = 0, 1, ...
@@ -42,8 +43,14 @@ struct TaskOptions {
 // The generator for sub-seed (seed, attempt), as generateTask uses it.
 [[nodiscard]] std::mt19937_64 taskGenerator(std::uint64_t seed, int attempt);
 
-// The evaluation set: 15 seeds whose first draw is accepted.
+// The one draw (seed, attempt) of generateTask: the task if that draw is accepted.
+[[nodiscard]] std::optional<InsertionTask> drawTask(std::uint64_t seed, int attempt,
+                                                    const TaskOptions& options = {});
+
+// The evaluation set: generateTask of seeds 11-25, each drawn directly at the attempt it is
+// accepted at (canonicalAttempts()).
 [[nodiscard]] const std::vector<std::uint64_t>& canonicalSeeds();
+[[nodiscard]] const std::vector<int>& canonicalAttempts();
 [[nodiscard]] InsertionTask canonicalTask(int index);  // index 0..14
 [[nodiscard]] std::vector<InsertionTask> canonicalTasks();
 

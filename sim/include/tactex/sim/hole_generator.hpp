@@ -1,6 +1,6 @@
 // Holes for the insertion task: the object's outline projected along the insertion axis in a
-// target orientation, dilated radially by a clearance; and the check that such a hole admits
-// one orientation family only (every orientation more than 20 degrees from the target jams,
+// target orientation, grown by a clearance in every direction; and the check that such a hole
+// admits one orientation family only (every orientation more than 20 degrees from the target jams,
 // by at least min_far_error), so a mission must really know the shape to insert it.
 // min_far_error is the success threshold itself (robot::kInsertionTolerance): an orientation
 // that counts as inserted is always one of the target's family.
@@ -16,16 +16,17 @@
 namespace tactex::sim {
 
 struct HoleOptions {
-  double clearance = 0.001;  // m, added to the outline's radius at every angle
+  double clearance = 0.001;  // m, the gap between the outline and the hole's edge everywhere
   int samples = 360;         // hole contour samples, uniform in angle
   int angle_bins = 720;      // outline resolution (as in InsertionErrorOptions)
 };
 
-// r_hole(theta_j) = clearance + the largest outline radius over [theta_{j-1}, theta_{j+1}],
-// so the contour, linear between samples, encloses the outline dilated by the clearance at
-// every angle: the target orientation scores at least the clearance. The hole's centre is the
-// object's origin (its volume centroid). Throws std::invalid_argument on a clearance <= 0 or
-// fewer than HoleContour::kMinSamples samples.
+// The outline in the target orientation (each bin's largest radius over its neighbours too, so
+// the polygon through the bin centres encloses it) grown by the clearance in every direction,
+// as a machinist cuts a hole for a part: the target orientation errs by 0 and scores at least
+// the clearance, and an arm's slot is as much wider than the arm as its end is longer. The
+// hole's centre is the object's origin (its volume centroid). Throws std::invalid_argument on a
+// clearance <= 0 or fewer than HoleContour::kMinSamples samples.
 [[nodiscard]] robot::HoleContour makeHole(const geometry::TriangleMesh& mesh,
                                           const Eigen::Matrix3d& target_world_from_object,
                                           const HoleOptions& options = {});
@@ -56,14 +57,18 @@ struct FitFamilyOptions {
 struct FitFamilyReport {
   double target_error = 0.0;  // insertion error at the target (m)
   double target_score = 0.0;  // orientation score at the target (m)
-  // Smallest error over the orientations beyond family_angle (m); see stop_at_first_fit.
+  // The insertion error of the far orientation that comes closest to fitting (m); see
+  // stop_at_first_fit.
   double closest_far_error = 0.0;
+  // How far (radially) the closest far orientation's outline sticks out of the hole grown by
+  // required_far_error (m): > 0 means every far orientation errs by at least that much.
+  double closest_far_margin = 0.0;
   Eigen::Matrix3d closest_far_orientation = Eigen::Matrix3d::Identity();
   double closest_far_angle = 0.0;   // its geodesic distance from the target (rad)
   int orientations_checked = 0;     // grid orientations and local-search evaluations
   double required_far_error = 0.0;  // min_far_error + margin
   [[nodiscard]] bool uniqueFamily() const {
-    return target_error == 0.0 && closest_far_error >= required_far_error;
+    return target_error == 0.0 && closest_far_margin > 0.0;
   }
 };
 

@@ -13,7 +13,15 @@
 // so it is never optimistic), 0 where the slab has no material. Then
 //   section score S_s = min_k (r_hole(theta_k) - r_contour_s[k]),
 //   orientation score S = min_s S_s  (= the same with the whole object's outline),
-//   insertion error    = max(0, -S).
+// the paper's Eq. 3 and 4. The insertion error is how far the outline sticks out of the hole:
+// the largest Euclidean distance from a point of the outline (each bin's radius at both ends of
+// its interval) to the region inside the hole's contour, 0 when the outline lies inside. It is
+// at most the radial shortfall max(0, -S), and much less where an outline's sharp radial step
+// (an arm's side) stands beside the hole's: turning an arm by a few degrees moves its side
+// sideways by a millimetre or so, which a chamfer of that width guides in, while the radial
+// shortfall there is the arm's whole height. An outline stays within an error e exactly when it
+// lies inside the hole grown by e (robot/polar_region.hpp), which is how the hole generator and
+// the scorer test it.
 // Units are those of the mesh (metres in the project).
 #pragma once
 
@@ -74,11 +82,17 @@ class PolarProjector {
   Eigen::VectorXd facing_;  // world z of each face normal
 };
 
+// The insertion error of a binned outline (outline[k] the outermost radius over bin k, as
+// PolarProjector::outline gives it) against a hole's radii at the same bin centres. Throws
+// std::invalid_argument when the sizes differ.
+[[nodiscard]] double outlinePenetration(const Eigen::VectorXd& hole,
+                                        const Eigen::VectorXd& outline);
+
 struct InsertionResult {
   double z_min = 0.0;              // world z of the lowest point (slab 0 starts here)
   Eigen::VectorXd section_scores;  // S_s per slab, lowest first (m)
   double orientation_score = 0.0;  // min of section_scores (m)
-  double insertion_error = 0.0;    // max(0, -orientation_score) (m)
+  double insertion_error = 0.0;    // outlinePenetration, at most max(0, -orientation_score) (m)
 };
 
 // The measure for one mesh against one hole. Not thread-safe (it owns a PolarProjector).

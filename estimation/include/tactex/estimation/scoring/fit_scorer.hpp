@@ -3,14 +3,18 @@
 // For orientation R (world <- object, object centre on the hole axis, insertion along world
 // z) and one joint sample of the surface (the closed star-shaped mesh over the direction
 // grid, see section_contour.hpp for the exact contour definition):
-//   S_section(R, s) = min_k (r_hole(theta_k) - r_contour_s(theta_k))   for slab s
-//   S_ori(R)        = min_s S_section(R, s) = min_k (r_hole(theta_k) - r_outline(theta_k))
-//   insertion error = max(0, -S_ori)
+//   S_section(R, s) = min_k (r_accept(theta_k) - r_contour_s(theta_k))   for slab s
+//   S_ori(R)        = min_s S_section(R, s) = min_k (r_accept(theta_k) - r_outline(theta_k))
+// with r_accept the hole grown by `success_error` in every direction
+// (FitScorerModel::acceptanceRadii): the sample inserts, its outline sticking out of the hole
+// by less than the success error (sim/insertion_error.hpp), exactly when S_ori > 0. With a
+// success error of 0 these are the paper's eq. 3 and 4 against the hole itself; growing the hole
+// instead of adding the error to its radius matters at an arm's side, which a small turn moves
+// sideways by little but radially by the arm's whole height.
 // Slabs of the given width start at the lowest point any sample reaches in that tilt (the
 // leading end), so slab s means the same piece of the object in every sample.
 // Over the samples: mean and standard deviation of S_ori per orientation and of S_section per
-// (orientation, slab); the fit probability is the fraction of samples whose insertion error is
-// below `success_error`.
+// (orientation, slab); the fit probability is the fraction of samples with S_ori > 0.
 //
 // Speed: a rotation about the insertion axis only turns every contour, so outlines are built
 // once per tilt (and once per pair of upside-down twins, whose contours are mirror images) and

@@ -63,6 +63,9 @@ class FitScorerModel {
   [[nodiscard]] const std::shared_ptr<const DirectionGrid>& sharedGrid() const;
   // r_hole at the bin centres theta_k = 2 pi k / theta_bins (m).
   [[nodiscard]] const Eigen::VectorXd& holeRadii() const;
+  // The radii the scores are taken against: the hole grown by options().success_error in every
+  // direction (robot::dilatePolarRegion), at the same bins (m). See fit_scorer.hpp.
+  [[nodiscard]] const Eigen::VectorXd& acceptanceRadii() const;
 
   // The precomputed tables, for the scorers that read them.
   [[nodiscard]] const detail::FitScorerTables& tables() const { return *tables_; }
