@@ -290,26 +290,36 @@ double shiftedContourScore(const Eigen::VectorXd& hole, const Eigen::VectorXd& c
   return score;
 }
 
-double outlinePenetration(const Eigen::VectorXd& hole, const Eigen::VectorXd& outline) {
+double outlinePenetration(const robot::PolarRegion& hole_region, const Eigen::VectorXd& outline) {
+  const Eigen::VectorXd& hole = hole_region.radii();
   const Eigen::Index n = hole.size();
   if (outline.size() != n) {
     throw std::invalid_argument("outline penetration: " + std::to_string(outline.size()) +
                                 " outline bins against " + std::to_string(n) + " hole bins");
   }
   const double half_bin = M_PI / static_cast<double>(n);
-  // No chord between neighbouring samples comes closer to the centre than this share of them.
+  // No chord between neighbouring samples comes closer to the centre than this share of them,
+  // so a bin's radius beyond it bounds the distance of its points from the hole. The bins are
+  // visited from the largest bound down, and the search stops where no bound can beat the
+  // deepest point found: a jammed orientation has hundreds of bins outside, few that matter.
   const double chord_floor = std::cos(2.0 * half_bin);
-  double deepest = 0.0;
+  std::vector<std::pair<double, Eigen::Index>> outside;
   for (Eigen::Index k = 0; k < n; ++k) {
-    const double radius = outline[k];
     const double inside =
         chord_floor * std::min({hole[(k + n - 1) % n], hole[k], hole[(k + 1) % n]});
-    if (radius <= inside) continue;
+    if (outline[k] > inside) outside.emplace_back(outline[k] - inside, k);
+  }
+  std::sort(outside.begin(), outside.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  double deepest = 0.0;
+  for (const auto& [bound, k] : outside) {
+    if (bound <= deepest) break;
     // The bin's outermost point lies somewhere in its interval: both ends bound it.
+    const double radius = outline[k];
     const double centre = 2.0 * half_bin * static_cast<double>(k);
     for (const double angle : {centre - half_bin, centre + half_bin}) {
       const Eigen::Vector2d point(radius * std::cos(angle), radius * std::sin(angle));
-      deepest = std::max(deepest, robot::distanceToPolarRegion(hole, point));
+      deepest = std::max(deepest, hole_region.distanceTo(point));
     }
   }
   return deepest;
@@ -320,7 +330,8 @@ InsertionErrorEvaluator::InsertionErrorEvaluator(const geometry::TriangleMesh& m
                                                  InsertionErrorOptions options)
     : options_((requireOptions(options), options)),
       projector_(mesh, options.angle_bins),
-      hole_radii_(hole.resampleUniform(options.angle_bins)) {}
+      hole_radii_(hole.resampleUniform(options.angle_bins)),
+      hole_region_(hole_radii_) {}
 
 InsertionResult InsertionErrorEvaluator::evaluate(const Eigen::Matrix3d& world_from_object) {
   InsertionResult result;
@@ -328,7 +339,7 @@ InsertionResult InsertionErrorEvaluator::evaluate(const Eigen::Matrix3d& world_f
   result.section_scores = -(contours_.colwise() - hole_radii_).colwise().maxCoeff().transpose();
   result.orientation_score = result.section_scores.minCoeff();
   outline_ = contours_.rowwise().maxCoeff();
-  result.insertion_error = outlinePenetration(hole_radii_, outline_);
+  result.insertion_error = outlinePenetration(hole_region_, outline_);
   return result;
 }
 
@@ -339,7 +350,7 @@ double InsertionErrorEvaluator::orientationScore(const Eigen::Matrix3d& world_fr
 
 double InsertionErrorEvaluator::insertionError(const Eigen::Matrix3d& world_from_object) {
   projector_.outline(world_from_object, outline_);
-  return outlinePenetration(hole_radii_, outline_);
+  return outlinePenetration(hole_region_, outline_);
 }
 
 }  // namespace tactex::sim

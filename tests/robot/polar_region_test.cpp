@@ -113,18 +113,20 @@ TEST(PolarRegion, DistanceIsZeroInsideAndTheNearestBoundaryPointOutside) {
   for (int i = 0; i < 2000; ++i) {
     const Eigen::Vector2d p = at(radius(rng), angle(rng));
     const double brute = bruteDistance(radii, p);
-    const double windowed = distanceToPolarRegion(radii, p);
+    const double windowed = PolarRegion(radii).distanceTo(p);
     // Inside, the distance to the boundary is positive but the distance to the region is 0.
     if (windowed == 0.0) continue;
     ++outside;
     EXPECT_NEAR(windowed, brute, 1e-12) << p.transpose();
   }
   EXPECT_GT(outside, 500);
-  EXPECT_EQ(distanceToPolarRegion(radii, Eigen::Vector2d(0.005, 0.0)), 0.0);
-  EXPECT_NEAR(distanceToPolarRegion(radii, Eigen::Vector2d(0.033, 0.0)), 0.003, 1e-9);
+  EXPECT_EQ(PolarRegion(radii).distanceTo(Eigen::Vector2d(0.005, 0.0)), 0.0);
+  EXPECT_NEAR(PolarRegion(radii).distanceTo(Eigen::Vector2d(0.033, 0.0)), 0.003, 1e-9);
 }
 
 TEST(PolarRegion, BadInputIsNamed) {
+  EXPECT_THAT([] { (void)PolarRegion(Eigen::VectorXd::Constant(2, 0.01)); },
+              testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("2 radii")));
   const Eigen::VectorXd circle = Eigen::VectorXd::Constant(36, 0.01);
   EXPECT_THAT([&] { (void)dilatePolarRegion(circle, -0.001, 36); },
               testing::ThrowsMessage<std::invalid_argument>(testing::HasSubstr("distance -0.001")));

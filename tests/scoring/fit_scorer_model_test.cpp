@@ -132,7 +132,7 @@ TEST(FitScorerModel, ScoresAgainstTheHoleGrownByTheSuccessError) {
   for (int k = 0; k < grown.size(); ++k) {
     const double angle = 2.0 * M_PI * k / static_cast<double>(grown.size());
     const Eigen::Vector2d edge = grown[k] * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-    EXPECT_NEAR(robot::distanceToPolarRegion(hole_polygon, edge), 0.002, 1e-9) << k;
+    EXPECT_NEAR(robot::PolarRegion(hole_polygon).distanceTo(edge), 0.002, 1e-9) << k;
   }
   // Beside the slot the grown hole reaches out along it, not 2 mm beyond the round part.
   EXPECT_GT(grown[3], 0.025);

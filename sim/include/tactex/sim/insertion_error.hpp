@@ -30,6 +30,7 @@
 
 #include "tactex/geometry/triangle_mesh.hpp"
 #include "tactex/robot/hole_contour.hpp"
+#include "tactex/robot/polar_region.hpp"
 
 namespace tactex::sim {
 
@@ -83,9 +84,9 @@ class PolarProjector {
 };
 
 // The insertion error of a binned outline (outline[k] the outermost radius over bin k, as
-// PolarProjector::outline gives it) against a hole's radii at the same bin centres. Throws
+// PolarProjector::outline gives it) against a hole sampled at the same bin centres. Throws
 // std::invalid_argument when the sizes differ.
-[[nodiscard]] double outlinePenetration(const Eigen::VectorXd& hole,
+[[nodiscard]] double outlinePenetration(const robot::PolarRegion& hole,
                                         const Eigen::VectorXd& outline);
 
 struct InsertionResult {
@@ -117,6 +118,7 @@ class InsertionErrorEvaluator {
   InsertionErrorOptions options_;
   PolarProjector projector_;
   Eigen::VectorXd hole_radii_;
+  robot::PolarRegion hole_region_;
   Eigen::VectorXd outline_;
   Eigen::MatrixXd contours_;
 };
