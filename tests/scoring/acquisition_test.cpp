@@ -25,9 +25,13 @@ std::shared_ptr<const DirectionGrid> grid() {
   return g;
 }
 
+// Scored against the hole itself (a success error of 0), so an upright fit scores the 1 mm
+// clearance.
 FitScorer cylinderScorer() {
+  ScoringOptions options;
+  options.success_error = 0.0;
   return FitScorer(robot::HoleContour::circle(kRadius + 0.001), grid(),
-                   OrientationGrid::tiltGrid(18.0, 10.0));
+                   OrientationGrid::tiltGrid(18.0, 10.0), options);
 }
 
 // The cylinder, with radii within `cap_angle` of the top pole scaled by independent smooth

@@ -26,6 +26,14 @@ bool isUpright(const OrientationGrid& grid, int orientation) {
   return t == 0 || t == grid.tiltCount() - 1;
 }
 
+// A success error of 0 scores against the hole itself (the paper's eq. 3), so these closed forms
+// are the clearance's; the default grows the hole by the tolerance first (fit_scorer.hpp).
+ScoringOptions againstTheHoleItself() {
+  ScoringOptions options;
+  options.success_error = 0.0;
+  return options;
+}
+
 TEST(FitScorerAnalytic, UprightCylinderInCircularHoleScoresTheClearance) {
   const double radius = 0.015;
   const double half_height = 0.02;
@@ -34,7 +42,7 @@ TEST(FitScorerAnalytic, UprightCylinderInCircularHoleScoresTheClearance) {
       beliefGrid(),
       [&](const Eigen::Vector3d& d) { return cylinderRadius(radius, half_height, d); }, 8);
   FitScorer scorer(robot::HoleContour::circle(radius + clearance), beliefGrid(),
-                   OrientationGrid::tiltGrid());
+                   OrientationGrid::tiltGrid(), againstTheHoleItself());
   const OrientationScores scores = scorer.scoreOrientations(samples);
   const OrientationGrid& grid = scorer.orientations();
   ASSERT_EQ(scores.size(), grid.size());
@@ -77,7 +85,7 @@ TEST(FitScorerAnalytic, BoxFitsItsRectangularHoleOnlyInItsOrientationFamily) {
   const auto samples = exactSamples(
       beliefGrid(), [&](const Eigen::Vector3d& d) { return boxRadius(half, d); }, 4);
   FitScorer scorer(robot::HoleContour::fromUniformRadii(hole_radius), beliefGrid(),
-                   OrientationGrid::tiltGrid());
+                   OrientationGrid::tiltGrid(), againstTheHoleItself());
   const OrientationScores scores = scorer.scoreOrientations(samples);
   const OrientationGrid& grid = scorer.orientations();
   const int half_turn = grid.axialCount() / 2;

@@ -71,7 +71,8 @@ TEST(FitScorerErrors, EmptyOrBrokenBeliefsAreRejectedAndLeaveTheLastResult) {
   OrientationScores scores;
   scorer.scoreOrientations(good, scores);
   const Eigen::VectorXd before = scores.mean;
-  EXPECT_NEAR(before.maxCoeff(), 0.005, 5e-4);  // a sphere of 15 mm in a 20 mm hole
+  // A sphere of 15 mm in a 20 mm hole grown by the 2 mm tolerance.
+  EXPECT_NEAR(before.maxCoeff(), 0.007, 5e-4);
 
   SurfaceSamples empty;
   empty.grid = grid;

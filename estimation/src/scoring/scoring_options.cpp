@@ -10,8 +10,10 @@ const robot::ParameterList<ScoringOptions>& ScoringOptions::parameters() {
                  "polar-angle bins of the contours, a multiple of the axial rotation count")
         .real("slab_width", &ScoringOptions::slab_width, "m", robot::ValueRange::positive(),
               "slab width along the insertion axis (the height of one section)")
-        .real("success_error", &ScoringOptions::success_error, "m", robot::ValueRange::positive(),
-              "insertion error below which a sample counts as a fit");
+        .real("success_error", &ScoringOptions::success_error, "m",
+              robot::ValueRange::nonNegative(),
+              "insertion error below which a sample counts as a fit (0: the paper's eq. 3 "
+              "against the hole itself)");
     return built;
   }();
   return list;

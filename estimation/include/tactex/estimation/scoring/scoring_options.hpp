@@ -9,7 +9,9 @@ namespace tactex::estimation {
 struct ScoringOptions {
   int theta_bins = 360;       // polar-angle bins; a multiple of the axial rotation count
   double slab_width = 0.005;  // section width along the insertion axis (m)
-  double success_error = robot::kInsertionTolerance;  // insertion error that counts as a fit (m)
+  // The insertion error below which a sample fits (m); the scores are taken against the hole
+  // grown by it (fit_scorer.hpp), so 0 scores against the hole itself, as the paper's eq. 3.
+  double success_error = robot::kInsertionTolerance;
 
   // Every field above with its unit, range and meaning.
   static const robot::ParameterList<ScoringOptions>& parameters();
