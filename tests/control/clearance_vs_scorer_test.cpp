@@ -67,8 +67,12 @@ TEST(ClearanceVersusScorer, FclClearanceAndInterferenceMatchTheOrientationScore)
       rotation(1.0, Eigen::Vector3d(1, 1, 0)),
       rotation(0.5 * M_PI, Eigen::Vector3d::UnitX()),
   };
+  // Against the hole itself (a success error of 0: the paper's eq. 3), as FCL measures it.
+  estimation::ScoringOptions against_the_hole;
+  against_the_hole.success_error = 0.0;
   estimation::FitScorer scorer(robot::HoleContour::circle(kHoleRadius, kHoleSamples), grid,
-                               estimation::OrientationGrid::fromTilts(orientations, 1));
+                               estimation::OrientationGrid::fromTilts(orientations, 1),
+                               against_the_hole);
   const estimation::OrientationScores scores = scorer.scoreOrientations(belief);
 
   robot::HolePlate plate;

@@ -54,6 +54,6 @@ int main() {
               error.c_str());
   const bool ok = status == NodeStatus::kSuccess && options.slab_width == 0.004 &&
                   options.success_error == tactex::estimation::ScoringOptions{}.success_error &&
-                  error == "ScoringOptions.success_error = -1 m, expected > 0 m";
+                  error == "ScoringOptions.success_error = -1 m, expected >= 0 m";
   return ok ? 0 : 1;
 }

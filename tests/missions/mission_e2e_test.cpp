@@ -29,11 +29,12 @@ evaluation::MissionSpec spec(int object, int grasp, evaluation::SensingMode mode
   return spec;
 }
 
-// Not met yet (issue 13's bar): measured 1 of 6. With the reorientation's lever fix no mission
-// fails in the reorientation any more; where they insert, the achieved error is the chosen
-// orientation's own (2.8-10.3 mm, within 0.23 mm), one chosen with fit probability 0.91, and
-// one stops at the clearance check: the belief chooses wrong orientations (README, "Insertion
-// missions"). Run it with --gtest_also_run_disabled_tests.
+// Not met yet (issue 13's bar): measured 3 of 6 with the insertion error as the outline's
+// distance outside the hole (1 of 6 with the radial error, on the earlier canonical objects).
+// Objects 0 grasp 0 and 2 grasp 40 end at the clearance check after the budget (their chosen
+// orientations err by 1.5 and 2.7 mm, but the belief predicts 3.4 and 5.4 mm of overlap with the
+// plate), object 1 grasp 40 inserts 2.2 mm off (docs/results/insertion_error_penetration.md).
+// Run it with --gtest_also_run_disabled_tests.
 TEST(MissionEndToEnd, DISABLED_IdealSensingInsertsAtLeastFiveOfSixWithinTheBudget) {
   int successes = 0;
   std::ostringstream record;
