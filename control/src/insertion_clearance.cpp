@@ -13,6 +13,18 @@
 namespace tactex::control {
 namespace {
 
+// How far the hole can grow radially before it reaches the plate's rim anywhere, less a
+// hundredth of a millimetre so the grown plate still has material between hole and rim.
+double dilationRoom(const robot::HolePlate& plate) {
+  double room = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < plate.hole.size(); ++k) {
+    const double theta = plate.hole.theta()[static_cast<std::size_t>(k)];
+    room =
+        std::min(room, plate.rimRadius(theta) - plate.hole.radius()[static_cast<std::size_t>(k)]);
+  }
+  return room - 1e-5;
+}
+
 const Eigen::IOFormat kVectorFormat(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ");
 
 // m above the smallest distance so far where a height's distance query starts (see sweep):
@@ -195,9 +207,11 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
     report.critical_height = measured.height;
     return report;
   }
-  // Bisection on the hole's dilation: passes(high) holds, passes(low) does not.
+  // Bisection on the hole's dilation: passes(high) holds, passes(low) does not. The hole grows
+  // only until it meets the plate's rim (a large hole on a small plate leaves less room than
+  // max_depth); an object that jams even then reports that room as its depth.
   double low = 0.0;
-  double high = options.max_depth;
+  double high = std::min(options.max_depth, dilationRoom(plate));
   double last_collision = through.height;
   // Collision checks alone from here: box trees answer them the same and build faster, and
   // only the plate's faces within the object's reach about the hole axis can be hit.
@@ -213,8 +227,8 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
     if (result.collided) last_collision = result.height;
     return !result.collided;
   };
-  if (!passes(high)) {
-    report.interference_depth = options.max_depth;
+  if (!(high > 0.0) || !passes(high)) {
+    report.interference_depth = std::max(high, 0.0);
     return report;
   }
   while (high - low > options.depth_resolution) {

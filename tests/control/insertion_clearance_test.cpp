@@ -80,6 +80,25 @@ TEST(InsertionClearance, OversizedCylinderReportsItsInterferenceDepth) {
               chordError(0.014, 360) + chordError(0.014, 64) + options.depth_resolution);
 }
 
+TEST(InsertionClearance, AHoleNearThePlatesRimGrowsOnlyAsFarAsTheRim) {
+  // A 32 mm hole in the default plate leaves 48 mm to the rim, less than the 50 mm the
+  // bisection may grow a hole by: a cylinder of 85 mm jams even then, and reports that room
+  // instead of asking for a plate mesh whose hole crosses the rim.
+  const robot::HolePlate plate = circularPlate(0.032, 360);
+  const double room = plate.rimRadius(0.0) - 0.032;
+  ASSERT_LT(room, ClearanceOptions{}.max_depth);
+  const auto cylinder = geometry::cylinderMesh(0.085, 0.03, 64);
+  const ClearanceReport report =
+      checkInsertionClearance(cylinder, Eigen::Quaterniond::Identity(), plate);
+  EXPECT_FALSE(report.passes);
+  EXPECT_NEAR(report.interference_depth, room, 1e-4);
+  // One that the grown hole lets through still gets its own depth.
+  const ClearanceReport smaller = checkInsertionClearance(geometry::cylinderMesh(0.040, 0.03, 64),
+                                                          Eigen::Quaterniond::Identity(), plate);
+  EXPECT_NEAR(smaller.interference_depth, 0.008,
+              chordError(0.040, 360) + chordError(0.040, 64) + ClearanceOptions{}.depth_resolution);
+}
+
 TEST(InsertionClearance, OrientationDecides) {
   // A 10 x 10 x 40 mm bar passes a 12 mm hole upright and jams lying down.
   const auto bar = geometry::boxMesh(Eigen::Vector3d(0.010, 0.010, 0.040));

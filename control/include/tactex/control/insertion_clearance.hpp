@@ -16,9 +16,11 @@
 namespace tactex::control {
 
 struct ClearanceOptions {
-  double sweep_step = 0.5e-3;                // m between sampled heights along the axis
-  double depth_resolution = 1e-5;            // m, bisection stops here
-  double max_depth = 0.05;                   // m, deeper interference is reported as this
+  double sweep_step = 0.5e-3;      // m between sampled heights along the axis
+  double depth_resolution = 1e-5;  // m, bisection stops here
+  // m, deeper interference is reported as this, or as the room between the hole and the
+  // plate's rim where that is less
+  double max_depth = 0.05;
   Eigen::Vector2d lateral_offset{0.0, 0.0};  // m, object origin off the hole axis (plate x, y)
 
   // The scalar fields (lateral_offset is a vector and checked by validate() alone).
