@@ -109,6 +109,7 @@ InsertionTask canonicalTask(int index) {
 
 std::vector<InsertionTask> canonicalTasks() {
   std::vector<InsertionTask> tasks;
+  tasks.reserve(canonicalSeeds().size());
   for (int i = 0; i < static_cast<int>(canonicalSeeds().size()); ++i) {
     tasks.push_back(canonicalTask(i));
   }
