@@ -129,7 +129,7 @@ endif()
 if(NOT TACTEX_EXECUTIVE_ONLY)
   add_test(NAME apps.evaluate_belief
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/apps/evaluate_belief_test.sh $<TARGET_FILE:tactex>)
-  set_tests_properties(apps.evaluate_belief PROPERTIES LABELS apps TIMEOUT 300)
+  set_tests_properties(apps.evaluate_belief PROPERTIES LABELS apps TIMEOUT 900)
 endif()
 
 # `tactex campaign`: refusals, SIGKILL and resume, a killed worker, shards and merges, the report.

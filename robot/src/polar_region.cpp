@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "tactex/geometry/segment_distance.hpp"
+
 namespace tactex::robot {
 namespace {
 
@@ -17,14 +19,6 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 
 Eigen::Vector2d direction(double angle) {
   return {std::cos(angle), std::sin(angle)};
-}
-
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                         const Eigen::Vector2d& b) {
-  const Eigen::Vector2d edge = b - a;
-  const double length2 = edge.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((p - a).dot(edge) / length2, 0.0, 1.0) : 0.0;
-  return (a + t * edge - p).norm();
 }
 
 // The farthest s > 0 with s u on segment [a, b] (-1 when the ray misses it).
@@ -89,7 +83,7 @@ double PolarRegion::distanceTo(const Eigen::Vector2d& point) const {
   const int last = static_cast<int>(std::ceil((angle + window) / step_)) + 1;
   const int span = std::min(last - first, static_cast<int>(radii_.size()));
   for (int j = first; j < first + span; ++j)
-    nearest = std::min(nearest, distanceToSegment(point, vertex(j), vertex(j + 1)));
+    nearest = std::min(nearest, geometry::distanceToSegment(point, vertex(j), vertex(j + 1)));
   return nearest;
 }
 

@@ -8,17 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "tactex/geometry/segment_distance.hpp"
+
 namespace tactex::figures {
 
 namespace {
-
-double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                       const Eigen::Vector3d& b) {
-  const Eigen::Vector3d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
 
 // The nearest point of a triangle is the foot of the perpendicular on its plane when that
 // foot lies inside the triangle, and otherwise on one of its edges.
@@ -34,7 +28,8 @@ double triangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                         (a - c).cross(foot - c).dot(normal) >= 0.0;
     if (inside) return std::abs(height) * std::sqrt(normal2);
   }
-  return std::min({segmentDistance(p, a, b), segmentDistance(p, b, c), segmentDistance(p, c, a)});
+  return std::min({geometry::distanceToSegment(p, a, b), geometry::distanceToSegment(p, b, c),
+                   geometry::distanceToSegment(p, c, a)});
 }
 
 struct BoundingSphere {
