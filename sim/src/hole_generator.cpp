@@ -164,19 +164,25 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
                                const FitFamilyOptions& options) {
   InsertionErrorOptions measure;
   measure.angle_bins = options.angle_bins;
-  InsertionErrorEvaluator exact(mesh, hole, measure);
   FitFamilyReport report;
   report.required_far_error = options.min_far_error + options.margin;
-  report.target_score = exact.orientationScore(target_world_from_object);
-  report.target_error = exact.insertionError(target_world_from_object);
   // An orientation errs by less than the required error exactly when its outline lies inside
   // the hole grown by it, so the far orientations are scored against the grown hole: a score
-  // >= 0 is a far fit, and the search maximizes the score.
-  const robot::HoleContour grown = robot::HoleContour::fromUniformRadii(
-      robot::dilatePolarRegion(hole.resampleUniform(options.angle_bins), report.required_far_error,
-                               options.angle_bins),
-      hole.clearance());
-  InsertionErrorEvaluator evaluator(mesh, grown, measure);
+  // >= 0 is a far fit, and the search maximizes the score. The true errors come from the same
+  // projections, against the hole itself.
+  const robot::PolarRegion hole_region(hole.resampleUniform(options.angle_bins));
+  InsertionErrorEvaluator evaluator(
+      mesh,
+      robot::HoleContour::fromUniformRadii(
+          hole_region.grown(report.required_far_error, options.angle_bins), hole.clearance()),
+      measure);
+  Eigen::VectorXd true_outline;
+  const auto errorAt = [&](const Eigen::Matrix3d& orientation) {
+    evaluator.projector().outline(orientation, true_outline);
+    return outlinePenetration(hole_region, true_outline);
+  };
+  report.target_error = errorAt(target_world_from_object);
+  report.target_score = (hole_region.radii() - true_outline).minCoeff();
 
   const double bin_width = 2.0 * kPi / options.angle_bins;
   const int spin_bins = std::max(1, static_cast<int>(std::lround(options.spin_step / bin_width)));
@@ -214,7 +220,7 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
         report.closest_far_angle = angle;
         if (options.stop_at_first_fit && score >= 0.0) {
           report.closest_far_margin = -score;
-          report.closest_far_error = exact.insertionError(orientation);
+          report.closest_far_error = errorAt(orientation);
           return report;
         }
       }
@@ -233,7 +239,7 @@ FitFamilyReport checkFitFamily(const geometry::TriangleMesh& mesh, const robot::
     }
   }
   report.closest_far_margin = -best_far_score;
-  report.closest_far_error = exact.insertionError(report.closest_far_orientation);
+  report.closest_far_error = errorAt(report.closest_far_orientation);
   return report;
 }
 

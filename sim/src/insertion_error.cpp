@@ -330,13 +330,13 @@ InsertionErrorEvaluator::InsertionErrorEvaluator(const geometry::TriangleMesh& m
                                                  InsertionErrorOptions options)
     : options_((requireOptions(options), options)),
       projector_(mesh, options.angle_bins),
-      hole_radii_(hole.resampleUniform(options.angle_bins)),
-      hole_region_(hole_radii_) {}
+      hole_region_(hole.resampleUniform(options.angle_bins)) {}
 
 InsertionResult InsertionErrorEvaluator::evaluate(const Eigen::Matrix3d& world_from_object) {
   InsertionResult result;
   result.z_min = projector_.sectionContours(world_from_object, options_.slab_width, contours_);
-  result.section_scores = -(contours_.colwise() - hole_radii_).colwise().maxCoeff().transpose();
+  result.section_scores =
+      -(contours_.colwise() - hole_region_.radii()).colwise().maxCoeff().transpose();
   result.orientation_score = result.section_scores.minCoeff();
   outline_ = contours_.rowwise().maxCoeff();
   result.insertion_error = outlinePenetration(hole_region_, outline_);
@@ -345,7 +345,7 @@ InsertionResult InsertionErrorEvaluator::evaluate(const Eigen::Matrix3d& world_f
 
 double InsertionErrorEvaluator::orientationScore(const Eigen::Matrix3d& world_from_object) {
   projector_.outline(world_from_object, outline_);
-  return (hole_radii_ - outline_).minCoeff();
+  return (hole_region_.radii() - outline_).minCoeff();
 }
 
 double InsertionErrorEvaluator::insertionError(const Eigen::Matrix3d& world_from_object) {

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <random>
 
+#include "tactex/geometry/segment_distance.hpp"
+
 namespace tactex::robot {
 namespace {
 
@@ -47,11 +49,9 @@ double bruteDistance(const Eigen::VectorXd& radii, const Eigen::Vector2d& p) {
   const int n = static_cast<int>(radii.size());
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k < n; ++k) {
-    const Eigen::Vector2d a = at(radii[k], kTwoPi * k / n);
-    const Eigen::Vector2d b = at(radii[(k + 1) % n], kTwoPi * ((k + 1) % n) / n);
-    const Eigen::Vector2d e = b - a;
-    const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (a + t * e - p).norm());
+    best = std::min(
+        best, geometry::distanceToSegment(p, at(radii[k], kTwoPi * k / n),
+                                          at(radii[(k + 1) % n], kTwoPi * ((k + 1) % n) / n)));
   }
   return best;
 }

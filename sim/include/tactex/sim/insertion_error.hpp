@@ -109,7 +109,7 @@ class InsertionErrorEvaluator {
   [[nodiscard]] double insertionError(const Eigen::Matrix3d& world_from_object);
 
   // r_hole at the bin centres, and the last section contours computed (columns: slabs).
-  [[nodiscard]] const Eigen::VectorXd& holeRadii() const { return hole_radii_; }
+  [[nodiscard]] const Eigen::VectorXd& holeRadii() const { return hole_region_.radii(); }
   [[nodiscard]] const Eigen::MatrixXd& lastSectionContours() const { return contours_; }
   [[nodiscard]] PolarProjector& projector() { return projector_; }
   [[nodiscard]] const InsertionErrorOptions& options() const { return options_; }
@@ -117,8 +117,7 @@ class InsertionErrorEvaluator {
  private:
   InsertionErrorOptions options_;
   PolarProjector projector_;
-  Eigen::VectorXd hole_radii_;
-  robot::PolarRegion hole_region_;
+  robot::PolarRegion hole_region_;  // the hole at the outline's bin centres
   Eigen::VectorXd outline_;
   Eigen::MatrixXd contours_;
 };
