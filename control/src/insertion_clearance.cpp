@@ -9,20 +9,33 @@
 
 #include "fcl_mesh.hpp"
 #include "tactex/robot/hole_plate_mesh.hpp"
+#include "tactex/robot/polar_region.hpp"
 
 namespace tactex::control {
 namespace {
 
-// How far the hole can grow radially before it reaches the plate's rim anywhere, less a
-// hundredth of a millimetre so the grown plate still has material between hole and rim.
-double dilationRoom(const robot::HolePlate& plate) {
-  double room = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < plate.hole.size(); ++k) {
-    const double theta = plate.hole.theta()[static_cast<std::size_t>(k)];
-    room =
-        std::min(room, plate.rimRadius(theta) - plate.hole.radius()[static_cast<std::size_t>(k)]);
+// The plate with its hole grown by `distance` in every direction (the Minkowski sum with a
+// disc), sampled at the hole's own count of uniform angles.
+robot::HolePlate grownPlate(const robot::HolePlate& plate, const robot::PolarRegion& hole,
+                            double distance) {
+  robot::HolePlate grown = plate;
+  grown.hole = robot::HoleContour::fromUniformRadii(
+      hole.grown(distance, static_cast<int>(hole.radii().size())), plate.hole.clearance());
+  return grown;
+}
+
+// How far (up to `limit`) the hole can grow before the plate would reach its edge
+// (HolePlate::holeSampleAtTheEdge), found by bisection to `resolution`.
+double growthRoom(const robot::HolePlate& plate, const robot::PolarRegion& hole, double limit,
+                  double resolution) {
+  if (grownPlate(plate, hole, limit).holeSampleAtTheEdge() < 0) return limit;
+  double inside = 0.0;
+  double outside = limit;
+  while (outside - inside > resolution) {
+    const double mid = 0.5 * (inside + outside);
+    (grownPlate(plate, hole, mid).holeSampleAtTheEdge() < 0 ? inside : outside) = mid;
   }
-  return room - 1e-5;
+  return inside;
 }
 
 const Eigen::IOFormat kVectorFormat(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ");
@@ -207,22 +220,24 @@ ClearanceReport checkInsertionClearance(const geometry::TriangleMesh& object,
     report.critical_height = measured.height;
     return report;
   }
-  // Bisection on the hole's dilation: passes(high) holds, passes(low) does not. The hole grows
+  // Bisection on the distance the hole grows by in every direction, the insertion error's own
+  // measure (robot/polar_region.hpp): passes(high) holds, passes(low) does not. The hole grows
   // only until it meets the plate's rim (a large hole on a small plate leaves less room than
   // max_depth); an object that jams even then reports that room as its depth.
+  const robot::PolarRegion hole(plate.hole.resampleUniform(plate.hole.size()));
   double low = 0.0;
-  double high = std::min(options.max_depth, dilationRoom(plate));
+  double high = growthRoom(plate, hole, options.max_depth, options.depth_resolution);
   double last_collision = through.height;
   // Collision checks alone from here: box trees answer them the same and build faster, and
   // only the plate's faces within the object's reach about the hole axis can be hit.
   const auto object_boxes = detail::toFclObbMesh(object, "predicted object");
   const double reach = footprintRadius(object, rotation, options.lateral_offset);
-  auto passes = [&](double dilation) {
+  auto passes = [&](double distance) {
     const geometry::TriangleMesh near =
-        facesWithin(robot::holePlateMesh(plate, {dilation, 0}), reach + kReachSlack);
+        facesWithin(robot::holePlateMesh(grownPlate(plate, hole, distance)), reach + kReachSlack);
     if (near.faceCount() == 0) return true;  // the hole has grown past the object's outline
     const SweepResult result =
-        sweep(object_boxes, rotation, bounds, detail::toFclObbMesh(near, "dilated hole plate"),
+        sweep(object_boxes, rotation, bounds, detail::toFclObbMesh(near, "grown hole plate"),
               plate.thickness, options, false, false, last_collision);
     if (result.collided) last_collision = result.height;
     return !result.collided;

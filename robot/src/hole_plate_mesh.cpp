@@ -17,7 +17,7 @@ constexpr std::array<double, 6> kTopRingFractions{0.02, 0.05, 0.1, 0.2, 0.4, 1.0
 
 struct PolarSample {
   double theta;  // rad
-  double inner;  // m, the dilated hole radius
+  double inner;  // m, the hole radius
   double outer;  // m, the rim
 };
 
@@ -33,13 +33,11 @@ std::vector<PolarSample> polarSamples(const HolePlate& plate, const PlateMeshOpt
   for (int k = 0; k < n; ++k) {
     PolarSample& sample = samples[static_cast<std::size_t>(k)];
     sample.theta = uniform ? kTwoPi * k / n : plate.hole.theta()[k];
-    sample.inner =
-        (uniform ? plate.hole.radiusAt(sample.theta) : plate.hole.radius()[k]) + options.dilation;
+    sample.inner = uniform ? plate.hole.radiusAt(sample.theta) : plate.hole.radius()[k];
     sample.outer = plate.rimRadius(sample.theta);
     if (!(sample.inner < sample.outer)) {
       throw std::invalid_argument(
-          "holePlateMesh: the hole, dilated by " + std::to_string(options.dilation) +
-          " m, has radius " + std::to_string(sample.inner) + " m at angle " +
+          "holePlateMesh: the hole has radius " + std::to_string(sample.inner) + " m at angle " +
           std::to_string(sample.theta) + " rad and reaches the plate's edge (" +
           std::to_string(sample.outer) + " m)");
     }

@@ -20,6 +20,14 @@ double HolePlate::rimRadius(double theta) const {
   return std::min(along_x, along_y);
 }
 
+int HolePlate::holeSampleAtTheEdge() const {
+  for (int i = 0; i < hole.size(); ++i) {
+    const auto sample = static_cast<std::size_t>(i);
+    if (!(hole.radius()[sample] < 0.999 * rimRadius(hole.theta()[sample]))) return i;
+  }
+  return -1;
+}
+
 void HolePlate::validate() const {
   if (!(thickness > 0.0) || !std::isfinite(thickness)) {
     std::ostringstream message;
@@ -29,13 +37,11 @@ void HolePlate::validate() const {
   if (!(size.x() > 0.0) || !(size.y() > 0.0) || !size.allFinite()) {
     throw std::invalid_argument("hole plate: size must be positive in x and y");
   }
-  for (int i = 0; i < hole.size(); ++i) {
-    if (hole.radius()[i] >= 0.999 * rimRadius(hole.theta()[i])) {
-      std::ostringstream message;
-      message << "hole plate: hole sample " << i << " (radius " << hole.radius()[i]
-              << " m) reaches the plate's edge";
-      throw std::invalid_argument(message.str());
-    }
+  if (const int i = holeSampleAtTheEdge(); i >= 0) {
+    std::ostringstream message;
+    message << "hole plate: hole sample " << i << " (radius "
+            << hole.radius()[static_cast<std::size_t>(i)] << " m) reaches the plate's edge";
+    throw std::invalid_argument(message.str());
   }
 }
 

@@ -251,7 +251,7 @@ SimbodyModelSpec placeGrasp(const WorldConfig& cfg, const SimbodyWorldOptions& o
                                 std::to_string(opt.initial_hand_height) +
                                 " m puts the object into the table");
   }
-  spec.plate_mesh = robot::holePlateMesh(plate, {0.0, kPlatePolarSamples}).transformed(plate.pose);
+  spec.plate_mesh = robot::holePlateMesh(plate, {kPlatePolarSamples}).transformed(plate.pose);
   return spec;
 }
 

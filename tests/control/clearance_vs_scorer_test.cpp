@@ -9,8 +9,8 @@
 //  - S_ori = min_k (R - r_outline(theta_k)) = R - r_max, where r_max is the largest distance of
 //    any surface point from the axis (the contour takes the largest radius over each bin, so
 //    the bin resolution drops out for a hole of constant radius).
-//  - FCL's interference depth is the least radial dilation of the hole that lets the object
-//    through, r_max - R: it should equal -S_ori when S_ori < 0.
+//  - FCL's interference depth is the least distance the hole must grow by (for a circle, its
+//    radius) to let the object through, r_max - R: it should equal -S_ori when S_ori < 0.
 //  - FCL's clearance is a 3D minimum distance, but every object point passes through the
 //    plate's slab during the sweep, and a point at distance r from the axis inside the slab is
 //    R - r from the wall (points above or below the slab are farther from the plate's edges):

@@ -179,6 +179,36 @@ TEST(InsertionClearance, AnOffAxisBarJamsByItsFarthestCorner) {
   EXPECT_NEAR(lying.interference_depth, std::hypot(0.008, 0.020) - 0.012, 1e-4);
 }
 
+// A bar in a slot one size longer, turned by a few degrees about the insertion axis: its two
+// far corners stick out of the slot's long sides by 20 sin(a) + 3 cos(a) - 3 mm (0.70 mm at
+// 2 degrees), which is the distance the slot must grow by in every direction to let it pass.
+// Along the ray through such a corner the slot is only 16.4 mm deep against the corner's
+// 20.2 mm, so a radial dilation would have asked for 3.8 mm.
+TEST(InsertionClearance, TheInterferenceIsTheDistanceTheOutlineReachesOutsideTheHole) {
+  constexpr int kSamples = 720;
+  constexpr double kHalfLength = 0.022;
+  constexpr double kHalfWidth = 0.003;
+  Eigen::VectorXd slot(kSamples);
+  for (int k = 0; k < kSamples; ++k) {
+    const double theta = 2.0 * M_PI * k / kSamples;
+    slot[k] = std::min(kHalfLength / std::max(std::abs(std::cos(theta)), 1e-12),
+                       kHalfWidth / std::max(std::abs(std::sin(theta)), 1e-12));
+  }
+  robot::HolePlate plate;
+  plate.thickness = 0.01;
+  plate.hole = robot::HoleContour::fromUniformRadii(slot);
+  const auto bar = geometry::boxMesh(Eigen::Vector3d(0.040, 0.006, 0.010));
+  const double turn = 2.0 * M_PI / 180.0;
+  const ClearanceReport report = checkInsertionClearance(
+      bar, Eigen::Quaterniond(Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ())), plate);
+  ASSERT_FALSE(report.passes);
+  // The grown slot's sides are straight between samples; its rounded ends lie 0.5 degree
+  // chords inside their arcs, far from the corners that jam.
+  EXPECT_NEAR(report.interference_depth,
+              0.020 * std::sin(turn) + kHalfWidth * std::cos(turn) - kHalfWidth,
+              ClearanceOptions{}.depth_resolution + 1e-6);
+}
+
 TEST(InsertionClearance, RejectsAnEmptyMesh) {
   EXPECT_THROW(
       (void)checkInsertionClearance(geometry::TriangleMesh{}, Eigen::Quaterniond::Identity(),

@@ -36,29 +36,26 @@ double annulusVolume(const HolePlate& plate, const std::vector<double>& theta,
 
 TEST(HolePlateMesh, IsAClosedGenusOneSolidOfTheAnnulusVolume) {
   HolePlate plate;
-  plate.hole = HoleContour::circle(0.021, 72);
-  for (double dilation : {0.0, 0.004}) {
-    const geometry::TriangleMesh mesh = holePlateMesh(plate, {dilation, 0});
+  for (double hole_radius : {0.021, 0.025}) {
+    plate.hole = HoleContour::circle(hole_radius, 72);
+    const geometry::TriangleMesh mesh = holePlateMesh(plate);
     const geometry::MeshTopology topology = geometry::analyzeTopology(mesh);
-    EXPECT_TRUE(topology.closedOrientedManifold()) << dilation;
-    EXPECT_EQ(topology.euler_characteristic, 0) << dilation;  // one hole through it
-    std::vector<double> radius;
-    for (double r : plate.hole.radius())
-      radius.push_back(r + dilation);
-    const double expected = annulusVolume(plate, plate.hole.theta(), radius);
-    EXPECT_NEAR(mesh.volume(), expected, 1e-12 * expected) << dilation;
+    EXPECT_TRUE(topology.closedOrientedManifold()) << hole_radius;
+    EXPECT_EQ(topology.euler_characteristic, 0) << hole_radius;  // one hole through it
+    const double expected = annulusVolume(plate, plate.hole.theta(), plate.hole.radius());
+    EXPECT_NEAR(mesh.volume(), expected, 1e-12 * expected) << hole_radius;
     EXPECT_NEAR(mesh.bounds().max().z(), 0.0, 1e-15);
     EXPECT_NEAR(mesh.bounds().min().z(), -plate.thickness, 1e-15);
-    // The hole wall: the innermost vertices lie on the dilated contour.
+    // The hole wall: the innermost vertices lie on the contour.
     const Eigen::RowVectorXd distance = mesh.vertices.topRows<2>().colwise().norm();
-    EXPECT_NEAR(*std::min_element(distance.begin(), distance.end()), 0.021 + dilation, 1e-15)
-        << dilation;
+    EXPECT_NEAR(*std::min_element(distance.begin(), distance.end()), hole_radius, 1e-15)
+        << hole_radius;
   }
 }
 
 TEST(HolePlateMesh, UniformPolarSamplesInterpolateTheContour) {
   HolePlate plate;
-  const geometry::TriangleMesh mesh = holePlateMesh(plate, {0.0, 120});
+  const geometry::TriangleMesh mesh = holePlateMesh(plate, {120});
   EXPECT_TRUE(geometry::analyzeTopology(mesh).closedOrientedManifold());
   std::vector<double> theta;
   std::vector<double> radius;
@@ -74,10 +71,9 @@ TEST(HolePlateMesh, RejectsAHoleThatReachesTheEdge) {
   HolePlate plate;
   plate.hole = HoleContour::circle(0.05);
   EXPECT_NO_THROW((void)holePlateMesh(plate));
-  EXPECT_THROW((void)holePlateMesh(plate, {0.04, 0}), std::invalid_argument);
   plate.hole = HoleContour::circle(0.09);
   EXPECT_THROW((void)holePlateMesh(plate), std::invalid_argument);
-  EXPECT_THROW((void)holePlateMesh(HolePlate{}, {0.0, 8}), std::invalid_argument);
+  EXPECT_THROW((void)holePlateMesh(HolePlate{}, {8}), std::invalid_argument);
 }
 
 TEST(WorkCell, StandardCellHasTheDefaultTableAndPlate) {

@@ -2,9 +2,10 @@
 // hole? The object (its frame origin on the hole axis) is swept along the insertion axis
 // through the plate and FCL measures its distance to the plate mesh at each step. When it
 // passes, the report gives the smallest clearance met; when it does not, the interference
-// depth: the least radial dilation of the hole contour that lets it pass (found by bisection
-// on FCL collision checks), which is the amount the object's outline exceeds the hole, the
-// same quantity the scorer's orientation score predicts.
+// depth: the least distance the hole must grow by in every direction (its Minkowski sum with a
+// disc) to let it pass, found by bisection on FCL collision checks. That is the distance by
+// which the object's outline reaches outside the hole: the insertion error's own measure
+// (sim/insertion_error.hpp), and what the scorer's orientation score predicts.
 #pragma once
 
 #include <Eigen/Geometry>

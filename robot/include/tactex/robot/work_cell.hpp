@@ -35,9 +35,12 @@ struct HolePlate {
 
   // Distance (m) from the hole's centre to the plate's outer edge along polar angle theta.
   [[nodiscard]] double rimRadius(double theta) const;
+  // The first hole sample that leaves less than a thousandth of its rim radius of material
+  // before the edge, or -1 when every sample leaves more.
+  [[nodiscard]] int holeSampleAtTheEdge() const;
 
   // Throws std::invalid_argument when the thickness or size is not positive or the hole
-  // reaches the plate's edge.
+  // reaches the plate's edge (holeSampleAtTheEdge).
   void validate() const;
 };
 
