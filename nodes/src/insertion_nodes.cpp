@@ -28,11 +28,13 @@ geometry::TriangleMesh joined(const geometry::TriangleMesh& a, const geometry::T
   return out;
 }
 
-// The belief's mean surface with its centre at the origin: the scorer and the clearance check
-// put that centre on the hole axis.
-geometry::TriangleMesh centredMeanMesh(const estimation::ShapeBelief& belief,
-                                       const estimation::DirectionGrid& grid) {
-  geometry::TriangleMesh mesh = belief.meanMesh(grid);
+// The belief's surface `std_multiple` posterior standard deviations outside its mean (inside
+// when negative), with its centre at the origin: the scorer and the clearance check put that
+// centre on the hole axis.
+geometry::TriangleMesh centredSurfaceMesh(const estimation::ShapeBelief& belief,
+                                          const estimation::DirectionGrid& grid,
+                                          double std_multiple = 0.0) {
+  geometry::TriangleMesh mesh = belief.surfaceMesh(grid, std_multiple);
   mesh.vertices.colwise() -= belief.centre();
   return mesh;
 }
@@ -87,7 +89,7 @@ bt::NodeStatus PlanApproach::tick() {
   // Where the object is in the hand, and the hand's shape now.
   const Eigen::Isometry3d hand_from_object = context_.sensing->objectInHand();
   const geometry::TriangleMesh object_in_hand =
-      transformed(centredMeanMesh(*belief, context_.scorer->grid()),
+      transformed(centredSurfaceMesh(*belief, context_.scorer->grid()),
                   hand_from_object * Eigen::Translation3d(belief->centre()));
   const geometry::TriangleMesh hand_mesh =
       control::handCollisionMesh(grasper.model(), grasper.latest().joints);
@@ -141,6 +143,10 @@ bt::PortList CheckClearance::providedPorts() {
           bt::Required(bt::InputPort<TargetHandle>("target", "the insertion orientation")),
           bt::InputPort<double>("max_interference", "0.003",
                                 "deepest predicted overlap with the plate to accept [m], >= 0"),
+          bt::InputPort<double>("std_multiple", "0",
+                                "the predicted object: the belief's surface this many posterior "
+                                "standard deviations outside its mean (negative: inside; 0: the "
+                                "mean shape), finite"),
           detail::reasonPort()};
 }
 
@@ -153,11 +159,18 @@ bt::NodeStatus CheckClearance::tick() {
     throw bt::NodeExecutionError("node " + describe() + ": port 'max_interference' = " +
                                  robot::formatParameterValue(max_interference) + ", expected >= 0");
   }
+  const double std_multiple = requireInput<double>("std_multiple");
+  if (!std::isfinite(std_multiple)) {
+    throw bt::NodeExecutionError("node " + describe() + ": port 'std_multiple' = " +
+                                 robot::formatParameterValue(std_multiple) + ", expected finite");
+  }
   if (!belief || belief->empty()) return detail::failNode(*this, context_, "no belief");
   const robot::HolePlate& plate = context_.cell.requirePlate("CheckClearance");
   const control::ClearanceReport report = control::checkInsertionClearance(
-      centredMeanMesh(*belief, context_.scorer->grid()), target->orientation, plate);
+      centredSurfaceMesh(*belief, context_.scorer->grid(), std_multiple), target->orientation,
+      plate);
   std::ostringstream text;
+  if (std_multiple != 0.0) text << "(" << std_multiple << " sd outside the mean) ";
   if (report.passes) {
     text << "the predicted object passes with " << report.min_clearance * 1e3 << " mm clearance";
   } else {
