@@ -19,6 +19,7 @@
 #include "cli_args.hpp"
 #include "orientation_score_map.hpp"
 #include "shipped_trees.hpp"
+#include "tactex/evaluation/mission_diagnosis.hpp"
 #include "tactex/evaluation/paper_mode_mission.hpp"
 #include "tactex/evaluation/simulated_mission.hpp"
 #include "tactex/executive/sqlite_logger.hpp"
@@ -253,7 +254,8 @@ void writeScoreMap(const std::filesystem::path& out, const evaluation::MissionSp
 }
 
 void writeOutputs(const std::filesystem::path& out, const evaluation::MissionSpec& spec,
-                  const evaluation::MissionOutcome& outcome) {
+                  const evaluation::MissionOutcome& outcome,
+                  const evaluation::MissionDiagnosis& diagnosis) {
   nlohmann::json report;
   report["mode"] = outcome.mode;
   report["tree"] = spec.tree_path;
@@ -272,8 +274,15 @@ void writeOutputs(const std::filesystem::path& out, const evaluation::MissionSpe
   report["wall_seconds"] = outcome.wall_seconds;
   report["simulated_seconds"] = outcome.simulated_seconds;
   report["stage_seconds"] = outcome.stage_seconds;
+  report["lost_in_stage"] = diagnosis.stage;
+  report["diagnosis"] = diagnosis.explanation;
+  if (diagnosis.cloud.points > 0) {
+    report["cloud_median_distance_m"] = diagnosis.cloud.median;
+    report["cloud_beyond_share"] = diagnosis.cloud.beyond_share;
+  }
   report["truth_note"] =
-      "success and the errors come from the simulator's truth after the tree finished";
+      "success, the errors and the diagnosis come from the simulator's truth after the tree "
+      "finished";
   std::ofstream(out / "report.json") << report.dump(2) << "\n";
   if (outcome.cloud.cols() > 0) geometry::writePly((out / "cloud.ply").string(), outcome.cloud);
   if (outcome.belief) {
@@ -341,9 +350,14 @@ int runRun(const std::vector<std::string>& args) {
   progress->finish();
   recorder.reset();
   spec.listeners.clear();
-  writeOutputs(out, spec, outcome);
+  const evaluation::MissionDiagnosis diagnosis =
+      evaluation::diagnoseMission(outcome, spec.task.mesh, spec.success_error);
+  writeOutputs(out, spec, outcome, diagnosis);
   writeScoreMap(out, spec, hole_name, *last_scoring);
   std::cout << outcome.summary() << "\n";
+  if (!diagnosis.stage.empty()) {
+    std::cout << "lost in " << diagnosis.stage << ": " << diagnosis.explanation << "\n";
+  }
   return outcome.success ? 0 : 1;
 }
 

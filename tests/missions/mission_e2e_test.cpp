@@ -12,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "tactex/evaluation/mission_diagnosis.hpp"
 #include "tactex/evaluation/simulated_mission.hpp"
 #include "tactex/robot/insertion_tolerance.hpp"
 
@@ -64,6 +65,11 @@ TEST_P(KinematicMission, RunsToTheEndAndExplainsAFailure) {
   const auto [object, grasp] = GetParam();
   const auto outcome =
       evaluation::runSimulatedMission(spec(object, grasp, evaluation::SensingMode::kKinematic));
+  const evaluation::MissionDiagnosis diagnosis = evaluation::diagnoseMission(
+      outcome, sim::canonicalTask(object).mesh, robot::kInsertionTolerance);
+  std::cout << outcome.summary() << "\nlost in "
+            << (diagnosis.stage.empty() ? "-" : diagnosis.stage) << ": " << diagnosis.explanation
+            << "\n";
   SCOPED_TRACE(outcome.summary());
   EXPECT_NE(outcome.tree_status, bt::NodeStatus::kRunning);
   EXPECT_GE(outcome.steps, 1);
@@ -71,6 +77,11 @@ TEST_P(KinematicMission, RunsToTheEndAndExplainsAFailure) {
   if (!outcome.success && outcome.tree_status == bt::NodeStatus::kFailure) {
     EXPECT_FALSE(outcome.failure_stage.empty());
     EXPECT_FALSE(outcome.failure_reason.empty());
+  }
+  // Every failure is explained by the stage where it was lost, with its numbers.
+  if (!outcome.success) {
+    EXPECT_FALSE(diagnosis.stage.empty());
+    EXPECT_NE(diagnosis.explanation.find(" mm"), std::string::npos) << diagnosis.explanation;
   }
 }
 
