@@ -170,7 +170,10 @@ bt::NodeStatus CheckClearance::tick() {
       centredSurfaceMesh(*belief, context_.scorer->grid(), std_multiple), target->orientation,
       plate);
   std::ostringstream text;
-  if (std_multiple != 0.0) text << "(" << std_multiple << " sd outside the mean) ";
+  if (std_multiple != 0.0) {
+    text << "(the belief's surface " << std::abs(std_multiple) << " sd "
+         << (std_multiple < 0.0 ? "inside" : "outside") << " its mean) ";
+  }
   if (report.passes) {
     text << "the predicted object passes with " << report.min_clearance * 1e3 << " mm clearance";
   } else {
