@@ -135,6 +135,50 @@ void calibrationTable(std::ostream& md, const std::vector<ev::FitCalibrationBin>
   md << "\n";
 }
 
+// Where the failed missions were lost (evaluation::diagnoseMission), per policy: the stages in
+// the order a mission passes them, then any other the database holds.
+void lostInTable(std::ostream& md, const std::vector<ev::MissionRecord>& records,
+                 const std::vector<std::string>& policies) {
+  std::vector<std::string> stages = {"time",           "grasp",  "exploration", "reorientation",
+                                     "reconstruction", "belief", "insertion"};
+  std::map<std::string, std::map<std::string, int>> counts;  // policy -> stage -> missions
+  for (const ev::MissionRecord& r : records) {
+    if (r.success || r.lost_in.empty()) continue;
+    ++counts[r.policy][r.lost_in];
+    if (std::find(stages.begin(), stages.end(), r.lost_in) == stages.end()) {
+      stages.push_back(r.lost_in);
+    }
+  }
+  if (counts.empty()) return;
+  md << "## Where the failed missions were lost\n\n"
+     << "The first broken link of each failed mission, judged by the truth after its tree "
+        "finished: the tree's own motion failing (time, grasp, exploration, reorientation), a "
+        "sensed cloud that does not hold against the true surface (median over 1.5 mm or more "
+        "than 10% of its points beyond 3 mm), a belief whose best orientation truly misses, "
+        "an object that ended in another orientation than the fitting one it chose, or "
+        "insertion nodes that refused or failed a fitting one. The database's `diagnosis` "
+        "column gives each mission's numbers.\n\n"
+     << "| policy |";
+  for (const std::string& stage : stages)
+    md << " " << stage << " |";
+  md << "\n| --- |";
+  for (std::size_t i = 0; i < stages.size(); ++i)
+    md << " --- |";
+  md << "\n";
+  for (const std::string& policy : policies) {
+    md << "| " << policy << " |";
+    for (const std::string& stage : stages) {
+      const auto by_stage = counts.find(policy);
+      const int n = by_stage == counts.end() || by_stage->second.count(stage) == 0
+                        ? 0
+                        : by_stage->second.at(stage);
+      md << " " << n << " |";
+    }
+    md << "\n";
+  }
+  md << "\n";
+}
+
 }  // namespace
 
 CampaignReportFiles writeCampaignReport(const std::filesystem::path& dir,
@@ -245,6 +289,7 @@ CampaignReportFiles writeCampaignReport(const std::filesystem::path& dir,
        << s.stops << " |\n";
   }
   md << "\n![Exploration steps per policy](steps_per_policy.png)\n\n";
+  lostInTable(md, records, policies);
   calibrationTable(
       md, ev::fitProbabilityCalibration(records, std::stod(field(fields, "success_error")), 10));
 

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "tactex/estimation/linear_algebra_threads.hpp"
+#include "tactex/evaluation/mission_diagnosis.hpp"
 #include "tactex/evaluation/paper_mode_mission.hpp"
 #include "tactex/evaluation/truly_fits.hpp"
 #include "tactex/executive/errors.hpp"
@@ -520,6 +521,11 @@ MissionRecord runCampaignMission(const CampaignConfig& config, const CampaignMis
     } else {
       record.outcome = outcome.success ? "success" : "failure";
       if (!outcome.success) record.detail = failureDetail(outcome, config.success_error);
+    }
+    if (!outcome.success) {
+      const MissionDiagnosis diagnosis = diagnoseMission(outcome, task.mesh, config.success_error);
+      record.lost_in = diagnosis.stage;
+      record.diagnosis = diagnosis.explanation;
     }
   } catch (const std::exception& error) {
     record.outcome = "error";

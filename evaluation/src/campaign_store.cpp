@@ -28,7 +28,7 @@ constexpr const char* kSchema =
     " chosen_error REAL, wall_seconds REAL NOT NULL, outcome TEXT NOT NULL, detail TEXT,"
     " tree_status TEXT, failure_stage TEXT, stopping_rule TEXT NOT NULL, stops INTEGER NOT NULL,"
     " stopped_at_step INTEGER, truth_agreed_at_stop INTEGER, best_fit_probability REAL,"
-    " simulated_seconds REAL, stage_wall_seconds TEXT,"
+    " simulated_seconds REAL, stage_wall_seconds TEXT, lost_in TEXT, diagnosis TEXT,"
     " UNIQUE(object, grasp, policy, depth_noise, cloud_noise));"
     "CREATE TABLE IF NOT EXISTS exploration_steps(mission INTEGER NOT NULL"
     " REFERENCES missions(mission), step INTEGER NOT NULL, points INTEGER,"
@@ -231,8 +231,8 @@ struct CampaignStore::Impl {
     if (holdsMission(r.mission.index)) {
       throw CampaignMismatch(path.string() + " already holds " + describeMission(r));
     }
-    Statement mission =
-        statement("INSERT INTO missions VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    Statement mission = statement(
+        "INSERT INTO missions VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     mission.bind(1, r.mission.index)
         .bind(2, static_cast<std::int64_t>(r.mission.object))
         .bind(3, r.mission.grasp)
@@ -264,7 +264,9 @@ struct CampaignStore::Impl {
     }
     mission.bind(22, r.best_fit_probability)
         .bind(23, r.simulated_seconds)
-        .bind(24, formatStages(r.stage_wall_seconds));
+        .bind(24, formatStages(r.stage_wall_seconds))
+        .bind(25, r.lost_in)
+        .bind(26, r.diagnosis);
     mission.run();
     Statement step = statement("INSERT INTO exploration_steps VALUES(?,?,?,?,?,?,?,?,?,?,?,?)");
     for (const StepRecord& s : r.step_records) {
@@ -373,7 +375,8 @@ std::vector<MissionRecord> CampaignStore::missions() const {
       "SELECT mission, object, grasp, policy, depth_noise, cloud_noise, seed, steps,"
       " step1_success, success, insertion_error, chosen_error, wall_seconds, outcome, detail,"
       " tree_status, failure_stage, stopping_rule, stops, stopped_at_step, truth_agreed_at_stop,"
-      " best_fit_probability, simulated_seconds, stage_wall_seconds FROM missions"
+      " best_fit_probability, simulated_seconds, stage_wall_seconds, lost_in, diagnosis"
+      " FROM missions"
       " ORDER BY mission");
   while (select.step()) {
     MissionRecord r;
@@ -401,6 +404,8 @@ std::vector<MissionRecord> CampaignStore::missions() const {
     r.best_fit_probability = select.real(21);
     r.simulated_seconds = select.real(22);
     r.stage_wall_seconds = parseStages(select.text(23));
+    r.lost_in = select.text(24);
+    r.diagnosis = select.text(25);
     by_index[r.mission.index] = records.size();
     records.push_back(std::move(r));
   }

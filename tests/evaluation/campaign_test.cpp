@@ -305,6 +305,8 @@ TEST(CampaignStore, RecordsReadBackWholeAndAMissionOnlyOnce) {
   record.stopped_at_step = 2;
   record.chosen_error = -1.0;  // none
   record.stage_wall_seconds = {{"belief", 0.25}, {"insertion", 1.5}};
+  record.lost_in = "belief";
+  record.diagnosis = "the best orientation truly errs 4.2 mm";
   StepRecord second;
   second.step = 2;
   second.chosen_orientation = 17;
@@ -323,6 +325,8 @@ TEST(CampaignStore, RecordsReadBackWholeAndAMissionOnlyOnce) {
   EXPECT_EQ(back[0].truth_agreed_at_stop, std::optional<bool>(false));
   EXPECT_EQ(back[0].stopped_at_step, std::optional<int>(2));
   EXPECT_EQ(back[0].stage_wall_seconds, record.stage_wall_seconds);
+  EXPECT_EQ(back[0].lost_in, "belief");
+  EXPECT_EQ(back[0].diagnosis, record.diagnosis);
   ASSERT_EQ(back[0].step_records.size(), 2U);
   EXPECT_EQ(back[0].step_records[0].chosen_orientation, -1);
   EXPECT_EQ(back[0].step_records[1].chosen_orientation, 17);
@@ -459,6 +463,8 @@ TEST(CampaignRun, ThePaperProtocolStopsWhereTheTruthFits) {
       EXPECT_EQ(r.truth_agreed_at_stop, std::optional<bool>(true));
     }
     EXPECT_EQ(r.stops, r.stopped_at_step ? 1 : 0);
+    // A failure says where it was lost; a success is lost nowhere.
+    EXPECT_EQ(r.lost_in.empty(), r.success) << r.diagnosis;
   }
 }
 

@@ -5,7 +5,7 @@
 //            step1_success, success, insertion_error, chosen_error, wall_seconds, outcome,
 //            detail, tree_status, failure_stage, stopping_rule, stops, stopped_at_step,
 //            truth_agreed_at_stop, best_fit_probability, simulated_seconds,
-//            stage_wall_seconds)
+//            stage_wall_seconds, lost_in, diagnosis)
 //   exploration_steps(mission, step, points, best_orientation, best_fit_probability,
 //            best_true_error, chosen_orientation, chosen_policy, chosen_mean, chosen_stddev,
 //            chosen_acquisition, wall_seconds)
@@ -78,6 +78,10 @@ struct MissionRecord {
   // Wall seconds per stage of the mission (grasp, exploration, belief, scoring, reorientation,
   // insertion, other); stored as "stage=seconds;..." text.
   std::map<std::string, double> stage_wall_seconds;
+  // Where a failed mission was lost and why, from the truth (evaluation::diagnoseMission);
+  // empty for a success or a mission that threw.
+  std::string lost_in;
+  std::string diagnosis;
   std::vector<StepRecord> step_records;
 };
 
