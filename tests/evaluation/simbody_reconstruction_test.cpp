@@ -1,16 +1,15 @@
 // The tactile reconstruction in the Simbody world (contact dynamics, cylinder rollers), judged
 // against the truth as `tactex evaluate reconstruction --world simbody` does: canonical objects
-// 0-4 from two initial grasps of the paper's grid, one 4 s section roll each with the grip held.
-// Issue 14's bar is 12 of 15 pairs over three grasps; grasp 39 is left out here because object
-// 2 drops from it onto the plate, where mesh - mesh contact makes that roll take minutes (the
-// 15-pair table is in docs/results/reconstruction_diagnosis.md). Each pair's world has its own
-// seed, not the command's, so these are other noise draws than the table's.
+// 0-4 from the three initial grasps of the paper's grid that `--grasps 3` spreads, one 4 s
+// section roll each with the grip held: issue 14's bar is 12 of the 15 pairs, and no false
+// closure. Each pair's world has its own seed, not the command's, so these are other noise
+// draws than the table's.
 //
-// Not met yet, so disabled (run it with --gtest_also_run_disabled_tests, about 80 s of CPU):
-// measured 7 of 10 holding and no false closure (3 before lone full turns needed ICP's
-// confirmation). Object 2 from grasp 0 and object 4 from grasp 30 stop turning (88 and 4
-// degrees in 4 s) while the rollers spin on, as with the table's seed, and the odometry counts
-// the turns they did not make; object 1 from grasp 30 leaves 18% of its points beyond 3 mm.
+// Not met on these draws, so disabled (run it with --gtest_also_run_disabled_tests, about 200 s
+// of CPU): 11 of 15 hold, none of 442 closures false; the command's draws give 12 of 15 and
+// none of 394 false (docs/results/reconstruction_current.md). Grasp 39 is the hard one: object
+// 1 stalls there (40 degrees turned in 4 s), objects 0 and 4 leave 12-14% of their points beyond
+// 3 mm; object 2 from grasp 0 leaves 17%.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -22,9 +21,9 @@
 namespace tactex::evaluation {
 namespace {
 
-constexpr int kGrasps[] = {0, 30};
+constexpr int kGrasps[] = {0, 30, 39};
 
-TEST(SimbodyReconstruction, DISABLED_HoldsOnFourFifthsOfTheObjectGraspPairsWithoutAFalseClosure) {
+TEST(SimbodyReconstruction, DISABLED_HoldsOnTwelveOfFifteenObjectGraspPairsWithoutAFalseClosure) {
   ReconstructionSettings settings;
   settings.world.kind = RollWorld::kSimbody;
   int pairs = 0;
