@@ -42,7 +42,11 @@ MissionDiagnosis diagnoseMission(const MissionOutcome& outcome,
                                 ", expected > 0");
   }
   MissionDiagnosis diagnosis;
-  if (outcome.cloud.cols() > 0) {
+  const bool failed = outcome.tree_status == bt::NodeStatus::kFailure;
+  const bool motion_failed = failed && motionStage(outcome.failure_stage);
+  // The frames at the end place the cloud on the truth only while the hand still holds the
+  // object where the estimate has it: not after a halt or a failed motion (a dropped object).
+  if (outcome.cloud.cols() > 0 && !outcome.timed_out && !motion_failed) {
     std::mt19937_64 rng(0);  // evaluation's own draw: the same surface for every mission
     const Eigen::Matrix3Xd surface = trueSurfacePoints(
         object, Eigen::Vector3d::Zero(), CalibrationPoints::kSurface, kSurfacePoints, rng);
@@ -54,16 +58,15 @@ MissionDiagnosis diagnoseMission(const MissionOutcome& outcome,
     diagnosis.explanation = "inserted " + millimetres(outcome.achieved_error) + " off";
     return diagnosis;
   }
-  const bool failed = outcome.tree_status == bt::NodeStatus::kFailure;
   std::ostringstream text;
   if (outcome.timed_out) {
     diagnosis.stage = "time";
     text << "halted after " << outcome.wall_seconds << " s of wall time, " << outcome.steps
          << " steps";
-  } else if (failed && motionStage(outcome.failure_stage)) {
+  } else if (motion_failed) {
     diagnosis.stage = outcome.failure_stage;
     text << outcome.failed_node << ": " << outcome.failure_reason;
-  } else if (outcome.cloud.cols() > 0 && !diagnosis.cloud_holds) {
+  } else if (diagnosis.cloud.points > 0 && !diagnosis.cloud_holds) {
     diagnosis.stage = "reconstruction";
     text << "the sensed cloud lies " << millimetres(diagnosis.cloud.median)
          << " (median) from the true surface, " << percent(diagnosis.cloud.beyond_share)

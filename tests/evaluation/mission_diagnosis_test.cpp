@@ -92,7 +92,9 @@ TEST(MissionDiagnosis, AMotionThatFailedComesFirst) {
   outcome.failed_node = "GraspHeld";
   outcome.failure_stage = "grasp";
   outcome.failure_reason = "lost grasp";
-  EXPECT_EQ(diagnoseMission(outcome, box(), kTolerance).stage, "grasp");
+  const MissionDiagnosis lost = diagnoseMission(outcome, box(), kTolerance);
+  EXPECT_EQ(lost.stage, "grasp");
+  EXPECT_EQ(lost.cloud.points, 0);  // the frames at the end no longer hold the object
   outcome.timed_out = true;
   EXPECT_EQ(diagnoseMission(outcome, box(), kTolerance).stage, "time");
 }

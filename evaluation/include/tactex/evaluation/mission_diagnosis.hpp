@@ -26,7 +26,8 @@ namespace tactex::evaluation {
 struct MissionDiagnosis {
   std::string stage;        // empty for a success; else grasp, exploration, ..., insertion
   std::string explanation;  // one line with the numbers
-  // The sensed cloud against the true surface (no points: not compared).
+  // The sensed cloud against the true surface; not compared (no points) after a halt or a
+  // failed motion, where the frames at the end no longer hold the object where it was sensed.
   CloudComparison cloud;
   bool cloud_holds = false;
 };
