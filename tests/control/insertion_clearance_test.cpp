@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "robot/rectangle_radii.hpp"
 #include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/robot/hole_plate_mesh.hpp"
 
@@ -188,15 +189,10 @@ TEST(InsertionClearance, TheInterferenceIsTheDistanceTheOutlineReachesOutsideThe
   constexpr int kSamples = 720;
   constexpr double kHalfLength = 0.022;
   constexpr double kHalfWidth = 0.003;
-  Eigen::VectorXd slot(kSamples);
-  for (int k = 0; k < kSamples; ++k) {
-    const double theta = 2.0 * M_PI * k / kSamples;
-    slot[k] = std::min(kHalfLength / std::max(std::abs(std::cos(theta)), 1e-12),
-                       kHalfWidth / std::max(std::abs(std::sin(theta)), 1e-12));
-  }
   robot::HolePlate plate;
   plate.thickness = 0.01;
-  plate.hole = robot::HoleContour::fromUniformRadii(slot);
+  plate.hole =
+      robot::HoleContour::fromUniformRadii(test::rectangleRadii(kHalfLength, kHalfWidth, kSamples));
   const auto bar = geometry::boxMesh(Eigen::Vector3d(0.040, 0.006, 0.010));
   const double turn = 2.0 * M_PI / 180.0;
   const ClearanceReport report = checkInsertionClearance(

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <random>
 
+#include "robot/rectangle_radii.hpp"
 #include "tactex/geometry/segment_distance.hpp"
 
 namespace tactex::robot {
@@ -20,16 +21,6 @@ constexpr double kTwoPi = 6.283185307179586;
 
 Eigen::Vector2d at(double radius, double angle) {
   return radius * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-}
-
-// A square of half side a about the origin, in polar radii.
-Eigen::VectorXd squareRadii(double half_side, int samples) {
-  Eigen::VectorXd radii(samples);
-  for (int k = 0; k < samples; ++k) {
-    const double angle = kTwoPi * k / samples;
-    radii[k] = half_side / std::max(std::abs(std::cos(angle)), std::abs(std::sin(angle)));
-  }
-  return radii;
 }
 
 // A lumpy region with a thin arm: a 10 mm disc with a 2 mm wide, 30 mm long arm along +x
@@ -72,7 +63,7 @@ TEST(PolarRegion, ACircleGrowsByTheMarginEverywhere) {
 TEST(PolarRegion, ASquareGrowsIntoARoundedSquare) {
   const double a = 0.01;
   const double d = 0.002;
-  const Eigen::VectorXd grown = dilatePolarRegion(squareRadii(a, 720), d, 8);
+  const Eigen::VectorXd grown = dilatePolarRegion(test::rectangleRadii(a, a, 720), d, 8);
   // Across a side the margin adds straight; along a diagonal the corner's disc reaches out.
   EXPECT_NEAR(grown[0], a + d, 1e-9);
   EXPECT_NEAR(grown[2], a + d, 1e-9);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "robot/rectangle_radii.hpp"
 #include "tactex/geometry/mesh_primitives.hpp"
 #include "tactex/sim/simbody_world.hpp"
 
@@ -24,14 +25,7 @@ constexpr double kInsertDepth = 0.012;  // m the hand goes down from there
 robot::HoleContour boxOutlineHole() {
   const double hx = 0.5 * kBoxSize.x() + kClearance;
   const double hy = 0.5 * kBoxSize.y() + kClearance;
-  const int n = 720;
-  Eigen::VectorXd radius(n);
-  for (int k = 0; k < n; ++k) {
-    const double theta = 2.0 * kPi * k / n;
-    radius[k] = std::min(hx / std::max(std::abs(std::cos(theta)), 1e-12),
-                         hy / std::max(std::abs(std::sin(theta)), 1e-12));
-  }
-  return robot::HoleContour::fromUniformRadii(radius, kClearance);
+  return robot::HoleContour::fromUniformRadii(test::rectangleRadii(hx, hy, 720), kClearance);
 }
 
 struct InsertionOutcome {
