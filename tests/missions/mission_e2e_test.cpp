@@ -63,10 +63,10 @@ class KinematicMission : public ::testing::TestWithParam<std::pair<int, int>> {}
 
 TEST_P(KinematicMission, RunsToTheEndAndExplainsAFailure) {
   const auto [object, grasp] = GetParam();
-  const auto outcome =
-      evaluation::runSimulatedMission(spec(object, grasp, evaluation::SensingMode::kKinematic));
-  const evaluation::MissionDiagnosis diagnosis = evaluation::diagnoseMission(
-      outcome, sim::canonicalTask(object).mesh, robot::kInsertionTolerance);
+  const evaluation::MissionSpec mission = spec(object, grasp, evaluation::SensingMode::kKinematic);
+  const auto outcome = evaluation::runSimulatedMission(mission);
+  const evaluation::MissionDiagnosis diagnosis =
+      evaluation::diagnoseMission(outcome, mission.task.mesh, mission.success_error);
   std::cout << outcome.summary() << "\nlost in "
             << (diagnosis.stage.empty() ? "-" : diagnosis.stage) << ": " << diagnosis.explanation
             << "\n";
