@@ -11,6 +11,7 @@
 #include "tactex/evaluation/campaign.hpp"
 #include "tactex/evaluation/campaign_statistics.hpp"
 #include "tactex/evaluation/campaign_store.hpp"
+#include "tactex/evaluation/mission_diagnosis.hpp"
 #include "tactex/figures/box_plot.hpp"
 #include "tactex/figures/line_plot.hpp"
 
@@ -139,8 +140,7 @@ void calibrationTable(std::ostream& md, const std::vector<ev::FitCalibrationBin>
 // the order a mission passes them, then any other the database holds.
 void lostInTable(std::ostream& md, const std::vector<ev::MissionRecord>& records,
                  const std::vector<std::string>& policies) {
-  std::vector<std::string> stages = {"time",           "grasp",  "exploration", "reorientation",
-                                     "reconstruction", "belief", "insertion"};
+  std::vector<std::string> stages = ev::diagnosisStages();
   std::map<std::string, std::map<std::string, int>> counts;  // policy -> stage -> missions
   for (const ev::MissionRecord& r : records) {
     if (r.success || r.lost_in.empty()) continue;
@@ -167,13 +167,9 @@ void lostInTable(std::ostream& md, const std::vector<ev::MissionRecord>& records
   md << "\n";
   for (const std::string& policy : policies) {
     md << "| " << policy << " |";
-    for (const std::string& stage : stages) {
-      const auto by_stage = counts.find(policy);
-      const int n = by_stage == counts.end() || by_stage->second.count(stage) == 0
-                        ? 0
-                        : by_stage->second.at(stage);
-      md << " " << n << " |";
-    }
+    std::map<std::string, int>& lost = counts[policy];
+    for (const std::string& stage : stages)
+      md << " " << lost[stage] << " |";
     md << "\n";
   }
   md << "\n";

@@ -274,7 +274,7 @@ void writeOutputs(const std::filesystem::path& out, const evaluation::MissionSpe
   report["wall_seconds"] = outcome.wall_seconds;
   report["simulated_seconds"] = outcome.simulated_seconds;
   report["stage_seconds"] = outcome.stage_seconds;
-  report["lost_in_stage"] = diagnosis.stage;
+  report["lost_in"] = diagnosis.stage;
   report["diagnosis"] = diagnosis.explanation;
   if (diagnosis.cloud.points > 0) {
     report["cloud_median_distance_m"] = diagnosis.cloud.median;

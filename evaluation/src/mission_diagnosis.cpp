@@ -33,6 +33,12 @@ std::string percent(double share) {
 
 }  // namespace
 
+const std::vector<std::string>& diagnosisStages() {
+  static const std::vector<std::string> stages = {
+      "time", "grasp", "exploration", "reorientation", "reconstruction", "belief", "insertion"};
+  return stages;
+}
+
 MissionDiagnosis diagnoseMission(const MissionOutcome& outcome,
                                  const geometry::TriangleMesh& object, double success_error,
                                  const TruthComparisonOptions& options) {

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "tactex/evaluation/reconstruction_evaluation.hpp"
 #include "tactex/evaluation/simulated_mission.hpp"
@@ -31,6 +32,9 @@ struct MissionDiagnosis {
   CloudComparison cloud;
   bool cloud_holds = false;
 };
+
+// The stages a mission can be lost in, in the order it passes them (MissionDiagnosis::stage).
+[[nodiscard]] const std::vector<std::string>& diagnosisStages();
 
 // `object` is the true mesh in the object frame the outcome's truth refers to. Throws
 // std::invalid_argument for a mesh without faces or a success error that is not positive.
