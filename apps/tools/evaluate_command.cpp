@@ -77,7 +77,9 @@ std::string buildHelp() {
       "                   settings below\n"
       "  --out DIR        results.csv (one row per pair, with the object's true turn and the\n"
       "                   share of the true contacts its cloud covers within 3 mm),\n"
-      "                   closures.csv (every closure checked), summary.json, and\n"
+      "                   closures.csv (every closure checked), keyframes.csv (every\n"
+      "                   keyframe's pose against the truth: rotation error and how far\n"
+      "                   it misplaces its own true contacts), summary.json, and\n"
       "                   worst_NN_object_OO_grasp_GG.png (the reconstructed cloud, aligned,\n"
       "                   over the true mesh)\n"
       "\n"
@@ -209,6 +211,23 @@ void writeClosures(const std::filesystem::path& file, const std::vector<PairResu
           << fixed(c.full_turn_error / kDegree, 2) << "," << fixed(c.grasp_axis_twist / kDegree, 2)
           << "," << fixed(c.pose_change / kDegree, 2) << "," << fixed(c.revisit_distance * 1e3, 3)
           << "," << (c.is_false ? 1 : 0) << "\n";
+    }
+  }
+  if (!out) throw std::runtime_error(file.string() + ": write failed");
+}
+
+void writeKeyframes(const std::filesystem::path& file, const std::vector<PairResult>& pairs) {
+  std::ofstream out(file);
+  out << "object,grasp,keyframe,time_s,true_turn_deg,rotation_error_deg,placement_error_mm,"
+         "centre_error_x_mm,centre_error_y_mm,centre_error_z_mm\n";
+  for (const PairResult& pair : pairs) {
+    for (const evaluation::KeyframeCheck& k : pair.evaluation.keyframe_checks) {
+      out << pair.object << "," << pair.evaluation.grasp << "," << k.keyframe << ","
+          << fixed(k.time, 3) << "," << fixed(k.true_turn / kDegree, 2) << ","
+          << fixed(k.rotation_error / kDegree, 2) << "," << fixed(k.placement_error * 1e3, 3);
+      for (int axis = 0; axis < 3; ++axis)
+        out << "," << fixed(k.centre_error[axis] * 1e3, 3);
+      out << "\n";
     }
   }
   if (!out) throw std::runtime_error(file.string() + ": write failed");
@@ -368,6 +387,7 @@ int runReconstructionEvaluation(const std::vector<std::string>& args) {
 
   writeResults(out / "results.csv", pairs, world);
   writeClosures(out / "closures.csv", pairs);
+  writeKeyframes(out / "keyframes.csv", pairs);
   const std::vector<std::size_t> order = worstFirst(pairs);
   const std::vector<std::string> figures = drawWorst(out, pairs, order, figure_count, world);
 

@@ -112,18 +112,18 @@ double trueTurn(const SectionRollTruth& truth, std::size_t from, std::size_t to)
   return std::abs(turned);
 }
 
-void requireTruthMatches(const std::vector<estimation::FrameRecord>& frames,
+void requireTruthMatches(const char* caller, const std::vector<estimation::FrameRecord>& frames,
                          const SectionRollTruth& truth) {
   if (frames.size() != truth.object_in_hand.size() ||
       truth.contact_offsets.size() != truth.object_in_hand.size() + 1 ||
       truth.times.size() != truth.object_in_hand.size()) {
-    throw std::invalid_argument("checkClosures: " + std::to_string(frames.size()) +
+    throw std::invalid_argument(std::string(caller) + ": " + std::to_string(frames.size()) +
                                 " frame records against a truth of " +
                                 std::to_string(truth.object_in_hand.size()) + " frames");
   }
   for (std::size_t f = 0; f < frames.size(); ++f) {
     if (frames[f].time != truth.times[f]) {
-      throw std::invalid_argument("checkClosures: frame record " + std::to_string(f) +
+      throw std::invalid_argument(std::string(caller) + ": frame record " + std::to_string(f) +
                                   " at t = " + std::to_string(frames[f].time) +
                                   " s, the truth's at " + std::to_string(truth.times[f]) + " s");
     }
@@ -279,7 +279,7 @@ std::vector<ClosureCheck> checkClosures(const std::vector<estimation::LoopClosur
                                         const SectionRollTruth& truth,
                                         const TruthComparisonOptions& options) {
   options.validate();
-  requireTruthMatches(frames, truth);
+  requireTruthMatches("checkClosures", frames, truth);
   const std::vector<std::size_t> of_keyframe = keyframeFrames(frames);
   std::vector<ClosureCheck> checks;
   pcl::KdTreeFLANN<pcl::PointXYZ> surface;  // built when the first revisit needs it
@@ -367,7 +367,7 @@ ReconstructionEvaluation evaluateReconstruction(const sim::InsertionTask& task, 
   if (!truth.object_in_hand.empty())
     result.true_turn = trueTurn(truth, 0, truth.object_in_hand.size() - 1);
   if (result.keyframes > 0 && truth.contacts.cols() > 0) {
-    requireTruthMatches(reconstruction.frames, truth);
+    requireTruthMatches("evaluateReconstruction", reconstruction.frames, truth);
     const std::vector<std::size_t> of_keyframe = keyframeFrames(reconstruction.frames);
     // Seeds: what each of a few keyframes says about the reconstruction's frame (the truth's
     // pose in the hand there against the estimate), so that a drifted start or end does not
@@ -389,6 +389,8 @@ ReconstructionEvaluation evaluateReconstruction(const sim::InsertionTask& task, 
                          reconstruction.keyframe_poses.back(), true_at(result.keyframes - 1));
     result.closures =
         checkClosures(reconstruction.loops, reconstruction.frames, truth, settings.comparison);
+    result.keyframe_checks = checkKeyframes(reconstruction.keyframe_poses, reconstruction.frames,
+                                            truth, result.cloud.truth_from_reconstruction);
   }
   for (const ClosureCheck& check : result.closures) {
     result.closures_in_graph += check.in_graph ? 1 : 0;
@@ -397,6 +399,36 @@ ReconstructionEvaluation evaluateReconstruction(const sim::InsertionTask& task, 
   result.holds = holds(result.cloud, settings.comparison);
   result.comparison_seconds = secondsSince(started);
   return result;
+}
+
+std::vector<KeyframeCheck> checkKeyframes(const std::vector<Eigen::Isometry3d>& keyframe_poses,
+                                          const std::vector<estimation::FrameRecord>& frames,
+                                          const SectionRollTruth& truth,
+                                          const Eigen::Isometry3d& truth_from_reconstruction) {
+  requireTruthMatches("checkKeyframes", frames, truth);
+  const std::vector<std::size_t> of_keyframe = keyframeFrames(frames);
+  std::vector<KeyframeCheck> checks;
+  if (keyframe_poses.empty()) return checks;
+  const std::size_t first_frame = frameOf(of_keyframe, 0, frames.size());
+  for (std::size_t k = 0; k < keyframe_poses.size(); ++k) {
+    const std::size_t f = frameOf(of_keyframe, static_cast<int>(k), frames.size());
+    // The sensed points' true object frame -> where the aligned estimate puts them; the
+    // identity for an exact pose.
+    const Eigen::Isometry3d error =
+        truth_from_reconstruction * keyframe_poses[k].inverse() * truth.object_in_hand[f];
+    KeyframeCheck check;
+    check.keyframe = static_cast<int>(k);
+    check.time = truth.times[f];
+    check.true_turn = trueTurn(truth, first_frame, f);
+    check.rotation_error = Eigen::AngleAxisd(error.linear()).angle();
+    check.centre_error = truth.object_in_hand[f].linear() * error.inverse().translation();
+    const Eigen::Matrix3Xd contacts = truth.frameContacts(f);
+    if (contacts.cols() > 0) {
+      check.placement_error = median(((error * contacts) - contacts).colwise().norm().transpose());
+    }
+    checks.push_back(check);
+  }
+  return checks;
 }
 
 }  // namespace tactex::evaluation

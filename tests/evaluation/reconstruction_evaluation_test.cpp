@@ -389,6 +389,80 @@ TEST(ReconstructionEvaluation, ClosureChecksRefuseRecordsOfAnotherRoll) {
                std::invalid_argument);
 }
 
+// ---- keyframes against a synthetic roll ----
+
+// The true pose of every keyframe of `roll` (hand <- object).
+std::vector<Eigen::Isometry3d> trueKeyframePoses(const SyntheticRoll& roll) {
+  std::vector<Eigen::Isometry3d> poses;
+  for (const estimation::FrameRecord& record : roll.records) {
+    if (record.keyframe >= 0) {
+      poses.push_back(roll.truth.object_in_hand[static_cast<std::size_t>(record.keyframe) *
+                                                static_cast<std::size_t>(roll.stride)]);
+    }
+  }
+  return poses;
+}
+
+TEST(ReconstructionEvaluation, AKeyframeCheckMeasuresTheErrorOfThatKeyframeAlone) {
+  const SyntheticRoll roll = syntheticRoll(100, 2.0 * kDegree);
+  std::vector<Eigen::Isometry3d> poses = trueKeyframePoses(roll);
+  ASSERT_EQ(poses.size(), 20U);
+  // Keyframe 4 placed 2 mm too low in the hand, keyframe 9 turned 3 degrees too far about the
+  // roll axis (through the object's centroid, which then stays where it is).
+  const Eigen::Vector3d low(0.0, 0.0, -0.002);
+  poses[4] = Eigen::Translation3d(low) * poses[4];
+  poses[9] = Eigen::AngleAxisd(3.0 * kDegree, Eigen::Vector3d::UnitY()) * poses[9];
+  const std::vector<KeyframeCheck> checks =
+      checkKeyframes(poses, roll.records, roll.truth, Eigen::Isometry3d::Identity());
+  ASSERT_EQ(checks.size(), poses.size());
+  for (const KeyframeCheck& check : checks) {
+    SCOPED_TRACE("keyframe " + std::to_string(check.keyframe));
+    // 2 degrees per frame, a keyframe every 5 frames.
+    EXPECT_NEAR(check.true_turn / kDegree, 10.0 * check.keyframe, 1e-9);
+    EXPECT_DOUBLE_EQ(check.time, 0.05 * check.keyframe);
+    if (check.keyframe == 4) {
+      // Every point of the patch moves by the offset; the estimate holds the centroid 2 mm low.
+      EXPECT_NEAR(check.placement_error, 0.002, 1e-12);
+      EXPECT_NEAR((check.centre_error - low).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(check.rotation_error, 0.0, 1e-12);
+    } else if (check.keyframe == 9) {
+      // A contact on the hand's x axis at about the ellipsoid's 12-20 mm radius moves by its
+      // radius times the angle; the centroid stays.
+      EXPECT_NEAR(check.rotation_error / kDegree, 3.0, 1e-9);
+      EXPECT_GT(check.placement_error, 0.012 * 3.0 * kDegree);
+      EXPECT_LT(check.placement_error, 0.020 * 3.0 * kDegree);
+      EXPECT_NEAR(check.centre_error.norm(), 0.0, 1e-12);
+    } else {
+      EXPECT_NEAR(check.placement_error, 0.0, 1e-12);
+      EXPECT_NEAR(check.rotation_error, 0.0, 1e-7);
+    }
+  }
+  // The alignment the cloud comparison found enters every keyframe: a reconstruction frame
+  // shifted 1 mm against the truth's, aligned back, has no error left.
+  const Eigen::Isometry3d shifted(Eigen::Translation3d(0.001, 0.0, 0.0));
+  std::vector<Eigen::Isometry3d> in_shifted_frame = trueKeyframePoses(roll);
+  for (Eigen::Isometry3d& pose : in_shifted_frame)
+    pose = pose * shifted.inverse();
+  for (const KeyframeCheck& check :
+       checkKeyframes(in_shifted_frame, roll.records, roll.truth, shifted.inverse())) {
+    EXPECT_NEAR(check.placement_error, 0.0, 1e-12) << "keyframe " << check.keyframe;
+  }
+}
+
+TEST(ReconstructionEvaluation, KeyframeChecksRefuseRecordsOfAnotherRoll) {
+  const SyntheticRoll roll = syntheticRoll(50, 2.0 * kDegree);
+  std::vector<estimation::FrameRecord> fewer(roll.records.begin(), roll.records.end() - 1);
+  try {
+    static_cast<void>(
+        checkKeyframes(trueKeyframePoses(roll), fewer, roll.truth, Eigen::Isometry3d::Identity()));
+    FAIL() << "expected a refusal";
+  } catch (const std::invalid_argument& refusal) {
+    EXPECT_NE(std::string(refusal.what()).find("checkKeyframes: 49 frame records"),
+              std::string::npos)
+        << refusal.what();
+  }
+}
+
 // ---- the grasp grid ----
 
 double lineAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {

@@ -115,7 +115,7 @@ TEST_P(ReferenceAgreement, FastScorerMatchesDenseReference) {
   // (on every score, so also on means and, by the triangle inequality, deviations) can move.
   const Stats ref = statistics(reference_ori);
   int decisive = 0;
-  for (const AcquisitionSettings settings :
+  for (const AcquisitionSettings& settings :
        {AcquisitionSettings{"ucb", 0.5}, AcquisitionSettings{"ucb", 2.0},
         AcquisitionSettings{"exploit", 0.0}, AcquisitionSettings{"explore", 0.0}}) {
     const double lambda = settings.policy == "ucb" ? settings.lambda : 0.0;

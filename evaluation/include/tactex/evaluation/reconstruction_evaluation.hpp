@@ -134,6 +134,33 @@ struct ClosureCheck {
     const std::vector<estimation::FrameRecord>& frames, const SectionRollTruth& truth,
     const TruthComparisonOptions& options = {});
 
+// One keyframe's estimated pose against the truth, in the frame of the cloud's best alignment:
+// where the reconstruction puts the surface this keyframe touched. Which keyframes carry a
+// cloud's points beyond the bar says whether a pose went wrong where a closure joined, drifted
+// between closures, or was never wrong (then the sensing is what the points miss by).
+struct KeyframeCheck {
+  int keyframe = 0;
+  double time = 0.0;            // s
+  double true_turn = 0.0;       // rad the object truly turned about the roll axis since keyframe 0
+  double rotation_error = 0.0;  // rad between the aligned estimate of the pose and the true one
+  // m, median over the keyframe's true contacts of the distance from where they truly lie to
+  // where the aligned estimate puts them (NaN when its frame touched nothing).
+  double placement_error = CloudComparison::kNone;
+  // m, in the hand frame: where the aligned estimate puts the object's true centroid less
+  // where it truly is. Its component along the grasp axis (hand x) is the centring between the
+  // fingers, the others the rotation centre's.
+  Eigen::Vector3d centre_error = Eigen::Vector3d::Zero();
+};
+
+// Every keyframe's pose (keyframe_poses[k], hand <- object) against the truth of the roll,
+// the estimate taken into the truth's frame by `truth_from_reconstruction` (a CloudComparison's
+// alignment). `frames` are the reconstruction's frame records, one per rolled frame. Throws
+// std::invalid_argument as checkClosures does.
+[[nodiscard]] std::vector<KeyframeCheck> checkKeyframes(
+    const std::vector<Eigen::Isometry3d>& keyframe_poses,
+    const std::vector<estimation::FrameRecord>& frames, const SectionRollTruth& truth,
+    const Eigen::Isometry3d& truth_from_reconstruction);
+
 // The settings every case of a run shares.
 struct ReconstructionSettings {
   RollWorldSettings world;      // its config.seed seeds the world's noise
@@ -156,6 +183,7 @@ struct ReconstructionEvaluation {
   CloudComparison cloud;
   double drift = CloudComparison::kNone;  // rad, orientationDrift, first to last keyframe
   std::vector<ClosureCheck> closures;
+  std::vector<KeyframeCheck> keyframe_checks;  // one per keyframe, in order
   int closures_in_graph = 0;
   int false_closures = 0;
   bool holds = false;
