@@ -204,6 +204,25 @@ TEST(RotationCentre, CompactnessFindsTheHeightOfTheCentre) {
   }
 }
 
+// The odometry runs fast or slow over part of a turn (a contact leaving its map), and a full-turn
+// closure cannot see it (it repeats every turn): each pose's rotation is off by up to 4 degrees,
+// periodically in the turn, so each patch is misplaced along the surface by up to 1.7 mm. The
+// centre is still found within two search steps (coarse cells, then the refinement).
+TEST(RotationCentre, CompactnessFindsTheCentreThroughTangentiallyMisplacedPatches) {
+  const Eigen::Vector3d centre(0.0, 0.0, -0.005);
+  TurnedScan scan = turnAbout(centre);
+  for (std::size_t k = 0; k < scan.poses.size(); ++k) {
+    const double turn =
+        2.0 * M_PI * static_cast<double>(k) / static_cast<double>(scan.poses.size());
+    const Eigen::AngleAxisd error(4.0 * M_PI / 180.0 * std::sin(turn) * std::sin(turn),
+                                  Eigen::Vector3d::UnitY());
+    scan.poses[k].linear() = error.toRotationMatrix() * scan.poses[k].linear();
+  }
+  const Eigen::Vector3d found = estimateRotationCentre(
+      scan.poses, scan.hand_points, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ());
+  EXPECT_NEAR(found.z(), centre.z(), 1e-3);
+}
+
 // A lumpy section turned about the hand's y axis and held between two fingers that close on
 // its extremes along x: the hand shifts it along x by minus the middle of its extent. Each
 // keyframe sees the points near its two extremes. Starting from the fixed-centre poses (no

@@ -96,7 +96,12 @@ void addRotationCentre(List& list) {
       .real("rotation_centre_step", nested(group, &C::step), "m", ValueRange::positive(),
             "rotation centre: spacing of the candidates")
       .real("rotation_centre_voxel_leaf", nested(group, &C::voxel_leaf), "m",
-            ValueRange::positive(), "rotation centre: voxel size of the compactness count");
+            ValueRange::positive(), "rotation centre: voxel size of the compactness count")
+      .real("rotation_centre_refine_leaf", nested(group, &C::refine_leaf), "m",
+            ValueRange::positive(), "rotation centre: voxel size of the refining count")
+      .real("rotation_centre_refine_half_range", nested(group, &C::refine_half_range), "m",
+            ValueRange::nonNegative(),
+            "rotation centre: distance refined on each side of the coarse centre (0: none)");
 }
 
 List buildParameters() {

@@ -115,27 +115,33 @@ Eigen::Vector3d estimateRotationCentre(const std::vector<Eigen::Isometry3d>& pos
                                        const Eigen::Vector3d& direction,
                                        const RotationCentreOptions& options) {
   if (poses.size() != hand_points.size() || !(options.half_range > 0.0) || !(options.step > 0.0) ||
-      !(options.voxel_leaf > 0.0) || !(direction.norm() > 0.0)) {
+      !(options.voxel_leaf > 0.0) || !(options.refine_leaf > 0.0) ||
+      !(options.refine_half_range >= 0.0) || !(direction.norm() > 0.0)) {
     std::ostringstream message;
     message << "estimateRotationCentre: " << poses.size() << " poses and " << hand_points.size()
-            << " point sets (expected equal), half_range, step, voxel_leaf and the direction "
-               "must be positive";
+            << " point sets (expected equal), half_range, step, voxel_leaf, refine_leaf and the "
+               "direction must be positive, refine_half_range not negative";
     throw std::invalid_argument(message.str());
   }
   const Eigen::Vector3d unit = direction.normalized();
-  const int steps = static_cast<int>(std::floor(options.half_range / options.step));
-  Eigen::Vector3d best = guess;
-  Eigen::Index fewest = -1;
-  for (int i = -steps; i <= steps; ++i) {
-    const Eigen::Vector3d centre = guess + i * options.step * unit;
-    const Eigen::Index voxels =
-        occupiedVoxels(aboutFixedCentre(poses, centre), hand_points, options.voxel_leaf);
-    if (fewest < 0 || voxels < fewest) {
-      fewest = voxels;
-      best = centre;
+  const auto search = [&](const Eigen::Vector3d& from, double half_range, double leaf) {
+    const int steps = static_cast<int>(std::floor(half_range / options.step));
+    Eigen::Vector3d best = from;
+    Eigen::Index fewest = -1;
+    for (int i = -steps; i <= steps; ++i) {
+      const Eigen::Vector3d centre = from + i * options.step * unit;
+      const Eigen::Index voxels =
+          occupiedVoxels(aboutFixedCentre(poses, centre), hand_points, leaf);
+      if (fewest < 0 || voxels < fewest) {
+        fewest = voxels;
+        best = centre;
+      }
     }
-  }
-  return best;
+    return best;
+  };
+  const Eigen::Vector3d coarse = search(guess, options.half_range, options.voxel_leaf);
+  if (options.refine_half_range <= 0.0) return coarse;
+  return search(coarse, options.refine_half_range, options.refine_leaf);
 }
 
 Eigen::Vector3d estimateRotationCentre(const Eigen::Isometry3d& reference,

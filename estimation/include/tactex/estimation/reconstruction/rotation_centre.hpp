@@ -18,7 +18,21 @@ namespace tactex::estimation {
 struct RotationCentreOptions {
   double half_range = 0.02;  // m searched on each side of the guess
   double step = 5e-4;        // m between candidates
-  double voxel_leaf = 1e-3;  // m, cells counted for compactness
+  // m, cells counted for compactness. Coarse on purpose: what a wrong centre does to the cloud
+  // is smear each revolution's surface by millimetres (twice the centre's error at the far
+  // side of a turn), and the cells of a few millimetres count that; finer cells also count the
+  // tangential misplacement of patches whose odometry ran fast or slow over part of a turn
+  // (a contact leaving its map), which the centre cannot remove and which pulled it off the
+  // true one. Over the kinematic world's 15 canonical objects x 12 grasps, 4 mm instead of 1 mm
+  // held 161 instead of 154 pairs (seed 1; 0.5-6 mm tried), 159 instead of 154 on seed 2, 154
+  // instead of 146 with the realistic mismatch (docs/results/reconstruction_current.md).
+  double voxel_leaf = 4e-3;
+  // Then the search again within refine_half_range of the coarse centre, counting cells of
+  // refine_leaf: the coarse cells choose the basin, the fine ones its bottom (on a smooth
+  // ellipsoid the 4 mm cells alone leave the cloud 0.40 mm rms off the surface, these 0.03 mm).
+  // 0 skips it. The search against a settled past counts its cells at voxel_leaf only.
+  double refine_leaf = 1e-3;        // m
+  double refine_half_range = 1e-3;  // m
 };
 
 // Poses whose hand-frame motion from the first pose is a pure rotation about `centre`: each
@@ -35,8 +49,8 @@ struct RotationCentreOptions {
 
 // The centre on the line guess + s * direction (|s| <= half_range) whose aboutFixedCentre poses
 // put the keyframes' hand-frame points (hand_points[k] at poses[k]) into the fewest occupied
-// voxels of the object frame. Throws std::invalid_argument when the counts differ or the
-// options are not positive.
+// voxels of the object frame, refined as RotationCentreOptions says. Throws std::invalid_argument
+// when the counts differ or the options are not positive.
 [[nodiscard]] Eigen::Vector3d estimateRotationCentre(
     const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
     const Eigen::Vector3d& guess, const Eigen::Vector3d& direction,
