@@ -101,7 +101,11 @@ void addRotationCentre(List& list) {
             ValueRange::positive(), "rotation centre: voxel size of the refining count")
       .real("rotation_centre_refine_half_range", nested(group, &C::refine_half_range), "m",
             ValueRange::nonNegative(),
-            "rotation centre: distance refined on each side of the coarse centre (0: none)");
+            "rotation centre: distance refined on each side of the coarse centre (0: none)")
+      .real("rotation_centre_shifted_half_range", nested(group, &C::shifted_half_range), "m",
+            ValueRange::nonNegative(),
+            "rotation centre: distance searched along hand x and z once the centring's shifts "
+            "are known");
 }
 
 List buildParameters() {
@@ -157,6 +161,9 @@ List buildParameters() {
   list.integer("contact_centring_iterations", &O::contact_centring_iterations, "",
                ValueRange::nonNegative(),
                "rounds of centring the cloud between each keyframe's contacts (0: off)")
+      .integer("shifted_centre_rounds", &O::shifted_centre_rounds, "", ValueRange::nonNegative(),
+               "rounds of searching the rotation centre again with the centring's shifts held "
+               "(0: off)")
       .real("voxel_leaf", &O::voxel_leaf, "m", ValueRange::positive(),
             "voxel size of the merged cloud");
   return list;

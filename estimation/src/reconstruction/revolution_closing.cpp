@@ -216,6 +216,27 @@ void centreBetweenContacts(const ReconstructorOptions& options, const Reconstruc
   }
 }
 
+// The rotation centre searched again with the centring's shifts along the grasp axis held
+// (estimateShiftedRotationCentre), the poses turned about it and centred anew, round after
+// round. Without a settled past only (the shifts are relative to the fixed-centre poses of all
+// keyframes), and once a full turn has closed: over part of a turn an offset of the centre along
+// x hardly moves the patches (a 40 degree scan of an ellipsoid took one 8 mm off and left its
+// cloud 0.55 mm off the surface).
+void recentreWithShifts(const ReconstructorOptions& options, const ReconstructorState& state,
+                        RevolutionClosure& closure) {
+  for (int round = 0; round < options.shifted_centre_rounds; ++round) {
+    const Eigen::Vector3d centre = closure.summary.rotation_centre;
+    const std::vector<Eigen::Isometry3d> unshifted = aboutFixedCentre(closure.poses, centre);
+    std::vector<double> shifts(unshifted.size());
+    for (std::size_t k = 0; k < shifts.size(); ++k)
+      shifts[k] = closure.poses[k].translation().x() - unshifted[k].translation().x();
+    closure.summary.rotation_centre = estimateShiftedRotationCentre(
+        closure.poses, closure.hand_points, shifts, centre, options.rotation_centre);
+    closure.poses = aboutFixedCentre(closure.poses, closure.summary.rotation_centre);
+    centreBetweenContacts(options, state, closure);
+  }
+}
+
 // A full turn is 2 pi of object rotation over the odometric angle between its keyframes: the
 // median of that share over the closures.
 double medianTransmission(const std::vector<LoopCandidate>& closures,
@@ -309,6 +330,10 @@ void runClosurePass(int pass, bool last_pass, const ReconstructorOptions& option
   turnAboutRotationCentre(options, state, closure);
   if (last_pass && options.contact_centring_iterations > 0) {
     centreBetweenContacts(options, state, closure);
+    // The centre's offset along x shows only in a turn that comes round to where it started.
+    if (closure.first == 0 && !closure.revolutions.empty()) {
+      recentreWithShifts(options, state, closure);
+    }
   }
   closure.centre = closure.summary.rotation_centre;
   closure.centre_known = true;

@@ -35,6 +35,41 @@ Eigen::Index occupiedVoxels(const std::vector<Eigen::Isometry3d>& poses,
   return occupiedVoxelCount(objectCloud(poses, hand_points), leaf);
 }
 
+// The candidate from + i * step * unit (|i| step <= half_range) whose cloud `cells` counts
+// fewest, the first of equals.
+template <typename Cells>
+Eigen::Vector3d fewestCellsOnLine(const Cells& cells, const Eigen::Vector3d& from,
+                                  const Eigen::Vector3d& unit, double half_range, double step) {
+  const int steps = static_cast<int>(std::floor(half_range / step));
+  Eigen::Vector3d best = from;
+  Eigen::Index fewest = -1;
+  for (int i = -steps; i <= steps; ++i) {
+    const Eigen::Vector3d centre = from + i * step * unit;
+    const Eigen::Index count = cells(centre);
+    if (fewest < 0 || count < fewest) {
+      fewest = count;
+      best = centre;
+    }
+  }
+  return best;
+}
+
+void requireSearchable(const char* caller, std::size_t poses, std::size_t point_sets,
+                       const RotationCentreOptions& options) {
+  if (poses != point_sets || !(options.half_range > 0.0) || !(options.step > 0.0) ||
+      !(options.voxel_leaf > 0.0) || !(options.refine_leaf > 0.0) ||
+      !(options.refine_half_range >= 0.0) || !(options.shifted_half_range >= 0.0)) {
+    std::ostringstream message;
+    message << caller << ": " << poses << " poses and " << point_sets
+            << " point sets (expected equal), half_range " << options.half_range << ", step "
+            << options.step << ", voxel_leaf " << options.voxel_leaf << ", refine_leaf "
+            << options.refine_leaf << " (expected > 0), refine_half_range "
+            << options.refine_half_range << ", shifted_half_range " << options.shifted_half_range
+            << " (expected >= 0)";
+    throw std::invalid_argument(message.str());
+  }
+}
+
 }  // namespace
 
 std::vector<Eigen::Isometry3d> centredBetweenContacts(
@@ -114,34 +149,54 @@ Eigen::Vector3d estimateRotationCentre(const std::vector<Eigen::Isometry3d>& pos
                                        const Eigen::Vector3d& guess,
                                        const Eigen::Vector3d& direction,
                                        const RotationCentreOptions& options) {
-  if (poses.size() != hand_points.size() || !(options.half_range > 0.0) || !(options.step > 0.0) ||
-      !(options.voxel_leaf > 0.0) || !(options.refine_leaf > 0.0) ||
-      !(options.refine_half_range >= 0.0) || !(direction.norm() > 0.0)) {
-    std::ostringstream message;
-    message << "estimateRotationCentre: " << poses.size() << " poses and " << hand_points.size()
-            << " point sets (expected equal), half_range, step, voxel_leaf, refine_leaf and the "
-               "direction must be positive, refine_half_range not negative";
-    throw std::invalid_argument(message.str());
+  requireSearchable("estimateRotationCentre", poses.size(), hand_points.size(), options);
+  if (!(direction.norm() > 0.0)) {
+    throw std::invalid_argument("estimateRotationCentre: the search direction is zero");
   }
   const Eigen::Vector3d unit = direction.normalized();
-  const auto search = [&](const Eigen::Vector3d& from, double half_range, double leaf) {
-    const int steps = static_cast<int>(std::floor(half_range / options.step));
-    Eigen::Vector3d best = from;
-    Eigen::Index fewest = -1;
-    for (int i = -steps; i <= steps; ++i) {
-      const Eigen::Vector3d centre = from + i * options.step * unit;
-      const Eigen::Index voxels =
-          occupiedVoxels(aboutFixedCentre(poses, centre), hand_points, leaf);
-      if (fewest < 0 || voxels < fewest) {
-        fewest = voxels;
-        best = centre;
-      }
-    }
-    return best;
+  const auto cells_at = [&](double leaf) {
+    return [&poses, &hand_points, leaf](const Eigen::Vector3d& centre) {
+      return occupiedVoxels(aboutFixedCentre(poses, centre), hand_points, leaf);
+    };
   };
-  const Eigen::Vector3d coarse = search(guess, options.half_range, options.voxel_leaf);
+  const Eigen::Vector3d coarse = fewestCellsOnLine(cells_at(options.voxel_leaf), guess, unit,
+                                                   options.half_range, options.step);
   if (options.refine_half_range <= 0.0) return coarse;
-  return search(coarse, options.refine_half_range, options.refine_leaf);
+  return fewestCellsOnLine(cells_at(options.refine_leaf), coarse, unit, options.refine_half_range,
+                           options.step);
+}
+
+Eigen::Vector3d estimateShiftedRotationCentre(const std::vector<Eigen::Isometry3d>& poses,
+                                              const std::vector<Eigen::Matrix3Xd>& hand_points,
+                                              const std::vector<double>& shifts_along_x,
+                                              const Eigen::Vector3d& guess,
+                                              const RotationCentreOptions& options) {
+  requireSearchable("estimateShiftedRotationCentre", poses.size(), hand_points.size(), options);
+  if (shifts_along_x.size() != poses.size()) {
+    throw std::invalid_argument(
+        "estimateShiftedRotationCentre: " + std::to_string(shifts_along_x.size()) + " shifts for " +
+        std::to_string(poses.size()) + " poses");
+  }
+  const auto cells_at = [&](double leaf) {
+    return [&poses, &hand_points, &shifts_along_x, leaf](const Eigen::Vector3d& centre) {
+      std::vector<Eigen::Isometry3d> shifted = aboutFixedCentre(poses, centre);
+      for (std::size_t k = 0; k < shifted.size(); ++k)
+        shifted[k].translation().x() += shifts_along_x[k];
+      return occupiedVoxels(shifted, hand_points, leaf);
+    };
+  };
+  Eigen::Vector3d centre = guess;
+  const double range = options.shifted_half_range;
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d::UnitX().eval(), Eigen::Vector3d::UnitZ().eval()})
+    centre = fewestCellsOnLine(cells_at(options.voxel_leaf), centre, axis, range, options.step);
+  if (options.refine_half_range <= 0.0) return centre;
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d::UnitX().eval(), Eigen::Vector3d::UnitZ().eval()}) {
+    centre = fewestCellsOnLine(cells_at(options.refine_leaf), centre, axis,
+                               options.refine_half_range, options.step);
+  }
+  return centre;
 }
 
 Eigen::Vector3d estimateRotationCentre(const Eigen::Isometry3d& reference,
@@ -160,21 +215,13 @@ Eigen::Vector3d estimateRotationCentre(const Eigen::Isometry3d& reference,
             << options.voxel_leaf << " m must be the settled cells' " << settled.leaf() << " m";
     throw std::invalid_argument(message.str());
   }
-  const Eigen::Vector3d unit = direction.normalized();
-  const int steps = static_cast<int>(std::floor(options.half_range / options.step));
   VoxelOccupancy::Scratch scratch;
-  Eigen::Vector3d best = guess;
-  Eigen::Index fewest = -1;
-  for (int i = -steps; i <= steps; ++i) {
-    const Eigen::Vector3d centre = guess + i * options.step * unit;
-    const Eigen::Index added = settled.countAdded(
-        objectCloud(aboutFixedCentre(reference, poses, centre), hand_points), scratch);
-    if (fewest < 0 || added < fewest) {
-      fewest = added;
-      best = centre;
-    }
-  }
-  return best;
+  const auto added_cells = [&](const Eigen::Vector3d& centre) {
+    return settled.countAdded(objectCloud(aboutFixedCentre(reference, poses, centre), hand_points),
+                              scratch);
+  };
+  return fewestCellsOnLine(added_cells, guess, direction.normalized(), options.half_range,
+                           options.step);
 }
 
 }  // namespace tactex::estimation

@@ -110,6 +110,12 @@ struct ReconstructorOptions {
   // centred on its keyframe's contacts (centredBetweenContacts, this many rounds; 0: off), and
   // the chain's odometry edges take their translations from the centred poses.
   int contact_centring_iterations = 3;
+  // Then, this many times, the rotation centre is searched again along hand x and z with the
+  // centring's shifts held (estimateShiftedRotationCentre) and the poses are turned about it and
+  // centred anew (0: off; only once a full turn closed and while no revolution is settled,
+  // moving_revolutions = 0). With 2, on the kinematic world's 15 canonical objects x 12 grasps
+  // 167 instead of 161 pairs hold.
+  int shifted_centre_rounds = 2;
   double voxel_leaf = 0.001;  // m, merged cloud
 
   // Every field above (the nested registration, loop-search, revolution-search and

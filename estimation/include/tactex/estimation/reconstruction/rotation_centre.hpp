@@ -33,6 +33,10 @@ struct RotationCentreOptions {
   // 0 skips it. The search against a settled past counts its cells at voxel_leaf only.
   double refine_leaf = 1e-3;        // m
   double refine_half_range = 1e-3;  // m
+  // m searched along hand x, then z, by estimateShiftedRotationCentre (coarse cells; then
+  // refined as above): the centring's shifts bound how far the centre can be from the fingers'
+  // midpoint (an object's extremes are within a few millimetres of symmetric about its centre).
+  double shifted_half_range = 0.008;
 };
 
 // Poses whose hand-frame motion from the first pose is a pure rotation about `centre`: each
@@ -56,11 +60,24 @@ struct RotationCentreOptions {
     const Eigen::Vector3d& guess, const Eigen::Vector3d& direction,
     const RotationCentreOptions& options = {});
 
+// The centre once the centring between the contacts (centredBetweenContacts) has shifted each
+// pose along the grasp axis by shifts_along_x[k] (hand x, m, from its aboutFixedCentre pose):
+// those shifts held, the centre from `guess` that makes the cloud most compact, searched along
+// hand x and then z. Before the shifts are known, the hand's own shifting of a lumpy object
+// along the grasp axis smears the cloud along x whatever the centre, which is why the first
+// search moves along z only; a centre off along x then turns every patch about the wrong point,
+// misplacing it along the hand's z by up to that offset, and the centring along x cannot undo
+// it. Throws std::invalid_argument when the counts differ or the options are out of range.
+[[nodiscard]] Eigen::Vector3d estimateShiftedRotationCentre(
+    const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Matrix3Xd>& hand_points,
+    const std::vector<double>& shifts_along_x, const Eigen::Vector3d& guess,
+    const RotationCentreOptions& options = {});
+
 // The search above for a revolution closed against a settled past: the candidate centre places
 // the new keyframes by aboutFixedCentre(reference, poses, centre), and the count is of the cells
 // their points add to `settled` (the earlier revolutions' cells), so the new points are drawn
 // both together and onto the surface scanned before; the cost is that of the new points alone.
-// Throws std::invalid_argument like the search above, and when options.voxel_leaf differs from
+// Throws std::invalid_argument like the searches above, and when options.voxel_leaf differs from
 // settled.leaf().
 [[nodiscard]] Eigen::Vector3d estimateRotationCentre(
     const Eigen::Isometry3d& reference, const std::vector<Eigen::Isometry3d>& poses,
