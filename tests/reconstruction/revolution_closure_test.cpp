@@ -223,11 +223,19 @@ TEST(RotationCentre, CompactnessFindsTheCentreThroughTangentiallyMisplacedPatche
   EXPECT_NEAR(found.z(), centre.z(), 1e-3);
 }
 
-// A lumpy section turned about the hand's y axis and held between two fingers that close on
-// its extremes along x: the hand shifts it along x by minus the middle of its extent. Each
-// keyframe sees the points near its two extremes. Starting from the fixed-centre poses (no
-// shift), each round of the centring brings the poses closer to the true shifts.
-TEST(RotationCentre, CentringBetweenTheContactsConvergesToTheAxialShift) {
+// A lumpy section turned about the hand's y axis (4 degrees a keyframe, a full turn in 90) with
+// its centre `height` below the hand's x axis, held between two fingers that close on its
+// extremes along x: the hand shifts it along x by minus the middle of its extent. Each keyframe
+// sees the points within 0.3 mm of its two extremes.
+struct LumpyScan {
+  std::vector<Eigen::Isometry3d> truth;         // hand <- object
+  std::vector<Eigen::Isometry3d> fixed_centre;  // the true rotations, no translation
+  std::vector<Eigen::Matrix3Xd> hand_points;
+  std::vector<double> midpoints;  // of the two contacts along x
+  double largest_shift = 0.0;     // m along x
+};
+
+LumpyScan lumpyScan(double height) {
   constexpr int kSamples = 720;
   Eigen::Matrix3Xd outline(3, kSamples);
   for (int i = 0; i < kSamples; ++i) {
@@ -235,21 +243,17 @@ TEST(RotationCentre, CentringBetweenTheContactsConvergesToTheAxialShift) {
     const double r = 0.02 + 0.004 * std::cos(3.0 * a) + 0.003 * std::sin(a);
     outline.col(i) = Eigen::Vector3d(r * std::cos(a), 0.0, r * std::sin(a));
   }
-  std::vector<Eigen::Isometry3d> truth, fixed_centre;
-  std::vector<Eigen::Matrix3Xd> hand_points;
-  std::vector<double> midpoints;
-  double largest_shift = 0.0;
+  LumpyScan scan;
   for (int k = 0; k < 90; ++k) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = Eigen::AngleAxisd(k * 4.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()).matrix();
     const Eigen::RowVectorXd along = pose.linear().row(0) * outline;
-    pose.translation().x() = -0.5 * (along.maxCoeff() + along.minCoeff());
-    largest_shift = std::max(largest_shift, std::abs(pose.translation().x()));
-    truth.push_back(pose);
+    pose.translation() = Eigen::Vector3d(-0.5 * (along.maxCoeff() + along.minCoeff()), 0.0, height);
+    scan.largest_shift = std::max(scan.largest_shift, std::abs(pose.translation().x()));
+    scan.truth.push_back(pose);
     Eigen::Isometry3d unshifted = pose;
     unshifted.translation().setZero();
-    fixed_centre.push_back(unshifted);
-    // The contact patches: outline points within 0.3 mm of either extreme.
+    scan.fixed_centre.push_back(unshifted);
     const Eigen::Matrix3Xd in_hand = pose * outline;
     const double low = in_hand.row(0).minCoeff(), high = in_hand.row(0).maxCoeff();
     std::vector<int> near;
@@ -259,9 +263,21 @@ TEST(RotationCentre, CentringBetweenTheContactsConvergesToTheAxialShift) {
     Eigen::Matrix3Xd patch(3, static_cast<Eigen::Index>(near.size()));
     for (std::size_t j = 0; j < near.size(); ++j)
       patch.col(static_cast<Eigen::Index>(j)) = in_hand.col(near[j]);
-    hand_points.push_back(patch);
-    midpoints.push_back(0.5 * (low + high));
+    scan.hand_points.push_back(patch);
+    scan.midpoints.push_back(0.5 * (low + high));
   }
+  return scan;
+}
+
+// Starting from the fixed-centre poses (no shift), each round of the centring brings the poses
+// closer to the true shifts.
+TEST(RotationCentre, CentringBetweenTheContactsConvergesToTheAxialShift) {
+  const LumpyScan scan = lumpyScan(0.0);
+  const std::vector<Eigen::Isometry3d>& truth = scan.truth;
+  const std::vector<Eigen::Isometry3d>& fixed_centre = scan.fixed_centre;
+  const std::vector<Eigen::Matrix3Xd>& hand_points = scan.hand_points;
+  const std::vector<double>& midpoints = scan.midpoints;
+  const double largest_shift = scan.largest_shift;
   ASSERT_GT(largest_shift, 0.002);  // the shape is lumpy enough to matter
   auto worstError = [&](const std::vector<Eigen::Isometry3d>& start, int iterations) {
     const std::vector<Eigen::Isometry3d> centred =
@@ -289,6 +305,36 @@ TEST(RotationCentre, CentringBetweenTheContactsConvergesToTheAxialShift) {
   }
   EXPECT_THROW(static_cast<void>(centredBetweenContacts(fixed_centre, hand_points, {0.0}, 3, 1e-3)),
                std::invalid_argument);
+}
+
+// Once the centring's shifts are known, the centre is found along x as well as z: from a guess
+// 3 mm off along x and 2 mm along z, within two search steps of the true one. The search along
+// z alone cannot move the guess's x, and a centre 3 mm off along x misplaces each patch by up
+// to 3 mm along z, periodically in the turn.
+TEST(RotationCentre, WithTheShiftsKnownTheCentreIsFoundAlongTheGraspAxisToo) {
+  const double height = -0.005;
+  const LumpyScan scan = lumpyScan(height);
+  // The estimate's object frame is the first keyframe's: its pose is the true one, and the
+  // true motion is a turn about the centre there plus each keyframe's shift since.
+  std::vector<Eigen::Isometry3d> poses = scan.truth;
+  const Eigen::Vector3d centre = scan.truth.front().translation();
+  std::vector<double> shifts;
+  for (const Eigen::Isometry3d& pose : scan.truth)
+    shifts.push_back(pose.translation().x() - centre.x());
+  const Eigen::Vector3d guess = centre + Eigen::Vector3d(0.003, 0.0, 0.002);
+  const Eigen::Vector3d found =
+      estimateShiftedRotationCentre(poses, scan.hand_points, shifts, guess);
+  EXPECT_NEAR(found.x(), centre.x(), 1e-3);
+  EXPECT_NEAR(found.z(), centre.z(), 1e-3);
+  // The poses it gives, shifted, are the true ones.
+  std::vector<Eigen::Isometry3d> placed = aboutFixedCentre(poses, found);
+  for (std::size_t k = 0; k < placed.size(); ++k) {
+    placed[k].translation().x() += shifts[k];
+    EXPECT_LT((placed[k].translation() - scan.truth[k].translation()).norm(), 2.5e-3) << k;
+  }
+  EXPECT_THROW(
+      static_cast<void>(estimateShiftedRotationCentre(poses, scan.hand_points, {0.0}, guess)),
+      std::invalid_argument);
 }
 
 TEST(RotationCentre, RejectsMismatchedInput) {
