@@ -5,11 +5,11 @@
 // closure. Each pair's world has its own seed, not the command's, so these are other noise
 // draws than the table's.
 //
-// Not met on these draws, so disabled (run it with --gtest_also_run_disabled_tests, about 200 s
-// of CPU): 11 of 15 hold, none of 442 closures false; the command's draws give 12 of 15 and
-// none of 394 false (docs/results/reconstruction_current.md). Grasp 39 is the hard one: object
+// Not met on these draws, so disabled (run it with --gtest_also_run_disabled_tests, about 100 s
+// of CPU): 11 of 15 hold, none of 455 closures false; the command's draws give 12 of 15 and
+// none of 395 false (docs/results/reconstruction_current.md). Grasp 39 is the hard one: object
 // 1 stalls there (40 degrees turned in 4 s), objects 0 and 4 leave 12-14% of their points beyond
-// 3 mm; object 2 from grasp 0 leaves 17%.
+// 3 mm; object 2 from grasp 0 leaves 13.5%.
 #include <gtest/gtest.h>
 
 #include <cstdio>
