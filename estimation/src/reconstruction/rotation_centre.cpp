@@ -159,8 +159,8 @@ Eigen::Vector3d estimateRotationCentre(const std::vector<Eigen::Isometry3d>& pos
       return occupiedVoxels(aboutFixedCentre(poses, centre), hand_points, leaf);
     };
   };
-  const Eigen::Vector3d coarse = fewestCellsOnLine(cells_at(options.voxel_leaf), guess, unit,
-                                                   options.half_range, options.step);
+  Eigen::Vector3d coarse = fewestCellsOnLine(cells_at(options.voxel_leaf), guess, unit,
+                                             options.half_range, options.step);
   if (options.refine_half_range <= 0.0) return coarse;
   return fewestCellsOnLine(cells_at(options.refine_leaf), coarse, unit, options.refine_half_range,
                            options.step);
