@@ -33,9 +33,9 @@ struct RotationCentreOptions {
   // 0 skips it. The search against a settled past counts its cells at voxel_leaf only.
   double refine_leaf = 1e-3;        // m
   double refine_half_range = 1e-3;  // m
-  // m searched along hand x, then z, by estimateShiftedRotationCentre (coarse cells; then
-  // refined as above): the centring's shifts bound how far the centre can be from the fingers'
-  // midpoint (an object's extremes are within a few millimetres of symmetric about its centre).
+  // m searched along hand x, then z, by estimateShiftedRotationCentre from the first search's
+  // centre (coarse cells, then refined as above): set once to a few times the 2-3 mm offsets
+  // the keyframe checks showed, not tuned.
   double shifted_half_range = 0.008;
 };
 
