@@ -34,7 +34,7 @@ struct RotationCentreOptions {
   double refine_leaf = 1e-3;        // m
   double refine_half_range = 1e-3;  // m
   // m searched along hand x, then z, by estimateShiftedRotationCentre from the first search's
-  // centre (coarse cells, then refined as above): set once to a few times the 2-3 mm offsets
+  // centre (coarse cells, then refined as above): set once above the 3-5 mm offsets
   // the keyframe checks showed, not tuned.
   double shifted_half_range = 0.008;
 };
