@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "tactex/estimation/reconstruction/cloud_merge.hpp"
 #include "tactex/geometry/se3.hpp"
@@ -52,6 +53,25 @@ Eigen::Vector3d fewestCellsOnLine(const Cells& cells, const Eigen::Vector3d& fro
     }
   }
   return best;
+}
+
+// From `start`, a search along each of `axes` in turn within `half_range` counting cells of
+// `cells_at(options.voxel_leaf)`, then again within refine_half_range counting cells of
+// `cells_at(options.refine_leaf)` (RotationCentreOptions).
+template <typename CellsAt>
+Eigen::Vector3d coarseThenRefined(const CellsAt& cells_at, const Eigen::Vector3d& start,
+                                  const std::vector<Eigen::Vector3d>& axes, double half_range,
+                                  const RotationCentreOptions& options) {
+  Eigen::Vector3d centre = start;
+  for (const Eigen::Vector3d& axis : axes)
+    centre =
+        fewestCellsOnLine(cells_at(options.voxel_leaf), centre, axis, half_range, options.step);
+  if (options.refine_half_range <= 0.0) return centre;
+  for (const Eigen::Vector3d& axis : axes) {
+    centre = fewestCellsOnLine(cells_at(options.refine_leaf), centre, axis,
+                               options.refine_half_range, options.step);
+  }
+  return centre;
 }
 
 void requireSearchable(const char* caller, std::size_t poses, std::size_t point_sets,
@@ -153,17 +173,12 @@ Eigen::Vector3d estimateRotationCentre(const std::vector<Eigen::Isometry3d>& pos
   if (!(direction.norm() > 0.0)) {
     throw std::invalid_argument("estimateRotationCentre: the search direction is zero");
   }
-  const Eigen::Vector3d unit = direction.normalized();
   const auto cells_at = [&](double leaf) {
     return [&poses, &hand_points, leaf](const Eigen::Vector3d& centre) {
       return occupiedVoxels(aboutFixedCentre(poses, centre), hand_points, leaf);
     };
   };
-  Eigen::Vector3d coarse = fewestCellsOnLine(cells_at(options.voxel_leaf), guess, unit,
-                                             options.half_range, options.step);
-  if (options.refine_half_range <= 0.0) return coarse;
-  return fewestCellsOnLine(cells_at(options.refine_leaf), coarse, unit, options.refine_half_range,
-                           options.step);
+  return coarseThenRefined(cells_at, guess, {direction.normalized()}, options.half_range, options);
 }
 
 Eigen::Vector3d estimateShiftedRotationCentre(const std::vector<Eigen::Isometry3d>& poses,
@@ -185,18 +200,8 @@ Eigen::Vector3d estimateShiftedRotationCentre(const std::vector<Eigen::Isometry3
       return occupiedVoxels(shifted, hand_points, leaf);
     };
   };
-  Eigen::Vector3d centre = guess;
-  const double range = options.shifted_half_range;
-  for (const Eigen::Vector3d& axis :
-       {Eigen::Vector3d::UnitX().eval(), Eigen::Vector3d::UnitZ().eval()})
-    centre = fewestCellsOnLine(cells_at(options.voxel_leaf), centre, axis, range, options.step);
-  if (options.refine_half_range <= 0.0) return centre;
-  for (const Eigen::Vector3d& axis :
-       {Eigen::Vector3d::UnitX().eval(), Eigen::Vector3d::UnitZ().eval()}) {
-    centre = fewestCellsOnLine(cells_at(options.refine_leaf), centre, axis,
-                               options.refine_half_range, options.step);
-  }
-  return centre;
+  return coarseThenRefined(cells_at, guess, {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()},
+                           options.shifted_half_range, options);
 }
 
 Eigen::Vector3d estimateRotationCentre(const Eigen::Isometry3d& reference,
